@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.22)
+project(vsnet VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(VSNET_BUILD_TESTS "Build unit tests and benchmarks" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(octomap REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# Where plugins land in the build tree; the loader searches it last.
+set(VSNET_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/plugins)
+# Headers are included as <vsnet/...>: expose engine/ under that name.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/include)
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/engine ${CMAKE_BINARY_DIR}/include/vsnet SYMBOLIC)
+
+include(cmake/vsnet_plugin.cmake)
+
+add_subdirectory(engine)
+add_subdirectory(plugins)
+
+if(VSNET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

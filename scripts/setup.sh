@@ -1,0 +1,34 @@
+# Sourced by scripts/run and scripts/test: install missing Debian packages, then build.
+set -euo pipefail
+VSNET_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+VSNET_BUILD="${VSNET_BUILD:-$VSNET_ROOT/build}"
+
+VSNET_PACKAGES=(
+  cmake g++ make pkg-config
+  libbullet-dev libbullet-extras-dev libeigen3-dev liburdfdom-dev liboctomap-dev libyaml-cpp-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+vsnet_install_deps() {
+  local missing=()
+  local pkg
+  # one dpkg-query for all packages keeps the all-present case fast
+  local installed
+  installed="$(dpkg-query -W -f='${Package} ${Status}\n' "${VSNET_PACKAGES[@]}" 2>/dev/null || true)"
+  for pkg in "${VSNET_PACKAGES[@]}"; do
+    grep -q "^$pkg install ok installed" <<<"$installed" || missing+=("$pkg")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "vsnet: installing ${missing[*]}" >&2
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq >&2
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+}
+
+vsnet_build() {
+  if [ ! -f "$VSNET_BUILD/CMakeCache.txt" ]; then
+    cmake -S "$VSNET_ROOT" -B "$VSNET_BUILD" -DCMAKE_BUILD_TYPE=Release >&2
+  fi
+  cmake --build "$VSNET_BUILD" -j "$(nproc)" >&2
+}
