@@ -1,0 +1,3 @@
+#include <gtest/gtest.h>
+#include "vsnet/scenario/scenario.h"
+TEST(Scenario, Placeholder) {}
