@@ -133,7 +133,7 @@ ObstacleConfig read_obstacle(const YamlNode& node, const std::string& path,
   const std::string sp = m.path(shape->key);
   if (shape->key == "box") {
     o.kind = Kind::Box;
-    o.size = read_vec3(shape->value, sp, ctx, Bound::Positive);
+    o.size = read_vec3(shape->value, sp, ctx, Bound::Positive, "[m]");
   } else if (shape->key == "cylinder") {
     o.kind = Kind::Cylinder;
     const MapReader c = m.map("cylinder", {"radius", "length"});
@@ -386,7 +386,7 @@ void apply_set(YamlNode& root, const std::string& arg, const ReadContext& ctx) {
   const SourceMark mark{0, 0, arg};
   const std::size_t eq = arg.find('=');
   if (eq == std::string::npos || eq == 0)
-    ctx.fail(mark, "", "expected KEY.PATH=VALUE, got no key before '='");
+    ctx.fail(mark, "", "expected KEY.PATH=VALUE, got \"" + arg + "\"");
   const std::string key = arg.substr(0, eq);
   YamlNode value = parse_yaml(arg.substr(eq + 1), ctx.file, arg);
 
@@ -398,7 +398,7 @@ void apply_set(YamlNode& root, const std::string& arg, const ReadContext& ctx) {
     const std::string seg = key.substr(start, dot == std::string::npos ? dot : dot - start);
     if (seg.empty()) ctx.fail(mark, key, "expected a dotted key path, got an empty segment");
     const std::string here = walked;
-    walked = join_path(walked, seg);
+    walked = at->kind == YamlNode::Kind::Sequence ? here + "[" + seg + "]" : join_path(here, seg);
     YamlNode* next = nullptr;
     if (at->kind == YamlNode::Kind::Null) at->kind = YamlNode::Kind::Map;  // `params:` empty
     if (at->kind == YamlNode::Kind::Map) {

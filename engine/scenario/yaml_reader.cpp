@@ -59,7 +59,9 @@ SourceMark mark_of(const YAML::Mark& m, const std::string& set_arg) {
   return {m.line + 1, m.column + 1, ""};
 }
 
-YamlNode convert(const YAML::Node& in, const std::string& file, const std::string& set_arg) {
+// `path` is the key path of `in`, for the duplicate-key message.
+YamlNode convert(const YAML::Node& in, const std::string& file, const std::string& set_arg,
+                 const std::string& path) {
   YamlNode out;
   out.mark = mark_of(in.Mark(), set_arg);
   switch (in.Type()) {
@@ -71,7 +73,8 @@ YamlNode convert(const YAML::Node& in, const std::string& file, const std::strin
       break;
     case YAML::NodeType::Sequence:
       out.kind = YamlNode::Kind::Sequence;
-      for (const YAML::Node& item : in) out.items.push_back(convert(item, file, set_arg));
+      for (const YAML::Node& item : in)
+        out.items.push_back(convert(item, file, set_arg, index_path(path, out.items.size())));
       break;
     case YAML::NodeType::Map:
       out.kind = YamlNode::Kind::Map;
@@ -84,10 +87,10 @@ YamlNode convert(const YAML::Node& in, const std::string& file, const std::strin
         // yaml-cpp keeps both copies of a repeated key; a second one is a typo.
         if (const YamlEntry* first = out.find(key))
           throw ScenarioError(format_message(
-              file, key_mark, key,
+              file, key_mark, join_path(path, key),
               "expected each key once, got it again (first at line " +
                   std::to_string(first->key_mark.line) + ")"));
-        out.entries.push_back({key, key_mark, convert(kv.second, file, set_arg)});
+        out.entries.push_back({key, key_mark, convert(kv.second, file, set_arg, join_path(path, key))});
       }
       break;
     default:  // Null, Undefined
@@ -134,7 +137,7 @@ YamlNode parse_yaml(const std::string& text, const std::string& file,
     throw ScenarioError(format_message(file, mark_of(e.mark, set_arg), "",
                                        "expected valid YAML, got a syntax error: " + e.msg));
   }
-  return convert(root, file, set_arg);
+  return convert(root, file, set_arg, "");
 }
 
 void deep_merge(YamlNode& base, const YamlNode& over) {
@@ -185,20 +188,19 @@ std::string index_path(std::string_view parent, std::size_t index) {
 
 double read_number(const YamlNode& node, const std::string& path, const ReadContext& ctx,
                    Bound bound, std::string_view unit) {
-  std::string u = unit.empty() ? "" : " " + std::string(unit);
+  const std::string u = unit.empty() ? "" : " " + std::string(unit);
+  const std::string expected = bound == Bound::Positive      ? "a positive number"
+                               : bound == Bound::NonNegative ? "a number >= 0"
+                                                             : "a number";
   double x = 0;
-  switch (parse_number(node, x)) {
-    case NumberParse::NotNumber:
-      ctx.fail(node.mark, path, "expected a number" + u + ", got " + describe(node));
-    case NumberParse::NonFinite:
-      ctx.fail(node.mark, path, "expected a finite number" + u + ", got " + describe(node));
-    case NumberParse::Ok:
-      break;
-  }
-  if (bound == Bound::Positive && !(x > 0))
-    ctx.fail(node.mark, path, "expected a positive number" + u + ", got " + node.scalar);
-  if (bound == Bound::NonNegative && x < 0)
-    ctx.fail(node.mark, path, "expected a number >= 0" + u + ", got " + node.scalar);
+  const NumberParse parsed = parse_number(node, x);
+  if (parsed == NumberParse::NonFinite)
+    ctx.fail(node.mark, path, "expected a finite number" + u + ", got " + describe(node));
+  const bool in_range = bound == Bound::Positive      ? x > 0
+                        : bound == Bound::NonNegative ? x >= 0
+                                                      : true;
+  if (parsed == NumberParse::NotNumber || !in_range)
+    ctx.fail(node.mark, path, "expected " + expected + u + ", got " + describe(node));
   ctx.record(path, node.mark);
   return x;
 }
@@ -233,7 +235,7 @@ std::vector<double> read_numbers(const YamlNode& node, const std::string& path,
 }
 
 Vec3 read_vec3(const YamlNode& node, const std::string& path, const ReadContext& ctx,
-               Bound bound) {
+               Bound bound, std::string_view unit) {
   if (node.kind != YamlNode::Kind::Sequence)
     ctx.fail(node.mark, path, "expected a list of 3 numbers, got " + describe(node));
   if (node.items.size() != 3)
@@ -242,7 +244,7 @@ Vec3 read_vec3(const YamlNode& node, const std::string& path, const ReadContext&
   ctx.record(path, node.mark);
   Vec3 out;
   for (std::size_t i = 0; i < 3; ++i)
-    out[i] = read_number(node.items[i], index_path(path, i), ctx, bound);
+    out[i] = read_number(node.items[i], index_path(path, i), ctx, bound, unit);
   return out;
 }
 

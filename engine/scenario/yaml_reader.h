@@ -84,7 +84,7 @@ std::string read_string(const YamlNode& node, const std::string& path, const Rea
 std::vector<double> read_numbers(const YamlNode& node, const std::string& path,
                                  const ReadContext& ctx);
 Vec3 read_vec3(const YamlNode& node, const std::string& path, const ReadContext& ctx,
-               Bound bound = Bound::Any);
+               Bound bound = Bound::Any, std::string_view unit = "");
 enum class NumberParse { Ok, NotNumber, NonFinite };
 /// Reads a plain scalar as a YAML number (quoted scalars are never numbers).
 NumberParse parse_number(const YamlNode& node, double& out);

@@ -1,3 +1,350 @@
+// Scenario files: good files load with the right values and defaults,
+// variants and --set apply, to_yaml round-trips, and every bad file under
+// tests/scenarios_bad/ gives exactly the message its `# expect:` line names.
+
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <sstream>
+
 #include "vsnet/scenario/scenario.h"
-TEST(Scenario, Placeholder) {}
+
+namespace vsnet {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kGood = VSNET_SOURCE_DIR "/tests/scenarios_good/";
+const std::string kBad = VSNET_SOURCE_DIR "/tests/scenarios_bad/";
+
+const std::string kMinimal =
+    "name: s\n"
+    "robot: {initial_q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}\n"
+    "task: {goal: {xyz: [0.5, 0, 0.4], rpy: [3.14159, 0, 0]}}\n";
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string parse_error(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+  return error_of([&] { parse_scenario(yaml, "s.yaml", "", sets); });
+}
+
+std::string abs_path(const std::string& p) {
+  return fs::absolute(fs::path(p)).lexically_normal().string();
+}
+
+TEST(Scenario, FullFileLoadsEveryValue) {
+  const Scenario s = load_scenario(kGood + "full.yaml");
+  EXPECT_EQ(s.name, "pick-place-obstacles");
+  EXPECT_EQ(s.description, "full example: every block");
+  EXPECT_EQ(s.robot.urdf, abs_path(VSNET_SOURCE_DIR "/assets/robots/panda.urdf"));
+  EXPECT_EQ(s.robot.limits, abs_path(VSNET_SOURCE_DIR "/assets/robots/panda_limits.yaml"));
+  EXPECT_EQ(s.robot.base.xyz, (Vec3{0.1, 0, 0}));
+  EXPECT_EQ(s.robot.base.rpy, (Vec3{0, 0, 0.5}));
+  EXPECT_EQ(s.robot.initial_q, (std::vector<double>{0, -0.785, 0, -2.356, 0, 1.571, 0.785}));
+  EXPECT_EQ(s.robot.tool.xyz, (Vec3{0, 0, 0.2}));
+  EXPECT_EQ(s.robot.tool.rpy, (Vec3{0, 0, 0}));
+
+  EXPECT_FALSE(s.world.ground);
+  ASSERT_EQ(s.world.obstacles.size(), 4u);
+  const auto& o = s.world.obstacles;
+  EXPECT_EQ(o[0].name, "pallet");
+  EXPECT_EQ(o[0].kind, ObstacleConfig::Kind::Box);
+  EXPECT_EQ(o[0].size, (Vec3{1.2, 0.8, 0.144}));
+  EXPECT_EQ(o[0].pose.xyz, (Vec3{0.6, 0, 0.072}));
+  EXPECT_EQ(o[1].kind, ObstacleConfig::Kind::Cylinder);
+  EXPECT_EQ(o[1].radius, 0.03);
+  EXPECT_EQ(o[1].length, 1.0);
+  EXPECT_EQ(o[2].kind, ObstacleConfig::Kind::Sphere);
+  EXPECT_EQ(o[2].radius, 0.08);
+  EXPECT_EQ(o[2].pose.rpy, (Vec3{0.1, 0.2, 0.3}));
+  EXPECT_EQ(o[3].kind, ObstacleConfig::Kind::Octomap);
+  EXPECT_EQ(o[3].octomap, abs_path(kGood + "maps/shelf.bt"));
+  EXPECT_EQ(o[3].pose.xyz, (Vec3{0, 0, 0}));
+
+  EXPECT_EQ(s.map.voxel_size, 0.01);
+  EXPECT_EQ(s.map.bounds.min, (Vec3{-0.5, -0.5, 0}));
+  EXPECT_EQ(s.map.bounds.max, (Vec3{0.5, 0.5, 1.0}));
+  EXPECT_FALSE(s.map.robot_base_as_obstacle);
+  EXPECT_EQ(s.map.max_voxels, 2'000'000);
+
+  ASSERT_EQ(s.tasks.size(), 1u);
+  const TaskConfig& t = s.tasks[0];
+  EXPECT_EQ(t.goal.xyz, (Vec3{0.5, -0.3, 0.25}));
+  EXPECT_EQ(t.goal.rpy, (Vec3{3.14159, 0, 0}));
+  ASSERT_EQ(t.via.size(), 2u);
+  EXPECT_EQ(t.via[1], (Vec3{0.4, 0.1, 0.5}));
+  EXPECT_EQ(t.approach.direction, (Vec3{0, 0, -1}));  // normalised from [0, 0, -2]
+  EXPECT_EQ(t.approach.distance, 0.05);
+  EXPECT_EQ(t.tolerance.position, 0.002);
+  EXPECT_EQ(t.tolerance.orientation, 0.03);
+  EXPECT_EQ(t.timeout, 12.5);
+
+  EXPECT_EQ(s.sim.dt, 0.0005);
+  EXPECT_EQ(s.sim.gravity, (Vec3{0, 0, -9.80665}));
+  EXPECT_FALSE(s.sim.abort_on_limit_violation);
+  EXPECT_FALSE(s.sim.stop_on_contact);
+
+  EXPECT_EQ(s.pipeline.planner.plugin, "straight_line");
+  EXPECT_EQ(s.pipeline.trajectory.plugin, "polyline");
+  EXPECT_TRUE(s.pipeline.trajectory.params.empty());
+  EXPECT_EQ(s.pipeline[Stage::Guidance].plugin, "pursuit");
+  ASSERT_NE(s.pipeline.guidance.find("lookahead"), nullptr);
+  EXPECT_EQ(s.pipeline.guidance.find("lookahead")->value.number, 0.03);
+
+  const auto& p = s.pipeline.controller.params;
+  ASSERT_EQ(p.size(), 5u);  // in file order
+  EXPECT_EQ(p[0].key, "damping");
+  EXPECT_EQ(p[0].value.type, ParamValue::Type::Number);
+  EXPECT_EQ(p[0].value.number, 0.01);
+  EXPECT_EQ(p[0].path, "pipeline.controller.params.damping");
+  EXPECT_EQ(p[0].mark.line, 40);
+  EXPECT_EQ(p[0].mark.column, 16);
+  EXPECT_EQ(p[0].key_mark.column, 7);
+  EXPECT_EQ(p[1].value.type, ParamValue::Type::Bool);
+  EXPECT_TRUE(p[1].value.boolean);
+  EXPECT_EQ(p[2].value.type, ParamValue::Type::String);
+  EXPECT_EQ(p[2].value.text, "fast");
+  EXPECT_EQ(p[3].value.type, ParamValue::Type::String);  // quoted: never a number
+  EXPECT_EQ(p[3].value.text, "0.5");
+  EXPECT_EQ(p[4].value.type, ParamValue::Type::NumberList);
+  EXPECT_EQ(p[4].value.numbers, (std::vector<double>{1, 2.5, -3}));
+
+  EXPECT_EQ(s.variant_names, (std::vector<std::string>{"no_joint_term", "slow"}));
+  EXPECT_EQ(s.variant, "base");
+
+  // marks point at what was written, defaults at their enclosing block
+  EXPECT_EQ(s.mark("robot.initial_q").line, 8);
+  EXPECT_EQ(s.mark("robot.initial_q[1]").column, 18);
+  EXPECT_EQ(s.mark("world.obstacles[2].radius").line, 15);  // not recorded: its parent
+  EXPECT_EQ(s.mark("pipeline.trajectory.params").line, 35);
+}
+
+TEST(Scenario, MinimalFileGetsEveryDefault) {
+  const Scenario s = load_scenario(kGood + "minimal.yaml");
+  EXPECT_EQ(s.robot.urdf, bundled_urdf_path());
+  EXPECT_TRUE(s.robot.limits.empty());
+  EXPECT_EQ(s.robot.base.xyz, (Vec3{0, 0, 0}));
+  EXPECT_EQ(s.robot.tool.parent, "panda_link8");
+  EXPECT_EQ(s.robot.tool.xyz, (Vec3{0, 0, 0.1034}));
+  EXPECT_EQ(s.robot.tool.rpy, (Vec3{0, 0, -0.7854}));
+  EXPECT_TRUE(s.world.ground);
+  EXPECT_TRUE(s.world.obstacles.empty());
+  EXPECT_EQ(s.map.voxel_size, 0.02);
+  EXPECT_EQ(s.map.bounds.min, (Vec3{-1, -1, 0}));
+  EXPECT_EQ(s.map.bounds.max, (Vec3{1, 1, 1.3}));
+  EXPECT_TRUE(s.map.robot_base_as_obstacle);
+  EXPECT_EQ(s.map.max_voxels, 50'000'000);
+  ASSERT_EQ(s.tasks.size(), 1u);
+  EXPECT_TRUE(s.tasks[0].via.empty());
+  EXPECT_EQ(s.tasks[0].approach.direction, (Vec3{0, 0, -1}));
+  EXPECT_EQ(s.tasks[0].approach.distance, 0.10);
+  EXPECT_EQ(s.tasks[0].tolerance.position, 0.001);
+  EXPECT_EQ(s.tasks[0].tolerance.orientation, 0.02);
+  EXPECT_EQ(s.tasks[0].timeout, 30);
+  EXPECT_EQ(s.sim.dt, 0.001);
+  EXPECT_EQ(s.sim.gravity, (Vec3{0, 0, -9.81}));
+  EXPECT_TRUE(s.sim.abort_on_limit_violation);
+  EXPECT_TRUE(s.sim.stop_on_contact);
+  for (Stage stage : kStages) {
+    EXPECT_EQ(s.pipeline[stage].plugin, default_plugin(stage));
+    EXPECT_TRUE(s.pipeline[stage].params.empty());
+  }
+  EXPECT_TRUE(s.variant_names.empty());
+  // a missing required block's fields map to the block that should hold them
+  EXPECT_EQ(s.mark("sim.dt").line, 2);
+}
+
+TEST(Scenario, TasksListKeepsOrder) {
+  const Scenario s = load_scenario(kGood + "tasks.yaml");
+  ASSERT_EQ(s.tasks.size(), 2u);
+  EXPECT_EQ(s.tasks[0].goal.xyz, (Vec3{0.5, 0, 0.4}));
+  EXPECT_EQ(s.tasks[0].timeout, 30);
+  EXPECT_EQ(s.tasks[1].goal.xyz, (Vec3{0.4, 0.2, 0.3}));
+  EXPECT_EQ(s.tasks[1].timeout, 5);
+  EXPECT_EQ(s.mark("tasks[1].timeout").line, 7);
+}
+
+TEST(Scenario, VariantDeepMerges) {
+  const Scenario base = load_scenario(kGood + "full.yaml", "base");
+  const Scenario v = load_scenario(kGood + "full.yaml", "no_joint_term");
+  EXPECT_EQ(v.variant, "no_joint_term");
+  // the one parameter changes; its siblings and the plugin name stay
+  const auto& p = v.pipeline.controller.params;
+  ASSERT_EQ(p.size(), 5u);
+  EXPECT_EQ(p[0].key, "damping");
+  EXPECT_EQ(p[0].value.number, 0);
+  EXPECT_EQ(p[0].mark.line, 46);  // the variant's line, for messages
+  EXPECT_EQ(p[2].value.text, "fast");
+  EXPECT_EQ(v.pipeline.controller.plugin, "dls");
+  EXPECT_EQ(to_yaml(load_scenario(kGood + "full.yaml", "")), to_yaml(base));
+
+  const Scenario slow = load_scenario(kGood + "full.yaml", "slow");
+  EXPECT_EQ(slow.sim.dt, 0.002);
+  EXPECT_FALSE(slow.sim.stop_on_contact);               // merged, not replaced
+  EXPECT_EQ(slow.tasks[0].tolerance.position, 0.01);
+  EXPECT_EQ(slow.tasks[0].tolerance.orientation, 0.03);  // sibling kept
+  EXPECT_EQ(slow.tasks[0].timeout, 12.5);
+  ASSERT_EQ(slow.world.obstacles.size(), 1u);            // a sequence replaces
+  EXPECT_EQ(slow.world.obstacles[0].name, "only");
+  EXPECT_FALSE(slow.world.ground);
+}
+
+TEST(Scenario, SetOverridesNumbersBoolsListsAndStrings) {
+  const Scenario s = parse_scenario(
+      kMinimal, "s.yaml", "",
+      {"sim.dt=0.002", "sim.stop_on_contact=false", "sim.gravity=[0, 0, -1.62]",
+       "pipeline.controller.plugin=dls", "pipeline.controller.params.mu=0.01",
+       "pipeline.controller.params.mode=fast", "task.goal.xyz=[0.1,0.2,0.3]",
+       "world.obstacles=[{name: b, sphere: 0.1}]", "world.obstacles.0.sphere=0.2"});
+  EXPECT_EQ(s.sim.dt, 0.002);
+  EXPECT_FALSE(s.sim.stop_on_contact);
+  EXPECT_EQ(s.sim.gravity, (Vec3{0, 0, -1.62}));
+  EXPECT_EQ(s.pipeline.controller.plugin, "dls");
+  ASSERT_EQ(s.pipeline.controller.params.size(), 2u);
+  EXPECT_EQ(s.pipeline.controller.params[0].value.number, 0.01);
+  EXPECT_EQ(s.pipeline.controller.params[0].mark.set_arg, "pipeline.controller.params.mu=0.01");
+  EXPECT_EQ(s.pipeline.controller.params[1].value.text, "fast");
+  EXPECT_EQ(s.tasks[0].goal.xyz, (Vec3{0.1, 0.2, 0.3}));
+  EXPECT_EQ(s.tasks[0].goal.rpy, (Vec3{3.14159, 0, 0}));
+  ASSERT_EQ(s.world.obstacles.size(), 1u);
+  EXPECT_EQ(s.world.obstacles[0].radius, 0.2);
+  // later --set wins; a set applies after the variant
+  EXPECT_EQ(parse_scenario(kMinimal, "s.yaml", "", {"sim.dt=0.1", "sim.dt=0.2"}).sim.dt, 0.2);
+  EXPECT_EQ(load_scenario(kGood + "full.yaml", "slow", {"sim.dt=0.003"}).sim.dt, 0.003);
+}
+
+TEST(Scenario, SetErrorsNameTheArgument) {
+  EXPECT_EQ(parse_error(kMinimal, {"sim.dtt=0.1"}),
+            "--set sim.dtt=0.1: sim.dtt: expected one of dt, gravity, "
+            "abort_on_limit_violation, stop_on_contact, got unknown key \"dtt\"");
+  EXPECT_EQ(parse_error(kMinimal, {"sim.dt=fast"}),
+            "--set sim.dt=fast: sim.dt: expected a positive number [s], got \"fast\"");
+  EXPECT_EQ(parse_error(kMinimal, {"sim.gravity=[1,2]"}),
+            "--set sim.gravity=[1,2]: sim.gravity: expected 3 numbers, got 2");
+  EXPECT_EQ(parse_error(kMinimal, {"sim.dt=[1,"}).rfind(
+                "--set sim.dt=[1,: expected valid YAML, got a syntax error: ", 0),
+            0u);
+  EXPECT_EQ(parse_error(kMinimal, {"name.x=1"}),
+            "--set name.x=1: name: expected a mapping to set x in, got \"s\"");
+  EXPECT_EQ(parse_error(kMinimal, {"sim..dt=1"}),
+            "--set sim..dt=1: sim..dt: expected a dotted key path, got an empty segment");
+}
+
+TEST(Scenario, ToYamlRoundTripsExactly) {
+  for (const char* variant : {"", "no_joint_term", "slow"}) {
+    const Scenario s = load_scenario(kGood + "full.yaml", variant,
+                                     {"sim.dt=0.1234567890123456789", "map.voxel_size=1e-2"});
+    const std::string first = to_yaml(s);
+    EXPECT_EQ(first.find("variants"), std::string::npos);
+    // written beside the original so that relative paths would still resolve
+    const std::string path = VSNET_BINARY_DIR "/effective_scenario_test.yaml";
+    std::ofstream(path) << first;
+    const Scenario again = load_scenario(path);
+    EXPECT_EQ(to_yaml(again), first) << first;
+    EXPECT_EQ(again.sim.dt, s.sim.dt);  // bit for bit
+    EXPECT_EQ(again.tasks[0].approach.direction, s.tasks[0].approach.direction);
+    EXPECT_EQ(again.pipeline.controller.params.size(), s.pipeline.controller.params.size());
+    for (std::size_t i = 0; i < s.pipeline.controller.params.size(); ++i) {
+      const ParamValue& a = s.pipeline.controller.params[i].value;
+      const ParamValue& b = again.pipeline.controller.params[i].value;
+      EXPECT_EQ(a.type, b.type);
+      EXPECT_EQ(a.text, b.text);
+      EXPECT_EQ(a.number, b.number);
+      EXPECT_EQ(a.numbers, b.numbers);
+    }
+    fs::remove(path);
+  }
+  // an approach direction that is not a power-of-two multiple of a unit vector
+  const Scenario odd = parse_scenario(
+      kMinimal + "", "s.yaml", "", {"task.approach.direction=[1, 2, 3]"});
+  const std::string text = to_yaml(odd);
+  EXPECT_EQ(to_yaml(parse_scenario(text, "s.yaml")), text);
+}
+
+TEST(Scenario, ErrorAtFormatsLaterChecks) {
+  const Scenario s = load_scenario(kGood + "full.yaml", "", {"pipeline.guidance.params.speed=9"});
+  const ParamEntry& damping = *s.pipeline.controller.find("damping");
+  EXPECT_EQ(error_at(s, damping.mark, damping.path, "expected at most 1, got 0.01").what(),
+            kGood + "full.yaml:40:16: pipeline.controller.params.damping: expected at most 1, "
+                    "got 0.01");
+  const ParamEntry& speed = *s.pipeline.guidance.find("speed");
+  EXPECT_EQ(error_at(s, speed.mark, speed.path, "expected at most 1, got 9").what(),
+            std::string("--set pipeline.guidance.params.speed=9: "
+                        "pipeline.guidance.params.speed: expected at most 1, got 9"));
+  EXPECT_EQ(error_at(s, {}, "robot", "expected x, got y").what(),
+            kGood + "full.yaml: robot: expected x, got y");
+}
+
+TEST(Scenario, MissingFileIsAnError) {
+  EXPECT_EQ(error_of([] { load_scenario("/nonexistent/s.yaml"); }),
+            "/nonexistent/s.yaml: expected a scenario file, got no such file");
+  EXPECT_EQ(error_of([] { load_scenario(kGood); }),
+            kGood + ": expected a scenario file, got a directory");
+}
+
+TEST(Scenario, NumbersFollowYamlNotCpp) {
+  // a plain "+1.5" or "1e-3" is a number; "yes" is not a boolean
+  EXPECT_EQ(parse_scenario(kMinimal + "sim: {dt: +1e-3}\n", "s.yaml").sim.dt, 0.001);
+  EXPECT_EQ(parse_error(kMinimal + "sim: {dt: 0x}\n"),
+            "s.yaml:4:11: sim.dt: expected a positive number [s], got \"0x\"");
+  EXPECT_EQ(parse_error(kMinimal + "sim: {stop_on_contact: on}\n"),
+            "s.yaml:4:24: sim.stop_on_contact: expected true or false, got \"on\"");
+}
+
+// --- every file in tests/scenarios_bad/ -------------------------------------
+
+struct BadCase {
+  std::string expect;
+  std::string variant;
+  std::vector<std::string> sets;
+};
+
+// Reads the leading `# expect: MESSAGE`, `# variant: NAME` and `# set: KEY=VALUE`
+// (repeatable) comment lines of a bad file.
+BadCase read_header(const std::string& path) {
+  BadCase c;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line) && line.rfind("# ", 0) == 0) {
+    auto value = [&](const std::string& tag) -> std::optional<std::string> {
+      if (line.rfind("# " + tag + ": ", 0) != 0) return std::nullopt;
+      return line.substr(tag.size() + 4);
+    };
+    if (auto v = value("expect")) c.expect = *v;
+    if (auto v = value("variant")) c.variant = *v;
+    if (auto v = value("set")) c.sets.push_back(*v);
+  }
+  // {file} is the file as loaded, {dir} its folder (for resolved paths)
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"{file}", path},
+        {"{dir}", fs::absolute(path).parent_path().lexically_normal().string()}})
+    if (auto at = c.expect.find(key); at != std::string::npos) c.expect.replace(at, key.size(), value);
+  return c;
+}
+
+TEST(Scenario, EveryBadFileGivesItsMessage) {
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(kBad))
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_GE(files.size(), 25u);
+  for (const std::string& file : files) {
+    const BadCase c = read_header(file);
+    ASSERT_FALSE(c.expect.empty()) << file << " has no `# expect:` line";
+    const std::string got = error_of([&] { load_scenario(file, c.variant, c.sets); });
+    EXPECT_EQ(got, c.expect) << fs::path(file).filename();
+  }
+}
+
+}  // namespace
+}  // namespace vsnet

@@ -1,0 +1,6 @@
+# expect: {file}:6:3: task.goal: expected a pose {xyz, rpy} (required), got nothing
+name: bad
+robot:
+  initial_q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+task:
+  timeout: 10

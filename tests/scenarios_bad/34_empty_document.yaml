@@ -1,0 +1,2 @@
+# expect: {file}:1:1: expected a mapping of scenario keys, got an empty document
+# nothing but comments

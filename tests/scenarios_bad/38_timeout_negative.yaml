@@ -1,0 +1,7 @@
+# expect: {file}:7:12: task.timeout: expected a positive number [s], got -5
+name: bad
+robot:
+  initial_q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+task:
+  goal: {xyz: [0.5, 0, 0.4], rpy: [3.14159, 0, 0]}
+  timeout: -5

@@ -1,0 +1,8 @@
+# expect: {file}:8:14: world.obstacles: expected a list of obstacles, got a mapping
+name: bad
+robot:
+  initial_q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+task:
+  goal: {xyz: [0.5, 0, 0.4], rpy: [3.14159, 0, 0]}
+world:
+  obstacles: {name: ball, sphere: 0.1}

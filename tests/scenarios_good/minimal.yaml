@@ -1,0 +1,6 @@
+# Only the required keys: everything else comes from the defaults.
+name: minimal
+robot:
+  initial_q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+task:
+  goal: {xyz: [0.5, 0, 0.4], rpy: [3.14159, 0, 0]}
