@@ -1,12 +1,230 @@
-// vsnet command line (placeholder entry until the runner lands; see engine/app).
+// The vsnet command: run, validate, plugins, check (ARCHITECTURE.md Part 1).
+// Data goes to stdout, diagnostics to stderr. Exit codes: 0 success, 1 the
+// run completed but failed, 2 bad input or usage, 3 internal fault.
+
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "vsnet/runner/trace_check.h"
+#include "vsnet/model/robot_model.h"
+#include "vsnet/plugin/plugin_registry.h"
+#include "vsnet/runner/runner.h"
+#include "vsnet/scenario/scenario.h"
+
+namespace {
+
+using namespace vsnet;
+
+constexpr int kExitOk = 0, kExitUsage = 2, kExitFault = 3;
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+const char* kUsage =
+    "usage: vsnet <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run SCENARIO.yaml [--variant V] [--out DIR] [--set KEY=VALUE]... [--no-trace]\n"
+    "                                 run one scenario; writes DIR/result.json, trace.csv,\n"
+    "                                 effective_scenario.yaml (default DIR: out/<name>/<variant>)\n"
+    "  validate SCENARIO.yaml...      check scenario files (every variant) without running\n"
+    "  plugins [--json]               list discovered plugins and their parameters\n"
+    "  check SCENARIO.yaml --trace trace.csv [--substeps N]\n"
+    "                                 re-check a recorded joint trajectory for contacts\n"
+    "\n"
+    "every command takes --plugin-path DIR (repeatable; searched before $VSNET_PLUGIN_PATH\n"
+    "and the built-in plugin folder). vsnet --version prints the version.\n"
+    "exit codes: 0 success, 1 run failed (not reached, contact, limit), 2 bad input, 3 fault\n";
+
+const std::map<std::string, const char*> kCommandHelp = {
+    {"run",
+     "usage: vsnet run SCENARIO.yaml [--variant V] [--out DIR] [--set KEY=VALUE]... [--no-trace]\n"
+     "                [--plugin-path DIR]...\n"
+     "Runs one scenario headless and prints a one-line summary. Writes DIR/result.json,\n"
+     "DIR/trace.csv (unless --no-trace) and DIR/effective_scenario.yaml (defaults filled in;\n"
+     "running it reproduces the run). DIR defaults to out/<scenario name>/<variant>.\n"
+     "--set takes dotted paths into the scenario: --set pipeline.controller.params.lambda=0.1\n"
+     "exit: 0 success, 1 run failed, 2 bad input, 3 plugin fault\n"},
+    {"validate",
+     "usage: vsnet validate SCENARIO.yaml... [--plugin-path DIR]...\n"
+     "Checks each file, with every variant applied, against the schema, the robot and the\n"
+     "plugins' parameter schemas, without running. Prints 'ok FILE' per good file.\n"
+     "exit: 0 all good, 2 at least one bad file (each error on stderr)\n"},
+    {"plugins",
+     "usage: vsnet plugins [--json] [--plugin-path DIR]...\n"
+     "Lists the discovered plugins: kind, name, version, parameters with their defaults,\n"
+     "units and ranges, and any library that was refused, with the reason.\n"},
+    {"check",
+     "usage: vsnet check SCENARIO.yaml --trace trace.csv [--substeps N] [--plugin-path DIR]...\n"
+     "Replays a recorded joint trajectory (columns t, q1..qn) through the contact monitor,\n"
+     "interpolating N sub-steps between rows (default 10), and reports every contact and\n"
+     "the minimum clearance. exit: 0 collision-free, 1 contact found, 2 bad input\n"},
+};
+
+struct Args {
+  std::vector<std::string> positional;
+  std::map<std::string, std::vector<std::string>> options;
+  bool has(const std::string& k) const { return options.count(k) > 0; }
+  std::string get(const std::string& k, const std::string& fallback = "") const {
+    auto it = options.find(k);
+    return it == options.end() || it->second.empty() ? fallback : it->second.back();
+  }
+};
+
+// Parses `--key value` / `--key=value` / `--flag`; unknown options are usage errors.
+Args parse_args(int argc, char** argv, int first, const std::vector<std::string>& with_value,
+                const std::vector<std::string>& flags) {
+  Args args;
+  auto is = [](const std::vector<std::string>& v, const std::string& s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+  };
+  for (int i = first; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a.rfind("--", 0) != 0 || a == "--") {
+      args.positional.push_back(a);
+      continue;
+    }
+    std::string key = a.substr(2), value;
+    const auto eq = key.find('=');
+    const bool inline_value = eq != std::string::npos;
+    if (inline_value) {
+      value = key.substr(eq + 1);
+      key = key.substr(0, eq);
+    }
+    if (is(flags, key)) {
+      if (inline_value) throw UsageError("--" + key + " takes no value");
+      args.options[key].push_back("");
+    } else if (is(with_value, key)) {
+      if (!inline_value) {
+        if (i + 1 >= argc) throw UsageError("--" + key + " needs a value");
+        value = argv[++i];
+      }
+      args.options[key].push_back(value);
+    } else {
+      throw UsageError("unknown option --" + key);
+    }
+  }
+  return args;
+}
+
+PluginRegistry make_registry(const Args& args) {
+  auto it = args.options.find("plugin-path");
+  return PluginRegistry(PluginRegistry::default_search_path(
+      it == args.options.end() ? std::vector<std::string>{} : it->second));
+}
+
+int cmd_run(int argc, char** argv) {
+  const Args args = parse_args(argc, argv, 2, {"variant", "out", "set", "plugin-path"}, {"no-trace"});
+  if (args.positional.size() != 1) throw UsageError("run takes exactly one scenario file");
+  auto sets_it = args.options.find("set");
+  const std::vector<std::string> sets = sets_it == args.options.end() ? std::vector<std::string>{} : sets_it->second;
+  const Scenario scenario = load_scenario(args.positional[0], args.get("variant"), sets);
+  const PluginRegistry registry = make_registry(args);
+  RunOptions options;
+  options.out_dir = args.get("out", "out/" + scenario.name + "/" + scenario.variant);
+  options.write_trace = !args.has("no-trace");
+  const RunResult result = run_scenario(scenario, registry, options);
+  std::printf("%s\n", result.summary().c_str());
+  std::fprintf(stderr, "wrote %s/result.json\n", options.out_dir.c_str());
+  return result.exit_code();
+}
+
+int cmd_validate(int argc, char** argv) {
+  const Args args = parse_args(argc, argv, 2, {"plugin-path"}, {});
+  if (args.positional.empty()) throw UsageError("validate takes one or more scenario files");
+  const PluginRegistry registry = make_registry(args);
+  int bad = 0;
+  for (const auto& file : args.positional) {
+    try {
+      const Scenario base = load_scenario(file);
+      validate_setup(base, registry);
+      for (const auto& variant : base.variant_names) validate_setup(load_scenario(file, variant), registry);
+      std::printf("ok %s\n", file.c_str());
+    } catch (const ScenarioError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      ++bad;
+    }
+  }
+  return bad ? kExitUsage : kExitOk;
+}
+
+int cmd_plugins(int argc, char** argv) {
+  const Args args = parse_args(argc, argv, 2, {"plugin-path"}, {"json"});
+  if (!args.positional.empty()) throw UsageError("plugins takes no positional arguments");
+  const PluginRegistry registry = make_registry(args);
+  std::fputs((args.has("json") ? to_json(registry) : to_text(registry)).c_str(), stdout);
+  return kExitOk;
+}
+
+int cmd_check(int argc, char** argv) {
+  const Args args = parse_args(argc, argv, 2, {"trace", "substeps", "plugin-path"}, {});
+  if (args.positional.size() != 1) throw UsageError("check takes exactly one scenario file");
+  if (!args.has("trace")) throw UsageError("check needs --trace trace.csv");
+  int substeps = 10;
+  try {
+    substeps = std::stoi(args.get("substeps", "10"));
+  } catch (const std::exception&) {
+    throw UsageError("--substeps: expected a positive integer, got \"" + args.get("substeps") + "\"");
+  }
+  if (substeps < 1) throw UsageError("--substeps: expected a positive integer");
+  const Scenario scenario = load_scenario(args.positional[0]);
+  const CheckReport report = check_trace(scenario, args.get("trace"), substeps);
+  std::fputs(report.text().c_str(), stdout);
+  return report.contacts.empty() ? kExitOk : 1;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && std::strcmp(argv[1], "--version") == 0) {
-    std::printf("vsnet %s\n", VSNET_VERSION);
-    return 0;
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return kExitUsage;
   }
-  std::fprintf(stderr, "usage: vsnet --version\n");
-  return 2;
+  const std::string command = argv[1];
+  if (command == "--version" || command == "version") {
+    std::printf("vsnet %s (plugin API %d)\n", VSNET_VERSION, kPluginApiVersion);
+    return kExitOk;
+  }
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::fputs(kUsage, stdout);
+    return kExitOk;
+  }
+  for (int i = 2; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      auto it = kCommandHelp.find(command);
+      if (it == kCommandHelp.end()) break;
+      std::fputs(it->second, stdout);
+      return kExitOk;
+    }
+  }
+  const std::map<std::string, std::function<int(int, char**)>> commands = {
+      {"run", cmd_run}, {"validate", cmd_validate}, {"plugins", cmd_plugins}, {"check", cmd_check}};
+  auto it = commands.find(command);
+  if (it == commands.end()) {
+    std::fprintf(stderr, "error: unknown command '%s'\n%s", command.c_str(), kUsage);
+    return kExitUsage;
+  }
+  try {
+    return it->second(argc, argv);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "error: %s\n(see vsnet %s --help)\n", e.what(), command.c_str());
+    return kExitUsage;
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitUsage;
+  } catch (const PluginError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return kExitFault;
+  }
 }

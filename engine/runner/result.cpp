@@ -1,0 +1,129 @@
+#include "vsnet/runner/result.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "vsnet/runner/json_writer.h"
+
+namespace vsnet {
+
+const char* to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::Reached: return "reached";
+    case RunStatus::Timeout: return "timeout";
+    case RunStatus::Collision: return "collision";
+    case RunStatus::LimitViolation: return "limit_violation";
+    case RunStatus::PlanningFailed: return "planning_failed";
+    case RunStatus::ControllerFailed: return "controller_failed";
+  }
+  return "?";
+}
+
+bool RunResult::success() const {
+  long long violations = 0;
+  for (auto v : limit_violations) violations += v;
+  return status == RunStatus::Reached && collision_free() && violations == 0;
+}
+
+int RunResult::exit_code() const {
+  if (success()) return 0;
+  // a plugin fault (exception, NaN) is an internal fault; message says which
+  if ((status == RunStatus::ControllerFailed || status == RunStatus::PlanningFailed) &&
+      message.rfind("fault:", 0) == 0)
+    return 3;
+  return 1;
+}
+
+std::string RunResult::summary() const {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%s [%s]: %s%s, t=%.3f s, pos err %.2f mm, min clearance %.1f mm (%s/%s), "
+                "contacts %zu, cross-track max %.1f mm, controller %.1f us median, RTF %.1f",
+                scenario.c_str(), variant.c_str(), to_string(status), success() ? " (success)" : "",
+                std::isfinite(time_to_goal_s) ? time_to_goal_s : timing.sim_s,
+                1e3 * final_position_error_m, 1e3 * min_clearance_m, min_clearance_link.c_str(),
+                min_clearance_obstacle.c_str(), contacts.size(), 1e3 * cross_track_max_m,
+                timing.controller_us.median, timing.real_time_factor);
+  std::string s = buf;
+  if (!message.empty()) s += " — " + message;
+  return s;
+}
+
+Percentiles percentiles(std::vector<double>& samples) {
+  Percentiles p;
+  if (samples.empty()) return p;
+  std::sort(samples.begin(), samples.end());
+  auto at = [&](double f) {
+    const auto i = static_cast<std::size_t>(std::floor(f * static_cast<double>(samples.size() - 1)));
+    return samples[i];
+  };
+  p.median = at(0.5);
+  p.p99 = at(0.99);
+  p.max = samples.back();
+  return p;
+}
+
+std::string to_json(const RunResult& r) {
+  static const char* kStages[4] = {"planner", "trajectory", "guidance", "controller"};
+  JsonWriter w;
+  w.begin_object();
+  w.key("schema").value("vsnet.result/1");
+  w.key("scenario").value(r.scenario);
+  w.key("variant").value(r.variant);
+  w.key("status").value(to_string(r.status));
+  w.key("success").value(r.success());
+  w.key("collision_free").value(r.collision_free());
+  w.key("message").value(r.message);
+  w.key("contacts").begin_array();
+  for (const auto& c : r.contacts) {
+    w.begin_object();
+    w.key("t").value(c.t).key("link").value(c.link).key("obstacle").value(c.obstacle);
+    w.key("depth_m").value(c.depth_m);
+    w.end_object();
+  }
+  w.end_array();
+  w.key("min_clearance_m").value(r.min_clearance_m);
+  w.key("min_clearance_link").value(r.min_clearance_link);
+  w.key("min_clearance_obstacle").value(r.min_clearance_obstacle);
+  w.key("time_to_goal_s").value(r.time_to_goal_s);
+  w.key("final_position_error_m").value(r.final_position_error_m);
+  w.key("final_orientation_error_rad").value(r.final_orientation_error_rad);
+  w.key("cross_track_error_m").begin_object();
+  w.key("max").value(r.cross_track_max_m).key("rms").value(r.cross_track_rms_m);
+  w.end_object();
+  w.key("limit_violations").begin_object();
+  w.key("position").value(r.limit_violations[0]).key("velocity").value(r.limit_violations[1]);
+  w.key("acceleration").value(r.limit_violations[2]).key("jerk").value(r.limit_violations[3]);
+  w.end_object();
+  w.key("joint_limit_margin_min_rad").value(r.joint_limit_margin_min_rad);
+  w.key("path").begin_object();
+  w.key("waypoints").value(r.path_waypoints).key("length_m").value(r.path_length_m);
+  w.end_object();
+  auto percentile_object = [&](const char* name, const Percentiles& p) {
+    w.key(name).begin_object();
+    w.key("median").value(p.median).key("p99").value(p.p99).key("max").value(p.max);
+    w.end_object();
+  };
+  w.key("timing").begin_object();
+  w.key("edt_ms").value(r.timing.edt_ms).key("plan_ms").value(r.timing.plan_ms);
+  w.key("trajectory_ms").value(r.timing.trajectory_ms);
+  percentile_object("controller_us", r.timing.controller_us);
+  percentile_object("step_us", r.timing.step_us);
+  w.key("wall_s").value(r.timing.wall_s).key("sim_s").value(r.timing.sim_s);
+  w.key("real_time_factor").value(r.timing.real_time_factor);
+  w.end_object();
+  w.key("plugins").begin_object();
+  for (int i = 0; i < 4; ++i) {
+    if (r.plugins[i].name.empty()) continue;
+    w.key(kStages[i]).begin_object();
+    w.key("name").value(r.plugins[i].name).key("version").value(r.plugins[i].version);
+    w.end_object();
+  }
+  w.end_object();
+  w.key("vsnet_version").value(VSNET_VERSION);
+  w.end_object();
+  return w.str();
+}
+
+}  // namespace vsnet

@@ -1,0 +1,117 @@
+#include "vsnet/runner/trace_writer.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace vsnet {
+
+std::vector<std::string> TraceWriter::header(int dof) {
+  std::vector<std::string> h = {"t"};
+  for (const char* prefix : {"q", "dq", "cmd_dq"})
+    for (int i = 1; i <= dof; ++i) h.push_back(prefix + std::to_string(i));
+  for (const char* c : {"tool_x", "tool_y", "tool_z", "tool_qw", "tool_qx", "tool_qy", "tool_qz",
+                        "s_star", "cross_track_m", "v_ref_x", "v_ref_y", "v_ref_z", "w_ref_x",
+                        "w_ref_y", "w_ref_z", "min_clearance_m", "controller_us"})
+    h.emplace_back(c);
+  return h;
+}
+
+TraceWriter::~TraceWriter() { close(); }
+
+void TraceWriter::open(const std::string& path, int dof) {
+  close();
+  file_ = std::fopen(path.c_str(), "w");
+  if (!file_) throw std::runtime_error(path + ": cannot write the trace");
+  std::string head;
+  for (const auto& c : header(dof)) head += (head.empty() ? "" : ",") + c;
+  head += '\n';
+  std::fputs(head.c_str(), file_);
+}
+
+void TraceWriter::put(double v) {
+  if (!line_.empty()) line_ += ',';
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  line_.append(buf, ec == std::errc() ? end : buf);
+}
+
+void TraceWriter::write(const TraceRow& r) {
+  if (!file_) return;
+  line_.clear();
+  put(r.t);
+  for (const Eigen::VectorXd* v : {&r.q, &r.dq, &r.cmd_dq})
+    for (Eigen::Index i = 0; i < v->size(); ++i) put((*v)[i]);
+  const Eigen::Quaterniond quat(r.tool.linear());
+  for (int i = 0; i < 3; ++i) put(r.tool.translation()[i]);
+  put(quat.w());
+  put(quat.x());
+  put(quat.y());
+  put(quat.z());
+  put(r.s_star);
+  put(r.cross_track_m);
+  for (int i = 0; i < 3; ++i) put(r.v_ref[i]);
+  for (int i = 0; i < 3; ++i) put(r.w_ref[i]);
+  put(r.min_clearance_m);
+  put(r.controller_us);
+  line_ += '\n';
+  std::fwrite(line_.data(), 1, line_.size(), file_);
+}
+
+void TraceWriter::close() {
+  if (file_) std::fclose(file_);
+  file_ = nullptr;
+}
+
+int TraceTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+TraceTable read_trace(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the trace");
+  TraceTable table;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (table.columns.empty()) {
+      for (auto& c : cells) {
+        // tolerate "t, q1, ..." with spaces after commas
+        c.erase(0, c.find_first_not_of(' '));
+        table.columns.push_back(c);
+      }
+      continue;
+    }
+    if (cells.size() != table.columns.size())
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected " +
+                               std::to_string(table.columns.size()) + " columns, got " +
+                               std::to_string(cells.size()));
+    std::vector<double> row(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const char* b = cells[i].data();
+      while (*b == ' ') ++b;
+      auto [end, ec] = std::from_chars(b, cells[i].data() + cells[i].size(), row[i]);
+      if (ec != std::errc() || !std::isfinite(row[i]))
+        throw std::runtime_error(path + ":" + std::to_string(line_no) + ": column " +
+                                 table.columns[i] + ": expected a finite number, got \"" +
+                                 cells[i] + "\"");
+      (void)end;
+    }
+    table.rows.push_back(std::move(row));
+  }
+  if (table.columns.empty()) throw std::runtime_error(path + ": the trace is empty");
+  return table;
+}
+
+}  // namespace vsnet

@@ -1,0 +1,52 @@
+#pragma once
+// trace.csv: one row per control tick (ARCHITECTURE.md Part 1). Columns may be
+// appended, never inserted. Numbers use the shortest round-trip text.
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace vsnet {
+
+struct TraceRow {
+  double t = 0.0;
+  Eigen::VectorXd q, dq, cmd_dq;
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  double s_star = 0.0, cross_track_m = 0.0;
+  Eigen::Vector3d v_ref = Eigen::Vector3d::Zero(), w_ref = Eigen::Vector3d::Zero();
+  double min_clearance_m = 0.0, controller_us = 0.0;
+};
+
+class TraceWriter {
+ public:
+  TraceWriter() = default;
+  TraceWriter(const TraceWriter&) = delete;
+  TraceWriter& operator=(const TraceWriter&) = delete;
+  ~TraceWriter();
+  /// Opens `path` and writes the header for `dof` joints; throws on failure.
+  void open(const std::string& path, int dof);
+  bool is_open() const { return file_ != nullptr; }
+  void write(const TraceRow& row);
+  void close();
+
+  static std::vector<std::string> header(int dof);
+
+ private:
+  void put(double v);
+  std::FILE* file_ = nullptr;
+  std::string line_;
+};
+
+/// A trace read back: the header and the numeric rows (for `vsnet check`).
+struct TraceTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  int column(const std::string& name) const;  // -1 when absent
+};
+/// Reads a trace.csv; throws std::runtime_error "FILE:LINE: ..." on bad rows.
+TraceTable read_trace(const std::string& path);
+
+}  // namespace vsnet
