@@ -457,6 +457,10 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
     s.variant = variant;
   }
   for (const std::string& arg : sets) apply_set(root, arg, ctx);
+  // Variants are only read from the file's top level, before any override.
+  if (const YamlEntry* again = root.find("variants"))
+    ctx.fail(again->key_mark, "variants",
+             "expected variants only at the top level of the file, got them inside an override");
 
   const MapReader m(&root, "", ctx,
                     {"name", "description", "robot", "world", "map", "task", "tasks", "sim",
