@@ -24,10 +24,12 @@ set(VSNET_PLUGIN_BUILD_DIR ${CMAKE_BINARY_DIR}/plugins)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/include)
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/engine ${CMAKE_BINARY_DIR}/include/vsnet SYMBOLIC)
 
+include(GNUInstallDirs)
 include(cmake/vsnet_plugin.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(plugins)
+include(cmake/vsnet_install.cmake)
 
 if(VSNET_BUILD_TESTS)
   enable_testing()

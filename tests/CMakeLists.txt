@@ -22,3 +22,8 @@ foreach(bench_source ${benches})
   target_compile_definitions(${bench_name} PRIVATE VSNET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(${bench_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
+
+
+# Test-only plugins (refused ones in their own folder) and the out-of-tree plugin test.
+add_subdirectory(plugins)
+add_subdirectory(out_of_tree)

@@ -1,0 +1,1 @@
+vsnet_add_plugin(dls KIND controller SOURCES dls.cpp)

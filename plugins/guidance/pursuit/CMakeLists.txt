@@ -1,0 +1,1 @@
+vsnet_add_plugin(pursuit KIND guidance SOURCES pursuit.cpp)

@@ -1,0 +1,1 @@
+vsnet_add_plugin(polyline KIND trajectory SOURCES polyline.cpp)

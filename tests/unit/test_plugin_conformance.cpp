@@ -1,0 +1,354 @@
+// One conformance suite per plugin kind, run against every plugin discovered
+// in the build's plugin folder: load, create with defaults, run on a small
+// synthetic problem, reset (or re-run), run again and get the same answer.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "vsnet/plugin/plugin_registry.h"
+
+namespace vsnet {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+const PluginRegistry& registry() {
+  // one registry for the whole test program: loading is the slow part
+  static const PluginRegistry instance({VSNET_BINARY_DIR "/plugins"});
+  return instance;
+}
+
+std::vector<std::string> names_of(PluginKind kind) {
+  std::vector<std::string> names;
+  for (const LoadedPlugin* plugin : registry().of_kind(kind)) names.emplace_back(plugin->info->name);
+  return names;
+}
+
+std::string param_name(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+
+TEST(PluginConformance, EveryKindHasAPlugin) {
+  for (PluginKind kind : kAllPluginKinds) {
+    EXPECT_FALSE(names_of(kind).empty()) << "no " << to_string(kind) << " plugin discovered";
+  }
+  for (const std::string& line : registry().diagnostics()) ADD_FAILURE() << line;
+}
+
+PlannerInput planner_problem() {
+  PlannerInput input;
+  input.start_tool = make_pose({0.3, 0.0, 0.5}, {kPi, 0, 0});
+  input.task.goal = make_pose({0.5, -0.2, 0.3}, {kPi, 0, 0.4});
+  input.task.via = {Eigen::Vector3d(0.45, 0.1, 0.5)};
+  input.task.approach_direction = Eigen::Vector3d(0, 0, -1);
+  input.task.approach_distance = 0.1;
+  input.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1.3));
+  return input;
+}
+
+// A zig-zag path of a few legs, not self-intersecting.
+Path trajectory_problem() {
+  Path path;
+  path.waypoints = {Eigen::Vector3d(0.3, 0.0, 0.5), Eigen::Vector3d(0.4, 0.05, 0.5),
+                    Eigen::Vector3d(0.45, 0.1, 0.45), Eigen::Vector3d(0.5, -0.1, 0.4),
+                    Eigen::Vector3d(0.5, -0.2, 0.3)};
+  path.goal_orientation = Eigen::Quaterniond(make_pose({0, 0, 0}, {kPi, 0, 0}).rotation());
+  return path;
+}
+
+// A straight curve from a to b: guidance is tested without any trajectory plugin.
+class LineCurve : public Curve {
+ public:
+  LineCurve(Eigen::Vector3d a, Eigen::Vector3d b) : a_(a), b_(b) {}
+  double length() const override { return (b_ - a_).norm(); }
+  Eigen::Vector3d position(double s) const override {
+    return a_ + std::clamp(s, 0.0, length()) * tangent(s);
+  }
+  Eigen::Vector3d tangent(double) const override { return (b_ - a_).normalized(); }
+  Eigen::Vector3d second_derivative(double) const override { return Eigen::Vector3d::Zero(); }
+  double closest(const Eigen::Vector3d& p, double) const override {
+    return std::clamp((p - a_).dot(tangent(0)), 0.0, length());
+  }
+
+ private:
+  Eigen::Vector3d a_, b_;
+};
+
+double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return a.angularDistance(b);
+}
+
+class PlannerConformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PlannerConformance, RunResetRunAgain) {
+  {
+    const LoadedPlugin* plugin = &registry().find_plugin(PluginKind::Planner, GetParam());
+    SCOPED_TRACE(plugin->path);
+    if (plugin->info->needs_distance_field) {
+      // TODO(edt issue): build a field for the synthetic problem once DistanceField exists
+      GTEST_SKIP() << plugin->info->name << " needs a distance field, none exists yet";
+    }
+    auto planner = registry().create_planner(plugin->info->name);
+    const PlannerInput input = planner_problem();
+    Path path;
+    ASSERT_EQ(planner->plan(input, path), PlanStatus::Ok);
+    ASSERT_GE(path.waypoints.size(), 2u);
+    for (const auto& w : path.waypoints) ASSERT_TRUE(w.allFinite());
+    EXPECT_LT((path.waypoints.front() - input.start_tool.translation()).norm(), 0.01);
+    EXPECT_LT((path.waypoints.back() - input.task.goal.translation()).norm(),
+              input.task.position_tolerance);
+    EXPECT_LT(angle_between(path.goal_orientation, Eigen::Quaterniond(input.task.goal.rotation())),
+              1e-9);
+    // the approach point A is on the path
+    const Eigen::Vector3d a = input.task.goal.translation() -
+                              input.task.approach_distance * input.task.approach_direction;
+    double nearest = 1e9;
+    for (const auto& w : path.waypoints) nearest = std::min(nearest, (w - a).norm());
+    EXPECT_LT(nearest, 0.02);
+
+    // again, on the same instance and on a new one: the same path
+    Path again;
+    ASSERT_EQ(planner->plan(input, again), PlanStatus::Ok);
+    EXPECT_EQ(again.waypoints, path.waypoints);
+    Path fresh;
+    ASSERT_EQ(registry().create_planner(plugin->info->name)->plan(input, fresh), PlanStatus::Ok);
+    EXPECT_EQ(fresh.waypoints, path.waypoints);
+
+    PlannerInput bad = input;
+    bad.task.goal.translation().x() = std::nan("");
+    Path ignored;
+    EXPECT_NE(planner->plan(bad, ignored), PlanStatus::Ok);
+  }
+}
+
+class TrajectoryConformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TrajectoryConformance, RunResetRunAgain) {
+  {
+    const LoadedPlugin* plugin = &registry().find_plugin(PluginKind::Trajectory, GetParam());
+    SCOPED_TRACE(plugin->path);
+    auto trajectory = registry().create_trajectory(plugin->info->name);
+    const Path path = trajectory_problem();
+    ASSERT_EQ(trajectory->build(path), PlanStatus::Ok);
+    const Curve& curve = trajectory->curve();
+    const double length = curve.length();
+    ASSERT_TRUE(std::isfinite(length));
+    EXPECT_GE(length, (path.waypoints.back() - path.waypoints.front()).norm() - 1e-9);
+    EXPECT_LT((curve.position(0) - path.waypoints.front()).norm(), 1e-4);
+    EXPECT_LT((curve.position(length) - path.waypoints.back()).norm(), 1e-4);
+    // queries outside [0, L] clamp
+    EXPECT_LT((curve.position(-1) - curve.position(0)).norm(), 1e-12);
+    EXPECT_LT((curve.position(length + 1) - curve.position(length)).norm(), 1e-12);
+
+    std::vector<Eigen::Vector3d> samples;
+    for (int i = 0; i <= 50; ++i) {
+      const double s = length * i / 50.0;
+      const Eigen::Vector3d p = curve.position(s);
+      ASSERT_TRUE(p.allFinite() && curve.tangent(s).allFinite() &&
+                  curve.second_derivative(s).allFinite());
+      // arc-length parametrised: a unit tangent
+      EXPECT_NEAR(curve.tangent(s).norm(), 1.0, 0.05) << "s = " << s;
+      // a point of the curve is its own closest point, from a nearby hint and globally
+      EXPECT_NEAR(curve.closest(p, std::max(0.0, s - 0.01)), s, 1e-3) << "s = " << s;
+      EXPECT_NEAR(curve.closest(p, std::nan("")), s, 1e-3) << "s = " << s;
+      samples.push_back(p);
+    }
+    // the chord between samples 1/50 apart bounds the curve speed
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      EXPECT_LE((samples[i] - samples[i - 1]).norm(), length / 50.0 + 1e-9);
+    }
+
+    // rebuild: the same curve
+    ASSERT_EQ(trajectory->build(path), PlanStatus::Ok);
+    ASSERT_EQ(trajectory->curve().length(), length);
+    for (int i = 0; i <= 50; ++i) {
+      EXPECT_EQ(trajectory->curve().position(length * i / 50.0), samples[i]);
+    }
+    Path empty;
+    EXPECT_NE(trajectory->build(empty), PlanStatus::Ok);
+  }
+}
+
+// Drives a kinematic tool with the guidance's references; returns the trace of
+// references so two runs can be compared.
+std::vector<Reference> fly(Guidance& guidance, const Curve& curve, const Eigen::Quaterniond& goal,
+                           RobotState& state, int steps, double dt) {
+  std::vector<Reference> trace;
+  for (int i = 0; i < steps; ++i) {
+    state.t = i * dt;
+    const Reference ref = guidance.update(curve, state, goal, nullptr);
+    trace.push_back(ref);
+    state.tool.translation() += ref.v_ref * dt;
+    const double angle = ref.w_ref.norm() * dt;
+    if (angle > 0) {
+      state.tool.linear() =
+          Eigen::AngleAxisd(angle, ref.w_ref.normalized()).toRotationMatrix() * state.tool.linear();
+    }
+  }
+  return trace;
+}
+
+class GuidanceConformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GuidanceConformance, RunResetRunAgain) {
+  {
+    const LoadedPlugin* plugin = &registry().find_plugin(PluginKind::Guidance, GetParam());
+    SCOPED_TRACE(plugin->path);
+    if (plugin->info->needs_distance_field) {
+      GTEST_SKIP() << plugin->info->name << " needs a distance field, none exists yet";
+    }
+    auto guidance = registry().create_guidance(plugin->info->name);
+    const LineCurve curve({0.3, 0.0, 0.5}, {0.5, -0.2, 0.3});
+    const Eigen::Quaterniond goal(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                                  Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()));
+    RobotState start;
+    start.tool = make_pose({0.3, 0.0, 0.5}, {kPi, 0, 0});
+
+    guidance->reset();
+    RobotState state = start;
+    const Reference first = guidance->update(curve, state, goal, nullptr);
+    EXPECT_TRUE(first.v_ref.allFinite() && first.w_ref.allFinite());
+    EXPECT_GT(first.v_ref.dot(curve.tangent(0)), 0.0) << "the first reference goes forward";
+    EXPECT_NEAR(first.s_star, 0.0, 1e-9);
+    EXPECT_NEAR(first.progress, 0.0, 1e-9);
+    EXPECT_LT(first.cross_track.norm(), 1e-9);
+
+    // a kinematic point following the references reaches the end, oriented
+    guidance->reset();
+    state = start;
+    const double dt = 0.002;
+    const auto trace = fly(*guidance, curve, goal, state, 15000, dt);
+    EXPECT_LT((state.tool.translation() - curve.position(curve.length())).norm(), 1e-3);
+    EXPECT_LT(angle_between(Eigen::Quaterniond(state.tool.rotation()), goal), 0.02);
+    EXPECT_NEAR(trace.back().progress, 1.0, 0.01);
+    EXPECT_LT(trace.back().v_ref.norm(), 1e-3) << "it stops at the end";
+    for (const Reference& r : trace) {
+      ASSERT_TRUE(r.v_ref.allFinite() && r.w_ref.allFinite() && std::isfinite(r.s_star));
+      ASSERT_GE(r.progress, 0.0);
+      ASSERT_LE(r.progress, 1.0);
+    }
+
+    // reset: the same run again
+    guidance->reset();
+    state = start;
+    const auto again = fly(*guidance, curve, goal, state, 15000, dt);
+    ASSERT_EQ(again.size(), trace.size());
+    for (std::size_t i = 0; i < trace.size(); ++i) {
+      ASSERT_EQ(again[i].v_ref, trace[i].v_ref) << "tick " << i;
+      ASSERT_EQ(again[i].w_ref, trace[i].w_ref) << "tick " << i;
+      ASSERT_EQ(again[i].s_star, trace[i].s_star) << "tick " << i;
+    }
+  }
+}
+
+struct ControllerProblem {
+  Jacobian J;
+  std::vector<JointLimits> limits;
+  RobotState state;
+  Reference reference;
+};
+
+ControllerProblem controller_problem(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ControllerProblem p;
+  const int n = 7;
+  p.J = Jacobian::NullaryExpr(6, n, [&] { return 0.5 * u(rng); });
+  p.limits.resize(n);
+  p.state.q.resize(n);
+  for (int i = 0; i < n; ++i) {
+    // Panda-like limits
+    p.limits[i] = {.lower = -2.8, .upper = 2.8, .velocity = 2.0, .acceleration = 15.0, .jerk = 7500.0};
+    p.state.q[i] = 0.5 * u(rng);
+  }
+  p.state.dq = p.state.dq_cmd_prev = p.state.dq_cmd_prevprev = Eigen::VectorXd::Zero(n);
+  p.reference.v_ref = Eigen::Vector3d(0.05, -0.02, 0.01);
+  p.reference.w_ref = Eigen::Vector3d(0.0, 0.1, 0.0);
+  return p;
+}
+
+// Runs the controller for `ticks` with a perfect joint-velocity robot; returns the commands.
+std::vector<Eigen::VectorXd> drive(Controller& controller, ControllerProblem p, int ticks, double dt) {
+  std::vector<Eigen::VectorXd> commands;
+  for (int k = 0; k < ticks; ++k) {
+    ControllerInput in{&p.state, &p.reference, &p.J, &p.limits, dt};
+    Eigen::VectorXd dq = Eigen::VectorXd::Zero(7);
+    const ControlStatus status = controller.update(in, dq);
+    EXPECT_NE(status, ControlStatus::Failed) << "tick " << k;
+    EXPECT_EQ(dq.size(), 7);
+    if (!dq.allFinite() || dq.size() != 7) return commands;
+    commands.push_back(dq);
+    p.state.q += dq * dt;
+    p.state.dq = dq;
+    p.state.dq_cmd_prevprev = p.state.dq_cmd_prev;
+    p.state.dq_cmd_prev = dq;
+    p.state.t += dt;
+  }
+  return commands;
+}
+
+class ControllerConformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ControllerConformance, RunResetRunAgain) {
+  {
+    const LoadedPlugin* plugin = &registry().find_plugin(PluginKind::Controller, GetParam());
+    SCOPED_TRACE(plugin->path);
+    auto controller = registry().create_controller(plugin->info->name);
+    for (unsigned seed : {1u, 2u, 3u}) {
+      SCOPED_TRACE("seed " + std::to_string(seed));
+      const ControllerProblem p = controller_problem(seed);
+      const double dt = 0.001;
+      controller->reset();
+      const auto commands = drive(*controller, p, 300, dt);
+      ASSERT_EQ(commands.size(), 300u);
+
+      // every limit holds, tick by tick (the first tick starts from rest)
+      Eigen::VectorXd prev = Eigen::VectorXd::Zero(7), prevprev = prev;
+      for (std::size_t k = 0; k < commands.size(); ++k) {
+        const Eigen::VectorXd& dq = commands[k];
+        for (int i = 0; i < 7; ++i) {
+          const JointLimits& lim = p.limits[i];
+          ASSERT_LE(std::abs(dq[i]), lim.velocity + 1e-9) << "tick " << k << " joint " << i;
+          ASSERT_LE(std::abs(dq[i] - prev[i]) / dt, lim.acceleration * (1 + 1e-9)) << "tick " << k;
+          ASSERT_LE(std::abs(dq[i] - 2 * prev[i] + prevprev[i]) / (dt * dt), lim.jerk * (1 + 1e-9))
+              << "tick " << k << " joint " << i;
+        }
+        prevprev = prev;
+        prev = dq;
+      }
+      // after the ramp-up the tool moves the way the reference says
+      Eigen::Matrix<double, 6, 1> twist;
+      twist << p.reference.v_ref, p.reference.w_ref;
+      const Eigen::Matrix<double, 6, 1> achieved = p.J * commands.back();
+      EXPECT_GT(achieved.dot(twist), 0.5 * twist.squaredNorm());
+
+      // reset: the same commands again
+      controller->reset();
+      const auto again = drive(*controller, p, 300, dt);
+      ASSERT_EQ(again.size(), commands.size());
+      for (std::size_t k = 0; k < commands.size(); ++k) ASSERT_EQ(again[k], commands[k]) << "tick " << k;
+    }
+    // inconsistent sizes are a failure, not a crash
+    ControllerProblem bad = controller_problem(4);
+    bad.limits.pop_back();
+    ControllerInput in{&bad.state, &bad.reference, &bad.J, &bad.limits, 0.001};
+    Eigen::VectorXd dq(7);
+    EXPECT_EQ(controller->update(in, dq), ControlStatus::Failed);
+  }
+}
+
+// one test per discovered plugin, named after it
+INSTANTIATE_TEST_SUITE_P(Discovered, PlannerConformance,
+                         ::testing::ValuesIn(names_of(PluginKind::Planner)), param_name);
+INSTANTIATE_TEST_SUITE_P(Discovered, TrajectoryConformance,
+                         ::testing::ValuesIn(names_of(PluginKind::Trajectory)), param_name);
+INSTANTIATE_TEST_SUITE_P(Discovered, GuidanceConformance,
+                         ::testing::ValuesIn(names_of(PluginKind::Guidance)), param_name);
+INSTANTIATE_TEST_SUITE_P(Discovered, ControllerConformance,
+                         ::testing::ValuesIn(names_of(PluginKind::Controller)), param_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(PlannerConformance);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(TrajectoryConformance);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(GuidanceConformance);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ControllerConformance);
+
+}  // namespace
+}  // namespace vsnet
