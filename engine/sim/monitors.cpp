@@ -1,0 +1,315 @@
+#include "vsnet/sim/monitors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <stdexcept>
+
+#include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include "vsnet/geometry/gjk.h"
+
+namespace vsnet {
+
+// ================================================================= contacts
+
+ContactMonitor::ContactMonitor(SimWorld& sim) : sim_(sim) { contacts_.reserve(32); }
+
+void ContactMonitor::add(double t, int link, int other, bool self, int other_link, double depth,
+                         const Eigen::Vector3d& position) {
+  const int other_index = self ? other_link : other;
+  for (Contact& c : contacts_) {
+    if (c.link_index == link && c.obstacle_index == other_index && c.self == self) {
+      if (depth > c.depth) {
+        c.depth = depth;
+        c.position = position;
+      }
+      return;
+    }
+  }
+  Contact& c = contacts_.emplace_back();
+  c.t = t;
+  c.link = sim_.link_name(link);
+  c.obstacle = self ? sim_.link_name(other_link) : sim_.obstacle_names()[other];
+  c.depth = depth;
+  c.self = self;
+  c.link_index = link;
+  c.obstacle_index = other_index;
+  c.position = position;
+}
+
+const std::vector<Contact>& ContactMonitor::update(double t) {
+  contacts_.clear();
+  btDispatcher* dispatcher = sim_.bullet_world().getDispatcher();
+  const int manifolds = dispatcher->getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    if (manifold->getNumContacts() == 0) continue;
+    ObjectTag ta = SimWorld::tag(*manifold->getBody0());
+    ObjectTag tb = SimWorld::tag(*manifold->getBody1());
+    const bool swapped = ta.kind != ObjectTag::Kind::Robot;
+    if (swapped) std::swap(ta, tb);
+    if (ta.kind != ObjectTag::Kind::Robot) continue;
+    for (int k = 0; k < manifold->getNumContacts(); ++k) {
+      const btManifoldPoint& p = manifold->getContactPoint(k);
+      const double distance = p.getDistance();  // [m] < 0 penetrating
+      if (!(distance < 0.0)) continue;
+      // compound child indices say which link's shape touches
+      const int child_a = swapped ? p.m_index1 : p.m_index0;
+      const int child_b = swapped ? p.m_index0 : p.m_index1;
+      const btVector3& on_robot = swapped ? p.getPositionWorldOnB() : p.getPositionWorldOnA();
+      const Eigen::Vector3d position(on_robot.x(), on_robot.y(), on_robot.z());
+      const int link_a = sim_.shape_link(ta.index, std::max(child_a, 0));
+      if (tb.kind == ObjectTag::Kind::Robot) {
+        const int link_b = sim_.shape_link(tb.index, std::max(child_b, 0));
+        if (!sim_.self_pair(link_a, link_b)) continue;
+        add(t, link_a, -1, true, link_b, -distance, position);
+      } else {
+        add(t, link_a, tb.index, false, -1, -distance, position);
+      }
+    }
+  }
+  if (!contacts_.empty()) {
+    ++contact_ticks_;
+    if (!first_) first_ = contacts_.front();
+  }
+  return contacts_;
+}
+
+const std::vector<Contact>& ContactMonitor::check_configuration(const Eigen::VectorXd& q, double t) {
+  sim_.set_configuration(q);
+  return update(t);
+}
+
+// ================================================================ clearance
+
+namespace {
+
+// Lower bound of the distance between anything inside a and anything inside
+// b; overlapping boxes bound nothing (the shapes may penetrate arbitrarily).
+double box_lower_bound(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  double d2 = 0.0;
+  bool apart = false;
+  for (int i = 0; i < 3; ++i) {
+    const double gap = std::max(a.min()[i] - b.max()[i], b.min()[i] - a.max()[i]);
+    if (gap > 0.0) {
+      d2 += gap * gap;
+      apart = true;
+    }
+  }
+  return apart ? std::sqrt(d2) : -std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+ClearanceMonitor::ClearanceMonitor(const RobotModel& model, const Eigen::Isometry3d& base,
+                                   const std::vector<Obstacle>& obstacles)
+    : base_(base) {
+  const std::vector<Link>& links = model.links();
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    link_names_.push_back(links[i].name);
+    for (const Shape& s : links[i].collision) robot_.push_back({static_cast<int>(i), s, -1});
+  }
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    obstacle_names_.push_back(obstacles[o].name);
+    for (const Shape& s : obstacles[o].shapes) items_.push_back({s, world_aabb(s), static_cast<int>(o)});
+  }
+  if (!items_.empty()) {
+    nodes_.reserve(2 * items_.size());
+    build(0, static_cast<int>(items_.size()));
+  }
+  per_link_.resize(links.size());
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    per_link_[i].link = link_names_[i];
+    per_link_[i].link_index = static_cast<int>(i);
+  }
+}
+
+int ClearanceMonitor::build(int first, int count) {
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.emplace_back();
+  Eigen::AlignedBox3d box = items_[first].box;
+  Eigen::AlignedBox3d centres(items_[first].box.center());
+  for (int i = first; i < first + count; ++i) {
+    box.extend(items_[i].box);
+    centres.extend(items_[i].box.center());
+  }
+  nodes_[index].box = box;
+  constexpr int kLeafSize = 4;
+  if (count <= kLeafSize) {
+    nodes_[index].first = first;
+    nodes_[index].count = count;
+    return index;
+  }
+  // median split along the widest spread of centres
+  int axis = 0;
+  centres.sizes().maxCoeff(&axis);
+  const int half = count / 2;
+  std::nth_element(items_.begin() + first, items_.begin() + first + half, items_.begin() + first + count,
+                   [axis](const Item& a, const Item& b) { return a.box.center()[axis] < b.box.center()[axis]; });
+  const int left = build(first, half);
+  const int right = build(first + half, count - half);
+  nodes_[index].left = left;
+  nodes_[index].right = right;
+  return index;
+}
+
+const Clearance& ClearanceMonitor::update(const Poses& poses) { return evaluate(poses, false); }
+const Clearance& ClearanceMonitor::update_world(const Poses& world_poses) { return evaluate(world_poses, true); }
+
+const Clearance& ClearanceMonitor::evaluate(const Poses& poses, bool world_frame) {
+  for (Clearance& c : per_link_) c.distance = std::numeric_limits<double>::infinity();
+  minimum_.distance = std::numeric_limits<double>::infinity();
+  if (items_.empty()) return minimum_;
+
+  for (RobotShape& rs : robot_) {
+    const Eigen::Isometry3d link_pose = world_frame ? poses[rs.link] : base_ * poses[rs.link];
+    const bool is_capsule = rs.shape.type == Shape::Type::Capsule || rs.shape.type == Shape::Type::Sphere;
+    Shape world_shape = rs.shape;
+    world_shape.pose = link_pose * rs.shape.pose;
+    const Capsule capsule = to_capsule(rs.shape, link_pose);
+    const Eigen::AlignedBox3d box = is_capsule ? capsule_aabb(capsule) : world_aabb(world_shape);
+    auto distance_to = [&](const Item& item) {
+      // box, cylinder robot shapes have no closed form here: GJK
+      return is_capsule ? capsule_shape(capsule, item.shape) : gjk_distance(world_shape, item.shape);
+    };
+
+    Clearance& link_best = per_link_[rs.link];
+    double best = link_best.distance;
+    int best_item = -1;
+    DistanceResult best_result;
+    auto consider = [&](int i) {
+      const DistanceResult r = distance_to(items_[i]);
+      if (r.distance < best) {
+        best = r.distance;
+        best_item = i;
+        best_result = r;
+      }
+    };
+    if (rs.warm >= 0) consider(rs.warm);
+
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& node = nodes_[stack[--top]];
+      if (box_lower_bound(box, node.box) >= best) continue;
+      if (node.left < 0) {
+        for (int i = node.first; i < node.first + node.count; ++i)
+          if (i != rs.warm && box_lower_bound(box, items_[i].box) < best) consider(i);
+        continue;
+      }
+      // visit the nearer child first: it tightens `best` for the other
+      const double dl = box_lower_bound(box, nodes_[node.left].box);
+      const double dr = box_lower_bound(box, nodes_[node.right].box);
+      if (top + 2 > 128) throw std::logic_error("ClearanceMonitor: tree too deep");
+      if (dl <= dr) {
+        stack[top++] = node.right;
+        stack[top++] = node.left;
+      } else {
+        stack[top++] = node.left;
+        stack[top++] = node.right;
+      }
+    }
+    if (best_item >= 0) {
+      rs.warm = best_item;
+      const int obstacle = items_[best_item].obstacle;
+      link_best.distance = best;
+      if (link_best.obstacle_index != obstacle) {
+        link_best.obstacle_index = obstacle;
+        link_best.obstacle = obstacle_names_[obstacle];
+      }
+      link_best.point_robot = best_result.point_a;
+      link_best.point_obstacle = best_result.point_b;
+    }
+  }
+
+  int best_link = -1;
+  for (std::size_t i = 0; i < per_link_.size(); ++i)
+    if (per_link_[i].distance < minimum_.distance) {
+      minimum_.distance = per_link_[i].distance;
+      best_link = static_cast<int>(i);
+    }
+  if (best_link >= 0) {
+    const Clearance& c = per_link_[best_link];
+    minimum_.link_index = c.link_index;
+    if (minimum_.link != c.link) minimum_.link = c.link;
+    minimum_.obstacle_index = c.obstacle_index;
+    if (minimum_.obstacle != c.obstacle) minimum_.obstacle = c.obstacle;
+    minimum_.point_robot = c.point_robot;
+    minimum_.point_obstacle = c.point_obstacle;
+  }
+  return minimum_;
+}
+
+// =================================================================== limits
+
+const char* to_string(LimitKind kind) {
+  switch (kind) {
+    case LimitKind::Position: return "position";
+    case LimitKind::Velocity: return "velocity";
+    case LimitKind::Acceleration: return "acceleration";
+    case LimitKind::Jerk: return "jerk";
+  }
+  return "?";
+}
+
+LimitMonitor::LimitMonitor(const std::vector<JointLimits>& limits, double dt, double relative_tolerance)
+    : limits_(limits), dt_(dt), tolerance_(relative_tolerance) {
+  if (!(dt > 0.0)) throw std::invalid_argument("LimitMonitor: dt must be positive");
+  reset();
+}
+
+void LimitMonitor::reset() {
+  const auto n = static_cast<Eigen::Index>(limits_.size());
+  prev_cmd_ = Eigen::VectorXd::Zero(n);
+  prev_acc_ = Eigen::VectorXd::Zero(n);
+  acc_ = Eigen::VectorXd::Zero(n);
+  jerk_ = Eigen::VectorXd::Zero(n);
+  counts_ = {0, 0, 0, 0};
+  first_.reset();
+}
+
+int LimitMonitor::update(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& dq_cmd) {
+  int violations = 0;
+  auto flag = [&](int joint, LimitKind kind, double value, double limit) {
+    ++violations;
+    ++counts_[static_cast<int>(kind)];
+    if (!first_) first_ = LimitViolation{t, joint, kind, value, limit};
+  };
+  const double slack = 1.0 + tolerance_;
+  for (std::size_t j = 0; j < limits_.size(); ++j) {
+    const JointLimits& lim = limits_[j];
+    const int jj = static_cast<int>(j);
+    const double v = dq_cmd[jj];
+    const double a = (v - prev_cmd_[jj]) / dt_;
+    const double jerk = (a - prev_acc_[jj]) / dt_;
+    acc_[jj] = a;
+    jerk_[jj] = jerk;
+    const double pos_tol = tolerance_ * std::max(1.0, std::max(std::abs(lim.lower), std::abs(lim.upper)));
+    if (q[jj] > lim.upper + pos_tol) flag(jj, LimitKind::Position, q[jj], lim.upper);
+    else if (q[jj] < lim.lower - pos_tol) flag(jj, LimitKind::Position, q[jj], lim.lower);
+    if (std::abs(v) > lim.velocity * slack) flag(jj, LimitKind::Velocity, v, lim.velocity);
+    if (std::abs(a) > lim.acceleration * slack) flag(jj, LimitKind::Acceleration, a, lim.acceleration);
+    if (std::abs(jerk) > lim.jerk * slack) flag(jj, LimitKind::Jerk, jerk, lim.jerk);
+  }
+  prev_cmd_ = dq_cmd;
+  prev_acc_ = acc_;
+  return violations;
+}
+
+std::string LimitMonitor::first_violation_text() const {
+  if (!first_) return "";
+  static constexpr const char* kUnits[] = {"rad", "rad/s", "rad/s^2", "rad/s^3"};
+  const LimitViolation& v = *first_;
+  const bool below = v.kind == LimitKind::Position ? v.value < v.limit : false;
+  char text[160];
+  std::snprintf(text, sizeof text, "limit violation at t=%.3f s: joint %d %s %.6g %s %s%.6g %s", v.t,
+                v.joint + 1, to_string(v.kind), v.value, below ? "<" : ">",
+                v.kind == LimitKind::Position ? "" : "+-", v.limit, kUnits[static_cast<int>(v.kind)]);
+  return text;
+}
+
+}  // namespace vsnet

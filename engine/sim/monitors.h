@@ -1,0 +1,165 @@
+#pragma once
+// The three monitors run every tick: contacts (from Bullet's narrowphase),
+// clearance (closed-form distances of the robot's capsules to every
+// obstacle) and the Panda's limit reflex (thesis 1.4.1).
+
+#include <array>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "vsnet/geometry/distance.h"
+#include "vsnet/model/robot_model.h"
+#include "vsnet/sim/sim_world.h"
+#include "vsnet/world/obstacle.h"
+
+namespace vsnet {
+
+// ----------------------------------------------------------------- contacts
+
+struct Contact {
+  double t = 0.0;           // [s]
+  std::string link;         // the robot's URDF link owning the touching shape
+  std::string obstacle;     // obstacle name, "ground", or the other link (self)
+  double depth = 0.0;       // [m] deepest penetration of this pair this tick, > 0
+  bool self = false;        // robot-robot
+  int link_index = -1;      // URDF link
+  int obstacle_index = -1;  // obstacle index (ground: obstacles.size()), or the other link (self)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // [m] world, on the robot at the deepest point
+};
+
+/// Every contact of the robot with an obstacle, the ground or itself (only
+/// the listed self-collision pairs) whose Bullet contact distance is < 0,
+/// one entry per (link, other) pair with its deepest point.
+class ContactMonitor {
+ public:
+  explicit ContactMonitor(SimWorld& sim);
+  /// Reads the contact manifolds of the last step (or set_configuration).
+  const std::vector<Contact>& update(double t);
+  /// Places the robot at q kinematically (SimWorld::set_configuration: no
+  /// dynamics) and reports its contacts; for re-checking recorded
+  /// trajectories. Moves the simulated robot.
+  const std::vector<Contact>& check_configuration(const Eigen::VectorXd& q, double t = 0.0);
+  const std::vector<Contact>& contacts() const { return contacts_; }
+  /// Ticks that had at least one contact, and the first such contact.
+  long long contact_ticks() const { return contact_ticks_; }
+  const std::optional<Contact>& first() const { return first_; }
+
+ private:
+  void add(double t, int link, int other, bool self, int other_link, double depth,
+           const Eigen::Vector3d& position);
+  SimWorld& sim_;
+  std::vector<Contact> contacts_;
+  std::size_t count_ = 0;
+  long long contact_ticks_ = 0;
+  std::optional<Contact> first_;
+};
+
+// ---------------------------------------------------------------- clearance
+
+struct Clearance {
+  double distance = std::numeric_limits<double>::infinity();  // [m] signed, < 0 penetrating
+  std::string link;      // URDF link
+  std::string obstacle;  // obstacle name
+  int link_index = -1;
+  int obstacle_index = -1;
+  Eigen::Vector3d point_robot = Eigen::Vector3d::Zero();     // [m] world
+  Eigen::Vector3d point_obstacle = Eigen::Vector3d::Zero();  // [m] world
+};
+
+/// The minimum distance of every robot collision shape to every obstacle
+/// (the ground excluded: the base stands on it), per link and overall.
+/// Exact: an AABB tree over all obstacle shapes is searched branch-and-bound,
+/// a subtree pruned only when its box is no nearer than the best distance so
+/// far; each shape starts from last tick's nearest obstacle shape.
+class ClearanceMonitor {
+ public:
+  ClearanceMonitor(const RobotModel& model, const Eigen::Isometry3d& base,
+                   const std::vector<Obstacle>& obstacles);
+  /// `poses`: every link in the robot's root frame (RobotModel::forward_kinematics).
+  const Clearance& update(const Poses& poses);
+  /// Same, with link poses already in the world frame (SimWorld::link_poses).
+  const Clearance& update_world(const Poses& world_poses);
+  const Clearance& minimum() const { return minimum_; }
+  /// Per URDF link (index as in the model): its minimum; links without
+  /// collision shapes keep an infinite distance.
+  const std::vector<Clearance>& per_link() const { return per_link_; }
+
+ private:
+  struct Node {
+    Eigen::AlignedBox3d box;
+    int left = -1, right = -1;  // children; -1 for a leaf
+    int first = 0, count = 0;   // leaf: range in items_
+  };
+  struct Item {
+    Shape shape;  // world frame
+    Eigen::AlignedBox3d box;
+    int obstacle = 0;
+  };
+  struct RobotShape {
+    int link = 0;
+    Shape shape;             // in the link frame
+    int warm = -1;           // last nearest item
+  };
+  int build(int first, int count);
+  const Clearance& evaluate(const Poses& poses, bool world_frame);
+
+  Eigen::Isometry3d base_;
+  std::vector<std::string> link_names_, obstacle_names_;
+  std::vector<RobotShape> robot_;
+  std::vector<Item> items_;
+  std::vector<Node> nodes_;
+  std::vector<Clearance> per_link_;
+  Clearance minimum_;
+};
+
+// ------------------------------------------------------------------- limits
+
+enum class LimitKind { Position = 0, Velocity = 1, Acceleration = 2, Jerk = 3 };
+const char* to_string(LimitKind kind);
+
+struct LimitViolation {
+  double t = 0.0;     // [s]
+  int joint = 0;      // 0-based
+  LimitKind kind = LimitKind::Position;
+  double value = 0.0;  // [rad], [rad/s], [rad/s^2] or [rad/s^3]
+  double limit = 0.0;  // the bound it crossed, same unit
+};
+
+/// The Panda's reflex: the commanded joint velocities, their finite
+/// difference acceleration and jerk over dt, and the measured positions,
+/// against the joint limits. The history starts at rest (earlier commands 0).
+class LimitMonitor {
+ public:
+  /// `relative_tolerance` forgives rounding in the finite differences: a
+  /// value counts when |value| > limit * (1 + tolerance).
+  LimitMonitor(const std::vector<JointLimits>& limits, double dt,
+               double relative_tolerance = 1e-9);
+  /// One tick: measured q [rad], the command about to be executed [rad/s].
+  /// Returns how many (joint, kind) violations this tick had.
+  int update(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& dq_cmd);
+  /// Back to rest history, counts zero.
+  void reset();
+  /// Violations so far, indexed by LimitKind.
+  const std::array<long long, 4>& counts() const { return counts_; }
+  long long total() const { return counts_[0] + counts_[1] + counts_[2] + counts_[3]; }
+  const std::optional<LimitViolation>& first_violation() const { return first_; }
+  /// e.g. "limit violation at t=1.234 s: joint 4 velocity 2.2 > 2.175 rad/s"; "" if none.
+  std::string first_violation_text() const;
+  const Eigen::VectorXd& acceleration() const { return acc_; }  // [rad/s^2] last tick
+  const Eigen::VectorXd& jerk() const { return jerk_; }         // [rad/s^3] last tick
+
+ private:
+  std::vector<JointLimits> limits_;
+  double dt_;
+  double tolerance_;
+  Eigen::VectorXd prev_cmd_, prev_acc_, acc_, jerk_;
+  std::array<long long, 4> counts_{0, 0, 0, 0};
+  std::optional<LimitViolation> first_;
+};
+
+}  // namespace vsnet
