@@ -124,8 +124,9 @@ TEST(SimWorld, TracksASmoothVelocityProfile) {
               "max |q - int cmd| = %.3g rad\n", e.dq, e.q);
   RecordProperty("max_dq_error", std::to_string(e.dq));
   RecordProperty("max_q_error", std::to_string(e.q));
-  EXPECT_LT(e.dq, 2e-3);
-  EXPECT_LT(e.q, 2e-4);
+  // measured 1.1e-16 rad/s and 2.2e-16 rad with the MLCP solver
+  EXPECT_LT(e.dq, 1e-9);
+  EXPECT_LT(e.q, 1e-9);
 }
 
 TEST(SimWorld, GravityTorquesAtReadyMatchPandaFacts) {
