@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "vsnet/runner/trace_check.h"
+#include "vsnet/runner/trace_writer.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/runner/runner.h"
@@ -218,6 +219,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n(see vsnet %s --help)\n", e.what(), command.c_str());
     return kExitUsage;
   } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitUsage;
+  } catch (const TraceError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitUsage;
   } catch (const PluginError& e) {

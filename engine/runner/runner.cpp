@@ -324,8 +324,8 @@ RunResult run_scenario(const Scenario& scenario, const PluginRegistry& registry,
       // the Panda's reflex checks the command before it is executed
       const int new_violations = limit_monitor.update(t, state.q, dq_cmd);
       sim.step(dq_cmd);
-      t += dt;
       ++ticks;
+      t = static_cast<double>(ticks) * dt;  // not a running sum: no drift over long runs
       state.dq_cmd_prevprev = state.dq_cmd_prev;
       state.dq_cmd_prev = dq_cmd;
       state.q = sim.q();

@@ -41,10 +41,10 @@ CheckReport check_trace(const Scenario& scenario, const std::string& trace_path,
   const int t_col = table.column("t");
   std::vector<int> q_cols;
   for (int i = 1; i <= n; ++i) q_cols.push_back(table.column("q" + std::to_string(i)));
-  if (t_col < 0) throw std::runtime_error(trace_path + ":1: no column 't'");
+  if (t_col < 0) throw TraceError(trace_path + ":1: no column 't'");
   for (int i = 0; i < n; ++i)
     if (q_cols[i] < 0)
-      throw std::runtime_error(trace_path + ":1: no column 'q" + std::to_string(i + 1) +
+      throw TraceError(trace_path + ":1: no column 'q" + std::to_string(i + 1) +
                                "' (the robot has " + std::to_string(n) + " joints)");
 
   const std::vector<Obstacle> obstacles = build_obstacles(scenario);

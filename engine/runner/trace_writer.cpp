@@ -73,7 +73,7 @@ int TraceTable::column(const std::string& name) const {
 
 TraceTable read_trace(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the trace");
+  if (!in) throw TraceError(path + ": cannot open the trace");
   TraceTable table;
   std::string line;
   int line_no = 0;
@@ -94,7 +94,7 @@ TraceTable read_trace(const std::string& path) {
       continue;
     }
     if (cells.size() != table.columns.size())
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected " +
+      throw TraceError(path + ":" + std::to_string(line_no) + ": expected " +
                                std::to_string(table.columns.size()) + " columns, got " +
                                std::to_string(cells.size()));
     std::vector<double> row(cells.size());
@@ -103,14 +103,14 @@ TraceTable read_trace(const std::string& path) {
       while (*b == ' ') ++b;
       auto [end, ec] = std::from_chars(b, cells[i].data() + cells[i].size(), row[i]);
       if (ec != std::errc() || !std::isfinite(row[i]))
-        throw std::runtime_error(path + ":" + std::to_string(line_no) + ": column " +
+        throw TraceError(path + ":" + std::to_string(line_no) + ": column " +
                                  table.columns[i] + ": expected a finite number, got \"" +
                                  cells[i] + "\"");
       (void)end;
     }
     table.rows.push_back(std::move(row));
   }
-  if (table.columns.empty()) throw std::runtime_error(path + ": the trace is empty");
+  if (table.columns.empty()) throw TraceError(path + ": the trace is empty");
   return table;
 }
 

@@ -3,6 +3,7 @@
 // appended, never inserted. Numbers use the shortest round-trip text.
 
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -40,13 +41,19 @@ class TraceWriter {
   std::string line_;
 };
 
+/// A trace file that cannot be read: bad input (exit 2), not a fault.
+class TraceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// A trace read back: the header and the numeric rows (for `vsnet check`).
 struct TraceTable {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
   int column(const std::string& name) const;  // -1 when absent
 };
-/// Reads a trace.csv; throws std::runtime_error "FILE:LINE: ..." on bad rows.
+/// Reads a trace.csv; throws TraceError "FILE:LINE: ..." on bad rows.
 TraceTable read_trace(const std::string& path);
 
 }  // namespace vsnet

@@ -17,3 +17,11 @@ run("build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2)
 # the checker gets only the project's plugin folder; the installed baseline
 # plugins must come from the installed engine's own default path
 run("check" ${WORK_DIR}/build/check_plugin ${WORK_DIR}/build/plugins ${prefix})
+if(RUN_SCENARIO)
+  run("run scenario" ${prefix}/bin/vsnet run ${SCENARIO}
+      --plugin-path ${WORK_DIR}/build/plugins --out ${WORK_DIR}/run --no-trace)
+  file(READ ${WORK_DIR}/run/result.json result)
+  if(NOT result MATCHES "\"name\": \"goal_seek\"")
+    message(FATAL_ERROR "out-of-tree test: result.json does not name goal_seek:\n${result}")
+  endif()
+endif()

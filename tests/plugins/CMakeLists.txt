@@ -34,10 +34,23 @@ add_dependencies(vsnet_test_plugins
   vsnet_controller_throwing)
 
 # the plugin tests load .so files: build them first
-file(GLOB plugin_tests ${CMAKE_CURRENT_SOURCE_DIR}/../unit/test_plugin*.cpp)
+file(GLOB plugin_tests ${CMAKE_CURRENT_SOURCE_DIR}/../unit/test_plugin*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../unit/test_cli*.cpp)
 foreach(test_source ${plugin_tests})
   get_filename_component(test_name ${test_source} NAME_WE)
   if(TARGET ${test_name})
     add_dependencies(${test_name} vsnet_plugins vsnet_test_plugins)
   endif()
 endforeach()
+
+# Plugins that load but misbehave when run (the runner must fail cleanly, exit 3).
+set(VSNET_FAULTY_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test_plugins/faulty)
+vsnet_add_plugin(nan_controller KIND controller SOURCES faulty.cpp
+  OUTPUT_DIRECTORY ${VSNET_FAULTY_PLUGIN_DIR} NO_INSTALL)
+target_compile_definitions(vsnet_controller_nan_controller PRIVATE FAULTY_NAN_CONTROLLER)
+vsnet_add_plugin(throwing_planner KIND planner SOURCES faulty.cpp
+  OUTPUT_DIRECTORY ${VSNET_FAULTY_PLUGIN_DIR} NO_INSTALL)
+add_dependencies(vsnet_test_plugins vsnet_controller_nan_controller vsnet_planner_throwing_planner)
+# the CLI tests run the vsnet executable
+if(TARGET test_cli)
+  add_dependencies(test_cli vsnet)
+endif()
