@@ -2,7 +2,7 @@
 # small checker) against it with find_package(vsnet), and runs the checker;
 # with VSNET_OUT_OF_TREE_RUN, also `vsnet run goal_seek.yaml` with the
 # installed vsnet and the project's plugin folder.
-option(VSNET_OUT_OF_TREE_RUN "out-of-tree test also runs a scenario with the plugin" OFF)
+option(VSNET_OUT_OF_TREE_RUN "out-of-tree test also runs a scenario with the plugin" ON)
 add_test(NAME out_of_tree_plugin
   COMMAND ${CMAKE_COMMAND}
     -DVSNET_BUILD_DIR=${CMAKE_BINARY_DIR}
