@@ -7,6 +7,7 @@ VSNET_PACKAGES=(
   cmake g++ make pkg-config
   libbullet-dev libbullet-extras-dev libeigen3-dev liburdfdom-dev liboctomap-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libalglib-dev libdynamicedt3d-dev
 )
 
 vsnet_install_deps() {

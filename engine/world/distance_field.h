@@ -1,0 +1,77 @@
+#pragma once
+// The occupancy voxel grid of the world and its exact squared Euclidean
+// distance transform (thesis 2.2, 4.1): an engine service, read-only to every
+// plugin (plugins get `const DistanceField*`, which may be null).
+//
+// Interface fixed by the lead so planner and guidance plugins can be written
+// in parallel; the implementation (distance_field.cpp) may add members but
+// keeps these signatures.
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace vsnet {
+
+/// A dense boolean occupancy grid over an axis-aligned box. Voxel (i, j, k)
+/// covers origin + voxel_size * [i, i+1) x [j, j+1) x [k, k+1); its centre is
+/// origin + voxel_size * (i + 0.5, j + 0.5, k + 0.5). Storage is x fastest.
+class VoxelGrid {
+ public:
+  VoxelGrid() = default;
+  /// dims = ceil((max - min) / voxel_size) per axis; all free.
+  VoxelGrid(const Eigen::Vector3d& min, const Eigen::Vector3d& max, double voxel_size);
+
+  const Eigen::Vector3d& origin() const { return origin_; }  // [m] min corner
+  double voxel_size() const { return voxel_size_; }          // [m]
+  const Eigen::Vector3i& dims() const { return dims_; }
+  std::int64_t size() const { return static_cast<std::int64_t>(dims_.prod()); }
+  std::int64_t index(int i, int j, int k) const {
+    return i + static_cast<std::int64_t>(dims_.x()) * (j + static_cast<std::int64_t>(dims_.y()) * k);
+  }
+  bool inside(const Eigen::Vector3i& v) const {
+    return (v.array() >= 0).all() && (v.array() < dims_.array()).all();
+  }
+  /// The voxel containing p (may be outside the grid: check inside()).
+  Eigen::Vector3i voxel_of(const Eigen::Vector3d& p) const;
+  Eigen::Vector3d centre(const Eigen::Vector3i& v) const;
+  bool occupied(int i, int j, int k) const { return occupancy_[index(i, j, k)] != 0; }
+  void set_occupied(int i, int j, int k, bool value = true) { occupancy_[index(i, j, k)] = value; }
+  const std::vector<std::uint8_t>& data() const { return occupancy_; }
+  std::vector<std::uint8_t>& data() { return occupancy_; }
+
+ private:
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  double voxel_size_ = 1.0;
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
+  std::vector<std::uint8_t> occupancy_;
+};
+
+class DistanceField {
+ public:
+  DistanceField() = default;
+  /// The exact squared EDT of `grid` (separable, Saito-Toriwaki / Meijster).
+  explicit DistanceField(VoxelGrid grid);
+
+  const VoxelGrid& grid() const { return grid_; }
+  /// Squared distance from voxel centre (i, j, k) to the nearest occupied
+  /// voxel centre, in voxel units squared (0 in an occupied voxel; a large
+  /// sentinel when the grid has no occupied voxel).
+  std::int32_t squared_voxels(int i, int j, int k) const { return sq_[grid_.index(i, j, k)]; }
+  /// [m] voxel_size * sqrt(squared_voxels) at a voxel centre.
+  double distance_at(const Eigen::Vector3i& v) const;
+  /// [m] trilinear interpolation of the voxel-centre distances; points outside
+  /// the grid are clamped to it.
+  double distance(const Eigen::Vector3d& p) const;
+  /// [1] gradient of distance(p) (of the trilinear interpolant).
+  Eigen::Vector3d gradient(const Eigen::Vector3d& p) const;
+  bool empty() const { return sq_.empty(); }
+
+ private:
+  VoxelGrid grid_;
+  std::vector<std::int32_t> sq_;
+};
+
+}  // namespace vsnet
