@@ -262,3 +262,11 @@ TEST(Cli, VersionAndHelp) {
     EXPECT_NE(h.out.find(std::string("usage: vsnet ") + cmd), std::string::npos) << cmd;
   }
 }
+
+TEST(Cli, PluginWhoseConstructorThrowsIsAFault) {
+  const Outcome o = vsnet("run " + kDefault + " --no-trace --out " + temp_dir("ctor").string() +
+                          " --plugin-path " + kBinary + "/test_plugins/refused" +
+                          " --set pipeline.controller.plugin=throwing");
+  EXPECT_EQ(o.code, 3) << o.err;
+  EXPECT_NE(o.err.find("flux capacitor"), std::string::npos) << o.err;
+}

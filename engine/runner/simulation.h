@@ -1,0 +1,69 @@
+#pragma once
+// One run of a scenario as a steppable object: the runner (`vsnet run`), the
+// GUI and scripts all drive this same class, so they give the same results.
+//
+//   Simulation sim(scenario, registry, {.out_dir = "out"});
+//   while (!sim.done()) sim.step(100);
+//   const RunResult& r = sim.result();
+
+#include <memory>
+#include <vector>
+
+#include "vsnet/plugin/plugin_api.h"
+#include "vsnet/runner/result.h"
+#include "vsnet/runner/runner.h"
+#include "vsnet/scenario/scenario.h"
+#include "vsnet/sim/monitors.h"
+#include "vsnet/world/obstacle.h"
+
+namespace vsnet {
+
+class PluginRegistry;
+class DistanceField;
+
+class Simulation {
+ public:
+  /// Sets up the robot, the plugins, the world and the monitors; writes
+  /// effective_scenario.yaml when options.out_dir is set. Input faults throw
+  /// ScenarioError here, before anything is written.
+  Simulation(const Scenario& scenario, const PluginRegistry& registry, const RunOptions& options = {});
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Plans the current task now (the first step() does it otherwise). False
+  /// when planning failed; the run is then done.
+  bool plan();
+  /// Advances up to n control ticks; returns early when the run ends.
+  void step(long long n = 1);
+  /// Steps to the end.
+  void run_to_end();
+  /// True once the run has ended (reached, timeout, collision, ...): the
+  /// result is final and, with an out_dir, result.json is written.
+  bool done() const;
+  /// The result so far (final once done()).
+  const RunResult& result() const;
+
+  // ---- views of the current state, for GUIs, scripts and tests
+  const Scenario& scenario() const;
+  const RobotModel& model() const;
+  const std::vector<Obstacle>& obstacles() const;
+  const DistanceField* field() const;  // null when no map is built
+  double time() const;                 // [s]
+  std::size_t task_index() const;
+  const RobotState& state() const;
+  const Reference& reference() const;  // of the last tick
+  const Eigen::VectorXd& command() const;  // [rad/s] of the last tick
+  const Path& path() const;            // of the current task; empty before planning
+  const Curve* curve() const;          // null before planning
+  /// Every link's pose in the world frame (kinematics of the measured q).
+  const Poses& link_poses() const;
+  const Clearance& clearance() const;            // of the last tick
+  const std::vector<Contact>& contacts() const;  // of the last tick
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vsnet
