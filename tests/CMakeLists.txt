@@ -23,6 +23,13 @@ foreach(bench_source ${benches})
   set_target_properties(${bench_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
 
+# ALGLIB (minqp) is the QP solver's test oracle, linked only into its test and bench.
+foreach(qp_target test_qp bench_qp)
+  if(TARGET ${qp_target})
+    target_link_libraries(${qp_target} PRIVATE alglib)
+    target_include_directories(${qp_target} PRIVATE /usr/include/libalglib)
+  endif()
+endforeach()
 
 # Test-only plugins (refused ones in their own folder) and the out-of-tree plugin test.
 add_subdirectory(plugins)

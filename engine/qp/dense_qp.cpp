@@ -1,0 +1,414 @@
+#include "vsnet/qp/dense_qp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vsnet::qp {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool all_finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
+
+}  // namespace
+
+const char* to_string(QpStatus status) {
+  switch (status) {
+    case QpStatus::Optimal: return "optimal";
+    case QpStatus::Infeasible: return "infeasible";
+    case QpStatus::IterationLimit: return "iteration_limit";
+    case QpStatus::InvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+void DenseQp::resize(int n, int n_eq, int n_in) {
+  H.setZero(n, n);
+  f.setZero(n);
+  A_eq.setZero(n_eq, n);
+  b_eq.setZero(n_eq);
+  lb.setConstant(n, -kInf);
+  ub.setConstant(n, kInf);
+  A_in.setZero(n_in, n);
+  b_in.setZero(n_in);
+}
+
+void QpSolver::reserve(int n, int n_eq, int n_in) {
+  if (n == n_ && n_eq == n_eq_ && n_in == n_in_) return;
+  n_ = n;
+  n_eq_ = n_eq;
+  n_in_ = n_in;
+  m_ = n_eq + 2 * n + n_in;
+  J_.setZero(n, n);
+  R_.setZero(n, n);
+  x_.setZero(n);
+  d_.setZero(n);
+  z_.setZero(n);
+  r_.setZero(n + 1);
+  u_.setZero(n + 1);
+  lambda_eq_.setZero(n_eq);
+  lambda_bound_.setZero(n);
+  lambda_in_.setZero(n_in);
+  norms_.setZero(m_);
+  active_.assign(n + 1, -1);
+  sign_.assign(n + 1, 1.0);
+  is_active_.assign(m_, 0);
+  warm_.assign(m_, -1);
+  is_warm_.assign(m_, 0);
+  warm_count_ = 0;
+  q_ = 0;
+}
+
+void QpSolver::clear_warm_start() {
+  std::fill(is_warm_.begin(), is_warm_.end(), 0);
+  warm_count_ = 0;
+}
+
+ConstraintId QpSolver::decode(int c) const {
+  if (c < n_eq_) return {ConstraintId::Kind::Equality, c};
+  c -= n_eq_;
+  if (c < n_) return {ConstraintId::Kind::Lower, c};
+  c -= n_;
+  if (c < n_) return {ConstraintId::Kind::Upper, c};
+  return {ConstraintId::Kind::Inequality, c - n_};
+}
+
+double QpSolver::slack(const DenseQp& p, int c) const {
+  if (c < n_eq_) return p.A_eq.row(c).dot(x_) - p.b_eq[c];
+  c -= n_eq_;
+  if (c < n_) return x_[c] - p.lb[c];  // +inf when unbounded
+  c -= n_;
+  if (c < n_) return p.ub[c] - x_[c];
+  c -= n_;
+  double ax = 0.0;
+  for (int i = 0; i < n_; ++i) ax += p.A_in(c, i) * x_[i];
+  return p.b_in[c] - ax;
+}
+
+double QpSolver::row_norm(const DenseQp& p, int c) const {
+  if (c < n_eq_) return p.A_eq.row(c).norm();
+  if (c < n_eq_ + 2 * n_) return 1.0;
+  return p.A_in.row(c - n_eq_ - 2 * n_).norm();
+}
+
+void QpSolver::apply_jt(const DenseQp& p, int c, double sign) {
+  const int n = n_;
+  if (c < n_eq_) {
+    for (int j = 0; j < n; ++j) {
+      double s = 0.0;
+      for (int i = 0; i < n; ++i) s += J_(i, j) * p.A_eq(c, i);
+      d_[j] = sign * s;
+    }
+    return;
+  }
+  int k = c - n_eq_;
+  if (k < n) {  // lower bound: normal e_k
+    for (int j = 0; j < n; ++j) d_[j] = J_(k, j);
+    return;
+  }
+  k -= n;
+  if (k < n) {  // upper bound: normal -e_k
+    for (int j = 0; j < n; ++j) d_[j] = -J_(k, j);
+    return;
+  }
+  k -= n;  // general row: normal -a_k
+  for (int j = 0; j < n; ++j) {
+    double s = 0.0;
+    for (int i = 0; i < n; ++i) s += J_(i, j) * p.A_in(k, i);
+    d_[j] = -s;
+  }
+}
+
+bool QpSolver::factorize(const DenseQp& p) {
+  const int n = n_;
+  // Cholesky H = L L', L kept in R_'s storage for the moment
+  Eigen::MatrixXd& L = R_;
+  for (int j = 0; j < n; ++j) {
+    double diag = p.H(j, j);
+    for (int k = 0; k < j; ++k) diag -= L(j, k) * L(j, k);
+    if (!(diag > 0.0)) return false;
+    const double ljj = std::sqrt(diag);
+    L(j, j) = ljj;
+    for (int i = j + 1; i < n; ++i) {
+      double s = p.H(i, j);
+      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
+      L(i, j) = s / ljj;
+    }
+  }
+  // J = L^-T: column j of L^-1 is row j of J
+  J_.setZero();
+  for (int j = 0; j < n; ++j) {
+    J_(j, j) = 1.0 / L(j, j);
+    for (int i = j + 1; i < n; ++i) {
+      double s = 0.0;
+      for (int k = j; k < i; ++k) s -= L(i, k) * J_(j, k);
+      J_(j, i) = s / L(i, i);
+    }
+  }
+  R_.setZero();
+  return true;
+}
+
+void QpSolver::compute_step(int q) {
+  const int n = n_;
+  // primal direction z = J2 d2, in the null space of the active normals
+  for (int i = 0; i < n; ++i) z_[i] = 0.0;
+  for (int j = q; j < n; ++j) {
+    const double dj = d_[j];
+    if (dj == 0.0) continue;
+    for (int i = 0; i < n; ++i) z_[i] += J_(i, j) * dj;
+  }
+  // dual direction r = R^-1 d1
+  for (int i = q - 1; i >= 0; --i) {
+    double s = d_[i];
+    for (int k = i + 1; k < q; ++k) s -= R_(i, k) * r_[k];
+    r_[i] = s / R_(i, i);
+  }
+}
+
+bool QpSolver::add_constraint() {
+  const int n = n_;
+  const int q = q_;
+  // rotate d_[q+1..n) into d_[q]; the same rotations on J's columns keep d = J' n_p
+  for (int j = n - 1; j > q; --j) {
+    const double a = d_[j - 1], b = d_[j];
+    if (b == 0.0) continue;
+    const double h = std::hypot(a, b);
+    const double c = a / h, s = b / h;
+    d_[j - 1] = h;
+    d_[j] = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double x = J_(i, j - 1), y = J_(i, j);
+      J_(i, j - 1) = c * x + s * y;
+      J_(i, j) = -s * x + c * y;
+    }
+  }
+  if (std::abs(d_[q]) == 0.0) return false;
+  for (int i = 0; i <= q; ++i) R_(i, q) = d_[i];
+  return true;
+}
+
+void QpSolver::drop_constraint(int l) {
+  const int n = n_;
+  const int q = q_;
+  is_active_[active_[l]] = 0;
+  // R loses column l; the columns after it shift left and leave a subdiagonal
+  for (int k = l; k < q - 1; ++k) {
+    for (int i = 0; i <= k + 1; ++i) R_(i, k) = R_(i, k + 1);
+  }
+  for (int i = 0; i < n; ++i) R_(i, q - 1) = 0.0;
+  // restore the triangle with rotations of rows (k, k+1), mirrored on J's columns
+  for (int k = l; k < q - 1; ++k) {
+    const double a = R_(k, k), b = R_(k + 1, k);
+    if (b == 0.0) continue;
+    const double h = std::hypot(a, b);
+    const double c = a / h, s = b / h;
+    for (int col = k; col < q - 1; ++col) {
+      const double x = R_(k, col), y = R_(k + 1, col);
+      R_(k, col) = c * x + s * y;
+      R_(k + 1, col) = -s * x + c * y;
+    }
+    R_(k + 1, k) = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double x = J_(i, k), y = J_(i, k + 1);
+      J_(i, k) = c * x + s * y;
+      J_(i, k + 1) = -s * x + c * y;
+    }
+  }
+  // u_ also carries the candidate's multiplier at position q
+  for (int k = l; k < q; ++k) {
+    active_[k] = active_[k + 1];
+    sign_[k] = sign_[k + 1];
+    u_[k] = u_[k + 1];
+  }
+  q_ = q - 1;
+}
+
+int QpSolver::choose_violated(const DenseQp& p, double& s_out) {
+  const double tol = options_.feasibility_tol;
+  int best = -1, best_warm = -1;
+  double worst = -tol, worst_warm = -tol;
+  for (int c = n_eq_; c < m_; ++c) {
+    if (is_active_[c]) continue;
+    const double s = slack(p, c);
+    const double v = s / norms_[c];
+    if (v < worst) {
+      worst = v;
+      best = c;
+    }
+    if (is_warm_[c] && v < worst_warm) {
+      worst_warm = v;
+      best_warm = c;
+    }
+  }
+  const int chosen = (options_.warm_start && best_warm >= 0) ? best_warm : best;
+  if (chosen >= 0) s_out = slack(p, chosen);
+  return chosen;
+}
+
+void QpSolver::write_multipliers(const DenseQp& p) {
+  lambda_eq_.setZero();
+  lambda_bound_.setZero();
+  lambda_in_.setZero();
+  for (int j = 0; j < q_; ++j) {
+    const ConstraintId id = decode(active_[j]);
+    switch (id.kind) {
+      case ConstraintId::Kind::Equality: lambda_eq_[id.index] = -sign_[j] * u_[j]; break;
+      case ConstraintId::Kind::Lower: lambda_bound_[id.index] = -u_[j]; break;
+      case ConstraintId::Kind::Upper: lambda_bound_[id.index] = u_[j]; break;
+      case ConstraintId::Kind::Inequality: lambda_in_[id.index] = u_[j]; break;
+    }
+  }
+  double obj = 0.0;
+  for (int j = 0; j < n_; ++j) {
+    double hx = 0.0;
+    for (int i = 0; i < n_; ++i) hx += (i >= j ? p.H(i, j) : p.H(j, i)) * x_[i];
+    obj += x_[j] * (0.5 * hx + p.f[j]);
+  }
+  objective_ = obj;
+}
+
+QpStatus QpSolver::solve(const DenseQp& p) {
+  const int n = p.n(), n_eq = p.n_eq(), n_in = p.n_in();
+  iterations_ = 0;
+  if (n <= 0 || p.H.rows() != n || p.H.cols() != n || p.A_eq.rows() != n_eq ||
+      (n_eq > 0 && p.A_eq.cols() != n) || p.lb.size() != n || p.ub.size() != n ||
+      p.A_in.rows() != n_in || (n_in > 0 && p.A_in.cols() != n)) {
+    return QpStatus::InvalidInput;
+  }
+  if (!all_finite(p.H) || !p.f.allFinite() || !all_finite(p.A_eq) || !p.b_eq.allFinite() ||
+      !all_finite(p.A_in) || !p.b_in.allFinite()) {
+    return QpStatus::InvalidInput;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (std::isnan(p.lb[i]) || std::isnan(p.ub[i]) || p.lb[i] > p.ub[i] || p.lb[i] == kInf ||
+        p.ub[i] == -kInf) {
+      return QpStatus::InvalidInput;
+    }
+  }
+  if (n != n_ || n_eq != n_eq_ || n_in != n_in_) reserve(n, n_eq, n_in);
+  q_ = 0;
+  std::fill(is_active_.begin(), is_active_.end(), 0);
+  if (!factorize(p)) return QpStatus::InvalidInput;
+  for (int c = 0; c < m_; ++c) norms_[c] = row_norm(p, c);
+
+  // unconstrained minimum x = -H^-1 f = -J J' f
+  for (int j = 0; j < n; ++j) {
+    double s = 0.0;
+    for (int i = 0; i < n; ++i) s += J_(i, j) * p.f[i];
+    d_[j] = s;
+  }
+  for (int i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int j = 0; j < n; ++j) s += J_(i, j) * d_[j];
+    x_[i] = -s;
+  }
+
+  const double dep_tol = options_.dependence_tol;
+  QpStatus status = QpStatus::Optimal;
+
+  // Equalities first, each with a full step: they are never dropped, and their
+  // multipliers may take either sign.
+  for (int k = 0; k < n_eq && status == QpStatus::Optimal; ++k) {
+    const double raw = slack(p, k);
+    const double sign = raw > 0.0 ? -1.0 : 1.0;  // orient so that the slack is <= 0
+    const double s = sign * raw;
+    apply_jt(p, k, sign);
+    compute_step(q_);
+    double d2 = 0.0, dn = 0.0;
+    for (int j = 0; j < n; ++j) dn += d_[j] * d_[j];
+    for (int j = q_; j < n; ++j) d2 += d_[j] * d_[j];  // = n' z
+    if (d2 <= dep_tol * dep_tol * std::max(dn, 1.0) || q_ >= n) {
+      // dependent on the equalities already active: consistent or not
+      if (std::abs(s) > options_.feasibility_tol * std::max(1.0, norms_[k])) {
+        status = QpStatus::Infeasible;
+      }
+      continue;
+    }
+    const double t = -s / d2;
+    for (int i = 0; i < n; ++i) x_[i] += t * z_[i];
+    for (int j = 0; j < q_; ++j) u_[j] -= t * r_[j];
+    u_[q_] = t;
+    if (!add_constraint()) {
+      status = QpStatus::Infeasible;
+      break;
+    }
+    active_[q_] = k;
+    sign_[q_] = sign;
+    is_active_[k] = 1;
+    ++q_;
+  }
+
+  while (status == QpStatus::Optimal) {
+    double s = 0.0;
+    const int p_id = choose_violated(p, s);
+    if (p_id < 0) break;
+    u_[q_] = 0.0;
+    bool added = false;
+    while (!added) {
+      if (++iterations_ > options_.max_iterations) {
+        status = QpStatus::IterationLimit;
+        break;
+      }
+      apply_jt(p, p_id, 1.0);
+      compute_step(q_);
+      double d2 = 0.0, dn = 0.0;
+      for (int j = 0; j < n; ++j) dn += d_[j] * d_[j];
+      for (int j = q_; j < n; ++j) d2 += d_[j] * d_[j];
+      const bool dependent = q_ >= n || d2 <= dep_tol * dep_tol * std::max(dn, 1.0);
+      const double t1 = dependent ? kInf : -s / d2;
+      // largest dual step keeping the active inequalities' multipliers >= 0
+      double t2 = kInf;
+      int l = -1;
+      for (int j = 0; j < q_; ++j) {
+        if (active_[j] < n_eq_ || r_[j] <= 0.0) continue;
+        const double ratio = u_[j] / r_[j];
+        if (ratio < t2) {
+          t2 = ratio;
+          l = j;
+        }
+      }
+      const double t = std::min(t1, t2);
+      if (t == kInf) {
+        status = QpStatus::Infeasible;  // no dual step bounds the candidate: no feasible x
+        break;
+      }
+      for (int j = 0; j < q_; ++j) u_[j] -= t * r_[j];
+      u_[q_] += t;
+      if (!dependent) {
+        for (int i = 0; i < n; ++i) x_[i] += t * z_[i];
+        s += t * d2;
+      }
+      if (!dependent && t1 <= t2) {
+        if (!add_constraint()) {
+          status = QpStatus::Infeasible;
+          break;
+        }
+        active_[q_] = p_id;
+        sign_[q_] = 1.0;
+        is_active_[p_id] = 1;
+        ++q_;
+        added = true;
+      } else {
+        drop_constraint(l);
+      }
+    }
+  }
+
+  write_multipliers(p);
+  if (status == QpStatus::Optimal) {
+    std::fill(is_warm_.begin(), is_warm_.end(), 0);
+    warm_count_ = 0;
+    for (int j = 0; j < q_; ++j) {
+      if (active_[j] >= n_eq_) {
+        warm_[warm_count_++] = active_[j];
+        is_warm_[active_[j]] = 1;
+      }
+    }
+  }
+  return status;
+}
+
+}  // namespace vsnet::qp
