@@ -8,6 +8,7 @@
 // keeps these signatures.
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -41,26 +42,41 @@ class VoxelGrid {
   void set_occupied(int i, int j, int k, bool value = true) { occupancy_[index(i, j, k)] = value; }
   const std::vector<std::uint8_t>& data() const { return occupancy_; }
   std::vector<std::uint8_t>& data() { return occupancy_; }
+  /// The half space below the grid (z < origin.z) counts as occupied: the
+  /// ground under a map whose floor is at or above z = 0. The distance
+  /// transform then sees a virtual occupied layer of voxels at k = -1.
+  bool floor_occupied() const { return floor_occupied_; }
+  void set_floor_occupied(bool value) { floor_occupied_ = value; }
+  std::int64_t count_occupied() const;
 
  private:
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   double voxel_size_ = 1.0;
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
   std::vector<std::uint8_t> occupancy_;
+  bool floor_occupied_ = false;
 };
 
 class DistanceField {
  public:
   DistanceField() = default;
+  /// squared_voxels() of every voxel when nothing is occupied.
+  static constexpr std::int32_t kFar = std::numeric_limits<std::int32_t>::max();
+
   /// The exact squared EDT of `grid` (separable, Saito-Toriwaki / Meijster).
+  /// Throws std::invalid_argument when a squared distance across the grid
+  /// would not fit in 31 bits (an axis of more than ~26 000 voxels).
   explicit DistanceField(VoxelGrid grid);
+  /// The same, computed on `threads` threads (>= 1; the result is identical).
+  DistanceField(VoxelGrid grid, int threads);
 
   const VoxelGrid& grid() const { return grid_; }
   /// Squared distance from voxel centre (i, j, k) to the nearest occupied
   /// voxel centre, in voxel units squared (0 in an occupied voxel; a large
   /// sentinel when the grid has no occupied voxel).
   std::int32_t squared_voxels(int i, int j, int k) const { return sq_[grid_.index(i, j, k)]; }
-  /// [m] voxel_size * sqrt(squared_voxels) at a voxel centre.
+  /// [m] voxel_size * sqrt(squared_voxels) at a voxel centre (v inside the
+  /// grid). With nothing occupied: voxel_size * sqrt(kFar), large and finite.
   double distance_at(const Eigen::Vector3i& v) const;
   /// [m] trilinear interpolation of the voxel-centre distances; points outside
   /// the grid are clamped to it.
@@ -68,6 +84,7 @@ class DistanceField {
   /// [1] gradient of distance(p) (of the trilinear interpolant).
   Eigen::Vector3d gradient(const Eigen::Vector3d& p) const;
   bool empty() const { return sq_.empty(); }
+  const std::vector<std::int32_t>& squared_data() const { return sq_; }
 
  private:
   VoxelGrid grid_;

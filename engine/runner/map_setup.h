@@ -1,0 +1,31 @@
+#pragma once
+// The scenario's map block as the planner's occupancy grid and distance field
+// (thesis 4.1, chapter 5): obstacles, the robot's base column, the ground.
+
+#include <string>
+#include <vector>
+
+#include "vsnet/scenario/scenario.h"
+#include "vsnet/world/distance_field.h"
+#include "vsnet/world/obstacle.h"
+#include "vsnet/world/occupancy.h"
+
+namespace vsnet {
+
+/// map.bounds, map.voxel_size, world.ground, and the robot base pose when
+/// map.robot_base_as_obstacle.
+OccupancySpec occupancy_spec(const Scenario& scenario);
+
+/// The occupancy grid of the scenario (`obstacles` from build_obstacles()).
+VoxelGrid build_occupancy_grid(const Scenario& scenario, const std::vector<Obstacle>& obstacles);
+
+/// The occupancy grid and its exact squared EDT, computed on one thread (the
+/// runner's timing.edt_ms measures this call).
+DistanceField build_distance_field(const Scenario& scenario, const std::vector<Obstacle>& obstacles);
+
+/// `vsnet map`: the occupancy grid as a binary OctoMap at `out_bt`. Throws
+/// std::runtime_error naming the file when it cannot be written.
+void write_octomap(const Scenario& scenario, const std::vector<Obstacle>& obstacles,
+                   const std::string& out_bt);
+
+}  // namespace vsnet

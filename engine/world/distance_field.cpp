@@ -1,0 +1,295 @@
+#include "vsnet/world/distance_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace vsnet {
+
+// ---------------------------------------------------------------------------
+// VoxelGrid
+
+VoxelGrid::VoxelGrid(const Eigen::Vector3d& min, const Eigen::Vector3d& max, double voxel_size)
+    : origin_(min), voxel_size_(voxel_size) {
+  if (!(voxel_size > 0.0) || !std::isfinite(voxel_size))
+    throw std::invalid_argument("VoxelGrid: voxel_size must be positive and finite");
+  if (!min.allFinite() || !max.allFinite() || !((max - min).array() > 0.0).all())
+    throw std::invalid_argument("VoxelGrid: bounds must be finite with max > min on every axis");
+  for (int a = 0; a < 3; ++a) {
+    // the tolerance keeps 2.0 / 0.02 at 100 voxels, not 101 from rounding
+    const double n = std::ceil((max[a] - min[a]) / voxel_size - 1e-9);
+    if (n > 1e9) throw std::invalid_argument("VoxelGrid: too many voxels along an axis");
+    dims_[a] = std::max(1, static_cast<int>(n));
+  }
+  occupancy_.assign(static_cast<std::size_t>(size()), 0);
+}
+
+Eigen::Vector3i VoxelGrid::voxel_of(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d u = (p - origin_) / voxel_size_;
+  // clamp before the cast so that far points stay representable
+  Eigen::Vector3i v;
+  for (int a = 0; a < 3; ++a) v[a] = static_cast<int>(std::floor(std::clamp(u[a], -1e9, 1e9)));
+  return v;
+}
+
+Eigen::Vector3d VoxelGrid::centre(const Eigen::Vector3i& v) const {
+  return origin_ + voxel_size_ * (v.cast<double>().array() + 0.5).matrix();
+}
+
+std::int64_t VoxelGrid::count_occupied() const {
+  std::int64_t n = 0;
+  for (std::uint8_t b : occupancy_) n += b != 0;
+  return n;
+}
+
+// ---------------------------------------------------------------------------
+// The squared EDT
+
+namespace {
+
+constexpr std::int32_t kFar = DistanceField::kFar;
+// 1-D distances along z in voxels; "no obstacle in the column" saturates here
+// (far above any real distance, far below overflow of g + 1 or g * g in 64 bits)
+constexpr std::int32_t kNone1d = 1 << 30;
+
+// Scratch for the 1-D lower envelope of parabolas of one line.
+struct Envelope {
+  std::vector<std::int32_t> s;   // apex index of each parabola kept
+  std::vector<std::int32_t> fs;  // its height f(s)
+  std::vector<std::int32_t> t;   // first index where it is the lowest
+  explicit Envelope(int n) : s(n), fs(n), t(n) {}
+};
+
+// Meijster's second phase on one line of n values spaced `stride` apart, in
+// place: out(u) = min_i (u - i)^2 + f(i), with f = kFar meaning "none".
+// Exact in 32-bit integers because the caller checked that every squared
+// distance across the grid fits (see check_dims).
+inline void envelope_line(std::int32_t* line, int n, std::ptrdiff_t stride, Envelope& e) {
+  std::int32_t* s = e.s.data();
+  std::int32_t* fs = e.fs.data();
+  std::int32_t* t = e.t.data();
+  int q = -1;
+  for (int u = 0; u < n; ++u) {
+    const std::int32_t fu = line[u * stride];
+    if (fu == kFar) continue;
+    // drop parabolas that u is below at the start of their own region
+    while (q >= 0) {
+      const std::int32_t a = t[q] - s[q], b = t[q] - u;
+      if (a * a + fs[q] <= b * b + fu) break;
+      --q;
+    }
+    if (q < 0) {
+      q = 0;
+      s[0] = u;
+      fs[0] = fu;
+      t[0] = 0;
+    } else {
+      // first index where u is strictly lower than s[q] (Meijster's Sep + 1);
+      // the numerator is >= 0 because s[q] is not above u at t[q] >= 0
+      const std::int32_t i = s[q];
+      const std::int32_t w = 1 + (u * u - i * i + fu - fs[q]) / (2 * (u - i));
+      if (w < n) {
+        ++q;
+        s[q] = u;
+        fs[q] = fu;
+        t[q] = w;
+      }
+    }
+  }
+  if (q < 0) return;  // nothing on this line: it stays kFar
+  for (int u = n - 1; u >= 0; --u) {
+    const std::int32_t d = u - s[q];
+    line[u * stride] = d * d + fs[q];
+    if (u == t[q]) --q;
+  }
+}
+
+void check_dims(const VoxelGrid& grid) {
+  const Eigen::Vector3i& d = grid.dims();
+  // the floor layer sits one voxel below k = 0: distances up to nz along z
+  const std::int64_t dz = grid.floor_occupied() ? d.z() : d.z() - 1;
+  const std::int64_t worst = std::int64_t(d.x() - 1) * (d.x() - 1) +
+                             std::int64_t(d.y() - 1) * (d.y() - 1) + dz * dz;
+  // also leaves room for u * u + f in envelope_line
+  if (worst >= (std::int64_t(1) << 30))
+    throw std::invalid_argument("DistanceField: grid of " + std::to_string(d.x()) + " x " +
+                                std::to_string(d.y()) + " x " + std::to_string(d.z()) +
+                                " voxels is too long for 32-bit squared distances");
+}
+
+// Phase 1 over the columns xy in [begin, end): g = distance along z to the
+// nearest occupied voxel, then squared. Plane by plane, so the inner loops
+// are contiguous and vectorise.
+void column_pass(const VoxelGrid& grid, std::int32_t* g, std::int64_t begin, std::int64_t end) {
+  const Eigen::Vector3i& d = grid.dims();
+  const std::int64_t plane = std::int64_t(d.x()) * d.y();
+  const std::uint8_t* occ = grid.data().data();
+  // forward: from below (the floor layer, when occupied, is at k = -1)
+  {
+    const std::int32_t first_free = grid.floor_occupied() ? 1 : kNone1d;
+    const std::uint8_t* o = occ;
+    std::int32_t* out = g;
+    for (std::int64_t xy = begin; xy < end; ++xy) out[xy] = o[xy] ? 0 : first_free;
+  }
+  for (int k = 1; k < d.z(); ++k) {
+    const std::uint8_t* o = occ + k * plane;
+    const std::int32_t* prev = g + (k - 1) * plane;
+    std::int32_t* out = g + k * plane;
+    for (std::int64_t xy = begin; xy < end; ++xy) {
+      const std::int32_t up = std::min(prev[xy] + 1, kNone1d);
+      out[xy] = o[xy] ? 0 : up;
+    }
+  }
+  // backward: from above, squaring each plane as it becomes final; `run`
+  // carries the linear distance of the plane above
+  std::vector<std::int32_t> run_buffer(static_cast<std::size_t>(end - begin));
+  std::int32_t* run = run_buffer.data() - begin;
+  for (int k = d.z() - 1; k >= 0; --k) {
+    std::int32_t* out = g + k * plane;
+    if (k == d.z() - 1) {
+      for (std::int64_t xy = begin; xy < end; ++xy) run[xy] = out[xy];
+    } else {
+      for (std::int64_t xy = begin; xy < end; ++xy) run[xy] = std::min(out[xy], run[xy] + 1);
+    }
+    for (std::int64_t xy = begin; xy < end; ++xy) {
+      const std::int32_t v = run[xy];
+      out[xy] = v >= kNone1d ? kFar : v * v;
+    }
+  }
+}
+
+// Phases 2 and 3 on the z-slabs [k_begin, k_end): along y, then along x. A
+// slab (nx * ny ints) stays in cache for both.
+void slab_pass(const VoxelGrid& grid, std::int32_t* g, int k_begin, int k_end) {
+  const Eigen::Vector3i& d = grid.dims();
+  const std::int64_t plane = std::int64_t(d.x()) * d.y();
+  Envelope e(std::max(d.x(), d.y()));
+  for (int k = k_begin; k < k_end; ++k) {
+    std::int32_t* slab = g + k * plane;
+    if (d.y() > 1)
+      for (int i = 0; i < d.x(); ++i) envelope_line(slab + i, d.y(), d.x(), e);
+    if (d.x() > 1)
+      for (int j = 0; j < d.y(); ++j) envelope_line(slab + std::int64_t(j) * d.x(), d.x(), 1, e);
+  }
+}
+
+}  // namespace
+
+DistanceField::DistanceField(VoxelGrid grid) : DistanceField(std::move(grid), 1) {}
+
+DistanceField::DistanceField(VoxelGrid grid, int threads) : grid_(std::move(grid)) {
+  if (threads < 1) throw std::invalid_argument("DistanceField: threads must be >= 1");
+  if (grid_.size() == 0) return;
+  check_dims(grid_);
+  sq_.resize(static_cast<std::size_t>(grid_.size()));
+  std::int32_t* g = sq_.data();
+  const Eigen::Vector3i& d = grid_.dims();
+  const std::int64_t plane = std::int64_t(d.x()) * d.y();
+  const int n_threads = static_cast<int>(std::min<std::int64_t>(threads, d.z()));
+
+  if (n_threads <= 1) {
+    column_pass(grid_, g, 0, plane);
+    slab_pass(grid_, g, 0, d.z());
+    return;
+  }
+  // columns split across threads (aligned to 16 ints so no two threads share
+  // a cache line), then slabs split across threads
+  std::vector<std::thread> pool;
+  pool.reserve(n_threads);
+  for (int t = 0; t < n_threads; ++t) {
+    std::int64_t b = plane * t / n_threads, e = plane * (t + 1) / n_threads;
+    b = t == 0 ? 0 : b & ~std::int64_t(15);
+    e = t == n_threads - 1 ? plane : e & ~std::int64_t(15);
+    pool.emplace_back([this, g, b, e] { column_pass(grid_, g, b, e); });
+  }
+  for (auto& th : pool) th.join();
+  pool.clear();
+  for (int t = 0; t < n_threads; ++t) {
+    const int b = static_cast<int>(std::int64_t(d.z()) * t / n_threads);
+    const int e = static_cast<int>(std::int64_t(d.z()) * (t + 1) / n_threads);
+    pool.emplace_back([this, g, b, e] { slab_pass(grid_, g, b, e); });
+  }
+  for (auto& th : pool) th.join();
+}
+
+double DistanceField::distance_at(const Eigen::Vector3i& v) const {
+  return grid_.voxel_size() * std::sqrt(static_cast<double>(squared_voxels(v.x(), v.y(), v.z())));
+}
+
+namespace {
+
+// The cell of the trilinear interpolant containing p: lower corner i0, upper
+// i1 (equal on an axis of one voxel), fraction f in [0, 1], and whether p was
+// clamped on each axis (the interpolant is flat there).
+struct Cell {
+  Eigen::Vector3i i0, i1;
+  Eigen::Vector3d f;
+  bool clamped[3];
+};
+
+Cell locate(const VoxelGrid& grid, const Eigen::Vector3d& p) {
+  Cell c;
+  const Eigen::Vector3d u = (p - grid.origin()) / grid.voxel_size() - Eigen::Vector3d::Constant(0.5);
+  for (int a = 0; a < 3; ++a) {
+    const int n = grid.dims()[a];
+    double x = u[a];
+    c.clamped[a] = !(x >= 0.0 && x <= n - 1);  // also catches NaN
+    if (!(x > 0.0)) x = 0.0;
+    if (x > n - 1) x = n - 1;
+    int i = std::min(static_cast<int>(x), std::max(n - 2, 0));
+    c.i0[a] = i;
+    c.i1[a] = std::min(i + 1, n - 1);
+    c.f[a] = n == 1 ? 0.0 : x - i;
+  }
+  return c;
+}
+
+}  // namespace
+
+double DistanceField::distance(const Eigen::Vector3d& p) const {
+  if (sq_.empty()) return 0.0;
+  const Cell c = locate(grid_, p);
+  double corner[2][2][2];
+  for (int dz = 0; dz < 2; ++dz)
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx)
+        corner[dz][dy][dx] = std::sqrt(static_cast<double>(
+            sq_[grid_.index(dx ? c.i1.x() : c.i0.x(), dy ? c.i1.y() : c.i0.y(), dz ? c.i1.z() : c.i0.z())]));
+  const double fx = c.f.x(), fy = c.f.y(), fz = c.f.z();
+  double plane[2];
+  for (int dz = 0; dz < 2; ++dz) {
+    const double y0 = corner[dz][0][0] + fx * (corner[dz][0][1] - corner[dz][0][0]);
+    const double y1 = corner[dz][1][0] + fx * (corner[dz][1][1] - corner[dz][1][0]);
+    plane[dz] = y0 + fy * (y1 - y0);
+  }
+  return grid_.voxel_size() * (plane[0] + fz * (plane[1] - plane[0]));
+}
+
+Eigen::Vector3d DistanceField::gradient(const Eigen::Vector3d& p) const {
+  if (sq_.empty()) return Eigen::Vector3d::Zero();
+  const Cell c = locate(grid_, p);
+  double v[2][2][2];  // [z][y][x] distances in voxels
+  for (int dz = 0; dz < 2; ++dz)
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx)
+        v[dz][dy][dx] = std::sqrt(static_cast<double>(
+            sq_[grid_.index(dx ? c.i1.x() : c.i0.x(), dy ? c.i1.y() : c.i0.y(), dz ? c.i1.z() : c.i0.z())]));
+  const double fx = c.f.x(), fy = c.f.y(), fz = c.f.z();
+  auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
+  // d/dx: bilinear in (y, z) of the x-differences; likewise for y and z. In
+  // voxel units per voxel, which is metres per metre.
+  Eigen::Vector3d g;
+  g.x() = lerp(lerp(v[0][0][1] - v[0][0][0], v[0][1][1] - v[0][1][0], fy),
+               lerp(v[1][0][1] - v[1][0][0], v[1][1][1] - v[1][1][0], fy), fz);
+  g.y() = lerp(lerp(v[0][1][0] - v[0][0][0], v[0][1][1] - v[0][0][1], fx),
+               lerp(v[1][1][0] - v[1][0][0], v[1][1][1] - v[1][0][1], fx), fz);
+  g.z() = lerp(lerp(v[1][0][0] - v[0][0][0], v[1][0][1] - v[0][0][1], fx),
+               lerp(v[1][1][0] - v[0][1][0], v[1][1][1] - v[0][1][1], fx), fy);
+  for (int a = 0; a < 3; ++a)
+    if (c.clamped[a] || c.i0[a] == c.i1[a]) g[a] = 0.0;
+  return g;
+}
+
+}  // namespace vsnet
