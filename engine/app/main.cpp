@@ -14,6 +14,8 @@
 
 #include "vsnet/runner/trace_check.h"
 #include "vsnet/runner/trace_writer.h"
+#include "vsnet/app/cli_args.h"
+#include "vsnet/app/compare.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/runner/runner.h"
@@ -25,10 +27,6 @@ using namespace vsnet;
 
 constexpr int kExitOk = 0, kExitUsage = 2, kExitFault = 3;
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 const char* kUsage =
     "usage: vsnet <command> [options]\n"
     "\n"
@@ -38,6 +36,11 @@ const char* kUsage =
     "                                 effective_scenario.yaml (default DIR: out/<name>/<variant>)\n"
     "  validate SCENARIO.yaml...      check scenario files (every variant) without running\n"
     "  plugins [--json]               list discovered plugins and their parameters\n"
+    "  compare SCENARIO.yaml... [--variants V1,V2|all] [--jobs N] [--out DIR] [--shard K/N]\n"
+    "          [--resume] [--timeout S]\n"
+    "                                 every scenario x variant, each in its own process; a table,\n"
+    "                                 DIR/results.csv and DIR/<scenario>/<variant>/result.json\n"
+    "  merge DIR... [--out DIR]       join the results.csv of sharded compare runs\n"
     "  check SCENARIO.yaml --trace trace.csv [--substeps N]\n"
     "                                 re-check a recorded joint trajectory for contacts\n"
     "\n"
@@ -63,6 +66,21 @@ const std::map<std::string, const char*> kCommandHelp = {
      "usage: vsnet plugins [--json] [--plugin-path DIR]...\n"
      "Lists the discovered plugins: kind, name, version, parameters with their defaults,\n"
      "units and ranges, and any library that was refused, with the reason.\n"},
+    {"compare",
+     "usage: vsnet compare SCENARIO.yaml... [--variants V1,V2|all] [--jobs N] [--out DIR]\n"
+     "                     [--shard K/N] [--resume] [--timeout S] [--plugin-path DIR]...\n"
+     "Runs every scenario x variant (default all: base and each variant of each file), each\n"
+     "case as its own `vsnet run` process, --jobs at a time (default: the number of cores).\n"
+     "A crash or a case over --timeout seconds of wall time (default 900) loses only that\n"
+     "case: status error. Writes DIR/results.csv as each case finishes (default DIR:\n"
+     "out/compare), DIR/<scenario>/<variant>/{result.json,trace.csv,log.txt}, and prints a\n"
+     "table. --resume skips cases whose result.json exists. --shard K/N runs the cases whose\n"
+     "index i has i % N == K-1; join shards with vsnet merge.\n"
+     "exit: 0 every case produced a result, 1 some case errored, 2 bad input\n"},
+    {"merge",
+     "usage: vsnet merge DIR... [--out DIR]\n"
+     "Joins DIR/results.csv of sharded compare runs into one results.csv (default --out\n"
+     "out/merged), sorted by scenario and variant like an unsharded run, and prints the table.\n"},
     {"check",
      "usage: vsnet check SCENARIO.yaml --trace trace.csv [--substeps N] [--plugin-path DIR]...\n"
      "Replays a recorded joint trajectory (columns t, q1..qn) through the contact monitor,\n"
@@ -70,64 +88,14 @@ const std::map<std::string, const char*> kCommandHelp = {
      "the minimum clearance. exit: 0 collision-free, 1 contact found, 2 bad input\n"},
 };
 
-struct Args {
-  std::vector<std::string> positional;
-  std::map<std::string, std::vector<std::string>> options;
-  bool has(const std::string& k) const { return options.count(k) > 0; }
-  std::string get(const std::string& k, const std::string& fallback = "") const {
-    auto it = options.find(k);
-    return it == options.end() || it->second.empty() ? fallback : it->second.back();
-  }
-};
-
-// Parses `--key value` / `--key=value` / `--flag`; unknown options are usage errors.
-Args parse_args(int argc, char** argv, int first, const std::vector<std::string>& with_value,
-                const std::vector<std::string>& flags) {
-  Args args;
-  auto is = [](const std::vector<std::string>& v, const std::string& s) {
-    return std::find(v.begin(), v.end(), s) != v.end();
-  };
-  for (int i = first; i < argc; ++i) {
-    std::string a = argv[i];
-    if (a.rfind("--", 0) != 0 || a == "--") {
-      args.positional.push_back(a);
-      continue;
-    }
-    std::string key = a.substr(2), value;
-    const auto eq = key.find('=');
-    const bool inline_value = eq != std::string::npos;
-    if (inline_value) {
-      value = key.substr(eq + 1);
-      key = key.substr(0, eq);
-    }
-    if (is(flags, key)) {
-      if (inline_value) throw UsageError("--" + key + " takes no value");
-      args.options[key].push_back("");
-    } else if (is(with_value, key)) {
-      if (!inline_value) {
-        if (i + 1 >= argc) throw UsageError("--" + key + " needs a value");
-        value = argv[++i];
-      }
-      args.options[key].push_back(value);
-    } else {
-      throw UsageError("unknown option --" + key);
-    }
-  }
-  return args;
-}
-
 PluginRegistry make_registry(const Args& args) {
-  auto it = args.options.find("plugin-path");
-  return PluginRegistry(PluginRegistry::default_search_path(
-      it == args.options.end() ? std::vector<std::string>{} : it->second));
+  return PluginRegistry(PluginRegistry::default_search_path(args.all("plugin-path")));
 }
 
 int cmd_run(int argc, char** argv) {
   const Args args = parse_args(argc, argv, 2, {"variant", "out", "set", "plugin-path"}, {"no-trace"});
   if (args.positional.size() != 1) throw UsageError("run takes exactly one scenario file");
-  auto sets_it = args.options.find("set");
-  const std::vector<std::string> sets = sets_it == args.options.end() ? std::vector<std::string>{} : sets_it->second;
-  const Scenario scenario = load_scenario(args.positional[0], args.get("variant"), sets);
+  const Scenario scenario = load_scenario(args.positional[0], args.get("variant"), args.all("set"));
   const PluginRegistry registry = make_registry(args);
   RunOptions options;
   options.out_dir = args.get("out", "out/" + scenario.name + "/" + scenario.variant);
@@ -169,13 +137,7 @@ int cmd_check(int argc, char** argv) {
   const Args args = parse_args(argc, argv, 2, {"trace", "substeps", "plugin-path"}, {});
   if (args.positional.size() != 1) throw UsageError("check takes exactly one scenario file");
   if (!args.has("trace")) throw UsageError("check needs --trace trace.csv");
-  int substeps = 10;
-  try {
-    substeps = std::stoi(args.get("substeps", "10"));
-  } catch (const std::exception&) {
-    throw UsageError("--substeps: expected a positive integer, got \"" + args.get("substeps") + "\"");
-  }
-  if (substeps < 1) throw UsageError("--substeps: expected a positive integer");
+  const int substeps = parse_positive_int(args, "substeps", 10);
   const Scenario scenario = load_scenario(args.positional[0]);
   const CheckReport report = check_trace(scenario, args.get("trace"), substeps);
   std::fputs(report.text().c_str(), stdout);
@@ -207,7 +169,8 @@ int main(int argc, char** argv) {
     }
   }
   const std::map<std::string, std::function<int(int, char**)>> commands = {
-      {"run", cmd_run}, {"validate", cmd_validate}, {"plugins", cmd_plugins}, {"check", cmd_check}};
+      {"run", cmd_run},         {"validate", cmd_validate},     {"plugins", cmd_plugins},
+      {"check", cmd_check},     {"compare", compare_command}, {"merge", merge_command}};
   auto it = commands.find(command);
   if (it == commands.end()) {
     std::fprintf(stderr, "error: unknown command '%s'\n%s", command.c_str(), kUsage);

@@ -49,8 +49,17 @@ vsnet_add_plugin(nan_controller KIND controller SOURCES faulty.cpp
 target_compile_definitions(vsnet_controller_nan_controller PRIVATE FAULTY_NAN_CONTROLLER)
 vsnet_add_plugin(throwing_planner KIND planner SOURCES faulty.cpp
   OUTPUT_DIRECTORY ${VSNET_FAULTY_PLUGIN_DIR} NO_INSTALL)
-add_dependencies(vsnet_test_plugins vsnet_controller_nan_controller vsnet_planner_throwing_planner)
+vsnet_add_plugin(crashing_controller KIND controller SOURCES faulty.cpp
+  OUTPUT_DIRECTORY ${VSNET_FAULTY_PLUGIN_DIR} NO_INSTALL)
+target_compile_definitions(vsnet_controller_crashing_controller PRIVATE FAULTY_CRASHING_CONTROLLER)
+vsnet_add_plugin(hanging_controller KIND controller SOURCES faulty.cpp
+  OUTPUT_DIRECTORY ${VSNET_FAULTY_PLUGIN_DIR} NO_INSTALL)
+target_compile_definitions(vsnet_controller_hanging_controller PRIVATE FAULTY_HANGING_CONTROLLER)
+add_dependencies(vsnet_test_plugins vsnet_controller_nan_controller vsnet_planner_throwing_planner
+  vsnet_controller_crashing_controller vsnet_controller_hanging_controller)
 # the CLI tests run the vsnet executable
-if(TARGET test_cli)
-  add_dependencies(test_cli vsnet)
-endif()
+file(GLOB cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/../unit/test_cli*.cpp)
+foreach(test_source ${cli_tests})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_dependencies(${test_name} vsnet)
+endforeach()

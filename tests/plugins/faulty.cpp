@@ -1,7 +1,9 @@
 // Plugins that load fine but misbehave at run time, for the runner's fault
 // handling: a controller that returns NaN after a while, a planner that throws.
+#include <csignal>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "vsnet/plugin/plugin_api.h"
 
@@ -24,6 +26,27 @@ constexpr vsnet::ParamSpec kParams[] = {
 };
 constexpr vsnet::PluginInfo kInfo = vsnet::make_plugin_info<NanController>(
     "nan_controller", "0.0.1", "test: returns NaN after a few ticks", kParams);
+#elif defined(FAULTY_CRASHING_CONTROLLER) || defined(FAULTY_HANGING_CONTROLLER)
+// A crash or a hang must lose only its own case in `vsnet compare`.
+struct Misbehaving : vsnet::Controller {
+  explicit Misbehaving(const vsnet::Params&) {}
+  void reset() override {}
+  vsnet::ControlStatus update(const vsnet::ControllerInput&, Eigen::VectorXd&) override {
+#if defined(FAULTY_CRASHING_CONTROLLER)
+    std::raise(SIGSEGV);
+#else
+    for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+#endif
+    return vsnet::ControlStatus::Failed;
+  }
+};
+#if defined(FAULTY_CRASHING_CONTROLLER)
+constexpr vsnet::PluginInfo kInfo = vsnet::make_plugin_info<Misbehaving>(
+    "crashing_controller", "0.0.1", "test: segfaults on its first update");
+#else
+constexpr vsnet::PluginInfo kInfo = vsnet::make_plugin_info<Misbehaving>(
+    "hanging_controller", "0.0.1", "test: never returns from update");
+#endif
 #else
 struct ThrowingPlanner : vsnet::Planner {
   explicit ThrowingPlanner(const vsnet::Params&) {}

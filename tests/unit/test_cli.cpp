@@ -1,56 +1,14 @@
 // The vsnet command as users and scripts see it: exit codes, result.json,
 // trace.csv, effective_scenario.yaml, determinism, plugin faults, `check`.
-#include <sys/wait.h>
-
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
-#include <string>
 
 #include <gtest/gtest.h>
 
-namespace fs = std::filesystem;
+#include "cli_harness.h"
+
+using namespace cli_harness;
 
 namespace {
-
-const std::string kSource = VSNET_SOURCE_DIR;
-const std::string kBinary = VSNET_BINARY_DIR;
-const std::string kVsnet = kBinary + "/vsnet";
-
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vsnet_test_cli_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-Outcome vsnet(const std::string& args) {
-  const fs::path err_file = fs::temp_directory_path() / ("vsnet_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = kVsnet + " " + args + " 2>" + err_file.string();
-  Outcome o;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) o.out.append(buf, n);
-  const int status = ::pclose(pipe);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  o.err = slurp(err_file);
-  return o;
-}
 
 // result.json without its timing block (the only part allowed to differ)
 std::string without_timing(const std::string& json) {
@@ -68,7 +26,7 @@ const std::string kFaulty = " --plugin-path " + kBinary + "/test_plugins/faulty"
 
 TEST(Cli, RunDefaultWritesResultTraceAndEffectiveScenario) {
   const fs::path out = temp_dir("default");
-  const Outcome o = vsnet("run " + kDefault + " --out " + out.string());
+  const Outcome o = run_vsnet("run " + kDefault + " --out " + out.string());
   ASSERT_EQ(o.code, 0) << o.out << o.err;
   EXPECT_NE(o.out.find("default [base]: reached (success)"), std::string::npos) << o.out;
   const std::string result = slurp(out / "result.json");
@@ -92,9 +50,9 @@ TEST(Cli, RunDefaultWritesResultTraceAndEffectiveScenario) {
 
 TEST(Cli, DeterministicAndEffectiveScenarioReproducesTheRun) {
   const fs::path a = temp_dir("det_a"), b = temp_dir("det_b"), c = temp_dir("det_c");
-  ASSERT_EQ(vsnet("run " + kDefault + " --out " + a.string()).code, 0);
-  ASSERT_EQ(vsnet("run " + kDefault + " --out " + b.string()).code, 0);
-  ASSERT_EQ(vsnet("run " + (a / "effective_scenario.yaml").string() + " --out " + c.string()).code, 0);
+  ASSERT_EQ(run_vsnet("run " + kDefault + " --out " + a.string()).code, 0);
+  ASSERT_EQ(run_vsnet("run " + kDefault + " --out " + b.string()).code, 0);
+  ASSERT_EQ(run_vsnet("run " + (a / "effective_scenario.yaml").string() + " --out " + c.string()).code, 0);
   const std::string ra = without_timing(slurp(a / "result.json"));
   EXPECT_EQ(ra.find("\"timing\""), std::string::npos);
   EXPECT_EQ(ra, without_timing(slurp(b / "result.json")));
@@ -104,7 +62,7 @@ TEST(Cli, DeterministicAndEffectiveScenarioReproducesTheRun) {
 
 TEST(Cli, SetOverridesAndVariantNameInResult) {
   const fs::path out = temp_dir("set");
-  const Outcome o = vsnet("run " + kDefault + " --no-trace --out " + out.string() +
+  const Outcome o = run_vsnet("run " + kDefault + " --no-trace --out " + out.string() +
                           " --set pipeline.guidance.params.v_max=0.3");
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_FALSE(fs::exists(out / "trace.csv"));
@@ -113,7 +71,7 @@ TEST(Cli, SetOverridesAndVariantNameInResult) {
 
 TEST(Cli, CollisionIsReportedWithLinkAndObstacle) {
   const fs::path out = temp_dir("wall");
-  const Outcome o = vsnet("run " + scenario("wall.yaml") + " --out " + out.string());
+  const Outcome o = run_vsnet("run " + scenario("wall.yaml") + " --out " + out.string());
   EXPECT_EQ(o.code, 1) << o.out << o.err;
   const std::string result = slurp(out / "result.json");
   EXPECT_NE(result.find("\"status\": \"collision\""), std::string::npos) << result;
@@ -124,7 +82,7 @@ TEST(Cli, CollisionIsReportedWithLinkAndObstacle) {
 
 TEST(Cli, NanFromControllerIsAFaultWithResultWritten) {
   const fs::path out = temp_dir("nan");
-  const Outcome o = vsnet("run " + kDefault + kFaulty + " --out " + out.string() +
+  const Outcome o = run_vsnet("run " + kDefault + kFaulty + " --out " + out.string() +
                           " --set pipeline.controller.plugin=nan_controller");
   EXPECT_EQ(o.code, 3) << o.out << o.err;
   const std::string result = slurp(out / "result.json");
@@ -139,7 +97,7 @@ TEST(Cli, NanFromControllerIsAFaultWithResultWritten) {
 
 TEST(Cli, ThrowingPlannerIsAFault) {
   const fs::path out = temp_dir("throw");
-  const Outcome o = vsnet("run " + kDefault + kFaulty + " --out " + out.string() +
+  const Outcome o = run_vsnet("run " + kDefault + kFaulty + " --out " + out.string() +
                           " --set pipeline.planner.plugin=throwing_planner");
   EXPECT_EQ(o.code, 3) << o.out << o.err;
   const std::string result = slurp(out / "result.json");
@@ -149,7 +107,7 @@ TEST(Cli, ThrowingPlannerIsAFault) {
 
 TEST(Cli, BadInputIsExitTwoWithFileLineKey) {
   {
-    const Outcome o = vsnet("run " + scenario("bad_param.yaml"));
+    const Outcome o = run_vsnet("run " + scenario("bad_param.yaml"));
     EXPECT_EQ(o.code, 2);
     EXPECT_TRUE(std::regex_search(o.err, std::regex("^error: .*bad_param\\.yaml:9:14: "
                                                     "pipeline\\.controller\\.params\\.no_such_param: ")))
@@ -157,32 +115,32 @@ TEST(Cli, BadInputIsExitTwoWithFileLineKey) {
     EXPECT_NE(o.err.find("lambda"), std::string::npos) << "should list the declared parameters: " << o.err;
   }
   {
-    const Outcome o = vsnet("run " + kDefault + " --set pipeline.guidance.params.v_max=-1");
+    const Outcome o = run_vsnet("run " + kDefault + " --set pipeline.guidance.params.v_max=-1");
     EXPECT_EQ(o.code, 2);
     EXPECT_NE(o.err.find("pipeline.guidance.params.v_max"), std::string::npos) << o.err;
   }
   {
-    const Outcome o = vsnet("run " + kDefault + " --set pipeline.planner.plugin=warp_drive");
+    const Outcome o = run_vsnet("run " + kDefault + " --set pipeline.planner.plugin=warp_drive");
     EXPECT_EQ(o.code, 2);
     EXPECT_NE(o.err.find("pipeline.planner.plugin"), std::string::npos) << o.err;
     EXPECT_NE(o.err.find("straight_line"), std::string::npos) << "should list available: " << o.err;
   }
   {
-    const Outcome o = vsnet("run " + kDefault + " --set pipeline.planner.plugin=dls");
+    const Outcome o = run_vsnet("run " + kDefault + " --set pipeline.planner.plugin=dls");
     EXPECT_EQ(o.code, 2);
     EXPECT_NE(o.err.find("controller"), std::string::npos) << "wrong kind: " << o.err;
   }
-  EXPECT_EQ(vsnet("run /nonexistent/s.yaml").code, 2);
-  EXPECT_EQ(vsnet("run " + kDefault + " --bogus").code, 2);
-  EXPECT_EQ(vsnet("run").code, 2);
-  EXPECT_EQ(vsnet("frobnicate").code, 2);
+  EXPECT_EQ(run_vsnet("run /nonexistent/s.yaml").code, 2);
+  EXPECT_EQ(run_vsnet("run " + kDefault + " --bogus").code, 2);
+  EXPECT_EQ(run_vsnet("run").code, 2);
+  EXPECT_EQ(run_vsnet("frobnicate").code, 2);
 }
 
 TEST(Cli, ValidateEveryAssetScenarioAndRejectEveryBadFixture) {
   std::string files;
   for (const auto& e : fs::recursive_directory_iterator(kSource + "/assets/scenarios"))
     if (e.path().extension() == ".yaml") files += " " + e.path().string();
-  const Outcome good = vsnet("validate" + files);
+  const Outcome good = run_vsnet("validate" + files);
   EXPECT_EQ(good.code, 0) << good.err;
   int bad_files = 0;
   for (const auto& e : fs::directory_iterator(kSource + "/tests/scenarios_bad")) {
@@ -190,7 +148,7 @@ TEST(Cli, ValidateEveryAssetScenarioAndRejectEveryBadFixture) {
     // fixtures with a variant or --set line need those to fail; the rest fail as they are
     const std::string text = slurp(e.path());
     if (text.find("# variant:") != std::string::npos || text.find("# set:") != std::string::npos) continue;
-    const Outcome o = vsnet("validate " + e.path().string());
+    const Outcome o = run_vsnet("validate " + e.path().string());
     EXPECT_EQ(o.code, 2) << e.path();
     EXPECT_EQ(o.err.rfind("error: ", 0), 0u) << e.path() << ": " << o.err;
     ++bad_files;
@@ -202,16 +160,16 @@ TEST(Cli, SmokeRunEveryAssetScenario) {
   for (const auto& e : fs::recursive_directory_iterator(kSource + "/assets/scenarios")) {
     if (e.path().extension() != ".yaml") continue;
     const fs::path out = temp_dir("smoke_" + e.path().stem().string());
-    const Outcome o = vsnet("run " + e.path().string() + " --no-trace --out " + out.string());
+    const Outcome o = run_vsnet("run " + e.path().string() + " --no-trace --out " + out.string());
     EXPECT_TRUE(o.code == 0 || o.code == 1) << e.path() << ": " << o.err;
     EXPECT_TRUE(fs::exists(out / "result.json")) << e.path();
   }
 }
 
 TEST(Cli, PluginsListsTheBaselines) {
-  const Outcome text = vsnet("plugins");
+  const Outcome text = run_vsnet("plugins");
   EXPECT_EQ(text.code, 0);
-  const Outcome json = vsnet("plugins --json");
+  const Outcome json = run_vsnet("plugins --json");
   EXPECT_EQ(json.code, 0);
   for (const char* name : {"straight_line", "polyline", "pursuit", "dls"}) {
     EXPECT_NE(text.out.find(name), std::string::npos) << name;
@@ -230,16 +188,16 @@ TEST(Cli, CheckFindsContactBetweenRowsOnlyWithSubsteps) {
           << "0,-1,-0.785398,0,-2.356194,0,1.570796,0.785398\n"
           << "1,1,-0.785398,0,-2.356194,0,1.570796,0.785398\n";
   }
-  const Outcome hit = vsnet("check " + scenario("post.yaml") + " --trace " + (dir / "sweep.csv").string());
+  const Outcome hit = run_vsnet("check " + scenario("post.yaml") + " --trace " + (dir / "sweep.csv").string());
   EXPECT_EQ(hit.code, 1) << hit.out << hit.err;
   EXPECT_TRUE(std::regex_search(hit.out, std::regex("contact t=0\\.[0-9]+ s panda_hand / post"))) << hit.out;
-  const Outcome miss = vsnet("check " + scenario("post.yaml") + " --substeps 1 --trace " +
+  const Outcome miss = run_vsnet("check " + scenario("post.yaml") + " --substeps 1 --trace " +
                              (dir / "sweep.csv").string());
   EXPECT_EQ(miss.code, 0) << miss.out;
   // a recorded, collision-free run re-checks clean
   const fs::path out = temp_dir("check_run");
-  ASSERT_EQ(vsnet("run " + kDefault + " --out " + out.string()).code, 0);
-  const Outcome clean = vsnet("check " + kDefault + " --trace " + (out / "trace.csv").string());
+  ASSERT_EQ(run_vsnet("run " + kDefault + " --out " + out.string()).code, 0);
+  const Outcome clean = run_vsnet("check " + kDefault + " --trace " + (out / "trace.csv").string());
   EXPECT_EQ(clean.code, 0) << clean.out;
   EXPECT_NE(clean.out.find("collision-free"), std::string::npos);
   // a malformed trace is bad input
@@ -247,24 +205,24 @@ TEST(Cli, CheckFindsContactBetweenRowsOnlyWithSubsteps) {
     std::ofstream bad(dir / "bad.csv");
     bad << "t,q1,q2,q3,q4,q5,q6,q7\n0,1,2,x,4,5,6,7\n";
   }
-  const Outcome malformed = vsnet("check " + kDefault + " --trace " + (dir / "bad.csv").string());
+  const Outcome malformed = run_vsnet("check " + kDefault + " --trace " + (dir / "bad.csv").string());
   EXPECT_EQ(malformed.code, 2) << malformed.err;
   EXPECT_NE(malformed.err.find("bad.csv:2: column q3"), std::string::npos) << malformed.err;
 }
 
 TEST(Cli, VersionAndHelp) {
-  const Outcome v = vsnet("--version");
+  const Outcome v = run_vsnet("--version");
   EXPECT_EQ(v.code, 0);
   EXPECT_EQ(v.out.rfind("vsnet 0.1.0", 0), 0u);
   for (const char* cmd : {"run", "validate", "plugins", "check"}) {
-    const Outcome h = vsnet(std::string(cmd) + " --help");
+    const Outcome h = run_vsnet(std::string(cmd) + " --help");
     EXPECT_EQ(h.code, 0) << cmd;
     EXPECT_NE(h.out.find(std::string("usage: vsnet ") + cmd), std::string::npos) << cmd;
   }
 }
 
 TEST(Cli, PluginWhoseConstructorThrowsIsAFault) {
-  const Outcome o = vsnet("run " + kDefault + " --no-trace --out " + temp_dir("ctor").string() +
+  const Outcome o = run_vsnet("run " + kDefault + " --no-trace --out " + temp_dir("ctor").string() +
                           " --plugin-path " + kBinary + "/test_plugins/refused" +
                           " --set pipeline.controller.plugin=throwing");
   EXPECT_EQ(o.code, 3) << o.err;

@@ -1,0 +1,83 @@
+#include "vsnet/app/cli_args.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vsnet {
+
+std::string Args::get(const std::string& key, const std::string& fallback) const {
+  auto it = options.find(key);
+  return it == options.end() || it->second.empty() ? fallback : it->second.back();
+}
+
+std::vector<std::string> Args::all(const std::string& key) const {
+  auto it = options.find(key);
+  return it == options.end() ? std::vector<std::string>{} : it->second;
+}
+
+Args parse_args(int argc, char** argv, int first, const std::vector<std::string>& with_value,
+                const std::vector<std::string>& flags) {
+  Args args;
+  auto listed = [](const std::vector<std::string>& v, const std::string& s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+  };
+  for (int i = first; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--", 0) != 0 || a == "--") {
+      args.positional.push_back(a);
+      continue;
+    }
+    std::string key = a.substr(2), value;
+    const auto eq = key.find('=');
+    const bool inline_value = eq != std::string::npos;
+    if (inline_value) {
+      value = key.substr(eq + 1);
+      key = key.substr(0, eq);
+    }
+    if (listed(flags, key)) {
+      if (inline_value) throw UsageError("--" + key + " takes no value");
+      args.options[key].push_back("");
+    } else if (listed(with_value, key)) {
+      if (!inline_value) {
+        if (i + 1 >= argc) throw UsageError("--" + key + " needs a value");
+        value = argv[++i];
+      }
+      args.options[key].push_back(value);
+    } else {
+      throw UsageError("unknown option --" + key);
+    }
+  }
+  return args;
+}
+
+int parse_positive_int(const Args& args, const std::string& key, int fallback) {
+  if (!args.has(key)) return fallback;
+  const std::string text = args.get(key);
+  std::size_t used = 0;
+  int value = 0;
+  try {
+    value = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || value < 1)
+    throw UsageError("--" + key + ": expected a positive integer, got \"" + text + "\"");
+  return value;
+}
+
+double parse_positive_double(const Args& args, const std::string& key, double fallback) {
+  if (!args.has(key)) return fallback;
+  const std::string text = args.get(key);
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(value > 0) || !std::isfinite(value))
+    throw UsageError("--" + key + ": expected a positive number, got \"" + text + "\"");
+  return value;
+}
+
+}  // namespace vsnet

@@ -1,0 +1,55 @@
+#pragma once
+// Batches of runs for `vsnet compare` and `vsnet merge`: the case list
+// (scenario x variant), deterministic shards, one results.csv row per case
+// read back from its result.json, and the comparison table.
+
+#include <string>
+#include <vector>
+
+namespace vsnet {
+
+struct BatchCase {
+  std::string file;      // the scenario file as given
+  std::string scenario;  // its name
+  std::string variant;   // "base" or a variant name
+  std::string out_dir;   // <out>/<scenario>/<variant>
+};
+
+/// Every scenario x selected variant, in argument order then file order of
+/// the variants ("base" first). `variants`: "" or "all" = base and every
+/// variant of each file; else a comma list, each applied where the file has
+/// it ("base" always exists; a name no file has is a ScenarioError). Loads
+/// and validates every file first: bad input fails before anything runs.
+std::vector<BatchCase> enumerate_cases(const std::vector<std::string>& files, const std::string& variants,
+                                       const std::string& out_dir);
+
+/// "K/N" (1 <= K <= N): the cases whose index i has i % N == K - 1. Throws
+/// std::invalid_argument for a malformed spec.
+std::vector<BatchCase> select_shard(const std::vector<BatchCase>& cases, const std::string& spec);
+
+/// One row of results.csv.
+struct CaseRow {
+  std::string scenario, variant, status, message;
+  bool success = false;
+  int exit_code = 0;
+  std::string time_to_goal_s, cross_track_max_m, cross_track_rms_m, min_clearance_m,
+      min_clearance_link, joint_limit_margin_min_rad, contacts, limit_violations,
+      controller_us_median, controller_us_p99, wall_s;  // as written in result.json ("" if null)
+  std::string result_path;
+};
+
+/// The row of a finished case: from its result.json when there is one,
+/// otherwise status "error" with `error_message`.
+CaseRow row_from_result(const BatchCase& c, int exit_code, const std::string& error_message);
+
+std::vector<std::string> results_csv_header();
+std::string results_csv_line(const CaseRow& row);
+/// Sorted by (scenario, variant): shards merged give the same file as one run.
+void write_results_csv(std::vector<CaseRow> rows, const std::string& path);
+/// Throws std::runtime_error("FILE:LINE: ...") for a malformed file.
+std::vector<CaseRow> read_results_csv(const std::string& path);
+/// The stdout table: status, success, time to goal, max cross-track, min
+/// clearance, joint-limit margin, controller us.
+std::string format_table(const std::vector<CaseRow>& rows);
+
+}  // namespace vsnet

@@ -1,0 +1,56 @@
+#pragma once
+// Runs the built vsnet executable the way a user or a script does, for the
+// CLI tests: exit code, stdout and stderr.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace cli_harness {
+
+namespace fs = std::filesystem;
+
+inline const std::string kSource = VSNET_SOURCE_DIR;
+inline const std::string kBinary = VSNET_BINARY_DIR;
+inline const std::string kVsnet = kBinary + "/vsnet";
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+};
+
+inline std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// A fresh, empty folder under the system temp dir.
+inline fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vsnet_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// Runs `vsnet ARGS` through the shell.
+inline Outcome run_vsnet(const std::string& args) {
+  const fs::path err_file = fs::temp_directory_path() / ("vsnet_cli_err_" + std::to_string(::getpid()));
+  const std::string cmd = kVsnet + " " + args + " 2>" + err_file.string();
+  Outcome o;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) o.out.append(buf, n);
+  const int status = ::pclose(pipe);
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  o.err = slurp(err_file);
+  return o;
+}
+
+}  // namespace cli_harness
