@@ -184,7 +184,7 @@ TEST(RelaxedBSplineCurve, C2AtEveryJoin) {
       EXPECT_LT(jump2_fine, 0.15 * jump2_coarse + 1e-4);  // O(h^2)
       EXPECT_LT(jump2_fine, 1e-2 * (1.0 + c.curvature(s)));
       // and they agree with the analytic values
-      EXPECT_LT((fine.d1_right - c.tangent(s)).norm(), 1e-5);
+      EXPECT_LT((fine.d1_right - c.tangent(s)).norm(), 1e-4);  // O(h^2) C'''
       EXPECT_LT((fine.d2_right - c.second_derivative(s)).norm(), 1e-2 * (1.0 + c.curvature(s)));
     }
   }

@@ -1,0 +1,1 @@
+vsnet_add_plugin(relaxed_bspline KIND trajectory SOURCES relaxed_bspline.cpp relaxed_bspline_curve.cpp)

@@ -1,0 +1,402 @@
+#include "relaxed_bspline_curve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vsnet::plugins {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// 5-point Gauss-Legendre on [-1, 1]: exact for degree 9, and the speed of a
+// cubic (the root of a quartic) is smooth enough on a quarter segment that
+// one rule per piece gives ~1e-12 relative arc length.
+constexpr double kGaussX[5] = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
+                               0.9061798459386640};
+constexpr double kGaussW[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
+                               0.2369268850561891, 0.2369268850561891};
+
+// Spacing of the three starting estimates of the quadratic minimisation [m]:
+// close enough that D is near-quadratic between them once warm-started.
+constexpr double kQuadSpacing = 1e-3;
+constexpr int kQuadIterations = 3;  // thesis 4.2.3.2: every estimate can be replaced once
+constexpr int kMaxNewton = 12;
+constexpr double kNewtonTolerance = 1e-12;  // [1] step in U
+constexpr int kSamplesPerSegment = 16;     // global search and fallback
+
+}  // namespace
+
+bool RelaxedBSplineCurve::assign(const std::vector<Eigen::Vector3d>& control_points) {
+  control_.clear();
+  junctions_.clear();
+  segments_.clear();
+  knot_s_.clear();
+  knot_speed_.clear();
+  bucket_.clear();
+  length_ = 0.0;
+  for (const Eigen::Vector3d& b : control_points) {
+    if (!b.allFinite()) {
+      control_.clear();
+      return false;
+    }
+    // a repeated point would make a segment of zero speed: no arc-length parameter there
+    if (!control_.empty() && (b - control_.back()).norm() < 1e-12) continue;
+    control_.push_back(b);
+  }
+  if (control_.empty()) return false;
+
+  const std::size_t n = control_.size() - 1;
+  if (n == 0) {  // one point: a curve of zero length that stays there
+    junctions_ = control_;
+    knot_s_ = {0.0};
+    knot_speed_ = {0.0};
+    return true;
+  }
+  junctions_.resize(n + 1);
+  junctions_[0] = control_[0];
+  junctions_[n] = control_[n];
+  for (std::size_t i = 1; i < n; ++i)
+    junctions_[i] = (control_[i - 1] + 4.0 * control_[i] + control_[i + 1]) / 6.0;
+
+  segments_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // Bezier control points of segment i: S_i, the two third-points of leg B_i B_{i+1}, S_{i+1}
+    const Eigen::Vector3d& p0 = junctions_[i];
+    const Eigen::Vector3d p1 = (2.0 * control_[i] + control_[i + 1]) / 3.0;
+    const Eigen::Vector3d p2 = (control_[i] + 2.0 * control_[i + 1]) / 3.0;
+    const Eigen::Vector3d& p3 = junctions_[i + 1];
+    Segment& g = segments_[i];
+    g.a = p0;
+    g.b = 3.0 * (p1 - p0);
+    g.c = 3.0 * (p0 - 2.0 * p1 + p2);
+    g.d = p3 - p0 + 3.0 * (p1 - p2);
+  }
+
+  const int m = std::max(1, options_.subdivisions);
+  const double h = 1.0 / m;
+  const std::size_t knots = n * static_cast<std::size_t>(m) + 1;
+  knot_s_.resize(knots);
+  knot_speed_.resize(knots);
+  knot_s_[0] = 0.0;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int j = 0; j < m; ++j, ++k) {
+      const double t0 = j * h;
+      const double t1 = j + 1 == m ? 1.0 : (j + 1) * h;
+      knot_speed_[k] = speed(i, t0);
+      knot_s_[k + 1] = knot_s_[k] + arc(i, t0, t1);
+    }
+  }
+  knot_speed_[k] = speed(n - 1, 1.0);
+  length_ = knot_s_.back();
+
+  // bucket b holds the knot interval containing s = b * L / B: an O(1) start for U(s)
+  const std::size_t intervals = knots - 1;
+  bucket_.resize(intervals + 1);
+  bucket_scale_ = length_ > 0.0 ? static_cast<double>(intervals) / length_ : 0.0;
+  std::size_t interval = 0;
+  for (std::size_t b = 0; b <= intervals; ++b) {
+    const double s = static_cast<double>(b) / bucket_scale_;
+    while (interval + 1 < intervals && knot_s_[interval + 1] <= s) ++interval;
+    bucket_[b] = static_cast<std::uint32_t>(interval);
+  }
+  return true;
+}
+
+RelaxedBSplineCurve::Local RelaxedBSplineCurve::locate(double u, bool from_left) const {
+  const std::size_t n = segments_.size();
+  if (!(u > 0.0)) return {0, 0.0};  // also catches NaN
+  if (u >= static_cast<double>(n)) return {n - 1, 1.0};
+  std::size_t i = static_cast<std::size_t>(u);
+  double t = u - static_cast<double>(i);
+  if (from_left && t == 0.0 && i > 0) return {i - 1, 1.0};
+  return {i, t};
+}
+
+double RelaxedBSplineCurve::speed(std::size_t i, double t) const {
+  const Segment& g = segments_[i];
+  return (g.b + t * (2.0 * g.c + 3.0 * t * g.d)).norm();
+}
+
+double RelaxedBSplineCurve::arc(std::size_t i, double t0, double t1) const {
+  const double mid = 0.5 * (t0 + t1);
+  const double half = 0.5 * (t1 - t0);
+  double sum = 0.0;
+  for (int k = 0; k < 5; ++k) sum += kGaussW[k] * speed(i, mid + half * kGaussX[k]);
+  return half * sum;
+}
+
+double RelaxedBSplineCurve::segment_start(std::size_t i) const {
+  if (knot_s_.empty()) return 0.0;
+  const std::size_t k = std::min(i * static_cast<std::size_t>(std::max(1, options_.subdivisions)),
+                                 knot_s_.size() - 1);
+  return knot_s_[k];
+}
+
+double RelaxedBSplineCurve::s_of_u(double u) const {
+  if (segments_.empty()) return 0.0;
+  const int m = std::max(1, options_.subdivisions);
+  const double n = static_cast<double>(segments_.size());
+  u = std::clamp(u, 0.0, n);
+  const std::size_t last = knot_s_.size() - 2;
+  const std::size_t k = std::min(static_cast<std::size_t>(u * m), last);
+  const std::size_t i = k / static_cast<std::size_t>(m);
+  const double t0 = static_cast<double>(k % static_cast<std::size_t>(m)) / m;
+  return knot_s_[k] + arc(i, t0, u - static_cast<double>(i));
+}
+
+std::size_t RelaxedBSplineCurve::interval_of(double s) const {
+  const std::size_t intervals = knot_s_.size() - 1;
+  std::size_t k = bucket_[std::min(static_cast<std::size_t>(s * bucket_scale_), intervals)];
+  while (k + 1 < intervals && knot_s_[k + 1] <= s) ++k;
+  while (k > 0 && knot_s_[k] > s) --k;
+  return k;
+}
+
+double RelaxedBSplineCurve::u_of_s_approx(double s, std::size_t& k) const {
+  const int m = std::max(1, options_.subdivisions);
+  const double h = 1.0 / m;
+  s = std::clamp(s, 0.0, length_);
+  k = interval_of(s);
+  // cubic Hermite s(x) on the interval, x in [0, 1], slopes from the knot speeds
+  const double s0 = knot_s_[k], s1 = knot_s_[k + 1];
+  const double m0 = knot_speed_[k] * h, m1 = knot_speed_[k + 1] * h;
+  const double ds = s1 - s0;
+  double x = ds > 0.0 ? (s - s0) / ds : 0.0;
+  for (int it = 0; it < 2; ++it) {
+    const double x2 = x * x, x3 = x2 * x;
+    const double value = (2 * x3 - 3 * x2 + 1) * s0 + (x3 - 2 * x2 + x) * m0 +
+                         (-2 * x3 + 3 * x2) * s1 + (x3 - x2) * m1;
+    const double slope = (6 * x2 - 6 * x) * s0 + (3 * x2 - 4 * x + 1) * m0 +
+                         (-6 * x2 + 6 * x) * s1 + (3 * x2 - 2 * x) * m1;
+    if (!(slope > 0.0)) break;
+    x = std::clamp(x - (value - s) / slope, 0.0, 1.0);
+  }
+  return (static_cast<double>(k) + x) * h;
+}
+
+double RelaxedBSplineCurve::u_of_s(double s) const {
+  if (segments_.empty()) return 0.0;
+  const int m = std::max(1, options_.subdivisions);
+  s = std::clamp(s, 0.0, length_);
+  std::size_t k;
+  double u = u_of_s_approx(s, k);
+  // exact: safeguarded Newton on s(U) = s inside the table interval
+  const std::size_t i = k / static_cast<std::size_t>(m);
+  const double t0 = static_cast<double>(k % static_cast<std::size_t>(m)) / m;
+  double lo = static_cast<double>(k) / m, hi = static_cast<double>(k + 1) / m;
+  for (int it = 0; it < 40; ++it) {
+    const double t = u - static_cast<double>(i);
+    const double f = knot_s_[k] + arc(i, t0, t) - s;
+    if (std::abs(f) <= 1e-14 * (1.0 + length_)) break;
+    if (f > 0.0) hi = u; else lo = u;
+    const double v = speed(i, t);
+    double next = v > 0.0 ? u - f / v : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // a near-cusp: bisect
+    if (std::abs(next - u) < 1e-15) break;
+    u = next;
+  }
+  return u;
+}
+
+Eigen::Vector3d RelaxedBSplineCurve::point_at_u(double u) const {
+  if (segments_.empty()) return control_.empty() ? Eigen::Vector3d::Zero() : control_[0];
+  const Local l = locate(u);
+  const Segment& g = segments_[l.i];
+  return g.a + l.t * (g.b + l.t * (g.c + l.t * g.d));
+}
+
+Eigen::Vector3d RelaxedBSplineCurve::d1_at_u(double u, bool from_left) const {
+  if (segments_.empty()) return Eigen::Vector3d::Zero();
+  const Local l = locate(u, from_left);
+  const Segment& g = segments_[l.i];
+  return g.b + l.t * (2.0 * g.c + 3.0 * l.t * g.d);
+}
+
+Eigen::Vector3d RelaxedBSplineCurve::d2_at_u(double u, bool from_left) const {
+  if (segments_.empty()) return Eigen::Vector3d::Zero();
+  const Local l = locate(u, from_left);
+  const Segment& g = segments_[l.i];
+  return 2.0 * g.c + 6.0 * l.t * g.d;
+}
+
+Eigen::Vector3d RelaxedBSplineCurve::position(double s) const { return point_at_u(u_of_s(s)); }
+
+Eigen::Vector3d RelaxedBSplineCurve::tangent(double s) const {
+  if (segments_.empty()) return Eigen::Vector3d::Zero();
+  const double u = u_of_s(s);
+  const Eigen::Vector3d v = d1_at_u(u);
+  const double norm = v.norm();
+  if (norm > 1e-12) return v / norm;
+  // a cusp (the control polygon doubles back on itself): the chord direction
+  const double n = static_cast<double>(segments_.size());
+  const Eigen::Vector3d chord = point_at_u(std::min(n, u + 1e-6)) - point_at_u(std::max(0.0, u - 1e-6));
+  return chord.norm() > 0.0 ? Eigen::Vector3d(chord.normalized()) : Eigen::Vector3d::Zero();
+}
+
+Eigen::Vector3d RelaxedBSplineCurve::second_derivative(double s) const {
+  if (segments_.empty()) return Eigen::Vector3d::Zero();
+  const double u = u_of_s(s);
+  const Eigen::Vector3d v = d1_at_u(u);
+  const Eigen::Vector3d a = d2_at_u(u);
+  const double v2 = v.squaredNorm();
+  if (v2 < 1e-24) return Eigen::Vector3d::Zero();
+  // d2C/ds2 = (C'' - (C'' . t) t) / |C'|^2: the part of C'' normal to the tangent
+  const Eigen::Vector3d t = v / std::sqrt(v2);
+  return (a - a.dot(t) * t) / v2;
+}
+
+double RelaxedBSplineCurve::distance2(const Eigen::Vector3d& p, double u) const {
+  return (point_at_u(u) - p).squaredNorm();
+}
+
+bool RelaxedBSplineCurve::local_search(const Eigen::Vector3d& p, double u0, double lo, double hi,
+                                       double& u_out) const {
+  if (!(hi > lo)) {
+    u_out = lo;
+    return true;
+  }
+  // Quadratic minimisation (eq. 4.8) from three estimates about kQuadSpacing apart.
+  const double v0 = d1_at_u(u0).norm();
+  const double du = std::min(v0 > 1e-9 ? kQuadSpacing / v0 : 1e-3, 0.5 * (hi - lo));
+  double x[3] = {u0 - du, u0, u0 + du};
+  if (x[0] < lo) { x[0] = lo; x[1] = lo + du; x[2] = lo + 2 * du; }
+  if (x[2] > hi) { x[0] = hi - 2 * du; x[1] = hi - du; x[2] = hi; }
+  double d[3] = {distance2(p, x[0]), distance2(p, x[1]), distance2(p, x[2])};
+  const double ref = x[1];  // work relative to it: U^2 terms would cancel badly at large U
+  for (int it = 0; it < kQuadIterations; ++it) {
+    const double a = x[0] - ref, b = x[1] - ref, c = x[2] - ref;
+    const double num = (b * b - c * c) * d[0] + (c * c - a * a) * d[1] + (a * a - b * b) * d[2];
+    const double den = (b - c) * d[0] + (c - a) * d[1] + (a - b) * d[2];
+    if (den == 0.0) break;
+    const double candidate = std::clamp(ref + 0.5 * num / den, lo, hi);
+    if (!std::isfinite(candidate)) break;
+    const double dc = distance2(p, candidate);
+    // drop the estimate with the largest value, if the new one beats it
+    const int worst = d[0] >= d[1] ? (d[0] >= d[2] ? 0 : 2) : (d[1] >= d[2] ? 1 : 2);
+    if (!(dc < d[worst])) break;
+    x[worst] = candidate;
+    d[worst] = dc;
+  }
+  const int best = d[0] <= d[1] ? (d[0] <= d[2] ? 0 : 2) : (d[1] <= d[2] ? 1 : 2);
+
+  // Newton on D'(U) = 0 (eq. 4.10), projected onto the window.
+  double u = x[best];
+  bool converged = false;
+  for (int it = 0; it < kMaxNewton; ++it) {
+    const Local l = locate(u);
+    const Segment& g = segments_[l.i];
+    const double t = l.t;
+    const Eigen::Vector3d r = g.a + t * (g.b + t * (g.c + t * g.d)) - p;
+    const Eigen::Vector3d v = g.b + t * (2.0 * g.c + 3.0 * t * g.d);
+    const Eigen::Vector3d acc = 2.0 * g.c + 6.0 * t * g.d;
+    const double f = r.dot(v);                     // D'/2
+    const double curv = v.squaredNorm() + r.dot(acc);  // D''/2
+    if (!(curv > 0.0)) return false;  // not locally convex: Newton would climb
+    const double next = std::clamp(u - f / curv, lo, hi);
+    const double step = next - u;
+    u = next;
+    if (std::abs(step) <= kNewtonTolerance) {
+      converged = true;
+      break;
+    }
+  }
+  if (!converged) return false;
+  if (distance2(p, u) > d[best] * (1.0 + 1e-12) + 1e-30) return false;  // went uphill
+  u_out = u;
+  return true;
+}
+
+double RelaxedBSplineCurve::refine(const Eigen::Vector3d& p, double lo, double hi, double u) const {
+  // golden section to a small bracket (robust), then Newton polish (exact)
+  constexpr double kGolden = 0.6180339887498949;
+  double a = lo, b = hi;
+  double c = b - kGolden * (b - a), e = a + kGolden * (b - a);
+  double fc = distance2(p, c), fe = distance2(p, e);
+  for (int it = 0; it < 40 && b - a > 1e-10; ++it) {
+    if (fc <= fe) {
+      b = e; e = c; fe = fc;
+      c = b - kGolden * (b - a); fc = distance2(p, c);
+    } else {
+      a = c; c = e; fc = fe;
+      e = a + kGolden * (b - a); fe = distance2(p, e);
+    }
+  }
+  double best = fc <= fe ? c : e;
+  double best_d = std::min(fc, fe);
+  // the sampled minimum or the bracket ends may still be better (a boundary minimum)
+  for (double cand : {u, lo, hi}) {
+    const double dc = distance2(p, cand);
+    if (dc < best_d) { best_d = dc; best = cand; }
+  }
+  for (int it = 0; it < 8; ++it) {
+    const Local l = locate(best);
+    const Segment& g = segments_[l.i];
+    const double t = l.t;
+    const Eigen::Vector3d r = g.a + t * (g.b + t * (g.c + t * g.d)) - p;
+    const Eigen::Vector3d v = g.b + t * (2.0 * g.c + 3.0 * t * g.d);
+    const Eigen::Vector3d acc = 2.0 * g.c + 6.0 * t * g.d;
+    const double curv = v.squaredNorm() + r.dot(acc);
+    if (!(curv > 0.0)) break;
+    const double next = std::clamp(best - r.dot(v) / curv, lo, hi);
+    const double dn = distance2(p, next);
+    if (!(dn <= best_d)) break;
+    const double step = std::abs(next - best);
+    best = next;
+    best_d = dn;
+    if (step <= kNewtonTolerance) break;
+  }
+  return best;
+}
+
+double RelaxedBSplineCurve::sampled_search(const Eigen::Vector3d& p, double lo, double hi,
+                                           int per_segment) const {
+  if (!(hi > lo)) return lo;
+  const int count = std::max(8, static_cast<int>(std::ceil((hi - lo) * per_segment)));
+  const double step = (hi - lo) / count;
+  auto at = [&](int k) { return k == count ? hi : lo + k * step; };
+  double best_u = lo, best_d = kInf;
+  double prev = kInf, cur = distance2(p, lo);
+  for (int k = 0; k <= count; ++k) {
+    const double next = k < count ? distance2(p, at(k + 1)) : kInf;
+    if (cur <= prev && cur <= next) {  // a sampled local minimum (ends one-sided)
+      const double u = refine(p, at(std::max(0, k - 1)), at(std::min(count, k + 1)), at(k));
+      const double d = distance2(p, u);
+      if (d < best_d) {  // strict: ties keep the earlier arc length
+        best_d = d;
+        best_u = u;
+      }
+    }
+    prev = cur;
+    cur = next;
+  }
+  return best_u;
+}
+
+double RelaxedBSplineCurve::closest(const Eigen::Vector3d& p, double hint_s) const {
+  if (segments_.empty()) return 0.0;
+  const double n = static_cast<double>(segments_.size());
+  if (std::isnan(hint_s)) return s_of_u(sampled_search(p, 0.0, n, kSamplesPerSegment));
+
+  // The window keeps the branch we are on where the curve comes back close
+  // to itself; the global search rescues a stale hint, but only when it is
+  // clearly better, so noise cannot flip branches (as in polyline).
+  const double hint = std::clamp(hint_s, 0.0, length_);
+  std::size_t k;
+  const double u0 = u_of_s_approx(hint, k);
+  const double lo = hint - options_.window <= 0.0 ? 0.0 : u_of_s_approx(hint - options_.window, k);
+  const double hi = hint + options_.window >= length_ ? n : u_of_s_approx(hint + options_.window, k);
+  double u;
+  if (!local_search(p, u0, lo, hi, u)) u = sampled_search(p, lo, hi, kSamplesPerSegment);
+
+  const double window_d = std::sqrt(distance2(p, u));
+  if (window_d > options_.relock_distance) {
+    const double global_u = sampled_search(p, 0.0, n, kSamplesPerSegment);
+    if (window_d - std::sqrt(distance2(p, global_u)) > options_.relock_distance) u = global_u;
+  }
+  return s_of_u(u);
+}
+
+}  // namespace vsnet::plugins

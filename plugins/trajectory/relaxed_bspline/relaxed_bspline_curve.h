@@ -1,0 +1,98 @@
+#pragma once
+// The relaxed uniform cubic B-spline of thesis 4.2.2, parametrised by arc
+// length, with the closest-point search of 4.2.3. Kept apart from the plugin
+// entry point so tests and benchmarks can compile it in directly.
+//
+// Internally the curve is a chain of n cubic Bezier segments over the uniform
+// parameter U in [0, n] (segment i covers [i, i+1]); C(U) is C2 in U, so
+// searches may cross joins freely. Arc length s(U) is exact to ~1e-12 m: a
+// table at `subdivisions` knots per segment (Gauss-Legendre on each piece)
+// plus Gauss-Legendre on the partial piece at query time.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "vsnet/plugin/plugin_api.h"
+
+namespace vsnet::plugins {
+
+class RelaxedBSplineCurve : public Curve {
+ public:
+  struct Options {
+    double window = 0.1;           // [m] half-width of the warm-started search around the hint
+    double relock_distance = 0.05; // [m] jump outside the window only when closer by this much
+    int subdivisions = 4;          // arc-length table knots per segment
+  };
+
+  RelaxedBSplineCurve() = default;
+  explicit RelaxedBSplineCurve(Options options) : options_(options) {}
+
+  /// Control points B_0..B_n; consecutive duplicates are dropped. False when
+  /// there is no point or one is not finite (the curve is then empty).
+  bool assign(const std::vector<Eigen::Vector3d>& control_points);
+
+  double length() const override { return length_; }
+  Eigen::Vector3d position(double s) const override;
+  Eigen::Vector3d tangent(double s) const override;            // unit
+  Eigen::Vector3d second_derivative(double s) const override;  // curvature * normal [1/m]
+  double closest(const Eigen::Vector3d& p, double hint_s) const override;
+
+  /// [1/m] |d2C/ds2|.
+  double curvature(double s) const { return second_derivative(s).norm(); }
+
+  // The uniform parameter, for tests and diagnostics.
+  std::size_t segments() const { return segments_.size(); }
+  /// [m] arc length at the start of segment i (i = segments() gives length()).
+  double segment_start(std::size_t i) const;
+  /// [m] s(U), exact; U is clamped to [0, segments()].
+  double s_of_u(double u) const;
+  /// U(s), the inverse of s_of_u to ~1e-13 in U.
+  double u_of_s(double s) const;
+  Eigen::Vector3d point_at_u(double u) const;
+  /// dC/dU and d2C/dU2 at U; `from_left` picks the segment ending at an integer U.
+  Eigen::Vector3d d1_at_u(double u, bool from_left = false) const;
+  Eigen::Vector3d d2_at_u(double u, bool from_left = false) const;
+  /// The relaxed-spline junction points S_0..S_n.
+  const std::vector<Eigen::Vector3d>& junctions() const { return junctions_; }
+
+ private:
+  // power-basis cubic C(t) = a + t (b + t (c + t d)), t in [0, 1]
+  struct Segment {
+    Eigen::Vector3d a, b, c, d;
+  };
+  struct Local {  // a segment index and its local parameter
+    std::size_t i;
+    double t;
+  };
+
+  Local locate(double u, bool from_left = false) const;
+  double speed(std::size_t i, double t) const;  // |dC/dU| [m]
+  // integral of the speed over local [t0, t1] of segment i (5-point Gauss-Legendre)
+  double arc(std::size_t i, double t0, double t1) const;
+  // the table interval k with knot_s_[k] <= s < knot_s_[k + 1] (O(1) through the buckets)
+  std::size_t interval_of(double s) const;
+  // U(s) from the table's cubic Hermite interpolant (~1e-7 relative, cheap); sets its interval
+  double u_of_s_approx(double s, std::size_t& k) const;
+  double distance2(const Eigen::Vector3d& p, double u) const;
+  // local search from u0 in [lo, hi]: quadratic minimisation (3 iterations), then
+  // guarded Newton; false when it fails (the caller falls back)
+  bool local_search(const Eigen::Vector3d& p, double u0, double lo, double hi, double& u) const;
+  // minimum of D over [lo, hi] by sampling `per_segment` points per unit U, then refining
+  // every sampled local minimum; robust, for the global search and the fallback
+  double sampled_search(const Eigen::Vector3d& p, double lo, double hi, int per_segment) const;
+  // safeguarded Newton on D' inside [lo, hi] starting at u (a sampled minimum)
+  double refine(const Eigen::Vector3d& p, double lo, double hi, double u) const;
+
+  Options options_;
+  std::vector<Eigen::Vector3d> control_;    // [m] B_0..B_n after dropping duplicates
+  std::vector<Eigen::Vector3d> junctions_;  // [m] S_0..S_n
+  std::vector<Segment> segments_;
+  std::vector<double> knot_s_;      // [m] arc length at U = k / subdivisions
+  std::vector<double> knot_speed_;  // [m] |dC/dU| there
+  std::vector<std::uint32_t> bucket_;  // table interval at s = b / bucket_scale_
+  double bucket_scale_ = 0.0;       // [1/m] buckets per metre
+  double length_ = 0.0;             // [m]
+};
+
+}  // namespace vsnet::plugins
