@@ -45,6 +45,7 @@ void QpSolver::reserve(int n, int n_eq, int n_in) {
   R_.setZero(n, n);
   x_.setZero(n);
   d_.setZero(n);
+  w_.setZero(n);
   z_.setZero(n);
   r_.setZero(n + 1);
   u_.setZero(n + 1);
@@ -123,6 +124,23 @@ void QpSolver::apply_jt(const DenseQp& p, int c, double sign) {
 
 bool QpSolver::factorize(const DenseQp& p) {
   const int n = n_;
+  // a diagonal H (the controller's) needs no factorisation: J = diag(1 / sqrt(h))
+  bool diagonal = true;
+  for (int j = 0; j < n && diagonal; ++j)
+    for (int i = j + 1; i < n; ++i)
+      if (p.H(i, j) != 0.0) {
+        diagonal = false;
+        break;
+      }
+  if (diagonal) {
+    J_.setZero();
+    R_.setZero();
+    for (int j = 0; j < n; ++j) {
+      if (!(p.H(j, j) > 0.0)) return false;
+      J_(j, j) = 1.0 / std::sqrt(p.H(j, j));
+    }
+    return true;
+  }
   // Cholesky H = L L', L kept in R_'s storage for the moment
   Eigen::MatrixXd& L = R_;
   for (int j = 0; j < n; ++j) {
@@ -171,21 +189,34 @@ void QpSolver::compute_step(int q) {
 bool QpSolver::add_constraint() {
   const int n = n_;
   const int q = q_;
-  // rotate d_[q+1..n) into d_[q]; the same rotations on J's columns keep d = J' n_p
-  for (int j = n - 1; j > q; --j) {
-    const double a = d_[j - 1], b = d_[j];
-    if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
-    const double c = a / h, s = b / h;
-    d_[j - 1] = h;
-    d_[j] = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double x = J_(i, j - 1), y = J_(i, j);
-      J_(i, j - 1) = c * x + s * y;
-      J_(i, j) = -s * x + c * y;
+  // One Householder reflection P folds d_[q+1..n) into d_[q]; the same
+  // reflection of J's columns q..n keeps d = J' n_p (J2 <- J2 P, P = P').
+  // Cheaper than a sweep of Givens rotations: one square root, column sweeps.
+  double sigma = 0.0;
+  for (int j = q + 1; j < n; ++j) sigma += d_[j] * d_[j];
+  if (sigma > 0.0) {
+    const double alpha = std::sqrt(d_[q] * d_[q] + sigma);
+    const double vq = d_[q] >= 0.0 ? d_[q] + alpha : d_[q] - alpha;  // no cancellation
+    const double beta = 2.0 / (vq * vq + sigma);
+    double* v = z_.data();  // z_ is free once the step is taken
+    v[q] = vq;
+    for (int j = q + 1; j < n; ++j) v[j] = d_[j];
+    double* w = w_.data();
+    for (int i = 0; i < n; ++i) w[i] = 0.0;
+    for (int j = q; j < n; ++j) {
+      const double vj = v[j];
+      const double* col = &J_(0, j);
+      for (int i = 0; i < n; ++i) w[i] += col[i] * vj;
     }
+    for (int j = q; j < n; ++j) {
+      const double bv = beta * v[j];
+      double* col = &J_(0, j);
+      for (int i = 0; i < n; ++i) col[i] -= w[i] * bv;
+    }
+    d_[q] = d_[q] >= 0.0 ? -alpha : alpha;
+    for (int j = q + 1; j < n; ++j) d_[j] = 0.0;
   }
-  if (std::abs(d_[q]) == 0.0) return false;
+  if (d_[q] == 0.0) return false;
   for (int i = 0; i <= q; ++i) R_(i, q) = d_[i];
   return true;
 }
@@ -203,7 +234,7 @@ void QpSolver::drop_constraint(int l) {
   for (int k = l; k < q - 1; ++k) {
     const double a = R_(k, k), b = R_(k + 1, k);
     if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
+    const double h = std::sqrt(a * a + b * b);  // well scaled: std::hypot's care costs more
     const double c = a / h, s = b / h;
     for (int col = k; col < q - 1; ++col) {
       const double x = R_(k, col), y = R_(k + 1, col);
@@ -261,11 +292,12 @@ void QpSolver::write_multipliers(const DenseQp& p) {
       case ConstraintId::Kind::Inequality: lambda_in_[id.index] = u_[j]; break;
     }
   }
+  // from the lower triangle only
   double obj = 0.0;
   for (int j = 0; j < n_; ++j) {
-    double hx = 0.0;
-    for (int i = 0; i < n_; ++i) hx += (i >= j ? p.H(i, j) : p.H(j, i)) * x_[i];
-    obj += x_[j] * (0.5 * hx + p.f[j]);
+    double hx = 0.5 * p.H(j, j) * x_[j];
+    for (int i = j + 1; i < n_; ++i) hx += p.H(i, j) * x_[i];
+    obj += x_[j] * (hx + p.f[j]);
   }
   objective_ = obj;
 }

@@ -12,7 +12,8 @@
 // dual steps that keep every active multiplier non-negative, dropping
 // constraints when a multiplier would turn negative. The factorisation of
 // the active set is kept as J = L^-T Q (H = L L') with R upper triangular,
-// updated by Givens rotations as constraints come and go.
+// updated by a Householder reflection when a constraint comes and Givens
+// rotations when one goes.
 //
 // After the first solve at a given size, solve() allocates nothing: every
 // work array is sized by reserve() (or the first solve) and reused. The last
@@ -112,7 +113,7 @@ class QpSolver {
   void apply_jt(const DenseQp& p, int c, double sign);   // d_ = sign J' n_c
   double normal_dot(const DenseQp& p, int c, const double* v) const;  // n_c' v
   bool factorize(const DenseQp& p);
-  bool add_constraint();           // Givens on d_, R gains a column
+  bool add_constraint();           // Householder on d_, R gains a column
   void drop_constraint(int l);     // remove active position l
   void compute_step(int q);        // z_ = J2 d2, r_ = R^-1 d1
   int choose_violated(const DenseQp& p, double& s_out);
@@ -123,7 +124,7 @@ class QpSolver {
 
   Eigen::MatrixXd J_;   // n x n, L^-T Q
   Eigen::MatrixXd R_;   // n x n, upper triangular in its first q_ columns
-  Eigen::VectorXd x_, d_, z_, r_, u_;  // u_: multipliers of the active set (+1 for the candidate)
+  Eigen::VectorXd x_, d_, z_, w_, r_, u_;  // u_: multipliers of the active set (+1 for the candidate)
   Eigen::VectorXd lambda_eq_, lambda_bound_, lambda_in_;
   Eigen::VectorXd norms_;  // |n_c| per constraint
   std::vector<int> active_;      // q_ constraint numbers
