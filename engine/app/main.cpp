@@ -18,7 +18,9 @@
 #include "vsnet/app/compare.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
+#include "vsnet/runner/map_setup.h"
 #include "vsnet/runner/runner.h"
+#include "vsnet/runner/world_setup.h"
 #include "vsnet/scenario/scenario.h"
 
 namespace {
@@ -43,6 +45,7 @@ const char* kUsage =
     "  merge DIR... [--out DIR]       join the results.csv of sharded compare runs\n"
     "  check SCENARIO.yaml --trace trace.csv [--substeps N]\n"
     "                                 re-check a recorded joint trajectory for contacts\n"
+    "  map SCENARIO.yaml --out map.bt the occupancy map the planner sees, for OctoMap tools\n"
     "\n"
     "every command takes --plugin-path DIR (repeatable; searched before $VSNET_PLUGIN_PATH\n"
     "and the built-in plugin folder). vsnet --version prints the version.\n"
@@ -81,6 +84,11 @@ const std::map<std::string, const char*> kCommandHelp = {
      "usage: vsnet merge DIR... [--out DIR]\n"
      "Joins DIR/results.csv of sharded compare runs into one results.csv (default --out\n"
      "out/merged), sorted by scenario and variant like an unsharded run, and prints the table.\n"},
+    {"map",
+     "usage: vsnet map SCENARIO.yaml --out map.bt [--variant V] [--set KEY=VALUE]...\n"
+     "Writes the occupancy map the planner sees (obstacles rasterised conservatively at\n"
+     "map.voxel_size over map.bounds, the robot base column, the ground) as a binary OctoMap,\n"
+     "for octovis and other OctoMap tools.\n"},
     {"check",
      "usage: vsnet check SCENARIO.yaml --trace trace.csv [--substeps N] [--plugin-path DIR]...\n"
      "Replays a recorded joint trajectory (columns t, q1..qn) through the contact monitor,\n"
@@ -133,6 +141,16 @@ int cmd_plugins(int argc, char** argv) {
   return kExitOk;
 }
 
+int cmd_map(int argc, char** argv) {
+  const Args args = parse_args(argc, argv, 2, {"out", "variant", "set"}, {});
+  if (args.positional.size() != 1) throw UsageError("map takes exactly one scenario file");
+  if (!args.has("out")) throw UsageError("map needs --out map.bt");
+  const Scenario scenario = load_scenario(args.positional[0], args.get("variant"), args.all("set"));
+  write_octomap(scenario, build_obstacles(scenario), args.get("out"));
+  std::fprintf(stderr, "wrote %s\n", args.get("out").c_str());
+  return kExitOk;
+}
+
 int cmd_check(int argc, char** argv) {
   const Args args = parse_args(argc, argv, 2, {"trace", "substeps", "plugin-path"}, {});
   if (args.positional.size() != 1) throw UsageError("check takes exactly one scenario file");
@@ -170,7 +188,8 @@ int main(int argc, char** argv) {
   }
   const std::map<std::string, std::function<int(int, char**)>> commands = {
       {"run", cmd_run},         {"validate", cmd_validate},     {"plugins", cmd_plugins},
-      {"check", cmd_check},     {"compare", compare_command}, {"merge", merge_command}};
+      {"check", cmd_check},     {"compare", compare_command}, {"merge", merge_command},
+      {"map", cmd_map}};
   auto it = commands.find(command);
   if (it == commands.end()) {
     std::fprintf(stderr, "error: unknown command '%s'\n%s", command.c_str(), kUsage);

@@ -8,6 +8,7 @@
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/runner/json_writer.h"
+#include "vsnet/runner/map_setup.h"
 #include "vsnet/runner/setup.h"
 #include "vsnet/runner/trace_writer.h"
 #include "vsnet/runner/world_setup.h"
@@ -65,6 +66,12 @@ struct Simulation::Impl {
       // plugin's fault: an internal error (exit 3), not bad input
       throw std::runtime_error(std::string("plugin fault: ") + e.what());
     }
+    // the planner's and the guidance's view of the world (thesis 4.1)
+    const auto edt_start = Clock::now();
+    field_storage = build_distance_field(s, obstacles);
+    result.timing.edt_ms = 1e-3 * micros(edt_start, Clock::now());
+    field = &field_storage;
+
     const int n = model.dof();
     Eigen::VectorXd q0(n);
     for (int i = 0; i < n; ++i) q0[i] = s.robot.initial_q[i];
@@ -339,6 +346,7 @@ struct Simulation::Impl {
   ContactMonitor contact_monitor;
   ClearanceMonitor clearance_monitor;
   LimitMonitor limit_monitor;
+  DistanceField field_storage;
   const DistanceField* field = nullptr;
   PluginInstance<Planner> planner;
   PluginInstance<Trajectory> trajectory;

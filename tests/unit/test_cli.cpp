@@ -214,7 +214,7 @@ TEST(Cli, VersionAndHelp) {
   const Outcome v = run_vsnet("--version");
   EXPECT_EQ(v.code, 0);
   EXPECT_EQ(v.out.rfind("vsnet 0.1.0", 0), 0u);
-  for (const char* cmd : {"run", "validate", "plugins", "check"}) {
+  for (const char* cmd : {"run", "validate", "plugins", "check", "compare", "merge", "map"}) {
     const Outcome h = run_vsnet(std::string(cmd) + " --help");
     EXPECT_EQ(h.code, 0) << cmd;
     EXPECT_NE(h.out.find(std::string("usage: vsnet ") + cmd), std::string::npos) << cmd;
@@ -227,4 +227,21 @@ TEST(Cli, PluginWhoseConstructorThrowsIsAFault) {
                           " --set pipeline.controller.plugin=throwing");
   EXPECT_EQ(o.code, 3) << o.err;
   EXPECT_NE(o.err.find("flux capacitor"), std::string::npos) << o.err;
+}
+
+TEST(Cli, MapWritesTheOccupancyAsOctomap) {
+  const fs::path dir = temp_dir("map");
+  const Outcome o = run_vsnet("map " + kDefault + " --out " + (dir / "map.bt").string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_GT(fs::file_size(dir / "map.bt"), 0u);
+  EXPECT_EQ(run_vsnet("map " + kDefault).code, 2);
+}
+
+TEST(Cli, ResultReportsTheDistanceTransformTime) {
+  const fs::path out = temp_dir("edt_ms");
+  ASSERT_EQ(run_vsnet("run " + kDefault + " --no-trace --out " + out.string()).code, 0);
+  const std::string result = slurp(out / "result.json");
+  const auto at = result.find("\"edt_ms\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GT(std::stod(result.substr(at + 10)), 0.0);
 }
