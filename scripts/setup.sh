@@ -8,6 +8,8 @@ VSNET_PACKAGES=(
   libbullet-dev libbullet-extras-dev libeigen3-dev liburdfdom-dev liboctomap-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libalglib-dev libdynamicedt3d-dev
+  libglfw3-dev libimgui-dev libgl-dev xvfb xauth libgl1-mesa-dri
+  pybind11-dev python3-dev python3-numpy
 )
 
 vsnet_install_deps() {
