@@ -1,0 +1,28 @@
+name: thesis_5_1_1
+description: >
+  Thesis 5.1.1, pick and place without significant obstacles: the chapter 5
+  cell (ground, euro pallet in front of the robot, the control box behind
+  it, the robot base mapped), from the ready pose to a place pose above the
+  pallet, approached from above over 10 cm. The path is short and simple.
+  thesis_5_1_2 is the same task with obstacles on this path.
+robot:
+  initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]
+world:
+  ground: true
+  obstacles:
+    - {name: euro_pallet, box: [1.2, 0.8, 0.144], pose: {xyz: [0.75, 0.0, 0.072]}}
+    - {name: control_box, box: [0.36, 0.48, 0.18], pose: {xyz: [-0.55, 0.0, 0.09]}}
+map:
+  voxel_size: 0.02
+  bounds: {min: [-1.0, -1.0, 0.0], max: [1.0, 1.0, 1.3]}
+  robot_base_as_obstacle: true
+task:
+  goal: {xyz: [0.45, -0.40, 0.30], rpy: [3.14159265, 0, 0]}
+  approach: {direction: [0, 0, -1], distance: 0.10}
+  tolerance: {position: 0.001, orientation: 0.02}
+  timeout: 30
+pipeline:
+  planner: {plugin: edt_astar}
+  trajectory: {plugin: polyline}
+  guidance: {plugin: pursuit}
+  controller: {plugin: dls}
