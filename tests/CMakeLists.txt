@@ -31,6 +31,23 @@ foreach(qp_target test_qp bench_qp)
   endif()
 endforeach()
 
+# DynamicEDT3D beside our EDT in bench_edt (scripts/bench_edt.py), when installed.
+find_package(dynamicEDT3D QUIET)
+if(dynamicEDT3D_FOUND AND TARGET bench_edt)
+  target_link_libraries(bench_edt PRIVATE ${DYNAMICEDT3D_LIBRARIES} ${OCTOMAP_LIBRARIES})
+  target_include_directories(bench_edt PRIVATE ${DYNAMICEDT3D_INCLUDE_DIRS})
+  target_compile_definitions(bench_edt PRIVATE VSNET_HAVE_DYNAMICEDT3D=1)
+endif()
+
+
 # Test-only plugins (refused ones in their own folder) and the out-of-tree plugin test.
 add_subdirectory(plugins)
 add_subdirectory(out_of_tree)
+
+# The plotting scripts on a real run (Debian's python3 with matplotlib, numpy, yaml).
+add_test(NAME plot_scripts
+  COMMAND bash -c "set -e; out=${CMAKE_BINARY_DIR}/test_plot; rm -rf $out; \
+    ${CMAKE_BINARY_DIR}/vsnet run ${CMAKE_SOURCE_DIR}/assets/scenarios/default.yaml --out $out/run >/dev/null; \
+    ${CMAKE_SOURCE_DIR}/scripts/plot_run $out/run; test -s $out/run/plots/path3d.png; test -s $out/run/plots/joints.png; \
+    ${CMAKE_BINARY_DIR}/vsnet compare ${CMAKE_SOURCE_DIR}/tests/scenarios_cli/batch.yaml --variants base,fast --out $out/cmp >/dev/null; \
+    ${CMAKE_SOURCE_DIR}/scripts/plot_compare $out/cmp; test -s $out/cmp/compare.png")

@@ -40,7 +40,7 @@ constexpr double kHoldTime = 0.1;  // [s]
 }  // namespace
 
 struct Simulation::Impl {
-  Impl(const Scenario& s, const PluginRegistry& registry, const RunOptions& o)
+  Impl(const Scenario& s, const PluginRegistry& registry, const RunOptions& o, const StageOverrides& overrides)
       : scenario(s),
         options(o),
         model(load_robot(s)),
@@ -59,13 +59,20 @@ struct Simulation::Impl {
     try {
       planner = registry.create<Planner>(stages[0].info->name, stages[0].params);
       trajectory = registry.create<Trajectory>(stages[1].info->name, stages[1].params);
-      guidance = registry.create<Guidance>(stages[2].info->name, stages[2].params);
-      controller = registry.create<Controller>(stages[3].info->name, stages[3].params);
+      // an overridden stage's plugin is still checked (setup_stages) but not built
+      if (overrides.guidance == nullptr)
+        guidance = registry.create<Guidance>(stages[2].info->name, stages[2].params);
+      if (overrides.controller == nullptr)
+        controller = registry.create<Controller>(stages[3].info->name, stages[3].params);
     } catch (const PluginError& e) {
       // the parameters passed the schema, so a refusing constructor is the
       // plugin's fault: an internal error (exit 3), not bad input
       throw std::runtime_error(std::string("plugin fault: ") + e.what());
     }
+    guidance_stage = overrides.guidance != nullptr ? overrides.guidance : guidance.get();
+    controller_stage = overrides.controller != nullptr ? overrides.controller : controller.get();
+    if (overrides.guidance != nullptr) result.plugins[2] = overrides.guidance_stamp;
+    if (overrides.controller != nullptr) result.plugins[3] = overrides.controller_stamp;
     // the planner's and the guidance's view of the world (thesis 4.1)
     const auto edt_start = Clock::now();
     field_storage = build_distance_field(s, obstacles);
@@ -196,12 +203,38 @@ struct Simulation::Impl {
     result.path_waypoints += static_cast<int>(path.waypoints.size());
     for (std::size_t i = 1; i < path.waypoints.size(); ++i)
       result.path_length_m += (path.waypoints[i] - path.waypoints[i - 1]).norm();
-    guidance->reset();
-    controller->reset();
+    if (!out_dir.empty()) write_path_files();
+    guidance_stage->reset();
+    controller_stage->reset();
     task_end = t + task.timeout;
     held = 0;
     planned = true;
     return true;
+  }
+
+  // path.csv (the planner's waypoints) and curve.csv (the trajectory sampled
+  // every 5 mm of arc length), appended per task, for plots and inspection.
+  void write_path_files() {
+    const bool first = task_index == 0;
+    const auto mode = first ? std::ios::trunc : std::ios::app;
+    std::ofstream waypoints(out_dir / "path.csv", mode), samples(out_dir / "curve.csv", mode);
+    if (first) {
+      waypoints << "task,index,x,y,z\n";
+      samples << "task,s,x,y,z\n";
+    }
+    for (std::size_t i = 0; i < path.waypoints.size(); ++i) {
+      const auto& w = path.waypoints[i];
+      waypoints << task_index << ',' << i << ',' << format_double(w.x()) << ',' << format_double(w.y()) << ','
+                << format_double(w.z()) << '\n';
+    }
+    const double length = curve->length();
+    const int n = std::max(2, static_cast<int>(std::ceil(length / 0.005)) + 1);
+    for (int i = 0; i < n; ++i) {
+      const double arc = length * i / (n - 1);
+      const Eigen::Vector3d p = curve->position(arc);
+      samples << task_index << ',' << format_double(arc) << ',' << format_double(p.x()) << ','
+              << format_double(p.y()) << ',' << format_double(p.z()) << '\n';
+    }
   }
 
   // One control tick; the run may end in it.
@@ -215,9 +248,9 @@ struct Simulation::Impl {
     const auto tick_start = Clock::now();
     state.t = t;
     std::string fault;
-    const std::string guidance_name = stages[2].info->name, controller_name = stages[3].info->name;
+    const std::string &guidance_name = result.plugins[2].name, &controller_name = result.plugins[3].name;
     try {
-      reference = guidance->update(*curve, state, Eigen::Quaterniond(goal.linear()), field);
+      reference = guidance_stage->update(*curve, state, Eigen::Quaterniond(goal.linear()), field);
       if (!reference.v_ref.allFinite() || !reference.w_ref.allFinite())
         fault = "guidance " + guidance_name + " returned a non-finite reference";
     } catch (const std::exception& e) {
@@ -233,7 +266,7 @@ struct Simulation::Impl {
       in.limits = &model.limits();
       in.dt = dt;
       try {
-        control_status = controller->update(in, command);
+        control_status = controller_stage->update(in, command);
         if (command.size() != model.dof() || !command.allFinite())
           fault = "controller " + controller_name + " returned a non-finite or wrong-sized command";
       } catch (const std::exception& e) {
@@ -352,6 +385,9 @@ struct Simulation::Impl {
   PluginInstance<Trajectory> trajectory;
   PluginInstance<Guidance> guidance;
   PluginInstance<Controller> controller;
+  // the stages the loop calls: the plugins above, or the caller's overrides
+  Guidance* guidance_stage = nullptr;
+  Controller* controller_stage = nullptr;
 
   // ---- outputs
   std::filesystem::path out_dir;
@@ -379,8 +415,9 @@ struct Simulation::Impl {
   Clock::time_point loop_start;
 };
 
-Simulation::Simulation(const Scenario& scenario, const PluginRegistry& registry, const RunOptions& options)
-    : impl_(std::make_unique<Impl>(scenario, registry, options)) {}
+Simulation::Simulation(const Scenario& scenario, const PluginRegistry& registry, const RunOptions& options,
+                       const StageOverrides& overrides)
+    : impl_(std::make_unique<Impl>(scenario, registry, options, overrides)) {}
 
 Simulation::~Simulation() = default;
 
