@@ -21,12 +21,26 @@ namespace vsnet {
 class PluginRegistry;
 class DistanceField;
 
+/// Stage objects owned by the caller (the Python module's trampolines) that
+/// replace the scenario's plugins for those stages. They must outlive the
+/// Simulation. The engine treats them like plugins: it still applies the
+/// limit monitor and the reflex to every command, and a throwing or
+/// non-finite stage ends the run with a "fault:" message.
+struct StageOverrides {
+  Guidance* guidance = nullptr;      // null: the scenario's guidance plugin
+  Controller* controller = nullptr;  // null: the scenario's controller plugin
+  // what result.json's plugins.guidance / plugins.controller then say,
+  // e.g. {"python:MyController", "0"}
+  PluginStamp guidance_stamp, controller_stamp;
+};
+
 class Simulation {
  public:
   /// Sets up the robot, the plugins, the world and the monitors; writes
   /// effective_scenario.yaml when options.out_dir is set. Input faults throw
   /// ScenarioError here, before anything is written.
-  Simulation(const Scenario& scenario, const PluginRegistry& registry, const RunOptions& options = {});
+  Simulation(const Scenario& scenario, const PluginRegistry& registry, const RunOptions& options = {},
+             const StageOverrides& overrides = {});
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
