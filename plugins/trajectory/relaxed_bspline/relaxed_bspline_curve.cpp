@@ -72,6 +72,12 @@ bool RelaxedBSplineCurve::assign(const std::vector<Eigen::Vector3d>& control_poi
     g.b = 3.0 * (p1 - p0);
     g.c = 3.0 * (p0 - 2.0 * p1 + p2);
     g.d = p3 - p0 + 3.0 * (p1 - p2);
+    // dC/dt = b + 2 c t + 3 d t^2, squared
+    g.q[0] = g.b.dot(g.b);
+    g.q[1] = 4.0 * g.b.dot(g.c);
+    g.q[2] = 4.0 * g.c.dot(g.c) + 6.0 * g.b.dot(g.d);
+    g.q[3] = 12.0 * g.c.dot(g.d);
+    g.q[4] = 9.0 * g.d.dot(g.d);
   }
 
   const int m = std::max(1, options_.subdivisions);
@@ -105,19 +111,9 @@ bool RelaxedBSplineCurve::assign(const std::vector<Eigen::Vector3d>& control_poi
   return true;
 }
 
-RelaxedBSplineCurve::Local RelaxedBSplineCurve::locate(double u, bool from_left) const {
-  const std::size_t n = segments_.size();
-  if (!(u > 0.0)) return {0, 0.0};  // also catches NaN
-  if (u >= static_cast<double>(n)) return {n - 1, 1.0};
-  std::size_t i = static_cast<std::size_t>(u);
-  double t = u - static_cast<double>(i);
-  if (from_left && t == 0.0 && i > 0) return {i - 1, 1.0};
-  return {i, t};
-}
-
 double RelaxedBSplineCurve::speed(std::size_t i, double t) const {
-  const Segment& g = segments_[i];
-  return (g.b + t * (2.0 * g.c + 3.0 * t * g.d)).norm();
+  const double* q = segments_[i].q;
+  return std::sqrt(std::max(0.0, q[0] + t * (q[1] + t * (q[2] + t * (q[3] + t * q[4])))));
 }
 
 double RelaxedBSplineCurve::arc(std::size_t i, double t0, double t1) const {
@@ -160,19 +156,18 @@ double RelaxedBSplineCurve::u_of_s_approx(double s, std::size_t& k) const {
   const double h = 1.0 / m;
   s = std::clamp(s, 0.0, length_);
   k = interval_of(s);
-  // cubic Hermite s(x) on the interval, x in [0, 1], slopes from the knot speeds
-  const double s0 = knot_s_[k], s1 = knot_s_[k + 1];
+  // cubic Hermite s(x) - s0 = x (a1 + x (a2 + x a3)) on the interval, x in [0, 1],
+  // slopes from the knot speeds
+  const double ds = knot_s_[k + 1] - knot_s_[k];
   const double m0 = knot_speed_[k] * h, m1 = knot_speed_[k + 1] * h;
-  const double ds = s1 - s0;
-  double x = ds > 0.0 ? (s - s0) / ds : 0.0;
+  const double a1 = m0, a2 = 3.0 * ds - 2.0 * m0 - m1, a3 = m0 + m1 - 2.0 * ds;
+  const double r = s - knot_s_[k];
+  double x = ds > 0.0 ? r / ds : 0.0;
   for (int it = 0; it < 2; ++it) {
-    const double x2 = x * x, x3 = x2 * x;
-    const double value = (2 * x3 - 3 * x2 + 1) * s0 + (x3 - 2 * x2 + x) * m0 +
-                         (-2 * x3 + 3 * x2) * s1 + (x3 - x2) * m1;
-    const double slope = (6 * x2 - 6 * x) * s0 + (3 * x2 - 4 * x + 1) * m0 +
-                         (-6 * x2 + 6 * x) * s1 + (3 * x2 - 2 * x) * m1;
+    const double value = x * (a1 + x * (a2 + x * a3)) - r;
+    const double slope = a1 + x * (2.0 * a2 + 3.0 * x * a3);
     if (!(slope > 0.0)) break;
-    x = std::clamp(x - (value - s) / slope, 0.0, 1.0);
+    x = std::clamp(x - value / slope, 0.0, 1.0);
   }
   return (static_cast<double>(k) + x) * h;
 }
@@ -248,19 +243,15 @@ Eigen::Vector3d RelaxedBSplineCurve::second_derivative(double s) const {
   return (a - a.dot(t) * t) / v2;
 }
 
-double RelaxedBSplineCurve::distance2(const Eigen::Vector3d& p, double u) const {
-  return (point_at_u(u) - p).squaredNorm();
-}
-
-bool RelaxedBSplineCurve::local_search(const Eigen::Vector3d& p, double u0, double lo, double hi,
-                                       double& u_out) const {
+bool RelaxedBSplineCurve::local_search(const Eigen::Vector3d& p, double u0, double speed0,
+                                       double lo, double hi, double& u_out, double& d2_out) const {
   if (!(hi > lo)) {
     u_out = lo;
+    d2_out = distance2(p, lo);
     return true;
   }
   // Quadratic minimisation (eq. 4.8) from three estimates about kQuadSpacing apart.
-  const double v0 = d1_at_u(u0).norm();
-  const double du = std::min(v0 > 1e-9 ? kQuadSpacing / v0 : 1e-3, 0.5 * (hi - lo));
+  const double du = std::min(speed0 > 1e-9 ? kQuadSpacing / speed0 : 1e-3, 0.5 * (hi - lo));
   double x[3] = {u0 - du, u0, u0 + du};
   if (x[0] < lo) { x[0] = lo; x[1] = lo + du; x[2] = lo + 2 * du; }
   if (x[2] > hi) { x[0] = hi - 2 * du; x[1] = hi - du; x[2] = hi; }
@@ -284,6 +275,7 @@ bool RelaxedBSplineCurve::local_search(const Eigen::Vector3d& p, double u0, doub
 
   // Newton on D'(U) = 0 (eq. 4.10), projected onto the window.
   double u = x[best];
+  double d_last = d[best];  // D at the last Newton iterate
   bool converged = false;
   for (int it = 0; it < kMaxNewton; ++it) {
     const Local l = locate(u);
@@ -292,7 +284,8 @@ bool RelaxedBSplineCurve::local_search(const Eigen::Vector3d& p, double u0, doub
     const Eigen::Vector3d r = g.a + t * (g.b + t * (g.c + t * g.d)) - p;
     const Eigen::Vector3d v = g.b + t * (2.0 * g.c + 3.0 * t * g.d);
     const Eigen::Vector3d acc = 2.0 * g.c + 6.0 * t * g.d;
-    const double f = r.dot(v);                     // D'/2
+    d_last = r.squaredNorm();
+    const double f = r.dot(v);                         // D'/2
     const double curv = v.squaredNorm() + r.dot(acc);  // D''/2
     if (!(curv > 0.0)) return false;  // not locally convex: Newton would climb
     const double next = std::clamp(u - f / curv, lo, hi);
@@ -304,8 +297,10 @@ bool RelaxedBSplineCurve::local_search(const Eigen::Vector3d& p, double u0, doub
     }
   }
   if (!converged) return false;
-  if (distance2(p, u) > d[best] * (1.0 + 1e-12) + 1e-30) return false;  // went uphill
+  // went uphill (the last step was below tolerance, so D there is d_last)
+  if (d_last > d[best] * (1.0 + 1e-12) + 1e-30) return false;
   u_out = u;
+  d2_out = d_last;
   return true;
 }
 
@@ -386,17 +381,28 @@ double RelaxedBSplineCurve::closest(const Eigen::Vector3d& p, double hint_s) con
   const double hint = std::clamp(hint_s, 0.0, length_);
   std::size_t k;
   const double u0 = u_of_s_approx(hint, k);
-  const double lo = hint - options_.window <= 0.0 ? 0.0 : u_of_s_approx(hint - options_.window, k);
-  const double hi = hint + options_.window >= length_ ? n : u_of_s_approx(hint + options_.window, k);
-  double u;
-  if (!local_search(p, u0, lo, hi, u)) u = sampled_search(p, lo, hi, kSamplesPerSegment);
+  // Search the whole parameter range from the hint and check the window
+  // afterwards: a warm start rarely leaves it, and s(U*) is needed anyway.
+  double u, d2 = 0.0;
+  double s = -1.0;
+  if (local_search(p, u0, knot_speed_[k], 0.0, n, u, d2)) {
+    s = s_of_u(u);
+    if (std::abs(s - hint) > options_.window) s = -1.0;
+  }
+  if (s < 0.0) {  // Newton failed or left the window: the robust search inside the window
+    const double lo = hint - options_.window <= 0.0 ? 0.0 : u_of_s_approx(hint - options_.window, k);
+    const double hi = hint + options_.window >= length_ ? n : u_of_s_approx(hint + options_.window, k);
+    u = sampled_search(p, lo, hi, kSamplesPerSegment);
+    s = s_of_u(u);
+    d2 = distance2(p, u);
+  }
 
-  const double window_d = std::sqrt(distance2(p, u));
+  const double window_d = std::sqrt(d2);
   if (window_d > options_.relock_distance) {
     const double global_u = sampled_search(p, 0.0, n, kSamplesPerSegment);
-    if (window_d - std::sqrt(distance2(p, global_u)) > options_.relock_distance) u = global_u;
+    if (window_d - std::sqrt(distance2(p, global_u)) > options_.relock_distance) return s_of_u(global_u);
   }
-  return s_of_u(u);
+  return s;
 }
 
 }  // namespace vsnet::plugins

@@ -60,13 +60,28 @@ class RelaxedBSplineCurve : public Curve {
   // power-basis cubic C(t) = a + t (b + t (c + t d)), t in [0, 1]
   struct Segment {
     Eigen::Vector3d a, b, c, d;
+    double q[5];  // |dC/dt|^2 = q0 + t (q1 + t (q2 + t (q3 + t q4))): a scalar speed, cheap
   };
   struct Local {  // a segment index and its local parameter
     std::size_t i;
     double t;
   };
 
-  Local locate(double u, bool from_left = false) const;
+  // inline: the searches evaluate these a few times per query
+  Local locate(double u, bool from_left = false) const {
+    const std::size_t n = segments_.size();
+    if (!(u > 0.0)) return {0, 0.0};  // also catches NaN
+    if (u >= static_cast<double>(n)) return {n - 1, 1.0};
+    const auto i = static_cast<std::size_t>(u);
+    const double t = u - static_cast<double>(i);
+    if (from_left && t == 0.0 && i > 0) return {i - 1, 1.0};
+    return {i, t};
+  }
+  double distance2(const Eigen::Vector3d& p, double u) const {
+    const Local l = locate(u);
+    const Segment& g = segments_[l.i];
+    return (g.a + l.t * (g.b + l.t * (g.c + l.t * g.d)) - p).squaredNorm();
+  }
   double speed(std::size_t i, double t) const;  // |dC/dU| [m]
   // integral of the speed over local [t0, t1] of segment i (5-point Gauss-Legendre)
   double arc(std::size_t i, double t0, double t1) const;
@@ -74,10 +89,11 @@ class RelaxedBSplineCurve : public Curve {
   std::size_t interval_of(double s) const;
   // U(s) from the table's cubic Hermite interpolant (~1e-7 relative, cheap); sets its interval
   double u_of_s_approx(double s, std::size_t& k) const;
-  double distance2(const Eigen::Vector3d& p, double u) const;
   // local search from u0 in [lo, hi]: quadratic minimisation (3 iterations), then
   // guarded Newton; false when it fails (the caller falls back)
-  bool local_search(const Eigen::Vector3d& p, double u0, double lo, double hi, double& u) const;
+  // `speed0` [m] is |dC/dU| near u0, which spaces the estimates; sets U and D(U)
+  bool local_search(const Eigen::Vector3d& p, double u0, double speed0, double lo, double hi,
+                    double& u, double& d2) const;
   // minimum of D over [lo, hi] by sampling `per_segment` points per unit U, then refining
   // every sampled local minimum; robust, for the global search and the fallback
   double sampled_search(const Eigen::Vector3d& p, double lo, double hi, int per_segment) const;
