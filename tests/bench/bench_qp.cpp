@@ -25,7 +25,7 @@ using Clock = std::chrono::steady_clock;
 
 std::vector<DenseQp> tick_sequence(int ticks, int n_extra) {
   const RobotModel model = RobotModel::load_urdf(VSNET_SOURCE_DIR "/assets/robots/panda.urdf");
-  const Frame tool{model.link_index("panda_hand_tcp"), {}};
+  const Frame tool{model.link_index("panda_hand_tcp"), Eigen::Isometry3d::Identity()};
   const auto& limits = model.limits();
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(-1, 1);

@@ -165,7 +165,7 @@ DenseQp thesis_problem(std::mt19937& rng, const RobotModel& model, int n_extra) 
     prevprev[i] = prev[i] - 0.5 * limits[i].acceleration * 1e-3 * u(rng);
   }
   const Poses poses = model.forward_kinematics(q);
-  const Jacobian J = model.jacobian(poses, Frame{model.link_index("panda_hand_tcp"), {}});
+  const Jacobian J = model.jacobian(poses, Frame{model.link_index("panda_hand_tcp"), Eigen::Isometry3d::Identity()});
   const double gamma = 1.0, kappa = pos(rng), mu = 0.002, dt = 1e-3;
   p.H.diagonal() << Eigen::VectorXd::Constant(3, 2 * gamma), Eigen::VectorXd::Constant(3, 2 * kappa),
       Eigen::VectorXd::Constant(7, 2 * mu);

@@ -1,0 +1,1 @@
+vsnet_add_plugin(jacobian_transpose KIND controller SOURCES jacobian_transpose.cpp)

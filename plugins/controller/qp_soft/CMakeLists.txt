@@ -1,0 +1,1 @@
+vsnet_add_plugin(qp_soft KIND controller SOURCES qp_soft.cpp)

@@ -1,0 +1,249 @@
+#include "qp_soft.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vsnet::plugins {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPositionGuard = 1e-6;  // [rad]
+
+constexpr ParamSpec kParams[] = {
+    {.name = "gamma", .type = ParamType::Number, .default_value = "1", .unit = "s^2/m^2",
+     .min = 1e-9, .max = kInf, .doc = "weight of the linear velocity error |v - v_ref|^2"},
+    {.name = "kappa", .type = ParamType::Number, .default_value = "1", .unit = "s^2/rad^2",
+     .min = 0.0, .max = kInf, .doc = "weight of the angular velocity error (times sqrt(progress) in sqrt_progress mode)"},
+    {.name = "kappa_mode", .type = ParamType::String, .default_value = "sqrt_progress",
+     .choices = "constant|sqrt_progress", .doc = "kappa constant, or kappa * sqrt(progress) (eq. 4.13)"},
+    {.name = "kappa_min", .type = ParamType::Number, .default_value = "0.001", .unit = "s^2/rad^2",
+     .min = 1e-9, .max = kInf, .doc = "floor on the effective kappa: keeps Q positive definite at progress 0"},
+    {.name = "mu", .type = ParamType::Number, .default_value = "0.002", .unit = "s^2/rad^2",
+     .min = 1e-9, .max = kInf, .doc = "weight of |qdot|^2"},
+    {.name = "mu_joints", .type = ParamType::Vector, .default_value = "[]", .unit = "s^2/rad^2",
+     .min = 1e-9, .max = kInf, .doc = "per-joint weights of qdot_i^2 (thesis 6.4, footnote 4); [] = mu for all"},
+    {.name = "joint_term", .type = ParamType::String, .default_value = "exponential",
+     .choices = "exponential|quadratic|none",
+     .doc = "joint-limit term: eq. 4.42, the q_mid term of eq. 4.35, or none"},
+    {.name = "chi", .type = ParamType::Number, .default_value = "1", .unit = "",
+     .min = 0.0, .max = kInf, .doc = "weight of the joint-limit term"},
+    {.name = "lambda", .type = ParamType::Number, .default_value = "8", .unit = "1/rad",
+     .min = 0.0, .max = kInf, .doc = "steepness of the exponential joint term"},
+    {.name = "c", .type = ParamType::Number, .default_value = "1000", .unit = "",
+     .min = 0.0, .max = kInf, .doc = "scale of the exponential joint term"},
+    {.name = "chi_off_fraction", .type = ParamType::Number, .default_value = "0.1", .unit = "",
+     .min = 0.0, .max = 1.0,
+     .doc = "chi falls linearly to zero over this final fraction of the trajectory (6.4.1)"},
+    {.name = "epsilon", .type = ParamType::Number, .default_value = "0.95", .unit = "",
+     .min = 0.01, .max = 1.0, .doc = "safety factor on the limits (eq. 4.33)"},
+    {.name = "epsilon_mode", .type = ParamType::String, .default_value = "limits",
+     .choices = "limits|thesis",
+     .doc = "limits: scale the velocity, acceleration and jerk limits; thesis: scale the final box (eq. 4.33)"},
+    {.name = "position_bound", .type = ParamType::String, .default_value = "thesis",
+     .choices = "thesis|braking",
+     .doc = "thesis: (q_max - q) / dt (eq. 4.23); braking: also slow enough to stop before the limit"},
+    {.name = "position_margin", .type = ParamType::Number, .default_value = "0", .unit = "rad",
+     .min = 0.0, .max = kInf, .doc = "distance kept from each joint position limit"},
+    {.name = "failure_ticks", .type = ParamType::Integer, .default_value = "200", .unit = "",
+     .min = 1, .max = 1e9, .doc = "consecutive braking ticks after which the controller reports failure"},
+};
+
+// Largest speed towards a position limit `d` away from which the joint can
+// still stop at deceleration a, reached at jerk j: no braking during this
+// tick nor while the deceleration builds up (a / j), v (dt + a/j) + v^2/(2a) <= d.
+double braking_speed(double d, double a, double j, double dt) {
+  if (d <= 0.0) return 0.0;
+  if (!std::isfinite(a)) return d / dt;
+  const double lag = dt + (std::isfinite(j) ? a / j : 0.0);
+  return std::min(d / dt, a * (std::sqrt(lag * lag + 2.0 * d / a) - lag));
+}
+
+// Highest next command x from which the acceleration (x - prev) / dt can be
+// brought back to zero at jerk j before the velocity passes v:
+// x + ((x - prev) / dt)^2 / (2 j) <= v. Without it a joint accelerating into
+// its velocity limit overshoots by a^2 / (2 j) (or the box turns empty).
+double ramp_speed(double v, double prev, double j, double dt) {
+  if (!std::isfinite(j) || !std::isfinite(v) || prev >= v) return v;
+  const double k = 1.0 / (2.0 * j * dt * dt);
+  const double y = (std::sqrt(1.0 + 4.0 * k * (v - prev)) - 1.0) / (2.0 * k);
+  return std::min(v, prev + y);
+}
+
+}  // namespace
+
+QpSoft::QpSoft(const Params& params)
+    : gamma_(params.number("gamma")),
+      kappa_(params.number("kappa")),
+      kappa_min_(params.number("kappa_min")),
+      mu_(params.number("mu")),
+      mu_joints_(params.vector("mu_joints")),
+      chi_(params.number("chi")),
+      lambda_(params.number("lambda")),
+      c_(params.number("c")),
+      chi_off_fraction_(params.number("chi_off_fraction")),
+      epsilon_(params.number("epsilon")),
+      position_margin_(params.number("position_margin")),
+      failure_ticks_(params.integer("failure_ticks")) {
+  const std::string& term = params.string("joint_term");
+  joint_term_ = term == "quadratic" ? JointTerm::Quadratic
+                : term == "none"    ? JointTerm::None
+                                    : JointTerm::Exponential;
+  kappa_mode_ = params.string("kappa_mode") == "constant" ? KappaMode::Constant
+                                                          : KappaMode::SqrtProgress;
+  epsilon_mode_ = params.string("epsilon_mode") == "thesis" ? EpsilonMode::Thesis
+                                                            : EpsilonMode::Limits;
+  position_bound_ = params.string("position_bound") == "braking" ? PositionBound::Braking
+                                                                 : PositionBound::Thesis;
+}
+
+void QpSoft::reset() {
+  brake_ticks_ = 0;
+  solver_.clear_warm_start();
+}
+
+void QpSoft::resize(int n) {
+  n_ = n;
+  qp_.resize(6 + n, 6, 0);
+  qp_.A_eq.leftCols<6>().setIdentity();
+  solver_.reserve(6 + n, 6, 0);
+  solver_.clear_warm_start();
+}
+
+QpSoft::Interval QpSoft::box(const JointLimits& lim, double q, double prev, double prevprev,
+                             double dt) const {
+  // trap 1 of the thesis: scaling the final box by epsilon (eq. 4.33) pulls a
+  // moving joint's whole interval towards zero, which itself breaks the
+  // acceleration limit; by default the margin goes on the limits instead
+  const double s = epsilon_mode_ == EpsilonMode::Limits ? epsilon_ : 1.0;
+  const double v = s * lim.velocity, a = s * lim.acceleration, j = s * lim.jerk;
+  // the guard keeps q + qdot dt off the limit itself, where rounding would cross it
+  const double guard = position_margin_ + kPositionGuard;
+  const double upper = lim.upper - guard, lower = lim.lower + guard;
+  Interval b{-kInf, kInf};
+  if (position_bound_ == PositionBound::Braking) {
+    // planned at half the deceleration: the curve assumes the deceleration is
+    // there after a/j, and the jerk-limited reality needs the slack
+    b = {-braking_speed(q - lower, 0.5 * a, j, dt), braking_speed(upper - q, 0.5 * a, j, dt)};
+  } else {
+    b = {(lower - q) / dt, (upper - q) / dt};  // binds one tick before the limit (4.4.3)
+  }
+  b.lo = std::max(b.lo, -ramp_speed(v, -prev, j, dt));
+  b.hi = std::min(b.hi, ramp_speed(v, prev, j, dt));
+  b.lo = std::max({b.lo, prev - dt * a, 2.0 * prev - prevprev - dt * dt * j});
+  b.hi = std::min({b.hi, prev + dt * a, 2.0 * prev - prevprev + dt * dt * j});
+  if (epsilon_mode_ == EpsilonMode::Thesis) {
+    // eq. 4.33, kept inside the unscaled box so that it never commands past a limit
+    b = {std::max(b.lo, epsilon_ * b.lo), std::min(b.hi, epsilon_ * b.hi)};
+  }
+  return b;
+}
+
+double QpSoft::brake(const JointLimits& lim, double prev, double prevprev, double dt) const {
+  const double a = lim.acceleration * dt, j = lim.jerk * dt * dt;
+  const double centre = 2.0 * prev - prevprev;  // constant acceleration
+  Interval smooth{std::max(prev - a, centre - j), std::min(prev + a, centre + j)};
+  // empty only when the previous commands already broke the acceleration
+  // limit; then a jump in acceleration is the worse fault: follow the jerk bound
+  if (smooth.empty()) smooth = {centre - j, centre + j};
+  const Interval velocity{-ramp_speed(lim.velocity, -prev, lim.jerk, dt),
+                          ramp_speed(lim.velocity, prev, lim.jerk, dt)};
+  const Interval both{std::max(smooth.lo, velocity.lo), std::min(smooth.hi, velocity.hi)};
+  if (both.empty()) return smooth.hi < velocity.lo ? smooth.hi : smooth.lo;
+  return both.clamp(0.0);
+}
+
+ControlStatus QpSoft::update(const ControllerInput& in, Eigen::VectorXd& dq_cmd) {
+  if (in.state == nullptr || in.reference == nullptr || in.J == nullptr || in.limits == nullptr) {
+    return ControlStatus::Failed;
+  }
+  const RobotState& state = *in.state;
+  const Reference& ref = *in.reference;
+  const Jacobian& J = *in.J;
+  const std::vector<JointLimits>& limits = *in.limits;
+  const int n = static_cast<int>(J.cols());
+  const double dt = in.dt;
+  if (n == 0 || state.q.size() != n || static_cast<int>(limits.size()) != n || !(dt > 0.0) ||
+      !std::isfinite(dt) || (!mu_joints_.empty() && static_cast<int>(mu_joints_.size()) != n)) {
+    return ControlStatus::Failed;
+  }
+  if (!J.allFinite() || !state.q.allFinite() || !ref.v_ref.allFinite() || !ref.w_ref.allFinite() ||
+      !std::isfinite(ref.progress)) {
+    return ControlStatus::Failed;
+  }
+  // before the first command the previous ones are zero, given or not
+  const bool has_prev = state.dq_cmd_prev.size() == n;
+  const bool has_prevprev = state.dq_cmd_prevprev.size() == n;
+  auto prev = [&](int i) { return has_prev ? state.dq_cmd_prev[i] : 0.0; };
+  auto prevprev = [&](int i) { return has_prevprev ? state.dq_cmd_prevprev[i] : 0.0; };
+  if (n != n_) resize(n);
+  dq_cmd.resize(n);
+
+  // cost: the solver minimises 1/2 z'Hz + f'z, the thesis z'Qz + q0'z: H = 2Q
+  const double progress = std::clamp(ref.progress, 0.0, 1.0);
+  const double kappa = std::max(
+      kappa_min_, kappa_mode_ == KappaMode::SqrtProgress ? kappa_ * std::sqrt(progress) : kappa_);
+  // chi fades out over the final part of the path, where the arm works close
+  // to objects and a joint correction would ignore them (6.4.1)
+  double chi = chi_;
+  if (chi_off_fraction_ > 0.0) chi *= std::clamp((1.0 - progress) / chi_off_fraction_, 0.0, 1.0);
+  else if (progress >= 1.0) chi = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    qp_.H(k, k) = 2.0 * gamma_;
+    qp_.H(3 + k, 3 + k) = 2.0 * kappa;
+    qp_.f[k] = -2.0 * gamma_ * ref.v_ref[k];
+    qp_.f[3 + k] = -2.0 * kappa * ref.w_ref[k];
+  }
+  qp_.A_eq.rightCols(n) = -J;
+
+  bool box_empty = false;
+  for (int i = 0; i < n; ++i) {
+    const JointLimits& lim = limits[i];
+    const double q = state.q[i];
+    const double mu = mu_joints_.empty() ? mu_ : mu_joints_[i];
+    double h = 2.0 * mu, g = 0.0;
+    if (joint_term_ == JointTerm::Exponential && std::isfinite(lim.lower) &&
+        std::isfinite(lim.upper)) {
+      // eq. 4.42: the first-order change of c (e^-lambda(q - q_min) + e^-lambda(q_max - q))
+      // over one tick at qdot; positive near q_max, negative near q_min
+      g = c_ * lambda_ * dt *
+          (std::exp(-lambda_ * (lim.upper - q)) - std::exp(-lambda_ * (q - lim.lower)));
+    } else if (joint_term_ == JointTerm::Quadratic && std::isfinite(lim.lower) &&
+               std::isfinite(lim.upper)) {
+      // eq. 4.35: |q + dt qdot - q_mid|^2 expanded in qdot
+      const double mid = 0.5 * (lim.lower + lim.upper);
+      h += 2.0 * chi * dt * dt;
+      g = 2.0 * dt * (q - mid);
+    }
+    qp_.H(6 + i, 6 + i) = h;
+    qp_.f[6 + i] = chi * g;
+    const Interval b = box(lim, q, prev(i), prevprev(i), dt);
+    box_empty = box_empty || !(b.lo <= b.hi) || b.lo == kInf || b.hi == -kInf;  // NaN too
+    qp_.lb[6 + i] = b.lo;
+    qp_.ub[6 + i] = b.hi;
+  }
+
+  if (!box_empty && solver_.solve(qp_) == qp::QpStatus::Optimal) {
+    // the solver meets the bounds to its tolerance; clamp the rounding away
+    for (int i = 0; i < n; ++i) {
+      dq_cmd[i] = std::clamp(solver_.x()[6 + i], qp_.lb[6 + i], qp_.ub[6 + i]);
+    }
+    if (dq_cmd.allFinite()) {
+      brake_ticks_ = 0;
+      return ControlStatus::Ok;
+    }
+  }
+  // trap 3: the intervals do not intersect (or the solve failed): brake
+  for (int i = 0; i < n; ++i) dq_cmd[i] = brake(limits[i], prev(i), prevprev(i), dt);
+  solver_.clear_warm_start();
+  return ++brake_ticks_ > failure_ticks_ ? ControlStatus::Failed : ControlStatus::Degraded;
+}
+
+static constexpr PluginInfo kInfo = make_plugin_info<QpSoft>(
+    "qp_soft", "1.0.0",
+    "the thesis's soft QP motion controller: velocity tracking, joint-limit term, boxed limits",
+    kParams);
+
+}  // namespace vsnet::plugins
+
+VSNET_PLUGIN(vsnet::plugins::kInfo)
