@@ -59,7 +59,10 @@ struct Envelope {
   std::vector<std::int32_t> s;   // apex index of each parabola kept
   std::vector<std::int32_t> fs;  // its height f(s)
   std::vector<std::int32_t> t;   // first index where it is the lowest
-  explicit Envelope(int n) : s(n), fs(n), t(n) {}
+  std::vector<double> inv2;      // 1 / (2 k): a multiply instead of an integer division
+  explicit Envelope(int n) : s(n), fs(n), t(n), inv2(n + 1) {
+    for (int k = 1; k <= n; ++k) inv2[k] = 1.0 / (2.0 * k);
+  }
 };
 
 // Meijster's second phase on one line of n values spaced `stride` apart, in
@@ -89,7 +92,13 @@ inline void envelope_line(std::int32_t* line, int n, std::ptrdiff_t stride, Enve
       // first index where u is strictly lower than s[q] (Meijster's Sep + 1);
       // the numerator is >= 0 because s[q] is not above u at t[q] >= 0
       const std::int32_t i = s[q];
-      const std::int32_t w = 1 + (u * u - i * i + fu - fs[q]) / (2 * (u - i));
+      const std::int32_t num = u * u - i * i + fu - fs[q];
+      // floor(num / (2 (u - i))) by the reciprocal: num < 2^30, so the
+      // product is off by far less than 1 / (2 n) and at most one step low
+      // (when the quotient is an integer); one exact check corrects it
+      std::int32_t w = static_cast<std::int32_t>(num * e.inv2[u - i]);
+      if ((w + 1) * (2 * (u - i)) <= num) ++w;
+      ++w;
       if (w < n) {
         ++q;
         s[q] = u;
@@ -164,14 +173,31 @@ void column_pass(const VoxelGrid& grid, std::int32_t* g, std::int64_t begin, std
 // slab (nx * ny ints) stays in cache for both.
 void slab_pass(const VoxelGrid& grid, std::int32_t* g, int k_begin, int k_end) {
   const Eigen::Vector3i& d = grid.dims();
-  const std::int64_t plane = std::int64_t(d.x()) * d.y();
-  Envelope e(std::max(d.x(), d.y()));
+  const int nx = d.x(), ny = d.y();
+  const std::int64_t plane = std::int64_t(nx) * ny;
+  Envelope e(std::max(nx, ny));
+  // the y lines are strided by nx: gather kTile of them at a time into
+  // contiguous rows (reading whole cache lines), solve, scatter back
+  constexpr int kTile = 16;
+  std::vector<std::int32_t> tile(std::size_t(kTile) * ny);
   for (int k = k_begin; k < k_end; ++k) {
     std::int32_t* slab = g + k * plane;
-    if (d.y() > 1)
-      for (int i = 0; i < d.x(); ++i) envelope_line(slab + i, d.y(), d.x(), e);
-    if (d.x() > 1)
-      for (int j = 0; j < d.y(); ++j) envelope_line(slab + std::int64_t(j) * d.x(), d.x(), 1, e);
+    if (ny > 1) {
+      for (int i0 = 0; i0 < nx; i0 += kTile) {
+        const int w = std::min(kTile, nx - i0);
+        for (int j = 0; j < ny; ++j) {
+          const std::int32_t* row = slab + std::int64_t(j) * nx + i0;
+          for (int c = 0; c < w; ++c) tile[std::size_t(c) * ny + j] = row[c];
+        }
+        for (int c = 0; c < w; ++c) envelope_line(tile.data() + std::size_t(c) * ny, ny, 1, e);
+        for (int j = 0; j < ny; ++j) {
+          std::int32_t* row = slab + std::int64_t(j) * nx + i0;
+          for (int c = 0; c < w; ++c) row[c] = tile[std::size_t(c) * ny + j];
+        }
+      }
+    }
+    if (nx > 1)
+      for (int j = 0; j < ny; ++j) envelope_line(slab + std::int64_t(j) * nx, nx, 1, e);
   }
 }
 

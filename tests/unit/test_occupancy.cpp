@@ -1,0 +1,119 @@
+// Occupancy: conservative rasterisation against a GJK oracle, the lattice
+// case, the ground, the robot base column, the OctoMap round trip.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+#include "vsnet/geometry/gjk.h"
+#include "vsnet/model/robot_model.h"
+#include "vsnet/world/occupancy.h"
+
+namespace vsnet {
+namespace {
+
+Eigen::AlignedBox3d voxel_box(const VoxelGrid& g, int i, int j, int k) {
+  const Eigen::Vector3d min = g.origin() + g.voxel_size() * Eigen::Vector3d(i, j, k);
+  return Eigen::AlignedBox3d(min, min + Eigen::Vector3d::Constant(g.voxel_size()));
+}
+
+// every marked voxel reaches the shape, every unmarked one stays out of it
+// (GJK signed distance, to its precision)
+void expect_conservative_and_tight(const Shape& shape) {
+  VoxelGrid g(Eigen::Vector3d(-0.5, -0.5, -0.5), Eigen::Vector3d(0.5, 0.5, 0.5), 0.04);
+  const std::int64_t marked = rasterise(shape, g);
+  EXPECT_GT(marked, 0);
+  const Eigen::Vector3i d = g.dims();
+  int checked = 0;
+  for (int k = 0; k < d.z(); ++k)
+    for (int j = 0; j < d.y(); ++j)
+      for (int i = 0; i < d.x(); ++i) {
+        const Eigen::AlignedBox3d b = voxel_box(g, i, j, k);
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.translation() = b.center();
+        const double dist = gjk_distance(Shape::box(b.sizes(), pose), shape).distance;
+        if (std::abs(dist) > 0.1) continue;  // far from the surface: obvious
+        ++checked;
+        if (g.occupied(i, j, k)) EXPECT_LT(dist, 1e-6) << to_string(shape.type) << " " << i << "," << j << "," << k;
+        else EXPECT_GT(dist, -1e-6) << to_string(shape.type) << " " << i << "," << j << "," << k;
+      }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(Occupancy, ShapesAgainstGjk) {
+  const Eigen::Isometry3d tilted = make_pose({0.03, -0.02, 0.05}, {0.4, -0.7, 1.1});
+  expect_conservative_and_tight(Shape::box(Eigen::Vector3d(0.3, 0.2, 0.45), tilted));
+  expect_conservative_and_tight(Shape::cylinder(0.12, 0.5, tilted));
+  expect_conservative_and_tight(Shape::cylinder(0.11, 0.37, make_pose({0.01, 0.02, 0.0}, {0, 0, 0})));
+  expect_conservative_and_tight(Shape::sphere(0.17, tilted));
+  expect_conservative_and_tight(Shape::capsule(0.08, 0.4, tilted));
+}
+
+TEST(Occupancy, BoxOnTheLatticeMapsOneToOne) {
+  VoxelGrid g(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1), 0.02);
+  // [0.1, 0.3] x [-0.2, 0] x [0, 0.144]: faces on voxel faces except the top
+  const Shape box = Shape::box(Eigen::Vector3d(0.2, 0.2, 0.144), make_pose({0.2, -0.1, 0.072}, {0, 0, 0}));
+  EXPECT_EQ(rasterise(box, g), 10 * 10 * 8);  // 0.144 / 0.02 = 7.2 -> 8 layers
+  EXPECT_TRUE(g.occupied(55, 40, 0));
+  EXPECT_FALSE(g.occupied(54, 40, 0));  // touches the face x = 0.1 only
+  EXPECT_FALSE(g.occupied(55, 40, 8));
+}
+
+TEST(Occupancy, GroundAndBaseColumn) {
+  OccupancySpec spec;
+  spec.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1.3));
+  spec.voxel_size = 0.02;
+  spec.ground = true;
+  spec.robot_base = make_pose({0.3, 0.1, 0.0}, {0, 0, 0.5});
+  const VoxelGrid g = build_occupancy(spec, {});
+  EXPECT_TRUE(g.floor_occupied());
+  // no workspace layer lost to the ground: only the base column is occupied at k = 0
+  const Eigen::Vector3i base = g.voxel_of(Eigen::Vector3d(0.3, 0.1, 0.01));
+  EXPECT_TRUE(g.occupied(base.x(), base.y(), 0));
+  EXPECT_FALSE(g.occupied(0, 0, 0));
+  // the column: r 0.09 up to z 0.14
+  const Eigen::Vector3i top = g.voxel_of(Eigen::Vector3d(0.3, 0.1, 0.13));
+  EXPECT_TRUE(g.occupied(top.x(), top.y(), top.z()));
+  const Eigen::Vector3i above = g.voxel_of(Eigen::Vector3d(0.3, 0.1, 0.15));
+  EXPECT_FALSE(g.occupied(above.x(), above.y(), above.z()));
+  const Eigen::Vector3i side = g.voxel_of(Eigen::Vector3d(0.3 + 0.11, 0.1, 0.05));
+  EXPECT_FALSE(g.occupied(side.x(), side.y(), side.z()));
+  // the field sees the ground below the grid
+  const DistanceField f(g);
+  EXPECT_NEAR(f.distance(Eigen::Vector3d(-0.8, -0.8, 0.31)), 0.32, 1e-9);
+
+  // a map reaching below the ground marks those layers
+  spec.bounds.min().z() = -0.1;
+  spec.robot_base.reset();
+  const VoxelGrid below = build_occupancy(spec, {});
+  for (int k = 0; k < below.dims().z(); ++k)
+    EXPECT_EQ(below.occupied(7, 9, k), k < 5) << k;
+  // no ground: nothing
+  spec.ground = false;
+  const VoxelGrid none = build_occupancy(spec, {});
+  EXPECT_EQ(none.count_occupied(), 0);
+  EXPECT_FALSE(none.floor_occupied());
+}
+
+TEST(Occupancy, OctreeRoundTrip) {
+  OccupancySpec spec;
+  spec.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-0.5, -0.5, 0), Eigen::Vector3d(0.5, 0.5, 0.6));
+  spec.voxel_size = 0.02;
+  spec.ground = false;
+  Obstacle obstacle{"things", {Shape::box(Eigen::Vector3d(0.2, 0.1, 0.3), make_pose({0.1, 0, 0.2}, {0.3, 0, 0.2})),
+                               Shape::sphere(0.07, make_pose({-0.2, 0.2, 0.3}, {0, 0, 0}))}};
+  const VoxelGrid g = build_occupancy(spec, {obstacle});
+  const std::string path = ::testing::TempDir() + "/vsnet_occupancy_roundtrip.bt";
+  write_octree(g, path);
+  // the .bt comes back as one box per (pruned) leaf; rasterised, the same voxels
+  Obstacle scan{"scan", load_octomap_boxes(path)};
+  EXPECT_FALSE(scan.shapes.empty());
+  const VoxelGrid back = build_occupancy(spec, {scan});
+  EXPECT_EQ(back.data(), g.data());
+  std::remove(path.c_str());
+  EXPECT_THROW(write_octree(g, "/nonexistent-dir/x.bt"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace vsnet
