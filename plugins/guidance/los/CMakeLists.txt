@@ -1,0 +1,1 @@
+vsnet_add_plugin(los KIND guidance SOURCES los.cpp)
