@@ -37,3 +37,6 @@ if(VSNET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The Python module; skips itself without pybind11-dev, python3-dev, python3-numpy.
+add_subdirectory(engine/python)

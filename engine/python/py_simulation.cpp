@@ -1,0 +1,259 @@
+#include "py_simulation.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+#include "vsnet/model/robot_model.h"
+#include "vsnet/runner/trace_writer.h"
+
+namespace vsnet::python {
+
+// Refuses re-entry: a second thread stepping the same simulation, or a
+// Python stage calling back into the simulation that is calling it. Never
+// blocks, so it cannot deadlock against the GIL.
+class BusyGuard {
+ public:
+  explicit BusyGuard(const ScriptSimulation& sim) : busy_(sim.busy_) {
+    if (busy_.exchange(true))
+      throw std::runtime_error(
+          "the simulation is busy in step(): another thread is stepping it, or a stage is calling back into it");
+  }
+  ~BusyGuard() { busy_ = false; }
+  BusyGuard(const BusyGuard&) = delete;
+  BusyGuard& operator=(const BusyGuard&) = delete;
+
+ private:
+  std::atomic<bool>& busy_;
+};
+
+namespace {
+
+// Ticks between checks for Ctrl-C (which needs the GIL).
+constexpr long long kSignalCheckTicks = 200;
+
+}  // namespace
+
+ScriptSimulation::ScriptSimulation(const Scenario& scenario, std::shared_ptr<const PluginRegistry> registry,
+                                   py::object controller, py::object guidance, SimOptions options)
+    : scenario_(scenario),
+      registry_(std::move(registry)),
+      controller_(std::move(controller)),
+      guidance_(std::move(guidance)),
+      options_(std::move(options)) {
+  engine_ = build(scenario_, options_.out_dir);
+  columns_ = static_cast<int>(TraceWriter::header(engine_->sim->model().dof()).size());
+}
+
+ScriptSimulation::~ScriptSimulation() = default;
+
+std::shared_ptr<Engine> ScriptSimulation::build(const Scenario& scenario, const std::string& out_dir) {
+  auto engine = std::make_shared<Engine>();
+  StageOverrides overrides;
+  if (!controller_.is_none()) {
+    engine->controller = std::make_unique<PyController>(controller_);
+    overrides.controller = engine->controller.get();
+    overrides.controller_stamp = stamp_of(controller_);
+  }
+  if (!guidance_.is_none()) {
+    engine->guidance = std::make_unique<PyGuidance>(guidance_);
+    overrides.guidance = engine->guidance.get();
+    overrides.guidance_stamp = stamp_of(guidance_);
+  }
+  RunOptions run_options;
+  run_options.out_dir = out_dir;
+  run_options.write_trace = options_.write_trace;
+  {
+    // set-up (URDF, Bullet, the EDT) runs no Python: let other threads run
+    py::gil_scoped_release release;
+    engine->sim = std::make_unique<Simulation>(scenario, *registry_, run_options, overrides);
+  }
+  if (engine->guidance) engine->guidance->attach(std::shared_ptr<const Simulation>(engine, engine->sim.get()));
+  return engine;
+}
+
+void ScriptSimulation::check_idle() const {
+  if (busy_) BusyGuard guard(*this);  // throws the busy message
+}
+
+bool ScriptSimulation::plan() {
+  BusyGuard guard(*this);
+  py::gil_scoped_release release;
+  return engine_->sim->plan();
+}
+
+bool ScriptSimulation::step(long long n) {
+  if (n < 0) throw py::value_error("step(n): n must be >= 0, got " + std::to_string(n));
+  BusyGuard guard(*this);
+  Simulation& sim = *engine_->sim;
+  long long left = n;
+  while (left > 0 && !sim.done()) {
+    const long long chunk = std::min(left, kSignalCheckTicks);
+    {
+      py::gil_scoped_release release;
+      for (long long i = 0; i < chunk && !sim.done(); ++i) {
+        const double before = sim.time();
+        sim.step(1);
+        // a tick that advanced time wrote a trace row (a fault or a timeout ends the run without one)
+        if (options_.record && sim.time() > before) record_row();
+      }
+    }
+    left -= chunk;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C
+  }
+  return sim.done();
+}
+
+void ScriptSimulation::run_to_end() {
+  while (!step(1'000'000)) {
+  }
+}
+
+bool ScriptSimulation::replan() {
+  BusyGuard guard(*this);
+  const Simulation& old = *engine_->sim;
+  const std::size_t next_task = task_base_ + old.task_index();
+  if (next_task >= scenario_.tasks.size()) throw py::value_error("replan(): every task is already reached");
+  Scenario next = scenario_;
+  next.tasks.assign(scenario_.tasks.begin() + static_cast<std::ptrdiff_t>(next_task), scenario_.tasks.end());
+  // from where the robot is; physics may leave q a hair outside a limit
+  const Eigen::VectorXd& q = old.state().q;
+  const auto& limits = old.model().limits();
+  next.robot.initial_q.resize(static_cast<std::size_t>(q.size()));
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const JointLimits& l = limits[static_cast<std::size_t>(i)];
+    next.robot.initial_q[static_cast<std::size_t>(i)] = std::clamp(q[i], l.lower, l.upper);
+  }
+  const std::string out_dir =
+      options_.out_dir.empty() ? "" : options_.out_dir + "/replan_" + std::to_string(segments_.size() + 1);
+  std::shared_ptr<Engine> engine = build(next, out_dir);
+  segments_.push_back({to_json(old.result()), old.done(), time_offset_ + old.time()});
+  time_offset_ += old.time();
+  task_base_ = next_task;
+  engine_ = std::move(engine);
+  world_changed_ = false;
+  py::gil_scoped_release release;
+  return engine_->sim->plan();
+}
+
+bool ScriptSimulation::done() const { return engine_->sim->done(); }
+
+std::string ScriptSimulation::status() const {
+  check_idle();
+  return done() ? to_string(engine_->sim->result().status) : "running";
+}
+
+std::string ScriptSimulation::result_json() const {
+  check_idle();
+  return to_json(engine_->sim->result());
+}
+
+double ScriptSimulation::time() const { return time_offset_ + engine_->sim->time(); }
+
+SimState ScriptSimulation::state() const {
+  check_idle();
+  const Simulation& sim = *engine_->sim;
+  SimState s;
+  s.t = time();
+  s.task_index = static_cast<int>(task_base_ + sim.task_index());
+  const RobotState& robot = sim.state();
+  s.q = robot.q;
+  s.dq = robot.dq;
+  s.command = sim.command();
+  s.tool = robot.tool.matrix();
+  s.tool_linear_velocity = robot.tool_linear_velocity;
+  s.tool_angular_velocity = robot.tool_angular_velocity;
+  s.reference = sim.reference();
+  s.clearance = sim.clearance();
+  s.contacts = sim.contacts();
+  return s;
+}
+
+Reference ScriptSimulation::reference() const {
+  check_idle();
+  return engine_->sim->reference();
+}
+
+Eigen::MatrixXd ScriptSimulation::waypoints() const {
+  check_idle();
+  const auto& w = engine_->sim->path().waypoints;
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(w.size()), 3);
+  for (std::size_t i = 0; i < w.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = w[i].transpose();
+  return out;
+}
+
+std::shared_ptr<const Simulation> ScriptSimulation::engine() const {
+  return std::shared_ptr<const Simulation>(engine_, engine_->sim.get());
+}
+
+CurveView ScriptSimulation::curve() const { return CurveView{engine(), {}}; }
+FieldView ScriptSimulation::field() const { return FieldView{engine(), {}}; }
+bool ScriptSimulation::has_field() const { return engine_->sim->field() != nullptr; }
+
+std::vector<std::string> ScriptSimulation::trace_columns() const {
+  return TraceWriter::header(engine_->sim->model().dof());
+}
+
+void ScriptSimulation::record_row() {
+  const Simulation& sim = *engine_->sim;
+  const RobotState& st = sim.state();
+  const Reference& r = sim.reference();
+  const Eigen::VectorXd& cmd = sim.command();
+  // the same values, in the same order, as the engine's trace.csv row
+  trace_.push_back(time());
+  for (const Eigen::VectorXd* v : {&st.q, &st.dq, &cmd}) trace_.insert(trace_.end(), v->data(), v->data() + v->size());
+  const Eigen::Quaterniond quat(st.tool.linear());
+  for (int i = 0; i < 3; ++i) trace_.push_back(st.tool.translation()[i]);
+  trace_.insert(trace_.end(), {quat.w(), quat.x(), quat.y(), quat.z(), r.s_star, r.cross_track.norm()});
+  for (int i = 0; i < 3; ++i) trace_.push_back(r.v_ref[i]);
+  for (int i = 0; i < 3; ++i) trace_.push_back(r.w_ref[i]);
+  trace_.push_back(sim.clearance().distance);
+  trace_.push_back(std::numeric_limits<double>::quiet_NaN());  // controller_us: see trace_columns()
+}
+
+py::array_t<double> ScriptSimulation::trace() const {
+  check_idle();
+  const auto rows = static_cast<py::ssize_t>(trace_.size() / static_cast<std::size_t>(columns_));
+  py::array_t<double> out({rows, static_cast<py::ssize_t>(columns_)});
+  std::copy(trace_.begin(), trace_.end(), out.mutable_data());
+  return out;
+}
+
+void ScriptSimulation::set_obstacles(std::vector<ObstacleConfig> obstacles) {
+  check_idle();
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const ObstacleConfig& o = obstacles[i];
+    const std::string key = "world.obstacles[" + std::to_string(i) + "]";
+    auto fail = [&](const std::string& what) { throw std::invalid_argument(key + ": " + what); };
+    if (o.name.empty()) fail("name: expected a name, got \"\"");
+    if (!names.insert(o.name).second) fail("name: expected a unique obstacle name, got \"" + o.name + "\" again");
+    auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+    switch (o.kind) {
+      case ObstacleConfig::Kind::Box:
+        if (!std::all_of(o.size.begin(), o.size.end(), positive))
+          fail("box: expected 3 positive sizes [m] (full extents)");
+        break;
+      case ObstacleConfig::Kind::Sphere:
+        if (!positive(o.radius)) fail("sphere: expected a positive radius [m]");
+        break;
+      case ObstacleConfig::Kind::Cylinder:
+        if (!positive(o.radius) || !positive(o.length)) fail("cylinder: expected a positive radius and length [m]");
+        break;
+      case ObstacleConfig::Kind::Octomap:
+        if (o.octomap.empty()) fail("octomap: expected a file");
+        break;
+    }
+    for (double v : o.pose.xyz)
+      if (!std::isfinite(v)) fail("pose.xyz: expected 3 finite numbers [m]");
+    for (double v : o.pose.rpy)
+      if (!std::isfinite(v)) fail("pose.rpy: expected 3 finite numbers [rad]");
+  }
+  scenario_.world.obstacles = std::move(obstacles);
+  world_changed_ = true;
+}
+
+}  // namespace vsnet::python
