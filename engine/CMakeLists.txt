@@ -26,3 +26,12 @@ if(VSNET_APP_SOURCES)
   set_target_properties(vsnet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_compile_options(vsnet PRIVATE -Wall -Wextra)
 endif()
+
+# The GUI (engine/app/gui*.cpp, globbed into vsnet above): GLFW, OpenGL 3.3
+# core, Dear ImGui with its GLFW + OpenGL3 backends, stb_image_write (all Debian).
+if(TARGET vsnet)
+  find_package(OpenGL REQUIRED)
+  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  target_link_libraries(vsnet PRIVATE PkgConfig::IMGUI PkgConfig::GLFW OpenGL::GL)
+endif()

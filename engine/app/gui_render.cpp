@@ -1,0 +1,830 @@
+#include "vsnet/app/gui_render.h"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <stb/stb_image_write.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+
+#include "vsnet/app/gui_session.h"
+#include "vsnet/model/robot_model.h"
+#include "vsnet/runner/setup.h"
+#include "vsnet/world/distance_field.h"
+
+namespace vsnet {
+namespace {
+
+using Eigen::Matrix3f;
+using Eigen::Matrix4f;
+using Eigen::Vector3f;
+using Eigen::Vector4f;
+
+constexpr float kPi = 3.14159265358979f;
+
+// ---------------------------------------------------------------- colours
+const Vector3f kRobotWhite{0.90f, 0.90f, 0.88f};
+const Vector3f kRobotDark{0.26f, 0.27f, 0.30f};
+const Vector3f kContactRed{0.95f, 0.12f, 0.10f};
+const Vector3f kObstacle{0.78f, 0.44f, 0.24f};
+const Vector3f kVoxel{0.30f, 0.52f, 0.80f};
+const Vector3f kGround{0.20f, 0.21f, 0.23f};
+const Vector4f kWaypoint{1.00f, 0.78f, 0.20f, 1.0f};
+const Vector4f kCurve{0.25f, 0.85f, 0.95f, 1.0f};
+const Vector4f kTrace{0.95f, 0.35f, 0.85f, 1.0f};
+
+// ---------------------------------------------------------------- shaders
+const char* kLitVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec3 instance_centre;
+layout(location = 3) in vec3 instance_size;
+uniform mat4 model;
+uniform mat3 normal_matrix;
+uniform mat4 view_projection;
+uniform int instanced;
+out vec3 world_position;
+out vec3 world_normal;
+void main() {
+  vec4 w;
+  if (instanced == 1) {
+    w = vec4(position * instance_size + instance_centre, 1.0);
+    world_normal = normal;
+  } else {
+    w = model * vec4(position, 1.0);
+    world_normal = normal_matrix * normal;
+  }
+  world_position = w.xyz;
+  gl_Position = view_projection * w;
+})";
+
+// A key light from the camera's upper side, a cool fill, and a sky/ground
+// hemisphere ambient: reads as a lit workcell without shadows.
+const char* kLitFragment = R"(#version 330 core
+in vec3 world_position;
+in vec3 world_normal;
+uniform vec3 colour;
+uniform float alpha;
+uniform vec3 eye;
+uniform vec3 key_direction;
+out vec4 fragment;
+void main() {
+  vec3 n = normalize(world_normal);
+  if (!gl_FrontFacing) n = -n;
+  vec3 v = normalize(eye - world_position);
+  vec3 l = normalize(key_direction);
+  vec3 fill = normalize(vec3(-0.6, 0.5, 0.3));
+  float hemi = 0.5 + 0.5 * n.z;
+  vec3 ambient = mix(vec3(0.16, 0.15, 0.14), vec3(0.36, 0.38, 0.42), hemi);
+  float key = max(dot(n, l), 0.0);
+  float f = max(dot(n, fill), 0.0) * 0.25;
+  float spec = pow(max(dot(n, normalize(l + v)), 0.0), 40.0) * 0.30;
+  float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * 0.12;
+  vec3 c = colour * (ambient + 0.72 * key + f) + vec3(spec + rim);
+  fragment = vec4(c, alpha);
+})";
+
+const char* kLineVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec4 colour;
+uniform mat4 view_projection;
+out vec4 line_colour;
+void main() {
+  line_colour = colour;
+  gl_Position = view_projection * vec4(position, 1.0);
+})";
+
+const char* kLineFragment = R"(#version 330 core
+in vec4 line_colour;
+out vec4 fragment;
+void main() { fragment = line_colour; })";
+
+const char* kTextureVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec2 uv;
+uniform mat4 view_projection;
+out vec2 texture_uv;
+void main() {
+  texture_uv = uv;
+  gl_Position = view_projection * vec4(position, 1.0);
+})";
+
+const char* kTextureFragment = R"(#version 330 core
+in vec2 texture_uv;
+uniform sampler2D image;
+uniform float alpha;
+out vec4 fragment;
+void main() { fragment = vec4(texture(image, texture_uv).rgb, alpha); })";
+
+// A full-viewport triangle with a vertical gradient, no vertex buffer.
+const char* kBackgroundVertex = R"(#version 330 core
+out float height;
+void main() {
+  vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);
+  height = 0.5 * (p.y + 1.0);
+  gl_Position = vec4(p, 0.999, 1.0);
+})";
+
+const char* kBackgroundFragment = R"(#version 330 core
+in float height;
+out vec4 fragment;
+void main() {
+  vec3 bottom = vec3(0.085, 0.090, 0.105);
+  vec3 top = vec3(0.20, 0.22, 0.26);
+  fragment = vec4(mix(bottom, top, clamp(height, 0.0, 1.0)), 1.0);
+})";
+
+GLuint compile(GLenum type, const char* source, std::string& error) {
+  const GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    error = std::string("shader: ") + log;
+    glDeleteShader(shader);
+    return 0;
+  }
+  return shader;
+}
+
+GLuint link_program(const char* vertex, const char* fragment, std::string& error) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, error);
+  if (!vs) return 0;
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, error);
+  if (!fs) return 0;
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    error = std::string("shader link: ") + log;
+    return 0;
+  }
+  return program;
+}
+
+// ---------------------------------------------------------------- meshes
+// Interleaved position + normal triangles.
+struct MeshData {
+  std::vector<float> v;
+  void add(const Vector3f& p, const Vector3f& n) {
+    v.insert(v.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
+  }
+};
+
+MeshData sphere_mesh(int slices, int stacks) {
+  MeshData m;
+  auto point = [&](int i, int j) {
+    const float theta = kPi * static_cast<float>(j) / static_cast<float>(stacks);
+    const float phi = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(slices);
+    return Vector3f(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+  };
+  for (int j = 0; j < stacks; ++j)
+    for (int i = 0; i < slices; ++i) {
+      const Vector3f a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1), d = point(i, j + 1);
+      m.add(a, a), m.add(d, d), m.add(c, c);
+      m.add(a, a), m.add(c, c), m.add(b, b);
+    }
+  return m;
+}
+
+// Radius 1, z in [-0.5, 0.5].
+MeshData cylinder_mesh(int slices, bool caps) {
+  MeshData m;
+  for (int i = 0; i < slices; ++i) {
+    const float a0 = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(slices);
+    const float a1 = 2.0f * kPi * static_cast<float>(i + 1) / static_cast<float>(slices);
+    const Vector3f n0(std::cos(a0), std::sin(a0), 0), n1(std::cos(a1), std::sin(a1), 0);
+    const Vector3f lo0 = n0 - Vector3f(0, 0, 0.5f), hi0 = n0 + Vector3f(0, 0, 0.5f);
+    const Vector3f lo1 = n1 - Vector3f(0, 0, 0.5f), hi1 = n1 + Vector3f(0, 0, 0.5f);
+    m.add(lo0, n0), m.add(lo1, n1), m.add(hi1, n1);
+    m.add(lo0, n0), m.add(hi1, n1), m.add(hi0, n0);
+    if (caps) {
+      const Vector3f up(0, 0, 1), down(0, 0, -1);
+      m.add(Vector3f(0, 0, 0.5f), up), m.add(hi0, up), m.add(hi1, up);
+      m.add(Vector3f(0, 0, -0.5f), down), m.add(lo1, down), m.add(lo0, down);
+    }
+  }
+  return m;
+}
+
+// The unit cube [-0.5, 0.5]^3.
+MeshData box_mesh() {
+  MeshData m;
+  for (int axis = 0; axis < 3; ++axis)
+    for (float sign : {-1.0f, 1.0f}) {
+      Vector3f n = Vector3f::Zero();
+      n[axis] = sign;
+      const Vector3f u = Vector3f::Unit((axis + 1) % 3) * 0.5f, w = Vector3f::Unit((axis + 2) % 3) * 0.5f;
+      const Vector3f c = n * 0.5f;
+      const Vector3f a = c - u - w, b = c + u - w, cc = c + u + w, d = c - u + w;
+      m.add(a, n), m.add(b, n), m.add(cc, n);
+      m.add(a, n), m.add(cc, n), m.add(d, n);
+    }
+  return m;
+}
+
+struct Mesh {
+  GLuint vao = 0, vbo = 0;
+  GLsizei count = 0;
+};
+
+Mesh upload(const MeshData& data) {
+  Mesh mesh;
+  glGenVertexArrays(1, &mesh.vao);
+  glGenBuffers(1, &mesh.vbo);
+  glBindVertexArray(mesh.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, mesh.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.v.size() * sizeof(float)), data.v.data(),
+               GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+  mesh.count = static_cast<GLsizei>(data.v.size() / 6);
+  return mesh;
+}
+
+// Axis-aligned boxes drawn in one call: occupied voxels, OctoMap leaves.
+struct BoxInstances {
+  GLuint vao = 0, vbo = 0;
+  GLsizei count = 0;
+  void release() {
+    if (vbo) glDeleteBuffers(1, &vbo);
+    if (vao) glDeleteVertexArrays(1, &vao);
+    *this = BoxInstances();
+  }
+};
+
+BoxInstances upload_boxes(const Mesh& box, const std::vector<float>& centre_size) {
+  BoxInstances inst;
+  inst.count = static_cast<GLsizei>(centre_size.size() / 6);
+  if (inst.count == 0) return inst;
+  glGenVertexArrays(1, &inst.vao);
+  glGenBuffers(1, &inst.vbo);
+  glBindVertexArray(inst.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, box.vbo);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindBuffer(GL_ARRAY_BUFFER, inst.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(centre_size.size() * sizeof(float)),
+               centre_size.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glVertexAttribDivisor(2, 1);
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glVertexAttribDivisor(3, 1);
+  glBindVertexArray(0);
+  return inst;
+}
+
+Matrix4f look_at(const Vector3f& eye, const Vector3f& target, const Vector3f& up) {
+  const Vector3f f = (target - eye).normalized();
+  const Vector3f s = f.cross(up).normalized();
+  const Vector3f u = s.cross(f);
+  Matrix4f m = Matrix4f::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
+}
+
+Vector3f heat_colour(float x) {
+  // dark red (at an obstacle) -> orange -> yellow -> teal -> deep blue (far)
+  static const std::array<Vector3f, 5> stops{Vector3f(0.55f, 0.03f, 0.05f), Vector3f(0.93f, 0.36f, 0.10f),
+                                             Vector3f(0.98f, 0.85f, 0.25f), Vector3f(0.20f, 0.70f, 0.65f),
+                                             Vector3f(0.12f, 0.22f, 0.55f)};
+  x = std::clamp(x, 0.0f, 1.0f) * 4.0f;
+  const int i = std::min(3, static_cast<int>(x));
+  return stops[i] + (stops[i + 1] - stops[i]) * (x - static_cast<float>(i));
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- camera
+
+Vector3f Camera::eye() const {
+  return target + distance * Vector3f(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                                      std::sin(pitch));
+}
+
+Matrix4f Camera::view() const { return look_at(eye(), target, Vector3f::UnitZ()); }
+
+Matrix4f Camera::projection(float aspect) const {
+  const float near = 0.02f, far = 50.0f;
+  const float f = 1.0f / std::tan(0.5f * fov_y);
+  Matrix4f p = Matrix4f::Zero();
+  p(0, 0) = f / aspect;
+  p(1, 1) = f;
+  p(2, 2) = (far + near) / (near - far);
+  p(2, 3) = 2.0f * far * near / (near - far);
+  p(3, 2) = -1.0f;
+  return p;
+}
+
+void Camera::orbit(float dx, float dy) {
+  yaw -= dx * 0.008f;
+  pitch = std::clamp(pitch + dy * 0.008f, -1.45f, 1.55f);
+}
+
+void Camera::pan(float dx, float dy, float viewport_h) {
+  const Vector3f f = (target - eye()).normalized();
+  const Vector3f s = f.cross(Vector3f::UnitZ()).normalized();
+  const Vector3f u = s.cross(f);
+  // one pixel at the target's depth
+  const float scale = 2.0f * distance * std::tan(0.5f * fov_y) / std::max(1.0f, viewport_h);
+  target += (-dx * s + dy * u) * scale;
+}
+
+void Camera::zoom(float wheel_steps) { distance = std::clamp(distance * std::pow(0.88f, wheel_steps), 0.15f, 20.0f); }
+
+// ---------------------------------------------------------------- renderer
+
+struct Renderer::Impl {
+  GLuint lit = 0, line = 0, texture = 0, background = 0;
+  GLuint empty_vao = 0, line_vao = 0, line_vbo = 0, quad_vao = 0, quad_vbo = 0, heat_texture = 0;
+  Mesh sphere, cylinder, cylinder_open, box;
+  std::vector<float> lines;  // position (3) + colour (4) per vertex
+
+  // caches, rebuilt when the session's Simulation changes
+  int generation = -1;
+  std::size_t task = 0;
+  std::vector<BoxInstances> obstacle_boxes;  // per obstacle (OctoMap ones only)
+  BoxInstances voxels;
+  bool voxels_built = false;
+  float heat_z = -1.0f, heat_max = -1.0f;
+  Eigen::Vector3f heat_min = Vector3f::Zero(), heat_extent = Vector3f::Zero();
+  std::vector<Vector3f> curve_points;
+
+  Matrix4f view_projection = Matrix4f::Identity();
+  Vector3f eye = Vector3f::Zero();
+
+  ~Impl() {
+    for (auto& b : obstacle_boxes) b.release();
+    voxels.release();
+  }
+
+  void solid(const Mesh& mesh, const Eigen::Affine3f& model, const Vector3f& colour, float alpha = 1.0f) {
+    glUniformMatrix4fv(glGetUniformLocation(lit, "model"), 1, GL_FALSE, model.matrix().data());
+    const Matrix3f normal = model.linear().inverse().transpose();
+    glUniformMatrix3fv(glGetUniformLocation(lit, "normal_matrix"), 1, GL_FALSE, normal.data());
+    glUniform3fv(glGetUniformLocation(lit, "colour"), 1, colour.data());
+    glUniform1f(glGetUniformLocation(lit, "alpha"), alpha);
+    glBindVertexArray(mesh.vao);
+    glDrawArrays(GL_TRIANGLES, 0, mesh.count);
+  }
+
+  void shape(const Shape& s, const Eigen::Isometry3d& parent, const Vector3f& colour,
+             const Vector3f& offset = Vector3f::Zero(), float alpha = 1.0f) {
+    Eigen::Affine3f pose = (parent * s.pose).cast<float>();
+    pose.pretranslate(offset);
+    const float r = static_cast<float>(s.radius), len = static_cast<float>(s.length);
+    switch (s.type) {
+      case Shape::Type::Sphere:
+        solid(sphere, pose * Eigen::Scaling(r), colour, alpha);
+        break;
+      case Shape::Type::Capsule:
+        solid(cylinder_open, pose * Eigen::Scaling(r, r, len), colour, alpha);
+        solid(sphere, pose * Eigen::Translation3f(0, 0, 0.5f * len) * Eigen::Scaling(r), colour, alpha);
+        solid(sphere, pose * Eigen::Translation3f(0, 0, -0.5f * len) * Eigen::Scaling(r), colour, alpha);
+        break;
+      case Shape::Type::Cylinder:
+        solid(cylinder, pose * Eigen::Scaling(r, r, len), colour, alpha);
+        break;
+      case Shape::Type::Box:
+        solid(box, pose * Eigen::Scaling(Vector3f(s.size.cast<float>())), colour, alpha);
+        break;
+    }
+  }
+
+  void ball(const Vector3f& p, float radius, const Vector3f& colour, float alpha = 1.0f) {
+    solid(sphere, Eigen::Affine3f(Eigen::Translation3f(p) * Eigen::Scaling(radius)), colour, alpha);
+  }
+
+  void segment(const Vector3f& a, const Vector3f& b, const Vector4f& c) {
+    lines.insert(lines.end(), {a.x(), a.y(), a.z(), c.x(), c.y(), c.z(), c.w()});
+    lines.insert(lines.end(), {b.x(), b.y(), b.z(), c.x(), c.y(), c.z(), c.w()});
+  }
+
+  void axes(const Eigen::Isometry3d& pose, float length, float alpha = 1.0f) {
+    const Vector3f o = pose.translation().cast<float>();
+    const Matrix3f r = pose.linear().cast<float>();
+    segment(o, o + length * r.col(0), Vector4f(0.95f, 0.25f, 0.22f, alpha));
+    segment(o, o + length * r.col(1), Vector4f(0.35f, 0.90f, 0.30f, alpha));
+    segment(o, o + length * r.col(2), Vector4f(0.30f, 0.50f, 1.00f, alpha));
+  }
+
+  void flush_lines(float width) {
+    if (lines.empty()) return;
+    glUseProgram(line);
+    glUniformMatrix4fv(glGetUniformLocation(line, "view_projection"), 1, GL_FALSE, view_projection.data());
+    glBindVertexArray(line_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, line_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(float)), lines.data(),
+                 GL_STREAM_DRAW);
+    glLineWidth(width);
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 7));
+    lines.clear();
+  }
+
+  void use_lit() {
+    glUseProgram(lit);
+    glUniformMatrix4fv(glGetUniformLocation(lit, "view_projection"), 1, GL_FALSE, view_projection.data());
+    glUniform3fv(glGetUniformLocation(lit, "eye"), 1, eye.data());
+    glUniform1i(glGetUniformLocation(lit, "instanced"), 0);
+  }
+
+  void draw_instances(const BoxInstances& inst, const Vector3f& colour, float alpha = 1.0f) {
+    if (inst.count == 0) return;
+    glUniform1i(glGetUniformLocation(lit, "instanced"), 1);
+    glUniform3fv(glGetUniformLocation(lit, "colour"), 1, colour.data());
+    glUniform1f(glGetUniformLocation(lit, "alpha"), alpha);
+    glBindVertexArray(inst.vao);
+    glDrawArraysInstanced(GL_TRIANGLES, 0, box.count, inst.count);
+    glUniform1i(glGetUniformLocation(lit, "instanced"), 0);
+  }
+
+  void rebuild(const Simulation& sim, int new_generation) {
+    for (auto& b : obstacle_boxes) b.release();
+    obstacle_boxes.clear();
+    // OctoMap obstacles have thousands of leaf boxes: one instanced call each
+    for (const Obstacle& o : sim.obstacles()) {
+      std::vector<float> data;
+      if (o.shapes.size() > 16) {
+        for (const Shape& s : o.shapes) {
+          if (s.type != Shape::Type::Box) continue;
+          const Eigen::Vector3d c = s.pose.translation();
+          data.insert(data.end(), {float(c.x()), float(c.y()), float(c.z()), float(s.size.x()),
+                                   float(s.size.y()), float(s.size.z())});
+        }
+      }
+      obstacle_boxes.push_back(upload_boxes(box, data));
+    }
+    voxels.release();
+    voxels_built = false;
+    heat_z = -1.0f;
+    generation = new_generation;
+    task = static_cast<std::size_t>(-1);
+  }
+
+  void build_voxels(const DistanceField& field) {
+    const VoxelGrid& g = field.grid();
+    const Eigen::Vector3i d = g.dims();
+    std::vector<float> data;
+    const float size = static_cast<float>(g.voxel_size()) * 0.92f;
+    auto occ = [&](int i, int j, int k) {
+      if (i < 0 || j < 0 || k < 0 || i >= d.x() || j >= d.y() || k >= d.z()) return false;
+      return g.occupied(i, j, k);
+    };
+    constexpr std::size_t kMaxVoxels = 400000;
+    for (int k = 0; k < d.z(); ++k)
+      for (int j = 0; j < d.y(); ++j)
+        for (int i = 0; i < d.x(); ++i) {
+          if (!g.occupied(i, j, k)) continue;
+          // an enclosed voxel cannot be seen
+          if (occ(i - 1, j, k) && occ(i + 1, j, k) && occ(i, j - 1, k) && occ(i, j + 1, k) &&
+              occ(i, j, k - 1) && occ(i, j, k + 1))
+            continue;
+          if (data.size() / 6 >= kMaxVoxels) break;
+          const Eigen::Vector3d c = g.centre({i, j, k});
+          data.insert(data.end(), {float(c.x()), float(c.y()), float(c.z()), size, size, size});
+        }
+    voxels = upload_boxes(box, data);
+    voxels_built = true;
+  }
+
+  void build_heat(const DistanceField& field, float z, float max_distance) {
+    const VoxelGrid& g = field.grid();
+    const Eigen::Vector3i d = g.dims();
+    const int k = std::clamp(g.voxel_of(Eigen::Vector3d(g.origin().x(), g.origin().y(), z)).z(), 0, d.z() - 1);
+    std::vector<unsigned char> rgb(static_cast<std::size_t>(d.x()) * d.y() * 3);
+    for (int j = 0; j < d.y(); ++j)
+      for (int i = 0; i < d.x(); ++i) {
+        const float dist = static_cast<float>(field.distance_at({i, j, k}));
+        const Vector3f c = g.occupied(i, j, k) ? Vector3f(0.05f, 0.05f, 0.06f) : heat_colour(dist / max_distance);
+        unsigned char* px = &rgb[(static_cast<std::size_t>(j) * d.x() + i) * 3];
+        for (int ch = 0; ch < 3; ++ch) px[ch] = static_cast<unsigned char>(std::clamp(c[ch], 0.0f, 1.0f) * 255.0f);
+      }
+    if (!heat_texture) glGenTextures(1, &heat_texture);
+    glBindTexture(GL_TEXTURE_2D, heat_texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, d.x(), d.y(), 0, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    heat_min = g.origin().cast<float>();
+    heat_extent = (g.dims().cast<double>() * g.voxel_size()).cast<float>();
+    // the slice sits at the voxel layer's centre
+    heat_min.z() = static_cast<float>(g.centre({0, 0, k}).z());
+    heat_z = z;
+    heat_max = max_distance;
+  }
+
+  void draw_heat() {
+    const float x0 = heat_min.x(), y0 = heat_min.y(), x1 = x0 + heat_extent.x(), y1 = y0 + heat_extent.y();
+    const float z = heat_min.z();
+    const float quad[] = {x0, y0, z, 0, 0, x1, y0, z, 1, 0, x1, y1, z, 1, 1,
+                          x0, y0, z, 0, 0, x1, y1, z, 1, 1, x0, y1, z, 0, 1};
+    glUseProgram(texture);
+    glUniformMatrix4fv(glGetUniformLocation(texture, "view_projection"), 1, GL_FALSE, view_projection.data());
+    glUniform1f(glGetUniformLocation(texture, "alpha"), 0.78f);
+    glUniform1i(glGetUniformLocation(texture, "image"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, heat_texture);
+    glBindVertexArray(quad_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, quad_vbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STREAM_DRAW);
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+  }
+};
+
+Renderer::Renderer() : impl_(new Impl) {}
+
+Renderer::~Renderer() { delete impl_; }
+
+bool Renderer::init(std::string& error) {
+  Impl& r = *impl_;
+  r.lit = link_program(kLitVertex, kLitFragment, error);
+  r.line = r.lit ? link_program(kLineVertex, kLineFragment, error) : 0;
+  r.texture = r.line ? link_program(kTextureVertex, kTextureFragment, error) : 0;
+  r.background = r.texture ? link_program(kBackgroundVertex, kBackgroundFragment, error) : 0;
+  if (!r.background) return false;
+  r.sphere = upload(sphere_mesh(28, 16));
+  r.cylinder = upload(cylinder_mesh(32, true));
+  r.cylinder_open = upload(cylinder_mesh(32, false));
+  r.box = upload(box_mesh());
+  glGenVertexArrays(1, &r.empty_vao);
+
+  glGenVertexArrays(1, &r.line_vao);
+  glGenBuffers(1, &r.line_vbo);
+  glBindVertexArray(r.line_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, r.line_vbo);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 7 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+
+  glGenVertexArrays(1, &r.quad_vao);
+  glGenBuffers(1, &r.quad_vbo);
+  glBindVertexArray(r.quad_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, r.quad_vbo);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+  const GLenum status = glGetError();
+  if (status != GL_NO_ERROR) {
+    error = "OpenGL error " + std::to_string(status) + " while setting up the renderer";
+    return false;
+  }
+  return true;
+}
+
+std::vector<Handle> Renderer::handles(const GuiSession& session) {
+  std::vector<Handle> out;
+  if (!session.sim()) return out;
+  const Scenario& s = session.edited();
+  const auto& g = s.tasks.front().goal.xyz;
+  out.push_back({"goal", Vector3f(float(g[0]), float(g[1]), float(g[2]))});
+  for (const auto& o : s.world.obstacles) {
+    if (o.kind == ObstacleConfig::Kind::Octomap) continue;
+    out.push_back({o.name, Vector3f(float(o.pose.xyz[0]), float(o.pose.xyz[1]), float(o.pose.xyz[2]))});
+  }
+  return out;
+}
+
+bool Renderer::project(const Vector3f& world, const Viewport& vp, int window_height, Eigen::Vector2f& pixel) const {
+  const Vector4f c = view_projection_ * Vector4f(world.x(), world.y(), world.z(), 1.0f);
+  if (c.w() <= 1e-6f) return false;
+  const float nx = c.x() / c.w(), ny = c.y() / c.w();
+  const float fx = static_cast<float>(vp.x) + (nx * 0.5f + 0.5f) * static_cast<float>(vp.width);
+  const float fy = static_cast<float>(vp.y) + (ny * 0.5f + 0.5f) * static_cast<float>(vp.height);
+  pixel = Eigen::Vector2f(fx, static_cast<float>(window_height) - fy);
+  return true;
+}
+
+void Renderer::draw(const GuiSession& session, const Camera& camera, const ViewOptions& opt, const Viewport& vp,
+                    double clock, const std::optional<Handle>& drag, const std::string& hovered) {
+  Impl& r = *impl_;
+  glViewport(vp.x, vp.y, vp.width, vp.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(vp.x, vp.y, vp.width, vp.height);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(r.background);
+  glBindVertexArray(r.empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_LINE_SMOOTH);
+
+  const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(1, vp.height));
+  r.view_projection = camera.projection(aspect) * camera.view();
+  view_projection_ = r.view_projection;
+  r.eye = camera.eye();
+  const Vector3f key = (camera.eye() - camera.target).normalized() + Vector3f(0.3f, 0.2f, 1.4f);
+
+  const Simulation* sim = session.sim();
+  r.use_lit();
+  glUniform3fv(glGetUniformLocation(r.lit, "key_direction"), 1, key.data());
+
+  // ground: a dark plate with a metric grid (0.1 m, 0.5 m majors)
+  if (opt.grid) {
+    r.solid(r.box, Eigen::Affine3f(Eigen::Translation3f(0, 0, -0.0015f) * Eigen::Scaling(3.0f, 3.0f, 0.002f)),
+            kGround);
+    const float half = 1.5f;
+    for (int i = -15; i <= 15; ++i) {
+      const float x = 0.1f * static_cast<float>(i);
+      const bool major = i % 5 == 0;
+      const Vector4f c = major ? Vector4f(0.48f, 0.50f, 0.54f, 0.9f) : Vector4f(0.34f, 0.35f, 0.38f, 0.7f);
+      r.segment(Vector3f(x, -half, 0.0005f), Vector3f(x, half, 0.0005f), c);
+      r.segment(Vector3f(-half, x, 0.0005f), Vector3f(half, x, 0.0005f), c);
+    }
+    r.flush_lines(1.0f);
+    // world axes at the origin
+    r.axes(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.001)), 0.15f);
+    r.flush_lines(2.0f);
+  }
+  if (!sim) return;
+  if (r.generation != session.generation()) r.rebuild(*sim, session.generation());
+  r.use_lit();
+
+  // ---- robot: capsules, white links, dark hand; a link in contact flashes red
+  const RobotModel& model = sim->model();
+  const Poses& poses = sim->link_poses();
+  std::vector<char> touching(model.links().size(), 0);
+  for (const Contact& c : sim->contacts())
+    if (c.link_index >= 0 && c.link_index < static_cast<int>(touching.size())) touching[c.link_index] = 1;
+  const float flash = 0.5f + 0.5f * static_cast<float>(std::sin(clock * 12.0));
+  for (std::size_t i = 0; i < model.links().size() && i < poses.size(); ++i) {
+    const Link& link = model.links()[i];
+    const auto& shapes = link.visual.empty() ? link.collision : link.visual;
+    const bool dark = link.name.find("hand") != std::string::npos || link.name.find("finger") != std::string::npos;
+    Vector3f colour = dark ? kRobotDark : kRobotWhite;
+    if (touching[i]) colour = colour + (kContactRed - colour) * (0.55f + 0.45f * flash);
+    for (const Shape& s : shapes) r.shape(s, poses[i], colour);
+  }
+
+  // ---- obstacles
+  if (opt.obstacles) {
+    const auto& obstacles = sim->obstacles();
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      if (i < r.obstacle_boxes.size() && r.obstacle_boxes[i].count > 0) {
+        r.draw_instances(r.obstacle_boxes[i], kObstacle);
+        continue;
+      }
+      for (const Shape& s : obstacles[i].shapes) r.shape(s, Eigen::Isometry3d::Identity(), kObstacle);
+    }
+    // a ghost of the obstacle being dragged, where it will go
+    if (drag && drag->name != "goal") {
+      for (std::size_t i = 0; i < obstacles.size(); ++i) {
+        if (obstacles[i].name != drag->name) continue;
+        for (const auto& o : session.running().world.obstacles) {
+          if (o.name != drag->name) continue;
+          const Vector3f from(float(o.pose.xyz[0]), float(o.pose.xyz[1]), float(o.pose.xyz[2]));
+          for (const Shape& s : obstacles[i].shapes)
+            r.shape(s, Eigen::Isometry3d::Identity(), Vector3f(0.95f, 0.75f, 0.45f), drag->position - from, 0.45f);
+        }
+      }
+    }
+  }
+
+  // ---- the planner's map
+  const DistanceField* field = sim->field();
+  if (opt.voxels && field && !field->empty()) {
+    if (!r.voxels_built) r.build_voxels(*field);
+    r.draw_instances(r.voxels, kVoxel, 0.9f);
+  }
+
+  // ---- path, curve, trace
+  const Path& path = sim->path();
+  if (opt.waypoints)
+    for (const auto& w : path.waypoints) r.ball(w.cast<float>(), 0.0065f, kWaypoint.head<3>());
+  if (opt.curve && sim->curve()) {
+    if (r.task != sim->task_index() || r.curve_points.empty()) {
+      r.curve_points.clear();
+      const Curve& c = *sim->curve();
+      const int n = std::clamp(static_cast<int>(c.length() / 0.004) + 2, 2, 20000);
+      for (int i = 0; i < n; ++i) r.curve_points.push_back(c.position(c.length() * i / (n - 1)).cast<float>());
+      r.task = sim->task_index();
+    }
+    for (std::size_t i = 1; i < r.curve_points.size(); ++i) r.segment(r.curve_points[i - 1], r.curve_points[i], kCurve);
+    r.flush_lines(2.5f);
+  } else if (!sim->curve()) {
+    r.curve_points.clear();
+  }
+  if (opt.trace) {
+    const auto& tool = session.history().tool;
+    for (std::size_t i = 1; i < tool.size(); ++i) r.segment(tool[i - 1], tool[i], kTrace);
+    r.flush_lines(2.0f);
+  }
+  if (opt.waypoints && path.waypoints.size() > 1) {
+    for (std::size_t i = 1; i < path.waypoints.size(); ++i)
+      r.segment(path.waypoints[i - 1].cast<float>(), path.waypoints[i].cast<float>(), Vector4f(1.0f, 0.78f, 0.2f, 0.35f));
+    r.flush_lines(1.0f);
+  }
+
+  // ---- frames: goal, approach point, via points, tool
+  r.use_lit();
+  if (opt.frames) {
+    const auto& tasks = sim->scenario().tasks;
+    for (std::size_t t = 0; t < tasks.size(); ++t) {
+      const TaskConfig& task = tasks[t];
+      const float alpha = t == sim->task_index() ? 1.0f : 0.45f;
+      Eigen::Isometry3d goal = to_isometry(task.goal);
+      if (drag && drag->name == "goal" && t == 0) goal.translation() = drag->position.cast<double>();
+      const Eigen::Vector3d dir = to_vector(task.approach.direction);
+      Eigen::Isometry3d approach = goal;
+      approach.translation() -= task.approach.distance * dir;
+      r.axes(goal, 0.10f, alpha);
+      r.axes(approach, 0.05f, alpha * 0.8f);
+      r.segment(approach.translation().cast<float>(), goal.translation().cast<float>(),
+                Vector4f(0.85f, 0.85f, 0.85f, 0.6f * alpha));
+      r.ball(goal.translation().cast<float>(), 0.008f, Vector3f(0.95f, 0.95f, 0.95f), alpha);
+      r.ball(approach.translation().cast<float>(), 0.006f, Vector3f(0.70f, 0.85f, 1.0f), alpha);
+      for (const auto& v : task.via) r.ball(to_vector(v).cast<float>(), 0.009f, Vector3f(0.6f, 0.9f, 0.5f), alpha);
+    }
+    r.axes(sim->state().tool, 0.06f);
+    r.flush_lines(3.0f);
+    r.use_lit();
+  }
+
+  // ---- closest link-obstacle pair
+  const Clearance& cl = sim->clearance();
+  if (opt.clearance && std::isfinite(cl.distance) && cl.link_index >= 0) {
+    const Vector3f a = cl.point_robot.cast<float>(), b = cl.point_obstacle.cast<float>();
+    const Vector3f c = cl.distance > 0.05 ? Vector3f(0.35f, 0.95f, 0.45f)
+                       : cl.distance > 0.02 ? Vector3f(1.0f, 0.85f, 0.2f) : Vector3f(1.0f, 0.25f, 0.2f);
+    r.ball(a, 0.007f, c);
+    r.ball(b, 0.007f, c);
+    glDisable(GL_DEPTH_TEST);  // the pair is often hidden behind the link it measures
+    r.segment(a, b, Vector4f(c.x(), c.y(), c.z(), 1.0f));
+    r.flush_lines(2.0f);
+    glEnable(GL_DEPTH_TEST);
+    r.use_lit();
+  }
+
+  // ---- drag handles
+  if (opt.handles) {
+    glDisable(GL_DEPTH_TEST);  // a handle sits inside its obstacle: always show it
+    for (const Handle& h : handles(session)) {
+      const bool active = (drag && drag->name == h.name) || hovered == h.name;
+      const Vector3f p = drag && drag->name == h.name ? drag->position : h.position;
+      r.ball(p, active ? 0.02f : 0.014f, active ? Vector3f(1.0f, 0.9f, 0.3f) : Vector3f(0.35f, 0.65f, 1.0f), 0.9f);
+    }
+    glEnable(GL_DEPTH_TEST);
+  }
+
+  // ---- distance-field slice, last: it is translucent
+  if (opt.heat_map && field && !field->empty()) {
+    if (r.heat_z != opt.heat_z || r.heat_max != opt.heat_max) r.build_heat(*field, opt.heat_z, opt.heat_max);
+    glDepthMask(GL_FALSE);
+    r.draw_heat();
+    glDepthMask(GL_TRUE);
+  }
+  glBindVertexArray(0);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+bool write_framebuffer_png(const std::string& path, int width, int height, std::string& error) {
+  std::vector<unsigned char> pixels(static_cast<std::size_t>(width) * height * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, pixels.data());
+  // OpenGL's rows run bottom up, PNG's top down
+  std::vector<unsigned char> flipped(pixels.size());
+  const std::size_t row = static_cast<std::size_t>(width) * 3;
+  for (int y = 0; y < height; ++y)
+    std::copy_n(&pixels[static_cast<std::size_t>(height - 1 - y) * row], row, &flipped[static_cast<std::size_t>(y) * row]);
+  if (!stbi_write_png(path.c_str(), width, height, 3, flipped.data(), static_cast<int>(row))) {
+    error = path + ": cannot write the PNG";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace vsnet
