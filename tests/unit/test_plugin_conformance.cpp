@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "vsnet/plugin/plugin_registry.h"
+#include "vsnet/world/distance_field.h"
 
 namespace vsnet {
 namespace {
@@ -43,6 +44,20 @@ PlannerInput planner_problem() {
   input.task.approach_distance = 0.1;
   input.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1.3));
   return input;
+}
+
+// The problem's workspace at 2 cm with a mapped ground and one small block
+// away from the task, so planners and guidances that need a field get one.
+const DistanceField& synthetic_field() {
+  static const DistanceField field = [] {
+    VoxelGrid grid(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1.3), 0.02);
+    grid.set_floor_occupied(true);
+    for (int i = 60; i < 65; ++i)
+      for (int j = 80; j < 85; ++j)
+        for (int k = 0; k < 10; ++k) grid.set_occupied(i, j, k);
+    return DistanceField(std::move(grid));
+  }();
+  return field;
 }
 
 // A zig-zag path of a few legs, not self-intersecting.
@@ -83,12 +98,9 @@ TEST_P(PlannerConformance, RunResetRunAgain) {
   {
     const LoadedPlugin* plugin = &registry().find_plugin(PluginKind::Planner, GetParam());
     SCOPED_TRACE(plugin->path);
-    if (plugin->info->needs_distance_field) {
-      // TODO(edt issue): build a field for the synthetic problem once DistanceField exists
-      GTEST_SKIP() << plugin->info->name << " needs a distance field, none exists yet";
-    }
     auto planner = registry().create_planner(plugin->info->name);
-    const PlannerInput input = planner_problem();
+    PlannerInput input = planner_problem();
+    input.field = &synthetic_field();
     Path path;
     ASSERT_EQ(planner->plan(input, path), PlanStatus::Ok);
     ASSERT_GE(path.waypoints.size(), 2u);
@@ -175,7 +187,7 @@ std::vector<Reference> fly(Guidance& guidance, const Curve& curve, const Eigen::
   std::vector<Reference> trace;
   for (int i = 0; i < steps; ++i) {
     state.t = i * dt;
-    const Reference ref = guidance.update(curve, state, goal, nullptr);
+    const Reference ref = guidance.update(curve, state, goal, &synthetic_field());
     trace.push_back(ref);
     state.tool.translation() += ref.v_ref * dt;
     const double angle = ref.w_ref.norm() * dt;
@@ -193,9 +205,6 @@ TEST_P(GuidanceConformance, RunResetRunAgain) {
   {
     const LoadedPlugin* plugin = &registry().find_plugin(PluginKind::Guidance, GetParam());
     SCOPED_TRACE(plugin->path);
-    if (plugin->info->needs_distance_field) {
-      GTEST_SKIP() << plugin->info->name << " needs a distance field, none exists yet";
-    }
     auto guidance = registry().create_guidance(plugin->info->name);
     const LineCurve curve({0.3, 0.0, 0.5}, {0.5, -0.2, 0.3});
     const Eigen::Quaterniond goal(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
@@ -205,7 +214,7 @@ TEST_P(GuidanceConformance, RunResetRunAgain) {
 
     guidance->reset();
     RobotState state = start;
-    const Reference first = guidance->update(curve, state, goal, nullptr);
+    const Reference first = guidance->update(curve, state, goal, &synthetic_field());
     EXPECT_TRUE(first.v_ref.allFinite() && first.w_ref.allFinite());
     EXPECT_GT(first.v_ref.dot(curve.tangent(0)), 0.0) << "the first reference goes forward";
     EXPECT_NEAR(first.s_star, 0.0, 1e-9);
@@ -315,11 +324,13 @@ TEST_P(ControllerConformance, RunResetRunAgain) {
         prevprev = prev;
         prev = dq;
       }
-      // after the ramp-up the tool moves the way the reference says
+      // after the ramp-up the tool moves the way the reference says; how much
+      // of it differs by method (a Jacobian transpose is not an inverse), so
+      // the kind-wide property is only the direction
       Eigen::Matrix<double, 6, 1> twist;
       twist << p.reference.v_ref, p.reference.w_ref;
       const Eigen::Matrix<double, 6, 1> achieved = p.J * commands.back();
-      EXPECT_GT(achieved.dot(twist), 0.5 * twist.squaredNorm());
+      EXPECT_GT(achieved.dot(twist), 0.0);
 
       // reset: the same commands again
       controller->reset();
