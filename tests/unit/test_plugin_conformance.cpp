@@ -324,13 +324,17 @@ TEST_P(ControllerConformance, RunResetRunAgain) {
         prevprev = prev;
         prev = dq;
       }
-      // after the ramp-up the tool moves the way the reference says; how much
-      // of it differs by method (a Jacobian transpose is not an inverse), so
-      // the kind-wide property is only the direction
-      Eigen::Matrix<double, 6, 1> twist;
-      twist << p.reference.v_ref, p.reference.w_ref;
-      const Eigen::Matrix<double, 6, 1> achieved = p.J * commands.back();
-      EXPECT_GT(achieved.dot(twist), 0.0);
+      // after the ramp-up a translation reference moves the tool its way; how
+      // far differs by method (a Jacobian transpose is not an inverse, and its
+      // linear and angular gains differ), so the kind-wide property is the
+      // direction of a pure translation
+      ControllerProblem translate = p;
+      translate.reference.w_ref.setZero();
+      controller->reset();
+      const auto moved = drive(*controller, translate, 300, dt);
+      ASSERT_FALSE(moved.empty());
+      const Eigen::Vector3d achieved = p.J.topRows<3>() * moved.back();
+      EXPECT_GT(achieved.dot(translate.reference.v_ref), 0.0);
 
       // reset: the same commands again
       controller->reset();
