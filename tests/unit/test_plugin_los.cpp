@@ -122,6 +122,11 @@ TEST_F(LosTest, SlowsDownOnTheFinalApproachAndStopsAtTheEnd) {
   // beside the end: straight at it
   const Reference beside = at(curve, {1.0, 0.004, 0});
   EXPECT_TRUE(beside.v_ref.normalized().isApprox(V3(0, -1, 0)));
+  // 5 mm before the end, half-way through the 1 cm blend: tangent and end direction mixed
+  const Reference blending = at(curve, {0.995, 0.001, 0});
+  const V3 to_end = V3(0.005, -0.001, 0).normalized();
+  const V3 expected = (20.0 * V3(0, -0.001, 0) + (0.5 * V3::UnitX() + 0.5 * to_end).normalized()).normalized();
+  EXPECT_TRUE(blending.v_ref.normalized().isApprox(expected, 1e-9));
 }
 
 TEST_F(LosTest, CurvatureAwareSpeed) {
@@ -267,7 +272,7 @@ TEST_F(LosTest, KinematicToolConvergesOnACurvedSplineAndReachesTheGoal) {
   start.tool.linear() = rpy(kPi, 0.0, 0.0).toRotationMatrix();
   double kappa_max = 0.0;
   for (int i = 0; i <= 1000; ++i) kappa_max = std::max(kappa_max, c.second_derivative(c.length() * i / 1000.0).norm());
-  auto g = los();
+  auto g = los({{"lookahead", "0.005"}});
   const Flight f = fly(*g, c, start, goal, 15.0, 2.0);
   // An ideal point steered by eq. 4.11 settles where the cross-track term
   // balances the inward turn of the tangent a lookahead ahead:
@@ -283,7 +288,7 @@ TEST_F(LosTest, KinematicToolConvergesOnACurvedSplineAndReachesTheGoal) {
   for (std::size_t i = 1; i < f.refs.size(); ++i) ASSERT_GE(f.refs[i].s_star, f.refs[i - 1].s_star - 1e-6);
   // without the lookahead an ideal point tracks exactly (the lookahead is for
   // a real arm that lags)
-  auto no_lookahead = los({{"lookahead", "0"}});
+  auto no_lookahead = los();  // the default: s_ahead = s*
   EXPECT_LT(fly(*no_lookahead, c, start, goal, 15.0, 2.0).max_cross_track_after, 3e-4);
   // a lateral-acceleration bound: slower through the bends, still reaches the goal
   auto slow = los({{"max_lateral_accel", "0.05"}});

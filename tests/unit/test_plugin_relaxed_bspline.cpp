@@ -384,6 +384,33 @@ TEST(RelaxedBSplineCurve, WindowedSearchKeepsItsBranchOnACurveThatApproachesItse
   EXPECT_GT(e.closest(p, 0.49), half);
 }
 
+// Straight legs sampled every <= 2 cm, as the straight_line planner makes them.
+std::vector<V3> legs(const std::vector<V3>& corners, double spacing = 0.02) {
+  std::vector<V3> b = {corners.front()};
+  for (std::size_t i = 1; i < corners.size(); ++i) {
+    const int steps = static_cast<int>(std::ceil((corners[i] - corners[i - 1]).norm() / spacing));
+    for (int k = 1; k <= steps; ++k) b.push_back(corners[i - 1] + (corners[i] - corners[i - 1]) * k / steps);
+  }
+  return b;
+}
+
+TEST(RelaxedBSplineCurve, DoesNotStayBehindInAStaleBasinWhenTheToolCutsACorner) {
+  // Seen in a run: the tool cut the corner at the via point and ended 6 mm
+  // from the next leg, while the warm-started Newton stayed in the distance
+  // minimum on the first leg 5 cm away (too little to relock), for good.
+  const auto c = make(legs({{0.3069, 0.0, 0.4869}, {0.55, 0.0, 0.45}, {0.45, -0.4, 0.4}}));
+  const V3 tool(0.5311, -0.0501, 0.4447);
+  const double stale = 0.2281;
+  // the stale answer is a genuine local minimum of the distance
+  const double d_stale = (c.position(stale) - tool).norm();
+  ASSERT_GT((c.position(stale - 2e-3) - tool).norm(), d_stale - 1e-5);
+  ASSERT_GT((c.position(stale + 2e-3) - tool).norm(), d_stale - 1e-5);
+  ASSERT_GT(d_stale, 0.045);
+  const double s = c.closest(tool, stale);
+  EXPECT_LT((c.position(s) - tool).norm(), 0.007);
+  EXPECT_NEAR(s, c.closest(tool, kNaN), 1e-9) << "the best point in the window, here the global one";
+}
+
 TEST(RelaxedBSplinePlugin, BuildsThroughTheRegistry) {
   PluginRegistry registry({VSNET_BINARY_DIR "/plugins"});
   auto trajectory = registry.create_trajectory(

@@ -15,7 +15,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Defaults: v_max, v_min and kappa(s) = sqrt(s*/L) are the thesis's chapter 5
 // values; it gives none for c1, the lookahead or d_safe (see README).
 constexpr ParamSpec kParams[] = {
-    {.name = "lookahead", .type = ParamType::Number, .default_value = "0.005", .unit = "m",
+    {.name = "lookahead", .type = ParamType::Number, .default_value = "0", .unit = "m",
      .min = 0.0, .max = kInf, .doc = "the tangent of eq. 4.11 is taken this far ahead of s*"},
     {.name = "c1", .type = ParamType::Number, .default_value = "20", .unit = "1/m", .min = 0.0,
      .max = kInf, .doc = "weight of the cross-track vector against the unit tangent (eq. 4.11)"},
@@ -159,12 +159,13 @@ Reference Los::update(const Curve& curve, const RobotState& state,
   const Eigen::Vector3d to_end = end - p;
   Eigen::Vector3d along = normalized_or(curve.tangent(std::min(length, s + lookahead_)),
                                         normalized_or(to_end, Eigen::Vector3d::Zero()));
-  // Within the last lookahead the tangent term turns towards the end point:
-  // the tangent at the end points past the goal, and c1 v_e + t would balance
-  // 1/c1 beyond it instead of stopping there.
+  // Near the end the tangent term turns towards the end point: the tangent
+  // at the end points past the goal, and c1 v_e + t would balance 1/c1
+  // beyond it instead of stopping there. The blend spans the lookahead, at
+  // least a fifth of the approach radius (1 cm by default).
   const double to_go_along = length - s;
-  const double blend = lookahead_ > 0.0 ? std::clamp(1.0 - to_go_along / lookahead_, 0.0, 1.0)
-                                        : (to_go_along <= 0.0 ? 1.0 : 0.0);
+  const double blend_span = std::max(lookahead_, 0.2 * approach_radius_);
+  const double blend = std::clamp(1.0 - to_go_along / blend_span, 0.0, 1.0);
   if (blend > 0.0 && to_end.norm() > 1e-12) {
     along = normalized_or((1.0 - blend) * along + blend * to_end.normalized(), to_end.normalized());
   }

@@ -97,6 +97,12 @@ bool RelaxedBSplineCurve::assign(const std::vector<Eigen::Vector3d>& control_poi
   }
   knot_speed_[k] = speed(n - 1, 1.0);
   length_ = knot_s_.back();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s0 = knot_s_[i * m], s1 = knot_s_[(i + 1) * m];
+    const double mid = s_of_u(static_cast<double>(i) + 0.5);
+    segments_[i].centre = point_at_u(static_cast<double>(i) + 0.5);
+    segments_[i].radius = std::max(mid - s0, s1 - mid) * (1.0 + 1e-12);
+  }
 
   // bucket b holds the knot interval containing s = b * L / B: an O(1) start for U(s)
   const std::size_t intervals = knots - 1;
@@ -370,6 +376,35 @@ double RelaxedBSplineCurve::sampled_search(const Eigen::Vector3d& p, double lo, 
   return best_u;
 }
 
+void RelaxedBSplineCurve::improve_in_window(const Eigen::Vector3d& p, double lo_s, double hi_s,
+                                            double& u, double& d2) const {
+  const std::size_t m = static_cast<std::size_t>(std::max(1, options_.subdivisions));
+  const std::size_t first = interval_of(std::max(0.0, lo_s)) / m;
+  const std::size_t last = std::min(segments_.size() - 1, interval_of(std::min(length_, hi_s)) / m);
+  const std::size_t own = locate(u).i;
+  double lo_u = -1.0, hi_u = -1.0;  // the window in U, computed only when needed
+  const double d = std::sqrt(d2);
+  for (std::size_t i = first; i <= last; ++i) {
+    if (i == own) continue;
+    const Segment& g = segments_[i];
+    const double reach = d + g.radius;
+    if ((g.centre - p).squaredNorm() >= reach * reach) continue;  // nothing nearer in this ball
+    if (lo_u < 0.0) {
+      std::size_t k;
+      lo_u = lo_s <= 0.0 ? 0.0 : u_of_s_approx(lo_s, k);
+      hi_u = hi_s >= length_ ? static_cast<double>(segments_.size()) : u_of_s_approx(hi_s, k);
+    }
+    const double a = std::max(lo_u, static_cast<double>(i)), b = std::min(hi_u, static_cast<double>(i + 1));
+    if (!(b > a)) continue;
+    const double candidate = sampled_search(p, a, b, kSamplesPerSegment);
+    const double dc = distance2(p, candidate);
+    if (dc < d2 * (1.0 - 1e-12)) {  // clearly nearer: a join point of two basins stays put
+      d2 = dc;
+      u = candidate;
+    }
+  }
+}
+
 double RelaxedBSplineCurve::closest(const Eigen::Vector3d& p, double hint_s) const {
   if (segments_.empty()) return 0.0;
   const double n = static_cast<double>(segments_.size());
@@ -387,7 +422,13 @@ double RelaxedBSplineCurve::closest(const Eigen::Vector3d& p, double hint_s) con
   double s = -1.0;
   if (local_search(p, u0, knot_speed_[k], 0.0, n, u, d2)) {
     s = s_of_u(u);
-    if (std::abs(s - hint) > options_.window) s = -1.0;
+    if (std::abs(s - hint) > options_.window) {
+      s = -1.0;
+    } else {
+      const double u_local = u;
+      improve_in_window(p, hint - options_.window, hint + options_.window, u, d2);
+      if (u != u_local) s = s_of_u(u);
+    }
   }
   if (s < 0.0) {  // Newton failed or left the window: the robust search inside the window
     const double lo = hint - options_.window <= 0.0 ? 0.0 : u_of_s_approx(hint - options_.window, k);

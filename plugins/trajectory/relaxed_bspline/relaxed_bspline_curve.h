@@ -61,6 +61,10 @@ class RelaxedBSplineCurve : public Curve {
   struct Segment {
     Eigen::Vector3d a, b, c, d;
     double q[5];  // |dC/dt|^2 = q0 + t (q1 + t (q2 + t (q3 + t q4))): a scalar speed, cheap
+    // a ball holding the whole segment: centre C(i + 1/2), radius the longer
+    // arc from it to an end (a chord is never longer than its arc)
+    Eigen::Vector3d centre;
+    double radius;  // [m]
   };
   struct Local {  // a segment index and its local parameter
     std::size_t i;
@@ -97,6 +101,12 @@ class RelaxedBSplineCurve : public Curve {
   // minimum of D over [lo, hi] by sampling `per_segment` points per unit U, then refining
   // every sampled local minimum; robust, for the global search and the fallback
   double sampled_search(const Eigen::Vector3d& p, double lo, double hi, int per_segment) const;
+  // Is there a point closer than sqrt(d2) in the window [lo_s, hi_s] off the
+  // segment of u? The local search finds the minimum of its basin; where the
+  // tool cuts a corner another basin in the window can become nearer, and the
+  // warm start must not stay behind in the old one. Segments whose ball is
+  // farther than sqrt(d2) are skipped, so this is cheap when tracking.
+  void improve_in_window(const Eigen::Vector3d& p, double lo_s, double hi_s, double& u, double& d2) const;
   // safeguarded Newton on D' inside [lo, hi] starting at u (a sampled minimum)
   double refine(const Eigen::Vector3d& p, double lo, double hi, double u) const;
 
