@@ -34,6 +34,8 @@ bool RelaxedBSplineCurve::assign(const std::vector<Eigen::Vector3d>& control_poi
   segments_.clear();
   knot_s_.clear();
   knot_speed_.clear();
+  piece_centre_.clear();
+  piece_radius_.clear();
   bucket_.clear();
   length_ = 0.0;
   for (const Eigen::Vector3d& b : control_points) {
@@ -99,9 +101,15 @@ bool RelaxedBSplineCurve::assign(const std::vector<Eigen::Vector3d>& control_poi
   length_ = knot_s_.back();
   for (std::size_t i = 0; i < n; ++i) {
     const double s0 = knot_s_[i * m], s1 = knot_s_[(i + 1) * m];
-    const double mid = s_of_u(static_cast<double>(i) + 0.5);
+    const double mid = knot_s_[i * m + m / 2];  // exact when subdivisions is even
     segments_[i].centre = point_at_u(static_cast<double>(i) + 0.5);
-    segments_[i].radius = std::max(mid - s0, s1 - mid) * (1.0 + 1e-12);
+    segments_[i].radius = (m % 2 == 0 ? std::max(mid - s0, s1 - mid) : s1 - s0) * (1.0 + 1e-12);
+  }
+  piece_centre_.resize(knots - 1);
+  piece_radius_.resize(knots - 1);
+  for (std::size_t j = 0; j + 1 < knots; ++j) {
+    piece_centre_[j] = point_at_u((static_cast<double>(j) + 0.5) * h);
+    piece_radius_[j] = (knot_s_[j + 1] - knot_s_[j]) * (1.0 + 1e-12);
   }
 
   // bucket b holds the knot interval containing s = b * L / B: an O(1) start for U(s)
@@ -383,24 +391,32 @@ void RelaxedBSplineCurve::improve_in_window(const Eigen::Vector3d& p, double lo_
   const std::size_t last = std::min(segments_.size() - 1, interval_of(std::min(length_, hi_s)) / m);
   const std::size_t own = locate(u).i;
   double lo_u = -1.0, hi_u = -1.0;  // the window in U, computed only when needed
-  const double d = std::sqrt(d2);
   for (std::size_t i = first; i <= last; ++i) {
     if (i == own) continue;
     const Segment& g = segments_[i];
-    const double reach = d + g.radius;
+    const double reach = std::sqrt(d2) + g.radius;
     if ((g.centre - p).squaredNorm() >= reach * reach) continue;  // nothing nearer in this ball
     if (lo_u < 0.0) {
       std::size_t k;
       lo_u = lo_s <= 0.0 ? 0.0 : u_of_s_approx(lo_s, k);
       hi_u = hi_s >= length_ ? static_cast<double>(segments_.size()) : u_of_s_approx(hi_s, k);
     }
-    const double a = std::max(lo_u, static_cast<double>(i)), b = std::min(hi_u, static_cast<double>(i + 1));
-    if (!(b > a)) continue;
-    const double candidate = sampled_search(p, a, b, kSamplesPerSegment);
-    const double dc = distance2(p, candidate);
-    if (dc < d2 * (1.0 - 1e-12)) {  // clearly nearer: a join point of two basins stays put
-      d2 = dc;
-      u = candidate;
+    // the segment's ball reaches nearer than the answer: look at its pieces
+    for (std::size_t j = i * m; j < (i + 1) * m; ++j) {
+      const double piece_reach = std::sqrt(d2) + piece_radius_[j];
+      if ((piece_centre_[j] - p).squaredNorm() >= piece_reach * piece_reach) continue;
+      const double a = std::max(lo_u, static_cast<double>(j) / m);
+      const double b = std::min(hi_u, static_cast<double>(j + 1) / m);
+      if (!(b > a)) continue;
+      double candidate, dc;
+      if (!local_search(p, 0.5 * (a + b), knot_speed_[j], a, b, candidate, dc)) {
+        candidate = refine(p, a, b, 0.5 * (a + b));
+        dc = distance2(p, candidate);
+      }
+      if (dc < d2 * (1.0 - 1e-12)) {  // clearly nearer: a join point of two basins stays put
+        d2 = dc;
+        u = candidate;
+      }
     }
   }
 }

@@ -116,6 +116,10 @@ class RelaxedBSplineCurve : public Curve {
   std::vector<Segment> segments_;
   std::vector<double> knot_s_;      // [m] arc length at U = k / subdivisions
   std::vector<double> knot_speed_;  // [m] |dC/dU| there
+  // a ball holding each table piece [k, k+1] / subdivisions: centre at its
+  // middle U, radius its arc length (never shorter than the arc from the middle)
+  std::vector<Eigen::Vector3d> piece_centre_;
+  std::vector<double> piece_radius_;  // [m]
   std::vector<std::uint32_t> bucket_;  // table interval at s = b / bucket_scale_
   double bucket_scale_ = 0.0;       // [1/m] buckets per metre
   double length_ = 0.0;             // [m]
