@@ -33,6 +33,7 @@ pipeline:
   controller: {plugin: dls}
 variants:
   edt_astar: {pipeline: {planner: {plugin: edt_astar}}}
+  low_place: {task: {goal: {xyz: [0.45, -0.40, 0.20]}}}   # 5.6 cm above the pallet top
   polyline_pursuit: {pipeline: {trajectory: {plugin: polyline}, guidance: {plugin: pursuit}}}
   fast: {pipeline: {guidance: {params: {v_max: 0.3}}}}
   euler: {pipeline: {guidance: {params: {orientation_error: euler}}}}
