@@ -44,7 +44,9 @@ const char* const kGuiHelp =
     "--commands FILE run a command file first, one per line: open PATH [VARIANT] |\n"
     "                variant NAME | set KEY VALUE | plugin STAGE NAME | move goal|OBSTACLE X Y Z |\n"
     "                replan | reset | step N | run | save FILE.yaml | result FILE.json |\n"
-    "                screenshot FILE.png | frames N | speed X | play | pause; then exit\n"
+    "                screenshot FILE.png | frames N | speed X | play | pause |\n"
+    "                show grid|obstacles|voxels|slice|waypoints|spline|trace|frames|clearance|\n"
+    "                handles on|off | slice Z | camera YAW PITCH DISTANCE [X Y Z]; then exit\n"
     "                (unless --frames is given too). A bad line exits 2.\n"
     "--samples N     multisampling (default 4, 0 with --frames / --commands: software GL)\n"
     "--probe FILE    with each screenshot, write the camera (view_projection, viewport) and\n"
@@ -279,6 +281,42 @@ class GuiApp {
   }
 
   void request_screenshot(const std::string& path) { screenshot_pending_ = path; }
+
+  /// `show NAME on|off` and `slice Z`: the View toggles, for command files.
+  bool view_command(const std::vector<std::string>& words, std::string& error) {
+    if (words[0] == "slice") {
+      if (words.size() != 2) return error = "expected slice Z (m)", false;
+      view_.heat_map = true;
+      view_.heat_z = static_cast<float>(std::atof(words[1].c_str()));
+      return true;
+    }
+    if (words.size() != 3 || (words[2] != "on" && words[2] != "off"))
+      return error = "expected show NAME on|off", false;
+    const std::map<std::string, bool*> toggles = {
+        {"grid", &view_.grid},       {"obstacles", &view_.obstacles}, {"voxels", &view_.voxels},
+        {"slice", &view_.heat_map},  {"waypoints", &view_.waypoints}, {"spline", &view_.curve},
+        {"trace", &view_.trace},     {"frames", &view_.frames},       {"clearance", &view_.clearance},
+        {"handles", &view_.handles}};
+    auto it = toggles.find(words[1]);
+    if (it == toggles.end())
+      return error = "unknown view item \"" + words[1] + "\" (grid, obstacles, voxels, slice, waypoints, spline, "
+                     "trace, frames, clearance, handles)", false;
+    *it->second = words[2] == "on";
+    return true;
+  }
+
+  /// `camera YAW PITCH DISTANCE [X Y Z]` (rad, rad, m, target m).
+  bool camera_command(const std::vector<std::string>& words, std::string& error) {
+    if (words.size() != 4 && words.size() != 7) return error = "expected camera YAW PITCH DISTANCE [X Y Z]", false;
+    camera_.yaw = static_cast<float>(std::atof(words[1].c_str()));
+    camera_.pitch = static_cast<float>(std::atof(words[2].c_str()));
+    camera_.distance = std::max(0.15f, static_cast<float>(std::atof(words[3].c_str())));
+    if (words.size() == 7)
+      camera_.target = Eigen::Vector3f(static_cast<float>(std::atof(words[4].c_str())),
+                                       static_cast<float>(std::atof(words[5].c_str())),
+                                       static_cast<float>(std::atof(words[6].c_str())));
+    return true;
+  }
 
  private:
   static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -754,11 +792,16 @@ class GuiApp {
     ImGui::PopStyleColor();
   }
 
-  // result() sorts the timing samples; once per 10 frames is enough for text
+  // result() sorts the timing samples: while playing, refresh the text every
+  // 10 frames; at once when paused, stepped by hand or replanned
   const RunResult& status_result() {
-    if (!cached_result_ || frames_ % 10 == 0 || cached_generation_ != session_.generation() || session_.sim()->done()) {
-      cached_result_ = session_.sim()->result();
+    const Simulation* sim = session_.sim();
+    const bool stale = !cached_result_ || cached_generation_ != session_.generation() || cached_time_ != sim->time();
+    if (stale && (!playing_ || frames_ - cached_frame_ >= 10 || sim->done() || cached_generation_ != session_.generation())) {
+      cached_result_ = sim->result();
       cached_generation_ = session_.generation();
+      cached_time_ = sim->time();
+      cached_frame_ = frames_;
     }
     return *cached_result_;
   }
@@ -851,7 +894,8 @@ class GuiApp {
   std::vector<std::vector<float>> normalised_;
   std::optional<RunResult> cached_result_;
   int cached_generation_ = -1;
-  long long frames_ = 0;
+  double cached_time_ = -1.0;
+  long long frames_ = 0, cached_frame_ = 0;
   Clock::time_point start_ = Clock::now(), last_frame_ = Clock::now(), last_replan_ = Clock::now();
 };
 
@@ -976,6 +1020,8 @@ int gui_command(int argc, char** argv) {
         app.set_speed(s);
       } else if (verb == "play" || verb == "pause") {
         app.set_playing(verb == "play");
+      } else if (verb == "show" || verb == "slice" || verb == "camera") {
+        if (!(verb == "camera" ? app.camera_command(words, error) : app.view_command(words, error))) { bad(error); break; }
       } else if (!run_session_command(app.session(), words, error)) {
         bad(error);
         break;

@@ -547,7 +547,7 @@ struct Renderer::Impl {
                           x0, y0, z, 0, 0, x1, y1, z, 1, 1, x0, y1, z, 0, 1};
     glUseProgram(texture);
     glUniformMatrix4fv(glGetUniformLocation(texture, "view_projection"), 1, GL_FALSE, view_projection.data());
-    glUniform1f(glGetUniformLocation(texture, "alpha"), 0.78f);
+    glUniform1f(glGetUniformLocation(texture, "alpha"), 0.62f);
     glUniform1i(glGetUniformLocation(texture, "image"), 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, heat_texture);
@@ -723,7 +723,7 @@ void Renderer::draw(const GuiSession& session, const Camera& camera, const ViewO
   // ---- path, curve, trace
   const Path& path = sim->path();
   if (opt.waypoints)
-    for (const auto& w : path.waypoints) r.ball(w.cast<float>(), 0.0065f, kWaypoint.head<3>());
+    for (const auto& w : path.waypoints) r.ball(w.cast<float>(), 0.0042f, kWaypoint.head<3>());
   if (opt.curve && sim->curve()) {
     if (r.task != sim->task_index() || r.curve_points.empty()) {
       r.curve_points.clear();

@@ -310,7 +310,7 @@ bool run_session_command(GuiSession& session, const std::vector<std::string>& wo
   }
   error = "unknown command \"" + verb +
           "\" (open, variant, set, plugin, move, replan, reset, step, run, save, result, "
-          "screenshot, frames, speed, play, pause)";
+          "screenshot, frames, speed, play, pause, show, slice, camera)";
   return false;
 }
 

@@ -1,0 +1,240 @@
+// `vsnet gui` end to end, the way CI runs it: under xvfb-run (Mesa's software
+// OpenGL). Skips when there is neither xvfb-run nor a display.
+//
+// 1. --frames 120 --screenshot: the image is not blank and the robot is in
+//    it where the GUI's camera (written by --probe) puts the robot's shapes,
+//    projected here from our own forward kinematics of the probed q.
+// 2. --commands: a parameter, a plugin and an obstacle edited, a replan from
+//    mid-run, run to the end, save; `vsnet run` of the saved file gives the
+//    same result.json as the GUI run (timing excluded).
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb/stb_image.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+#include <fstream>
+#include <string>
+
+#include "cli_harness.h"
+#include "vsnet/model/robot_model.h"
+#include "vsnet/runner/json_reader.h"
+#include "vsnet/scenario/scenario.h"
+
+namespace {
+
+using namespace cli_harness;
+
+const std::string kDefault = kSource + "/assets/scenarios/default.yaml";
+
+// How to reach a display: xvfb-run when installed (CI), else $DISPLAY; ""
+// with `skip` set when neither exists.
+std::string display_prefix(bool& skip) {
+  skip = false;
+  // -a searches for a free server from -n: start each test process elsewhere
+  // so that tests run in parallel by ctest do not race for the same one
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") == 0)
+    return "xvfb-run -a -n " + std::to_string(100 + ::getpid() % 800) + " -s \"-screen 0 1280x800x24\" ";
+  if (const char* d = std::getenv("DISPLAY"); d && *d) return "";
+  skip = true;
+  return "";
+}
+
+// Runs `vsnet ARGS` behind `prefix`. The exit code is vsnet's own, written by
+// a shell inside the display wrapper: xvfb-run can replace it with its own
+// (exit 5 when its clean-up races a command that ends within milliseconds).
+Outcome run_gui(const std::string& prefix, const std::string& args, const fs::path& dir) {
+  const fs::path err = dir / "stderr.txt", code = dir / "exit_code.txt";
+  fs::remove(code);
+  const std::string inner = kVsnet + " " + args + " 2>" + err.string() + "; echo $? >" + code.string();
+  const std::string cmd = prefix + "sh -c '" + inner + "'";
+  Outcome o;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) o.out.append(buf, n);
+  ::pclose(pipe);
+  const std::string text = slurp(code);
+  o.code = text.empty() ? -1 : std::stoi(text);
+  o.err = slurp(err);
+  return o;
+}
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  const unsigned char* at(int x, int y) const { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
+};
+
+Image load_png(const fs::path& path) {
+  Image img;
+  int channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &img.width, &img.height, &channels, 3);
+  if (!data) return img;
+  img.rgb.assign(data, data + static_cast<std::size_t>(img.width) * img.height * 3);
+  stbi_image_free(data);
+  return img;
+}
+
+// The Panda's links are drawn off-white and shaded: light and unsaturated.
+// Nothing else in the 3D view is (dark background and ground, orange boxes).
+bool robot_white(const unsigned char* p) {
+  const int lo = std::min({p[0], p[1], p[2]}), hi = std::max({p[0], p[1], p[2]});
+  return lo >= 110 && hi - lo <= 30;
+}
+
+double number(const vsnet::FlatJson& json, const std::string& key) {
+  auto it = json.find(key);
+  if (it == json.end()) throw std::runtime_error("probe has no " + key);
+  return std::stod(it->second.text);
+}
+
+TEST(Gui, FramesScreenshotShowsTheRobot) {
+  bool skip = false;
+  const std::string prefix = display_prefix(skip);
+  if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+  const fs::path dir = temp_dir("gui_frames");
+  const Outcome o = run_gui(prefix, "gui " + kDefault + " --frames 120 --screenshot " + (dir / "out.png").string() +
+                                        " --probe " + (dir / "probe.json").string(),
+                            dir);
+  ASSERT_EQ(o.code, 0) << o.err;
+  const Image img = load_png(dir / "out.png");
+  ASSERT_EQ(img.width, 1280);
+  ASSERT_EQ(img.height, 800);
+
+  // not blank: many distinct colours
+  std::set<int> colours;
+  for (int y = 0; y < img.height; y += 3)
+    for (int x = 0; x < img.width; x += 3) {
+      const unsigned char* p = img.at(x, y);
+      colours.insert(p[0] << 16 | p[1] << 8 | p[2]);
+    }
+  EXPECT_GT(colours.size(), 500u);
+
+  // the simulation stepped: 120 frames of 1/60 s at speed 1
+  const vsnet::FlatJson probe = vsnet::read_flat_json((dir / "probe.json").string());
+  EXPECT_NEAR(number(probe, "t"), 2.0, 1e-9);
+  const vsnet::RobotModel model = vsnet::RobotModel::load_urdf(vsnet::bundled_urdf_path());
+  Eigen::VectorXd q(model.dof());
+  for (int i = 0; i < model.dof(); ++i) q[i] = number(probe, "q[" + std::to_string(i) + "]");
+  const Eigen::VectorXd q0 = (Eigen::VectorXd(7) << 0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398).finished();
+  EXPECT_GT((q - q0).norm(), 0.05) << "the robot did not move";
+
+  // the robot is where the camera puts it: each white link shape's centre,
+  // projected with the probed camera, lands on robot-white pixels
+  Eigen::Matrix4f vp;
+  for (int i = 0; i < 16; ++i) vp.data()[i] = static_cast<float>(number(probe, "view_projection[" + std::to_string(i) + "]"));
+  const int vx = static_cast<int>(number(probe, "viewport.x")), vy = static_cast<int>(number(probe, "viewport.y"));
+  const int vw = static_cast<int>(number(probe, "viewport.width")), vh = static_cast<int>(number(probe, "viewport.height"));
+  const vsnet::Poses poses = model.forward_kinematics(q);  // base at the origin in default.yaml
+  int centres = 0, hits = 0;
+  for (std::size_t l = 0; l < model.links().size(); ++l) {
+    const vsnet::Link& link = model.links()[l];
+    if (link.name.find("hand") != std::string::npos || link.name.find("finger") != std::string::npos) continue;
+    for (const vsnet::Shape& s : link.visual.empty() ? link.collision : link.visual) {
+      const Eigen::Vector3d c = (poses[l] * s.pose).translation();
+      const Eigen::Vector4f clip = vp * Eigen::Vector4f(float(c.x()), float(c.y()), float(c.z()), 1.0f);
+      ASSERT_GT(clip.w(), 0.0f);
+      const int px = vx + static_cast<int>((clip.x() / clip.w() * 0.5f + 0.5f) * static_cast<float>(vw));
+      const int py = img.height - 1 - (vy + static_cast<int>((clip.y() / clip.w() * 0.5f + 0.5f) * static_cast<float>(vh)));
+      ASSERT_TRUE(px >= vx && px < vx + vw && py >= 0 && py < img.height) << link.name << " off screen";
+      ++centres;
+      int white = 0;
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) white += robot_white(img.at(px + dx, py + dy));
+      hits += white >= 5;
+    }
+  }
+  ASSERT_GE(centres, 8);  // one capsule per link (link0 has two shapes)
+  // a shape's centre can hide behind another link or the clearance label
+  EXPECT_GE(hits, centres * 3 / 4) << hits << " of " << centres << " link shapes found";
+
+  // and robot-white is rare away from the robot: the far corner of the view is sky
+  int stray = 0;
+  for (int y = 40; y < 140; ++y)
+    for (int x = img.width - 160; x < img.width - 10; ++x) stray += robot_white(img.at(x, y));
+  EXPECT_LT(stray, 20);
+}
+
+TEST(Gui, CommandsEditReplanSaveReproduceHeadless) {
+  bool skip = false;
+  const std::string prefix = display_prefix(skip);
+  if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+  const fs::path dir = temp_dir("gui_commands");
+  {
+    std::ofstream cmd(dir / "commands.txt");
+    cmd << "# edit the default scenario from the panel's code paths\n"
+        << "set pipeline.guidance.params.v_max 0.25\n"
+        << "plugin trajectory relaxed_bspline\n"
+        << "set pipeline.trajectory.params.subdivisions 8\n"
+        << "move side_box 0.45 0.40 0.15\n"
+        << "step 300\n"
+        << "replan            # from the current pose, with the edits\n"
+        << "step 200\n"
+        << "screenshot " << (dir / "mid.png").string() << "\n"
+        << "run\n"
+        << "result " << (dir / "gui_result.json").string() << "\n"
+        << "save " << (dir / "saved.yaml").string() << "\n";
+  }
+  const Outcome o = run_gui(prefix, "gui " + kDefault + " --commands " + (dir / "commands.txt").string(), dir);
+  ASSERT_EQ(o.code, 0) << o.err;
+  ASSERT_TRUE(fs::exists(dir / "mid.png"));
+  EXPECT_GT(load_png(dir / "mid.png").width, 0);
+
+  // the edits took: the new plugin, its parameter, the moved box, the new start
+  const vsnet::Scenario saved = vsnet::load_scenario((dir / "saved.yaml").string());
+  EXPECT_EQ(saved.pipeline.trajectory.plugin, "relaxed_bspline");
+  ASSERT_NE(saved.pipeline.guidance.find("v_max"), nullptr);
+  EXPECT_DOUBLE_EQ(saved.pipeline.guidance.find("v_max")->value.number, 0.25);
+  ASSERT_NE(saved.pipeline.trajectory.find("subdivisions"), nullptr);
+  EXPECT_DOUBLE_EQ(saved.world.obstacles.at(0).pose.xyz[1], 0.40);
+  EXPECT_NE(saved.robot.initial_q[0], 0.0) << "the replan starts from the pose after 300 ticks";
+
+  const vsnet::FlatJson gui = vsnet::read_flat_json((dir / "gui_result.json").string());
+  EXPECT_EQ(gui.at("status").text, "reached");
+  EXPECT_EQ(gui.at("plugins.trajectory.name").text, "relaxed_bspline");
+  // the new path: from where the robot was at the replan, so shorter than the
+  // whole default path (0.467 m), and the run is faster than at 0.15 m/s
+  const vsnet::FlatJson def = [&] {
+    const Outcome d = run_vsnet("run " + kDefault + " --out " + (dir / "default").string() + " --no-trace");
+    (void)d;
+    return vsnet::read_flat_json((dir / "default" / "result.json").string());
+  }();
+  EXPECT_LT(std::stod(gui.at("path.length_m").text), std::stod(def.at("path.length_m").text));
+  EXPECT_LT(std::stod(gui.at("time_to_goal_s").text), std::stod(def.at("time_to_goal_s").text));
+
+  // one runner: the saved file, run headless, gives the GUI's result
+  const Outcome run = run_vsnet("run " + (dir / "saved.yaml").string() + " --out " + (dir / "headless").string() +
+                                " --no-trace");
+  ASSERT_EQ(run.code, 0) << run.err;
+  const vsnet::FlatJson headless = vsnet::read_flat_json((dir / "headless" / "result.json").string());
+  std::size_t compared = 0;
+  for (const auto& [key, value] : gui) {
+    if (key.rfind("timing.", 0) == 0) continue;
+    ASSERT_TRUE(headless.count(key)) << key;
+    EXPECT_EQ(headless.at(key).text, value.text) << key;
+    ++compared;
+  }
+  EXPECT_EQ(compared + std::count_if(gui.begin(), gui.end(), [](const auto& kv) { return kv.first.rfind("timing.", 0) == 0; }),
+            headless.size());
+  EXPECT_GT(compared, 20u);
+}
+
+TEST(Gui, BadCommandNamesFileAndLine) {
+  bool skip = false;
+  const std::string prefix = display_prefix(skip);
+  if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+  const fs::path dir = temp_dir("gui_bad");
+  {
+    std::ofstream cmd(dir / "bad.txt");
+    cmd << "step 10\nset pipeline.controller.params.lambda fast\n";
+  }
+  const Outcome o = run_gui(prefix, "gui " + kDefault + " --commands " + (dir / "bad.txt").string(), dir);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("bad.txt:2: "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("lambda"), std::string::npos) << o.err;
+}
+
+}  // namespace
