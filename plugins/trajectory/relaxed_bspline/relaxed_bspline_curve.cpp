@@ -165,7 +165,7 @@ std::size_t RelaxedBSplineCurve::interval_of(double s) const {
   return k;
 }
 
-double RelaxedBSplineCurve::u_of_s_approx(double s, std::size_t& k) const {
+double RelaxedBSplineCurve::u_of_s_approx(double s, std::size_t& k, int iterations) const {
   const int m = std::max(1, options_.subdivisions);
   const double h = 1.0 / m;
   s = std::clamp(s, 0.0, length_);
@@ -177,7 +177,7 @@ double RelaxedBSplineCurve::u_of_s_approx(double s, std::size_t& k) const {
   const double a1 = m0, a2 = 3.0 * ds - 2.0 * m0 - m1, a3 = m0 + m1 - 2.0 * ds;
   const double r = s - knot_s_[k];
   double x = ds > 0.0 ? r / ds : 0.0;
-  for (int it = 0; it < 2; ++it) {
+  for (int it = 0; it < iterations; ++it) {
     const double value = x * (a1 + x * (a2 + x * a3)) - r;
     const double slope = a1 + x * (2.0 * a2 + 3.0 * x * a3);
     if (!(slope > 0.0)) break;
@@ -387,9 +387,11 @@ double RelaxedBSplineCurve::sampled_search(const Eigen::Vector3d& p, double lo, 
 void RelaxedBSplineCurve::improve_in_window(const Eigen::Vector3d& p, double lo_s, double hi_s,
                                             double& u, double& d2) const {
   const std::size_t m = static_cast<std::size_t>(std::max(1, options_.subdivisions));
-  const std::size_t first = interval_of(std::max(0.0, lo_s)) / m;
-  const std::size_t last = std::min(segments_.size() - 1, interval_of(std::min(length_, hi_s)) / m);
   const std::size_t own = locate(u).i;
+  // the segments overlapping [lo_s, hi_s], walking out from our own
+  std::size_t first = own, last = own;
+  while (first > 0 && knot_s_[first * m] > lo_s) --first;
+  while (last + 1 < segments_.size() && knot_s_[(last + 1) * m] < hi_s) ++last;
   double lo_u = -1.0, hi_u = -1.0;  // the window in U, computed only when needed
   for (std::size_t i = first; i <= last; ++i) {
     if (i == own) continue;
@@ -431,7 +433,7 @@ double RelaxedBSplineCurve::closest(const Eigen::Vector3d& p, double hint_s) con
   // clearly better, so noise cannot flip branches (as in polyline).
   const double hint = std::clamp(hint_s, 0.0, length_);
   std::size_t k;
-  const double u0 = u_of_s_approx(hint, k);
+  const double u0 = u_of_s_approx(hint, k, 1);  // a starting point: one Hermite step is plenty
   // Search the whole parameter range from the hint and check the window
   // afterwards: a warm start rarely leaves it, and s(U*) is needed anyway.
   double u, d2 = 0.0;

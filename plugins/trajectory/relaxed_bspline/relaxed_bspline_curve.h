@@ -92,7 +92,7 @@ class RelaxedBSplineCurve : public Curve {
   // the table interval k with knot_s_[k] <= s < knot_s_[k + 1] (O(1) through the buckets)
   std::size_t interval_of(double s) const;
   // U(s) from the table's cubic Hermite interpolant (~1e-7 relative, cheap); sets its interval
-  double u_of_s_approx(double s, std::size_t& k) const;
+  double u_of_s_approx(double s, std::size_t& k, int iterations = 2) const;
   // local search from u0 in [lo, hi]: quadratic minimisation (3 iterations), then
   // guarded Newton; false when it fails (the caller falls back)
   // `speed0` [m] is |dC/dU| near u0, which spaces the estimates; sets U and D(U)
