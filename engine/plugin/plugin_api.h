@@ -32,7 +32,7 @@ namespace vsnet {
 
 /// Bumped whenever anything in this header changes incompatibly; the loader
 /// refuses plugins built against another version.
-inline constexpr int kPluginApiVersion = 1;
+inline constexpr int kPluginApiVersion = 2;  // 2: ControllerInput::proximity
 
 enum class PluginKind { Planner, Trajectory, Guidance, Controller };
 inline constexpr PluginKind kAllPluginKinds[] = {PluginKind::Planner, PluginKind::Trajectory,
@@ -195,12 +195,29 @@ struct Reference {
   Eigen::Vector3d cross_track = Eigen::Vector3d::Zero();  // [m] from the tool to C(s_star)
 };
 
+/// A robot link close to an obstacle, for whole-arm avoidance: the engine
+/// reports, every tick, each (link, obstacle) pair closer than its proximity
+/// cutoff with the closest points and the Jacobian of the link's point.
+struct ProximityPair {
+  int link = -1;       // URDF link index (RobotModel::links())
+  int obstacle = -1;   // obstacle index in the scenario's world.obstacles order
+  double distance = 0.0;                                    // [m] signed, < 0 penetrating
+  Eigen::Vector3d point_robot = Eigen::Vector3d::Zero();     // [m] world, on the link's surface
+  Eigen::Vector3d point_obstacle = Eigen::Vector3d::Zero();  // [m] world, on the obstacle's surface
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();         // unit, from the obstacle towards the link
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J_point;          // 3 x n, world: d(point_robot)/dq, point fixed on the link
+};
+
 struct ControllerInput {
   const RobotState* state = nullptr;
   const Reference* reference = nullptr;
   const Jacobian* J = nullptr;  // 6 x n tool Jacobian, world frame, rows linear then angular
   const std::vector<JointLimits>* limits = nullptr;  // n entries
   double dt = 0.001;  // [s] control period
+  /// Link-obstacle pairs within the engine's proximity cutoff (0.5 m), nearest
+  /// first; null when the engine computes none. Controllers filter by their
+  /// own influence distance.
+  const std::vector<ProximityPair>* proximity = nullptr;
 };
 
 enum class ControlStatus { Ok, Degraded /* a safety clamp changed the command, e.g. braking */, Failed };
@@ -264,7 +281,7 @@ constexpr std::uint64_t plugin_layout_hash() {
   mix(sizeof(Path)); mix(alignof(Path));
   mix(sizeof(RobotState)); mix(alignof(RobotState));
   mix(sizeof(Reference)); mix(alignof(Reference));
-  mix(sizeof(ControllerInput)); mix(sizeof(JointLimits));
+  mix(sizeof(ControllerInput)); mix(sizeof(JointLimits)); mix(sizeof(ProximityPair));
   mix(sizeof(Eigen::VectorXd)); mix(sizeof(Jacobian));
   return h;
 }
@@ -281,6 +298,9 @@ struct PluginInfo {
   const ParamSpec* params = nullptr;
   std::size_t param_count = 0;
   bool needs_distance_field = false;       // refuse to run without one
+  /// A controller that reads ControllerInput::proximity; the engine computes
+  /// the pairs only for those (and counts that time in controller_us).
+  bool needs_proximity = false;
   /// Returns a new Stage* (the plugin's kind) cast to void*, or nullptr with a
   /// message written into `error` (NUL-terminated, at most error_capacity
   /// bytes). Must not throw.

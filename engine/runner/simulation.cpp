@@ -12,6 +12,7 @@
 #include "vsnet/runner/setup.h"
 #include "vsnet/runner/trace_writer.h"
 #include "vsnet/runner/world_setup.h"
+#include "vsnet/sim/proximity.h"
 #include "vsnet/sim/sim_world.h"
 
 namespace vsnet {
@@ -52,7 +53,8 @@ struct Simulation::Impl {
         sim(model, base, obstacles, sim_options(s)),
         contact_monitor(sim),
         clearance_monitor(model, base, obstacles),
-        limit_monitor(model.limits(), s.sim.dt) {
+        limit_monitor(model.limits(), s.sim.dt),
+        proximity(model, base, obstacles) {
     result.scenario = s.name;
     result.variant = s.variant;
     for (int i = 0; i < 4; ++i) result.plugins[i] = {stages[i].info->name, stages[i].info->version};
@@ -71,6 +73,8 @@ struct Simulation::Impl {
     }
     guidance_stage = overrides.guidance != nullptr ? overrides.guidance : guidance.get();
     controller_stage = overrides.controller != nullptr ? overrides.controller : controller.get();
+    // a caller's controller (Python) gets the pairs too: it may use them
+    wants_proximity = overrides.controller != nullptr || stages[3].info->needs_proximity;
     if (overrides.guidance != nullptr) result.plugins[2] = overrides.guidance_stamp;
     if (overrides.controller != nullptr) result.plugins[3] = overrides.controller_stamp;
     // the planner's and the guidance's view of the world (thesis 4.1)
@@ -265,6 +269,10 @@ struct Simulation::Impl {
       in.J = &J;
       in.limits = &model.limits();
       in.dt = dt;
+      if (wants_proximity && !obstacles.empty()) {
+        proximity.update(root_poses, proximity_pairs);
+        in.proximity = &proximity_pairs;
+      }
       try {
         control_status = controller_stage->update(in, command);
         if (command.size() != model.dof() || !command.allFinite())
@@ -379,6 +387,9 @@ struct Simulation::Impl {
   ContactMonitor contact_monitor;
   ClearanceMonitor clearance_monitor;
   LimitMonitor limit_monitor;
+  ProximityQuery proximity;
+  std::vector<ProximityPair> proximity_pairs;
+  bool wants_proximity = false;
   DistanceField field_storage;
   const DistanceField* field = nullptr;
   PluginInstance<Planner> planner;
