@@ -15,7 +15,7 @@ import vsnet
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-parser.add_argument("--scenario", default=os.path.join(ROOT, "assets", "scenarios", "thesis_5_1_1.yaml"))
+parser.add_argument("--scenario", default=os.path.join(ROOT, "assets", "scenarios", "thesis", "5_1_1_no_obstacles.yaml"))
 parser.add_argument("--out", default=os.path.join(ROOT, "out", "sweep_mu"), help="where sweep_mu.png goes")
 parser.add_argument("--quick", action="store_true", help="3 values instead of 9 (for tests)")
 args = parser.parse_args()

@@ -12,7 +12,7 @@ import numpy as np
 import vsnet
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
-scenario = vsnet.Scenario.load(os.path.join(ROOT, "assets", "scenarios", "thesis_5_1_1.yaml"))
+scenario = vsnet.Scenario.load(os.path.join(ROOT, "assets", "scenarios", "thesis", "5_1_1_no_obstacles.yaml"))
 
 sim = vsnet.Simulation(scenario)
 sim.plan()

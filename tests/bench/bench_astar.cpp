@@ -1,4 +1,4 @@
-// edt_astar on the thesis's chapter 5 cell (thesis_5_1_2: ground, pallet,
+// edt_astar on the thesis's chapter 5 cell (thesis/5_1_2_obstacles.yaml: ground, pallet,
 // control box, robot base, two boxes, a pole) at 2 cm over 2 x 2 x 1.3 m:
 // a cross-workspace query and the 5.1.2 task, admissible (c = K / v_max)
 // and weighted; counters: expanded nodes, path cost [s], waypoints.
@@ -16,7 +16,7 @@ using namespace vsnet;
 
 const DistanceField& thesis_field() {
   static const DistanceField field = [] {
-    const Scenario s = load_scenario(VSNET_SOURCE_DIR "/assets/scenarios/thesis_5_1_2.yaml");
+    const Scenario s = load_scenario(VSNET_SOURCE_DIR "/assets/scenarios/thesis/5_1_2_obstacles.yaml");
     return build_distance_field(s, build_obstacles(s));
   }();
   return field;
@@ -67,7 +67,7 @@ void BM_AstarThesis512(benchmark::State& state) {
 BENCHMARK(BM_AstarThesis512)->Args({0, 0})->Args({0, 1})->Unit(benchmark::kMillisecond);
 
 void BM_MapAndEdtThesisCell(benchmark::State& state) {
-  const Scenario s = load_scenario(VSNET_SOURCE_DIR "/assets/scenarios/thesis_5_1_2.yaml");
+  const Scenario s = load_scenario(VSNET_SOURCE_DIR "/assets/scenarios/thesis/5_1_2_obstacles.yaml");
   const auto obstacles = build_obstacles(s);
   for (auto _ : state) benchmark::DoNotOptimize(build_distance_field(s, obstacles).squared_data().data());
 }

@@ -22,7 +22,7 @@ BINARY = os.environ.get("VSNET_BINARY_DIR") or os.path.abspath(
     os.path.join(os.path.dirname(vsnet.__file__), "..", ".."))
 VSNET = os.path.join(BINARY, "vsnet")
 DEFAULT = os.path.join(SOURCE, "assets", "scenarios", "default.yaml")
-THESIS = os.path.join(SOURCE, "assets", "scenarios", "thesis_5_1_1.yaml")
+THESIS = os.path.join(SOURCE, "assets", "scenarios", "thesis", "5_1_1_no_obstacles.yaml")
 EXAMPLES = os.path.join(SOURCE, "examples", "python")
 
 

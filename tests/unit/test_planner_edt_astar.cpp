@@ -177,7 +177,7 @@ TEST_F(EdtAstarTest, RandomClutterNeverCrashesAndKeepsClearance) {
 // obstacles of the second; the second path differs and keeps clear.
 TEST_F(EdtAstarTest, Thesis51Pair) {
   auto load = [](const char* name) { return load_scenario(std::string(VSNET_SOURCE_DIR "/assets/scenarios/") + name); };
-  const Scenario s1 = load("thesis_5_1_1.yaml"), s2 = load("thesis_5_1_2.yaml");
+  const Scenario s1 = load("thesis/5_1_1_no_obstacles.yaml"), s2 = load("thesis/5_1_2_obstacles.yaml");
   const DistanceField f1 = build_distance_field(s1, build_obstacles(s1));
   const DistanceField f2 = build_distance_field(s2, build_obstacles(s2));
   auto input = [](const Scenario& s, const DistanceField& f) {
