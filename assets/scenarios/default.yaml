@@ -1,7 +1,8 @@
 name: default
 description: >
   From the Panda's ready pose to a goal about 40 cm away, tool pointing down,
-  with the ground and one box off to the side of the path.
+  with the ground and one box off to the side of the path, through the
+  default pipeline (the thesis's security net).
 robot:
   initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]
 world:
@@ -13,8 +14,4 @@ task:
   approach: {direction: [0, 0, -1], distance: 0.10}
   tolerance: {position: 0.001, orientation: 0.02}
   timeout: 20
-pipeline:
-  planner: {plugin: straight_line}
-  trajectory: {plugin: polyline}
-  guidance: {plugin: pursuit}
-  controller: {plugin: dls}
+# no pipeline block: the defaults, the thesis's edt_astar, relaxed_bspline, los, qp_soft

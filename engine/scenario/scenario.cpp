@@ -28,15 +28,14 @@ const char* to_string(Stage stage) {
 }
 
 // The thesis's pipeline: the one place the default plugin names live.
-// The contract's default is the thesis's pipeline (edt_astar, relaxed_bspline,
-// los, qp_soft) once those plugins exist; until then the best available: the
-// baselines. Change only this table when they land.
+// The contract's default: the thesis's pipeline (A* on the distance field,
+// relaxed B-spline, line-of-sight guidance, the soft QP controller).
 const char* default_plugin(Stage stage) {
   switch (stage) {
-    case Stage::Planner: return "straight_line";
-    case Stage::Trajectory: return "polyline";
-    case Stage::Guidance: return "pursuit";
-    case Stage::Controller: return "dls";
+    case Stage::Planner: return "edt_astar";
+    case Stage::Trajectory: return "relaxed_bspline";
+    case Stage::Guidance: return "los";
+    case Stage::Controller: return "qp_soft";
   }
   return "?";
 }

@@ -122,7 +122,8 @@ class CliParity(Tmp):
         self.assertIn(("controller", "dls"), names)
 
     def test_bad_input_raises_the_cli_message(self):
-        good = read(DEFAULT)
+        # the default scenario with an explicit controller stage to break
+        good = read(DEFAULT) + "pipeline:\n  controller: {plugin: dls}\n"
         cases = {
             "bad_param.yaml": good.replace("controller: {plugin: dls}", "controller: {plugin: dls, params: {lambda: fast}}"),
             "bad_key.yaml": good.replace("ground: true", "ground: true\n  gravel: 3"),
@@ -159,7 +160,7 @@ class ScenarioApi(Tmp):
         self.assertEqual(s.variant, "base")
         self.assertEqual(len(s.initial_q), 7)
         self.assertEqual(s.obstacles[0]["name"], "side_box")
-        self.assertEqual(s.plugins["controller"], "dls")
+        self.assertEqual(s.plugins["controller"], "qp_soft")  # the default pipeline
         self.assertEqual(s.source_path, DEFAULT)
 
     def test_to_yaml_round_trips(self):
@@ -369,7 +370,8 @@ class PythonStages(unittest.TestCase):
         return vsnet.run(s, controller=controller, **kw)
 
     def test_python_dls_matches_the_cpp_dls(self):
-        expected, expected_trace = vsnet.run(DEFAULT)
+        # the same scenario with the C++ dls in the controller stage
+        expected, expected_trace = vsnet.run(vsnet.Scenario.load(DEFAULT, set={"pipeline.controller.plugin": "dls"}))
         result, trace = self.run_with(self.dls())
         self.assertEqual(result["plugins"]["controller"], {"name": "python:dls", "version": "0"})
         self.assertEqual(result["status"], "reached")
