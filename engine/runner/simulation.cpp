@@ -54,7 +54,7 @@ struct Simulation::Impl {
         contact_monitor(sim),
         clearance_monitor(model, base, obstacles),
         limit_monitor(model.limits(), s.sim.dt),
-        proximity(model, base, obstacles) {
+        proximity(model, base, obstacles, s.world.ground) {
     result.scenario = s.name;
     result.variant = s.variant;
     for (int i = 0; i < 4; ++i) result.plugins[i] = {stages[i].info->name, stages[i].info->version};
@@ -93,6 +93,7 @@ struct Simulation::Impl {
     state.dq_cmd_prevprev = Eigen::VectorXd::Zero(n);
     command = Eigen::VectorXd::Zero(n);
     update_kinematics();
+    clearance_now = clearance_monitor.update(root_poses).distance;
     hold_ticks = static_cast<int>(std::lround(kHoldTime / dt));
     long long expected_ticks = 0;
     for (const auto& task : s.tasks) expected_ticks += static_cast<long long>(task.timeout / dt) + 1;
@@ -269,7 +270,7 @@ struct Simulation::Impl {
       in.J = &J;
       in.limits = &model.limits();
       in.dt = dt;
-      if (wants_proximity && !obstacles.empty()) {
+      if (wants_proximity && proximity.active()) {
         proximity.update(root_poses, proximity_pairs);
         in.proximity = &proximity_pairs;
       }
@@ -291,6 +292,23 @@ struct Simulation::Impl {
       return;
     }
     const double controller_us = micros(controller_start, controller_end);
+
+    // one trace row is one instant: the state the stages saw at t, their
+    // reference and command (the step's outcome is the next row)
+    if (trace.is_open()) {
+      row.t = t;
+      row.q = state.q;
+      row.dq = state.dq;
+      row.cmd_dq = command;
+      row.tool = state.tool;
+      row.s_star = reference.s_star;
+      row.cross_track_m = reference.cross_track.norm();
+      row.v_ref = reference.v_ref;
+      row.w_ref = reference.w_ref;
+      row.min_clearance_m = clearance_now;
+      row.controller_us = controller_us;
+      trace.write(row);
+    }
 
     // the Panda's reflex judges the command before it is executed
     const int new_violations = limit_monitor.update(t, state.q, command);
@@ -333,20 +351,7 @@ struct Simulation::Impl {
     result.final_position_error_m = pos_err;
     result.final_orientation_error_rad = rot_err;
 
-    if (trace.is_open()) {
-      row.t = t;
-      row.q = state.q;
-      row.dq = state.dq;
-      row.cmd_dq = command;
-      row.tool = state.tool;
-      row.s_star = reference.s_star;
-      row.cross_track_m = cross_track;
-      row.v_ref = reference.v_ref;
-      row.w_ref = reference.w_ref;
-      row.min_clearance_m = cl.distance;
-      row.controller_us = controller_us;
-      trace.write(row);
-    }
+    clearance_now = cl.distance;
     controller_samples.push_back(controller_us);
     step_samples.push_back(micros(tick_start, Clock::now()));
 
@@ -422,6 +427,7 @@ struct Simulation::Impl {
   long long ticks = 0;
   int held = 0, hold_ticks = 100;
   double cross_track_sq_sum = 0.0, plan_wall_us = 0.0;
+  double clearance_now = 0.0;  // [m] of the current configuration
   std::vector<double> controller_samples, step_samples;
   Clock::time_point loop_start;
 };

@@ -1,68 +1,242 @@
 #include "vsnet/sim/proximity.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <limits>
+#include <stdexcept>
 
 #include "vsnet/geometry/gjk.h"
 
 namespace vsnet {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Lower bound of the distance between anything inside a and anything inside
+// b; overlapping boxes bound nothing (the shapes may penetrate arbitrarily).
+double box_lower_bound(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  double d2 = 0.0;
+  bool apart = false;
+  for (int i = 0; i < 3; ++i) {
+    const double gap = std::max(a.min()[i] - b.max()[i], b.min()[i] - a.max()[i]);
+    if (gap > 0.0) {
+      d2 += gap * gap;
+      apart = true;
+    }
+  }
+  return apart ? std::sqrt(d2) : -kInf;
+}
+
+}  // namespace
 
 ProximityQuery::ProximityQuery(const RobotModel& model, const Eigen::Isometry3d& base,
-                               const std::vector<Obstacle>& obstacles, double cutoff)
-    : model_(model), base_(base), obstacles_(obstacles), cutoff_(cutoff) {
-  for (std::size_t l = 0; l < model.links().size(); ++l)
-    for (const Shape& s : model.links()[l].collision) robot_.push_back({static_cast<int>(l), s});
-  for (const Obstacle& o : obstacles) {
-    ObstacleBounds b;
-    for (const Shape& s : o.shapes) {
-      b.shape_boxes.push_back(world_aabb(s));
-      b.box.extend(b.shape_boxes.back());
+                               const std::vector<Obstacle>& obstacles, bool ground, double cutoff)
+    : model_(model), base_(base), obstacles_(obstacles), ground_(ground), cutoff_(cutoff) {
+  const std::vector<Link>& links = model.links();
+  for (std::size_t l = 0; l < links.size(); ++l)
+    for (const Shape& s : links[l].collision)
+      robot_.push_back({static_cast<int>(l), s,
+                        s.type == Shape::Type::Capsule || s.type == Shape::Type::Sphere});
+
+  // a link's height is fixed when every joint above it turns about a vertical
+  // axis or slides horizontally; both keep vertical axes vertical, so the
+  // world axes at q = 0 decide it for every configuration
+  ground_link_.assign(links.size(), 1);
+  const Poses rest = model.forward_kinematics(Eigen::VectorXd::Zero(model.dof()));
+  std::vector<std::uint8_t> fixed_height(links.size(), 1);
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    const Link& link = links[l];
+    bool fixed = link.parent < 0 || fixed_height[link.parent];
+    if (link.joint >= 0 && fixed) {
+      const Eigen::Vector3d axis = (base.linear() * rest[l].linear() * link.axis).normalized();
+      const double vertical = std::abs(axis.z());
+      fixed = link.prismatic ? vertical < 1e-9 : vertical > 1.0 - 1e-9;
     }
-    bounds_.push_back(std::move(b));
+    fixed_height[l] = fixed;
+    ground_link_[l] = !fixed;
   }
+
+  // one tree per obstacle over its shapes (an octomap has thousands of boxes)
+  for (const Obstacle& o : obstacles) {
+    for (const Shape& s : o.shapes) items_.push_back({s, world_aabb(s)});
+    trees_.push_back({});
+  }
+  nodes_.reserve(2 * items_.size() + 1);
+  int first = 0;
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    const int count = static_cast<int>(obstacles[o].shapes.size());
+    if (count > 0) trees_[o].root = build(first, count);
+    first += count;
+  }
+  warm_.assign(robot_.size() * obstacles.size(), -1);
+}
+
+int ProximityQuery::build(int first, int count) {
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.emplace_back();
+  Eigen::AlignedBox3d box = items_[first].box;
+  Eigen::AlignedBox3d centres(items_[first].box.center());
+  for (int i = first; i < first + count; ++i) {
+    box.extend(items_[i].box);
+    centres.extend(items_[i].box.center());
+  }
+  nodes_[index].box = box;
+  constexpr int kLeafSize = 4;
+  if (count <= kLeafSize) {
+    nodes_[index].first = first;
+    nodes_[index].count = count;
+    return index;
+  }
+  // median split along the widest spread of centres
+  int axis = 0;
+  centres.sizes().maxCoeff(&axis);
+  const int half = count / 2;
+  std::nth_element(items_.begin() + first, items_.begin() + first + half,
+                   items_.begin() + first + count, [axis](const Item& a, const Item& b) {
+                     return a.box.center()[axis] < b.box.center()[axis];
+                   });
+  const int left = build(first, half);
+  const int right = build(first + half, count - half);
+  nodes_[index].left = left;
+  nodes_[index].right = right;
+  return index;
+}
+
+ProximityQuery::Posed ProximityQuery::pose_shape(const RobotShape& rs,
+                                                 const Eigen::Isometry3d& link_world) const {
+  Posed p;
+  p.shape = rs.shape;
+  p.shape.pose = link_world * rs.shape.pose;
+  if (rs.capsule) {
+    p.capsule = to_capsule(rs.shape, link_world);
+    p.box = capsule_aabb(p.capsule);
+  } else {
+    p.box = world_aabb(p.shape);
+  }
+  return p;
+}
+
+DistanceResult ProximityQuery::distance(const RobotShape& rs, const Posed& p,
+                                        const Shape& other) const {
+  // robot boxes and cylinders have no closed form here: GJK
+  return rs.capsule ? capsule_shape(p.capsule, other) : gjk_distance(p.shape, other);
+}
+
+DistanceResult ProximityQuery::ground_distance(const RobotShape& rs, const Posed& p) const {
+  if (rs.capsule) return capsule_ground(p.capsule);
+  // a 1 km slab under z = 0 stands in for the half space
+  const Shape slab = Shape::box(Eigen::Vector3d(1e3, 1e3, 1e3),
+                                Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, -500.0)));
+  return gjk_distance(p.shape, slab);
+}
+
+void ProximityQuery::record(std::vector<ProximityPair>& pairs, std::size_t& count, int link,
+                            int obstacle, const DistanceResult& d) {
+  // one entry per (link, obstacle): a link with two shapes keeps its nearer;
+  // a link's shapes come one after another, so its entries are the last ones
+  ProximityPair* slot = nullptr;
+  for (std::size_t i = count; i-- > 0 && pairs[i].link == link;)
+    if (pairs[i].obstacle == obstacle) slot = &pairs[i];
+  if (slot != nullptr && slot->distance <= d.distance) return;
+  if (slot == nullptr) {
+    if (count == pairs.size()) pairs.emplace_back();
+    slot = &pairs[count++];
+  }
+  slot->link = link;
+  slot->obstacle = obstacle;
+  slot->distance = d.distance;
+  slot->point_robot = d.point_a;
+  slot->point_obstacle = d.point_b;
+  slot->normal = d.normal;
 }
 
 void ProximityQuery::update(const Poses& root_poses, std::vector<ProximityPair>& pairs) {
   std::size_t count = 0;
-  const int n = model_.dof();
-  for (const RobotShape& rs : robot_) {
-    const Eigen::Isometry3d link_world = base_ * root_poses[rs.link];
-    const bool capsule_like = rs.shape.type == Shape::Type::Capsule || rs.shape.type == Shape::Type::Sphere;
-    const Capsule capsule = capsule_like ? to_capsule(rs.shape, link_world) : Capsule{};
-    Shape world_shape = rs.shape;
-    world_shape.pose = link_world * rs.shape.pose;
-    Eigen::AlignedBox3d reach = capsule_like ? capsule_aabb(capsule) : world_aabb(world_shape);
-    reach.min().array() -= cutoff_;
-    reach.max().array() += cutoff_;
-    for (std::size_t o = 0; o < obstacles_.size(); ++o) {
-      if (!reach.intersects(bounds_[o].box)) continue;
-      DistanceResult best;
-      best.distance = std::numeric_limits<double>::infinity();
-      const auto& shapes = obstacles_[o].shapes;
-      for (std::size_t k = 0; k < shapes.size(); ++k) {
-        if (!reach.intersects(bounds_[o].shape_boxes[k])) continue;
-        const DistanceResult d = capsule_like ? capsule_shape(capsule, shapes[k]) : gjk_distance(world_shape, shapes[k]);
-        if (d.distance < best.distance) best = d;
+  const std::size_t n_obstacles = obstacles_.size();
+  int stack[128];
+  for (std::size_t r = 0; r < robot_.size(); ++r) {
+    const RobotShape& rs = robot_[r];
+    const Posed p = pose_shape(rs, base_ * root_poses[rs.link]);
+    if (ground_ && ground_link_[rs.link] && p.box.min().z() < cutoff_) {
+      const DistanceResult d = ground_distance(rs, p);
+      if (d.distance < cutoff_) record(pairs, count, rs.link, ground_index(), d);
+    }
+    for (std::size_t o = 0; o < n_obstacles; ++o) {
+      const int root = trees_[o].root;
+      if (root < 0 || box_lower_bound(p.box, nodes_[root].box) >= cutoff_) continue;
+      int& warm = warm_[r * n_obstacles + o];
+      double best = cutoff_;
+      int best_item = -1;
+      DistanceResult best_result;
+      auto consider = [&](int i) {
+        const DistanceResult d = distance(rs, p, items_[i].shape);
+        if (d.distance < best) {
+          best = d.distance;
+          best_item = i;
+          best_result = d;
+        }
+      };
+      // last tick's nearest bounds the search from the start
+      if (warm >= 0) consider(warm);
+      int top = 0;
+      stack[top++] = root;
+      while (top > 0) {
+        const Node& node = nodes_[stack[--top]];
+        if (box_lower_bound(p.box, node.box) >= best) continue;
+        if (node.left < 0) {
+          for (int i = node.first; i < node.first + node.count; ++i)
+            if (i != warm && box_lower_bound(p.box, items_[i].box) < best) consider(i);
+          continue;
+        }
+        // the nearer child first: it tightens `best` for the other
+        const double dl = box_lower_bound(p.box, nodes_[node.left].box);
+        const double dr = box_lower_bound(p.box, nodes_[node.right].box);
+        if (top + 2 > 128) throw std::logic_error("ProximityQuery: tree too deep");
+        stack[top++] = dl <= dr ? node.right : node.left;
+        stack[top++] = dl <= dr ? node.left : node.right;
       }
-      if (!(best.distance < cutoff_)) continue;
-      // one entry per (link, obstacle): a link with two shapes keeps its nearer
-      ProximityPair* slot = nullptr;
-      for (std::size_t i = 0; i < count; ++i)
-        if (pairs[i].link == rs.link && pairs[i].obstacle == static_cast<int>(o)) slot = &pairs[i];
-      if (slot && slot->distance <= best.distance) continue;
-      if (!slot) {
-        if (count == pairs.size()) pairs.emplace_back();
-        slot = &pairs[count++];
-      }
-      slot->link = rs.link;
-      slot->obstacle = static_cast<int>(o);
-      slot->distance = best.distance;
-      slot->point_robot = best.point_a;
-      slot->point_obstacle = best.point_b;
-      slot->normal = best.normal;
+      warm = best_item;  // -1 when nothing is within the cutoff: no stale bound
+      if (best_item >= 0) record(pairs, count, rs.link, static_cast<int>(o), best_result);
     }
   }
+  finish(root_poses, pairs, count);
+}
+
+void ProximityQuery::update_brute_force(const Poses& root_poses,
+                                        std::vector<ProximityPair>& pairs) const {
+  std::size_t count = 0;
+  int first = 0;
+  std::vector<int> starts;
+  for (const Obstacle& o : obstacles_) {
+    starts.push_back(first);
+    first += static_cast<int>(o.shapes.size());
+  }
+  for (const RobotShape& rs : robot_) {
+    const Posed p = pose_shape(rs, base_ * root_poses[rs.link]);
+    if (ground_ && ground_link_[rs.link]) {
+      const DistanceResult d = ground_distance(rs, p);
+      if (d.distance < cutoff_) record(pairs, count, rs.link, ground_index(), d);
+    }
+    for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+      // the tree reorders items inside an obstacle's range; the range is its own
+      const int begin = starts[o], end = begin + static_cast<int>(obstacles_[o].shapes.size());
+      DistanceResult best;
+      best.distance = kInf;
+      for (int i = begin; i < end; ++i) {
+        const DistanceResult d = distance(rs, p, items_[i].shape);
+        if (d.distance < best.distance) best = d;
+      }
+      if (best.distance < cutoff_) record(pairs, count, rs.link, static_cast<int>(o), best);
+    }
+  }
+  finish(root_poses, pairs, count);
+}
+
+void ProximityQuery::finish(const Poses& root_poses, std::vector<ProximityPair>& pairs,
+                            std::size_t count) const {
   pairs.resize(count);
+  const int n = model_.dof();
   for (ProximityPair& p : pairs) {
     // the Jacobian of the witness point as fixed on the link, in the world
     const Eigen::Vector3d in_link = (base_ * root_poses[p.link]).inverse() * p.point_robot;

@@ -47,6 +47,19 @@ constexpr ParamSpec kParams[] = {
      .min = 0.0, .max = kInf, .doc = "distance kept from each joint position limit"},
     {.name = "failure_ticks", .type = ParamType::Integer, .default_value = "200", .unit = "",
      .min = 1, .max = 1e9, .doc = "consecutive braking ticks after which the controller reports failure"},
+    {.name = "collision_avoidance", .type = ParamType::String, .default_value = "velocity_damper",
+     .choices = "none|velocity_damper",
+     .doc = "whole-arm avoidance: none (the thesis) or a velocity damper per link-obstacle pair (NEO)"},
+    {.name = "d_i", .type = ParamType::Number, .default_value = "0.3", .unit = "m",
+     .min = 1e-3, .max = 0.5, .doc = "influence distance: pairs nearer than this get a damper (at most the engine's 0.5 m cutoff)"},
+    {.name = "d_s", .type = ParamType::Number, .default_value = "0.05", .unit = "m",
+     .min = 0.0, .max = 0.5, .doc = "stopping distance: a link never approaches an obstacle nearer than this"},
+    {.name = "xi", .type = ParamType::Number, .default_value = "1", .unit = "",
+     .min = 1e-6, .max = kInf, .doc = "damper gain: allowed approach speed xi (d - d_s) / (d_i - d_s)"},
+    {.name = "max_pairs", .type = ParamType::Integer, .default_value = "32", .unit = "",
+     .min = 1, .max = 1000, .doc = "damper rows in the QP: the nearest pairs inside d_i"},
+    {.name = "slack_weight", .type = ParamType::Number, .default_value = "10000", .unit = "s/m",
+     .min = 1e-6, .max = kInf, .doc = "w of the damper slack's penalty w (delta + delta^2): above every multiplier, so delta is 0 when feasible"},
 };
 
 // Largest speed towards a position limit `d` away from which the joint can
@@ -84,7 +97,19 @@ QpSoft::QpSoft(const Params& params)
       chi_off_fraction_(params.number("chi_off_fraction")),
       epsilon_(params.number("epsilon")),
       position_margin_(params.number("position_margin")),
-      failure_ticks_(params.integer("failure_ticks")) {
+      failure_ticks_(params.integer("failure_ticks")),
+      collision_avoidance_(params.string("collision_avoidance") == "none"
+                               ? CollisionAvoidance::None
+                               : CollisionAvoidance::VelocityDamper),
+      d_i_(params.number("d_i")),
+      d_s_(params.number("d_s")),
+      xi_(params.number("xi")),
+      max_pairs_(params.integer("max_pairs")),
+      slack_weight_(params.number("slack_weight")) {
+  if (collision_avoidance_ == CollisionAvoidance::VelocityDamper && !(d_s_ < d_i_)) {
+    throw ParamError("d_s", "must be smaller than d_i (" + params.text("d_i") + " m), got " +
+                                params.text("d_s") + " m");
+  }
   const std::string& term = params.string("joint_term");
   joint_term_ = term == "quadratic" ? JointTerm::Quadratic
                 : term == "none"    ? JointTerm::None
@@ -104,10 +129,49 @@ void QpSoft::reset() {
 
 void QpSoft::resize(int n) {
   n_ = n;
-  qp_.resize(6 + n, 6, 0);
+  // the damper rows are there every tick (unused ones read 0 <= 1) so that
+  // the solver never reallocates and the warm start keeps its meaning
+  const bool dampers = collision_avoidance_ == CollisionAvoidance::VelocityDamper;
+  const int vars = 6 + n + (dampers ? 1 : 0), rows = dampers ? max_pairs_ : 0;
+  qp_.resize(vars, 6, rows);
   qp_.A_eq.leftCols<6>().setIdentity();
-  solver_.reserve(6 + n, 6, 0);
+  if (dampers) {
+    // the slack: delta >= 0 at cost w (delta + delta^2), in 1/2 x'Hx + f'x
+    qp_.H(6 + n, 6 + n) = 2.0 * slack_weight_;
+    qp_.f[6 + n] = slack_weight_;
+    qp_.lb[6 + n] = 0.0;
+    qp_.A_in.col(6 + n).setZero();
+    qp_.b_in.setOnes();
+  }
+  solver_.reserve(vars, 6, rows);
   solver_.clear_warm_start();
+}
+
+void QpSoft::fill_dampers(const std::vector<ProximityPair>* pairs) {
+  const int n = n_;
+  int k = 0;
+  if (pairs != nullptr) {
+    for (const ProximityPair& p : *pairs) {
+      if (k == max_pairs_) break;
+      // nearest first; a malformed pair (wrong size, NaN) is skipped, not trusted
+      if (!(p.distance < d_i_)) continue;
+      if (p.J_point.cols() != n || !p.J_point.allFinite() || !p.normal.allFinite() ||
+          !std::isfinite(p.distance)) {
+        continue;
+      }
+      // d' = n' J_p qdot; the damper bounds the approach speed -d'
+      qp_.A_in.block(k, 6, 1, n).noalias() = -(p.normal.transpose() * p.J_point);
+      qp_.A_in(k, 6 + n) = -1.0;
+      qp_.b_in[k] = xi_ * (p.distance - d_s_) / (d_i_ - d_s_);
+      ++k;
+    }
+  }
+  // rows that were used last tick and are not now go back to 0 <= 1
+  for (int r = k; r < active_pairs_; ++r) {
+    qp_.A_in.row(r).setZero();
+    qp_.b_in[r] = 1.0;
+  }
+  active_pairs_ = k;
 }
 
 QpSoft::Interval QpSoft::box(const JointLimits& lim, double q, double prev, double prevprev,
@@ -194,7 +258,9 @@ ControlStatus QpSoft::update(const ControllerInput& in, Eigen::VectorXd& dq_cmd)
     qp_.f[k] = -2.0 * gamma_ * ref.v_ref[k];
     qp_.f[3 + k] = -2.0 * kappa * ref.w_ref[k];
   }
-  qp_.A_eq.rightCols(n) = -J;
+  qp_.A_eq.middleCols(6, n) = -J;
+
+  if (collision_avoidance_ == CollisionAvoidance::VelocityDamper) fill_dampers(in.proximity);
 
   bool box_empty = false;
   for (int i = 0; i < n; ++i) {
@@ -239,10 +305,16 @@ ControlStatus QpSoft::update(const ControllerInput& in, Eigen::VectorXd& dq_cmd)
   return ++brake_ticks_ > failure_ticks_ ? ControlStatus::Failed : ControlStatus::Degraded;
 }
 
-static constexpr PluginInfo kInfo = make_plugin_info<QpSoft>(
-    "qp_soft", "1.0.0",
-    "the thesis's soft QP motion controller: velocity tracking, joint-limit term, boxed limits",
-    kParams);
+static constexpr PluginInfo kInfo = [] {
+  PluginInfo info = make_plugin_info<QpSoft>(
+      "qp_soft", "1.1.0",
+      "the thesis's soft QP motion controller: velocity tracking, joint-limit term, boxed limits, "
+      "whole-arm velocity dampers",
+      kParams);
+  // the dampers read the engine's link-obstacle pairs
+  info.needs_proximity = true;
+  return info;
+}();
 
 }  // namespace vsnet::plugins
 

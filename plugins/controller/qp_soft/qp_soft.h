@@ -10,6 +10,18 @@
 // position, velocity, acceleration and jerk limits one tick ahead. When the
 // box is empty or the QP has no solution it brakes within the acceleration
 // and jerk limits instead (Degraded), and reports Failed when that persists.
+//
+// Whole-arm avoidance (`collision_avoidance: velocity_damper`, the default;
+// beyond the thesis, issue 9): for each of the engine's link-obstacle pairs
+// nearer than d_i, the velocity damper of Faverjon and Tournassoud as NEO
+// uses it (Haviland and Corke, RA-L 2021),
+//
+//   -n' J_p qdot - delta <= xi (d - d_s) / (d_i - d_s),   delta >= 0,
+//
+// with one slack delta shared by the rows and an exact penalty w (delta +
+// delta^2) in the cost: delta stays 0 whenever the dampers can be met, so
+// the QP is always feasible and never trades a damper for tracking.
+// `collision_avoidance: none` is the thesis's QP, unchanged.
 
 #include <string>
 
@@ -24,6 +36,7 @@ class QpSoft : public Controller {
   enum class KappaMode { Constant, SqrtProgress };
   enum class EpsilonMode { Limits, Thesis };
   enum class PositionBound { Thesis, Braking };
+  enum class CollisionAvoidance { None, VelocityDamper };
 
   explicit QpSoft(const Params& params);
   void reset() override;
@@ -41,6 +54,8 @@ class QpSoft : public Controller {
   // limits allow, inside the velocity limit.
   double brake(const JointLimits& lim, double prev, double prevprev, double dt) const;
   void resize(int n);
+  // Fills the damper rows from the pairs nearer than d_i; the rest stay 0 <= 1.
+  void fill_dampers(const std::vector<ProximityPair>* pairs);
 
   double gamma_, kappa_, kappa_min_, mu_;
   std::vector<double> mu_joints_;  // per joint, overrides mu_ when given
@@ -52,6 +67,11 @@ class QpSoft : public Controller {
   double epsilon_;
   double position_margin_;  // [rad] kept from each position limit
   int failure_ticks_;       // consecutive braking ticks before Failed
+  CollisionAvoidance collision_avoidance_;
+  double d_i_, d_s_, xi_;   // [m] influence and stopping distances, [-] gain
+  int max_pairs_;           // damper rows of the QP: the nearest pairs
+  double slack_weight_;     // w of the slack's penalty w (delta + delta^2)
+  int active_pairs_ = 0;    // rows filled this tick
 
   int n_ = -1;
   int brake_ticks_ = 0;
