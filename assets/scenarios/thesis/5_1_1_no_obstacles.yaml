@@ -1,10 +1,14 @@
-name: thesis_5_1_1
+name: thesis_5_1_1_no_obstacles
 description: >
-  Thesis 5.1.1, pick and place without significant obstacles: the chapter 5
-  cell (ground, euro pallet in front of the robot, the control box behind
-  it, the robot base mapped), from the ready pose to a place pose above the
-  pallet, approached from above over 10 cm. The path is short and simple.
-  thesis_5_1_2 is the same task with obstacles on this path.
+  Thesis 5.1.1 (Figure 5.5), pick and place without significant obstacles:
+  the chapter 5 cell as in Figure 5.1 (the ground, a euro pallet in front of
+  the robot, the control box behind it, the robot base mapped), from the
+  ready pose to a place pose above the pallet, approached from above over
+  10 cm. The path is short and simple. 5_1_2_obstacles is the same task in
+  the full cell of Figure 5.2, whose two boxes and pole stand on this path.
+  The thesis's pipeline with the chapter 5 parameters (gamma 1, kappa(s) =
+  sqrt(progress), mu 0.002, chi 1, lambda 8, c 1000, v_max 0.15, v_min
+  0.04); the layout is ours (the figures are missing).
 robot:
   initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]
 world:
@@ -22,7 +26,9 @@ task:
   tolerance: {position: 0.001, orientation: 0.02}
   timeout: 30
 pipeline:
-  planner: {plugin: edt_astar}
-  trajectory: {plugin: polyline}
-  guidance: {plugin: pursuit}
-  controller: {plugin: dls}
+  planner: {plugin: edt_astar, params: {v_max: 0.15, v_min: 0.04}}
+  trajectory: {plugin: relaxed_bspline}
+  guidance: {plugin: los, params: {v_max: 0.15, v_min: 0.04, orientation_gain: sqrt_progress, k_w: 1}}
+  controller:
+    plugin: qp_soft
+    params: {gamma: 1, kappa: 1, kappa_mode: sqrt_progress, mu: 0.002, joint_term: exponential, chi: 1, lambda: 8, c: 1000, collision_avoidance: none}

@@ -1,9 +1,11 @@
-name: thesis_5_1_2
+name: thesis_5_1_2_obstacles
 description: >
-  Thesis 5.1.2, the same pick and place as thesis_5_1_1 with significant
-  obstacles: two boxes of similar size and a pole on the pallet, placed so
-  that the path of thesis_5_1_1 would collide. The planner must find another
-  path and keep clear.
+  Thesis 5.1.2 (Figure 5.8), the same pick and place as 5_1_1_no_obstacles
+  in the full cell of Figure 5.2: two boxes of similar size on the pallet
+  and a pole beside it, placed so that the path of 5.1.1 would collide. The
+  planner must find another path and the arm must keep clear. This cell is
+  the world of every other chapter 5 scenario. The thesis's pipeline with
+  the chapter 5 parameters; the layout is ours (the figures are missing).
 robot:
   initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]
 world:
@@ -13,7 +15,7 @@ world:
     - {name: control_box, box: [0.36, 0.48, 0.18], pose: {xyz: [-0.55, 0.0, 0.09]}}
     - {name: box_a, box: [0.12, 0.12, 0.28], pose: {xyz: [0.40, -0.22, 0.284]}}
     - {name: box_b, box: [0.12, 0.12, 0.28], pose: {xyz: [0.56, -0.12, 0.284]}}
-    - {name: pole, cylinder: {radius: 0.03, length: 0.70}, pose: {xyz: [0.20, -0.45, 0.494]}}
+    - {name: pole, cylinder: {radius: 0.03, length: 0.85}, pose: {xyz: [0.20, -0.45, 0.425]}}
 map:
   voxel_size: 0.02
   bounds: {min: [-1.0, -1.0, 0.0], max: [1.0, 1.0, 1.3]}
@@ -24,7 +26,9 @@ task:
   tolerance: {position: 0.001, orientation: 0.02}
   timeout: 40
 pipeline:
-  planner: {plugin: edt_astar}
-  trajectory: {plugin: polyline}
-  guidance: {plugin: pursuit}
-  controller: {plugin: dls}
+  planner: {plugin: edt_astar, params: {v_max: 0.15, v_min: 0.04}}
+  trajectory: {plugin: relaxed_bspline}
+  guidance: {plugin: los, params: {v_max: 0.15, v_min: 0.04, orientation_gain: sqrt_progress, k_w: 1}}
+  controller:
+    plugin: qp_soft
+    params: {gamma: 1, kappa: 1, kappa_mode: sqrt_progress, mu: 0.002, joint_term: exponential, chi: 1, lambda: 8, c: 1000, collision_avoidance: none}

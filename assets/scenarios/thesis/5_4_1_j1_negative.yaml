@@ -1,4 +1,4 @@
-name: joint_limits_j1_negative
+name: thesis_5_4_1_j1_negative
 description: >
   Thesis 5.4.1 (Figures 5.19-5.22): joint 1 starts at -2.2 rad with the arm
   reaching behind the robot, and the goal lies a further 1.7 rad around the
@@ -6,20 +6,33 @@ description: >
   motion turns joint 1 into its negative limit: without the joint term the
   run ends there (limit_violation, joint 1); with the exponential term
   (eq. 4.42) joints 2, 3 and 5 take over the turn and the goal is reached.
+  In the full chapter 5 cell with the 5.4 parameters (v_max 0.3, kappa 1).
   The start pose and goal are ours: the thesis does not list its pairs.
 robot:
   initial_q: [-2.2, 0.2, 0, -1.9, 0, 2.1, 0.785398]
 world:
   ground: true
+  obstacles:   # the chapter 5 cell of Figure 5.2, as in 5_1_2_obstacles
+    - {name: euro_pallet, box: [1.2, 0.8, 0.144], pose: {xyz: [0.75, 0.0, 0.072]}}
+    - {name: control_box, box: [0.36, 0.48, 0.18], pose: {xyz: [-0.55, 0.0, 0.09]}}
+    - {name: box_a, box: [0.12, 0.12, 0.28], pose: {xyz: [0.40, -0.22, 0.284]}}
+    - {name: box_b, box: [0.12, 0.12, 0.28], pose: {xyz: [0.56, -0.12, 0.284]}}
+    - {name: pole, cylinder: {radius: 0.03, length: 0.85}, pose: {xyz: [0.20, -0.45, 0.425]}}
+map:
+  voxel_size: 0.02
+  bounds: {min: [-1.0, -1.0, 0.0], max: [1.0, 1.0, 1.3]}
+  robot_base_as_obstacle: true
 task:
   goal: {xyz: [-0.4398, 0.4155, 0.293], rpy: [3.14159265, 0, 2.3832]}
   tolerance: {position: 0.001, orientation: 0.02}
   timeout: 30
-pipeline:
-  planner: {plugin: edt_astar}
+pipeline:   # the chapter 5 parameters with the 5.4 exceptions: v_max 0.3, kappa 1
+  planner: {plugin: edt_astar, params: {v_max: 0.3, v_min: 0.04}}
   trajectory: {plugin: relaxed_bspline}
-  guidance: {plugin: los}
-  controller: {plugin: qp_soft, params: {joint_term: exponential}}
+  guidance: {plugin: los, params: {v_max: 0.3, v_min: 0.04, orientation_gain: constant, k_w: 1}}
+  controller:
+    plugin: qp_soft
+    params: {gamma: 1, kappa: 1, kappa_mode: constant, mu: 0.002, joint_term: exponential, chi: 1, lambda: 8, c: 1000, collision_avoidance: none}
 variants:
   with_joint_term: {}
   no_joint_term: {pipeline: {controller: {params: {joint_term: none}}}}

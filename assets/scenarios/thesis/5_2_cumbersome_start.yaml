@@ -1,0 +1,41 @@
+name: thesis_5_2_cumbersome_start
+description: >
+  Thesis 5.2 (Figures 5.11-5.15), a simple pick from a cumbersome start: the
+  arm leans back with joint 2 at -1.6 rad (0.16 rad from its limit) and
+  joint 5 at 2.6 rad (0.30 rad from its limit), the tool high above the
+  base; the pick pose is above the free half of the pallet, approached from
+  above over 10 cm, in the full chapter 5 cell. The exponential joint term
+  (eq. 4.42) drives joint 2 away from its limit at the start, pulling the
+  tool off the path: the cross-track error peaks early (about 9 cm at
+  0.4 s) and is neutralised within about 2.5 s, as in the thesis's
+  Figure 5.12. Variant no_joint_term shows that the early peak is the
+  joint term's (a few mm without it, joint 2 ending closer to its limit).
+  Start and pick pose are ours: the thesis does not list them.
+robot:
+  initial_q: [0, -1.6, 0, -2.0, 2.6, 2.5, 0.785398]
+world:
+  ground: true
+  obstacles:   # the chapter 5 cell of Figure 5.2, as in 5_1_2_obstacles
+    - {name: euro_pallet, box: [1.2, 0.8, 0.144], pose: {xyz: [0.75, 0.0, 0.072]}}
+    - {name: control_box, box: [0.36, 0.48, 0.18], pose: {xyz: [-0.55, 0.0, 0.09]}}
+    - {name: box_a, box: [0.12, 0.12, 0.28], pose: {xyz: [0.40, -0.22, 0.284]}}
+    - {name: box_b, box: [0.12, 0.12, 0.28], pose: {xyz: [0.56, -0.12, 0.284]}}
+    - {name: pole, cylinder: {radius: 0.03, length: 0.85}, pose: {xyz: [0.20, -0.45, 0.425]}}
+map:
+  voxel_size: 0.02
+  bounds: {min: [-1.0, -1.0, 0.0], max: [1.0, 1.0, 1.3]}
+  robot_base_as_obstacle: true
+task:
+  goal: {xyz: [0.50, 0.25, 0.30], rpy: [3.14159265, 0, 0]}
+  approach: {direction: [0, 0, -1], distance: 0.10}
+  tolerance: {position: 0.001, orientation: 0.02}
+  timeout: 30
+pipeline:   # the chapter 5 parameters
+  planner: {plugin: edt_astar, params: {v_max: 0.15, v_min: 0.04}}
+  trajectory: {plugin: relaxed_bspline}
+  guidance: {plugin: los, params: {v_max: 0.15, v_min: 0.04, orientation_gain: sqrt_progress, k_w: 1}}
+  controller:
+    plugin: qp_soft
+    params: {gamma: 1, kappa: 1, kappa_mode: sqrt_progress, mu: 0.002, joint_term: exponential, chi: 1, lambda: 8, c: 1000, collision_avoidance: none}
+variants:
+  no_joint_term: {pipeline: {controller: {params: {joint_term: none}}}}
