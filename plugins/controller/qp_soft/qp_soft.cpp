@@ -9,6 +9,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPositionGuard = 1e-6;  // [rad]
+constexpr double kStaticRow = 1e-6;      // [m/rad] |n' J_p| below this: a pair no joint can move
 
 constexpr ParamSpec kParams[] = {
     {.name = "gamma", .type = ParamType::Number, .default_value = "1", .unit = "s^2/m^2",
@@ -143,6 +144,7 @@ void QpSoft::resize(int n) {
     qp_.A_in.col(6 + n).setZero();
     qp_.b_in.setOnes();
   }
+  row_.resize(n);
   solver_.reserve(vars, 6, rows);
   solver_.clear_warm_start();
 }
@@ -160,7 +162,12 @@ void QpSoft::fill_dampers(const std::vector<ProximityPair>* pairs) {
         continue;
       }
       // d' = n' J_p qdot; the damper bounds the approach speed -d'
-      qp_.A_in.block(k, 6, 1, n).noalias() = -(p.normal.transpose() * p.J_point);
+      row_.noalias() = -(p.normal.transpose() * p.J_point);
+      // no command moves this point along n (the base, link 1 against a
+      // horizontal normal): the row is a constant, and one that cannot hold
+      // would only take the shared slack from every other row
+      if (row_.lpNorm<Eigen::Infinity>() < kStaticRow) continue;
+      qp_.A_in.block(k, 6, 1, n) = row_;
       qp_.A_in(k, 6 + n) = -1.0;
       qp_.b_in[k] = xi_ * (p.distance - d_s_) / (d_i_ - d_s_);
       ++k;

@@ -72,6 +72,7 @@ class QpSoft : public Controller {
   int max_pairs_;           // damper rows of the QP: the nearest pairs
   double slack_weight_;     // w of the slack's penalty w (delta + delta^2)
   int active_pairs_ = 0;    // rows filled this tick
+  Eigen::RowVectorXd row_;  // scratch: one damper row over qdot
 
   int n_ = -1;
   int brake_ticks_ = 0;
