@@ -1,0 +1,206 @@
+// The thesis's chapter 5 (and appendix B) as checked outcomes: every
+// scenario of assets/scenarios/thesis/ run by the built vsnet executable,
+// the way scripts/reproduce runs them, and the outcome the thesis reports
+// checked on result.json, trace.csv, path.csv and curve.csv.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <vector>
+
+#include "cli_harness.h"
+#include "vsnet/runner/json_reader.h"
+#include "vsnet/runner/map_setup.h"
+#include "vsnet/runner/world_setup.h"
+#include "vsnet/scenario/scenario.h"
+
+using namespace cli_harness;
+
+namespace {
+
+const std::string kThesis = kSource + "/assets/scenarios/thesis/";
+
+/// A CSV file with a header: column name -> values.
+std::map<std::string, std::vector<double>> read_csv(const fs::path& path) {
+  std::map<std::string, std::vector<double>> cols;
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::string> names;
+  if (!std::getline(in, line)) return cols;
+  std::stringstream hs(line);
+  for (std::string name; std::getline(hs, name, ',');) {
+    name.erase(0, name.find_first_not_of(' '));
+    names.push_back(name);
+  }
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::string cell;
+    for (std::size_t i = 0; i < names.size() && std::getline(ls, cell, ','); ++i)
+      cols[names[i]].push_back(cell.empty() ? std::nan("") : std::stod(cell));
+  }
+  return cols;
+}
+
+std::vector<Eigen::Vector3d> points(const std::map<std::string, std::vector<double>>& csv) {
+  std::vector<Eigen::Vector3d> p;
+  for (std::size_t i = 0; i < csv.at("x").size(); ++i) p.emplace_back(csv.at("x")[i], csv.at("y")[i], csv.at("z")[i]);
+  return p;
+}
+
+double distance_to(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& curve) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& c : curve) best = std::min(best, (c - p).norm());
+  return best;
+}
+
+/// `vsnet compare FILES --variants V --jobs 2`; the case folder of each scenario/variant.
+fs::path compare(const std::string& test, const std::string& files, const std::string& variants) {
+  const fs::path out = temp_dir("thesis_" + test);
+  const Outcome o = run_vsnet("compare " + files + " --variants " + variants + " --jobs 2 --out " + out.string());
+  EXPECT_TRUE(o.code == 0 || o.code == 1) << o.out << o.err;
+  return out;
+}
+
+vsnet::FlatJson result(const fs::path& case_dir) { return vsnet::read_flat_json((case_dir / "result.json").string()); }
+std::string text(const vsnet::FlatJson& j, const std::string& key) {
+  const auto it = j.find(key);
+  return it == j.end() ? "" : it->second.text;
+}
+double number(const vsnet::FlatJson& j, const std::string& key) {
+  const std::string t = text(j, key);
+  return t.empty() || t == "null" ? std::nan("") : std::stod(t);
+}
+
+void expect_clean_success(const vsnet::FlatJson& r, const std::string& what) {
+  EXPECT_EQ(text(r, "status"), "reached") << what << ": " << text(r, "message");
+  EXPECT_EQ(text(r, "success"), "true") << what;
+  EXPECT_EQ(text(r, "collision_free"), "true") << what;
+  for (const char* kind : {"position", "velocity", "acceleration", "jerk"})
+    EXPECT_EQ(number(r, std::string("limit_violations.") + kind), 0) << what << ": " << kind;
+}
+
+}  // namespace
+
+// 5.1: the same task with and without the obstacles of Figure 5.2's cell in
+// front of the robot. Both reach the goal without contact; the 5.1.1 curve
+// runs through the 5.1.2 obstacles (the hand would hit them), and the 5.1.2
+// curve leaves it exactly there, keeping the planner's clearance.
+TEST(Thesis, S5_1_ObstaclesMoveThePathAndBothRunsAreCollisionFree) {
+  const fs::path out = compare("5_1", kThesis + "5_1_1_no_obstacles.yaml " + kThesis + "5_1_2_obstacles.yaml", "base");
+  const fs::path c1 = out / "thesis_5_1_1_no_obstacles" / "base", c2 = out / "thesis_5_1_2_obstacles" / "base";
+  expect_clean_success(result(c1), "5.1.1");
+  expect_clean_success(result(c2), "5.1.2");
+
+  const auto curve1 = points(read_csv(c1 / "curve.csv")), curve2 = points(read_csv(c2 / "curve.csv"));
+  ASSERT_GT(curve1.size(), 10u);
+  ASSERT_GT(curve2.size(), 10u);
+  EXPECT_LT((curve1.front() - curve2.front()).norm(), 1e-3) << "same start";
+  EXPECT_LT((curve1.back() - curve2.back()).norm(), 1e-3) << "same goal";
+
+  // the distance fields the planner saw
+  const auto s1 = vsnet::load_scenario(kThesis + "5_1_1_no_obstacles.yaml");
+  const auto s2 = vsnet::load_scenario(kThesis + "5_1_2_obstacles.yaml");
+  const auto f1 = vsnet::build_distance_field(s1, vsnet::build_obstacles(s1));
+  const auto f2 = vsnet::build_distance_field(s2, vsnet::build_obstacles(s2));
+  constexpr double kHand = 0.09;  // [m] the hand's half-width: closer, it touches
+  double min11 = 1e9, min12 = 1e9, min22 = 1e9, max_shift = 0, min_shift = 1e9;
+  int blocked = 0;
+  for (const auto& p : curve1) {
+    min11 = std::min(min11, f1.distance(p));
+    const double d = f2.distance(p);
+    min12 = std::min(min12, d);
+    if (d < kHand) {  // where the 5.1.2 obstacles are
+      ++blocked;
+      const double shift = distance_to(p, curve2);
+      max_shift = std::max(max_shift, shift);
+      min_shift = std::min(min_shift, shift);
+    }
+  }
+  for (const auto& p : curve2) min22 = std::min(min22, f2.distance(p));
+  EXPECT_GE(min11, kHand) << "the 5.1.1 curve keeps clear of its own cell";
+  EXPECT_LT(min12, 0.03) << "the 5.1.1 curve runs through the 5.1.2 obstacles";
+  EXPECT_GE(min22, kHand) << "the 5.1.2 curve keeps clear of them";
+  EXPECT_GT(blocked, 5);
+  EXPECT_GT(min_shift, 0.02) << "every blocked point of 5.1.1 is off the 5.1.2 curve";
+  EXPECT_GT(max_shift, 0.08);
+}
+
+// 5.2: from a start 0.16 rad from joint 2's limit (joint 5 0.3 rad from
+// its), the joint term drives joint 2 away first: the cross-track error
+// peaks early and is neutralised within 3 s (thesis: within 2.5 s). Without
+// the term the early peak is gone: it is the joint term's (Figure 5.12 b).
+TEST(Thesis, S5_2_CumbersomeStartCrossTrackPeaksEarlyAndFallsBelow1cmWithin3s) {
+  const fs::path out = compare("5_2", kThesis + "5_2_cumbersome_start.yaml", "base,no_joint_term");
+  const fs::path base = out / "thesis_5_2_cumbersome_start" / "base";
+  const auto r = result(base);
+  expect_clean_success(r, "5.2");
+  const auto trace = read_csv(base / "trace.csv");
+  const auto& t = trace.at("t");
+  const auto& ct = trace.at("cross_track_m");
+  ASSERT_EQ(t.size(), ct.size());
+  const std::size_t peak = std::max_element(ct.begin(), ct.end()) - ct.begin();
+  EXPECT_LT(t[peak], 1.0) << "the peak comes early";
+  EXPECT_GT(ct[peak], 0.03) << "a noticeable deviation (thesis: almost 14 cm)";
+  double late = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= 3.0) late = std::max(late, ct[i]);
+  EXPECT_LT(late, 0.01) << "below 1 cm from 3 s on";
+  EXPECT_GT(t.back(), 3.0);
+
+  const auto without = result(out / "thesis_5_2_cumbersome_start" / "no_joint_term");
+  EXPECT_LT(number(without, "cross_track_error_m.max"), ct[peak] / 5) << "the early peak is the joint term's";
+}
+
+// 5.3: the same curve at v_max 0.15 and 0.3 m/s: the faster run leaves the
+// curve further, in the high-curvature section of a via point.
+TEST(Thesis, S5_3_FasterRunHasTheLargerCrossTrackAtHighCurvature) {
+  const fs::path out = compare("5_3", kThesis + "5_3_speed.yaml", "v015,v030");
+  const fs::path slow = out / "thesis_5_3_speed" / "v015", fast = out / "thesis_5_3_speed" / "v030";
+  const auto rs = result(slow), rf = result(fast);
+  expect_clean_success(rs, "v015");
+  expect_clean_success(rf, "v030");
+  EXPECT_LT(number(rf, "time_to_goal_s"), number(rs, "time_to_goal_s"));
+  EXPECT_GT(number(rf, "cross_track_error_m.max"), number(rs, "cross_track_error_m.max"));
+
+  // the fast run's peak lies where the curve bends sharply (> 30 1/m within 3 cm)
+  const auto curve = read_csv(fast / "curve.csv");
+  const auto pts = points(curve);
+  const auto& s = curve.at("s");
+  const auto trace = read_csv(fast / "trace.csv");
+  const auto& ct = trace.at("cross_track_m");
+  const std::size_t peak = std::max_element(ct.begin(), ct.end()) - ct.begin();
+  const double s_peak = trace.at("s_star")[peak];
+  double bend = 0;
+  for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+    if (std::abs(s[i] - s_peak) > 0.03 || curve.at("task")[i - 1] != curve.at("task")[i + 1]) continue;
+    const Eigen::Vector3d t0 = (pts[i] - pts[i - 1]) / (s[i] - s[i - 1]), t1 = (pts[i + 1] - pts[i]) / (s[i + 1] - s[i]);
+    bend = std::max(bend, (t1 - t0).norm() / (0.5 * (s[i + 1] - s[i - 1])));
+  }
+  EXPECT_GT(bend, 30.0) << "curvature near s* = " << s_peak;
+}
+
+// 5.4.1, 5.4.2, B.1: without the joint term the run stops at the named
+// joint's limit; with it the goal is reached with no violation.
+TEST(Thesis, S5_4_JointTermPairsFailWithoutTheTermAtTheNamedJointAndSucceedWithIt) {
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"5_4_1_j1_negative", "joint 1"}, {"5_4_2_j1_positive", "joint 1"}, {"b_1_j3_positive", "joint 3"}};
+  std::string files;
+  for (const auto& [file, joint] : pairs) files += " " + kThesis + file + ".yaml";
+  const fs::path out = compare("5_4", files, "with_joint_term,no_joint_term");
+  for (const auto& [file, joint] : pairs) {
+    const fs::path dir = out / ("thesis_" + file);
+    const auto with = result(dir / "with_joint_term"), without = result(dir / "no_joint_term");
+    expect_clean_success(with, file + " with_joint_term");
+    const std::string status = text(without, "status"), message = text(without, "message");
+    EXPECT_TRUE(status == "limit_violation" || status == "controller_failed") << file << ": " << status;
+    EXPECT_NE(message.find(joint + " "), std::string::npos) << file << ": " << message;
+    // and no other joint is named
+    for (int j = 1; j <= 7; ++j) {
+      const std::string other = "joint " + std::to_string(j) + " ";
+      if (other != joint + " ") EXPECT_EQ(message.find(other), std::string::npos) << file << ": " << message;
+    }
+  }
+}
