@@ -8,7 +8,9 @@ description: >
   via point). Variant v015 follows the curve at v_max 0.15 m/s, v030 at
   0.3 m/s (guidance only: the planner and hence the curve are the same):
   at 0.3 the tool leaves the curve by over a centimetre in the first bend,
-  at 0.15 by about a millimetre. The path is ours.
+  at 0.15 by about a millimetre (its largest cross-track, about 7 mm, is
+  the start-up of the first 0.2 m, where the 0.3 run has about 4 mm).
+  The path is ours.
 robot:
   initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]
 world:
