@@ -1,0 +1,199 @@
+// qp_soft's whole-arm velocity dampers (issue 9): on random configurations,
+// references and link-obstacle pairs every damper row holds,
+// -n' J_p qdot <= xi (d - d_s) / (d_i - d_s); pairs beyond d_i and the
+// `none` mode change nothing; pairs already inside d_s, which ask for more
+// than the acceleration limits allow in one tick, keep the QP feasible
+// through the slack (status Ok, every limit kept, the links move out);
+// the plugin declares that it needs the engine's pairs.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "vsnet/model/robot_model.h"
+#include "vsnet/plugin/plugin_registry.h"
+#include "vsnet/sim/monitors.h"
+
+namespace vsnet {
+namespace {
+
+using Params_ = std::vector<std::pair<std::string, std::string>>;
+
+constexpr double kDi = 0.3, kDs = 0.05, kXi = 1.0;  // the defaults [m], [m], [-]
+
+class QpSoftDamperTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_ = new RobotModel(RobotModel::load_urdf(VSNET_SOURCE_DIR "/assets/robots/panda.urdf"));
+  }
+  static void TearDownTestSuite() { delete model_; }
+  static RobotModel* model_;
+
+  PluginRegistry registry_{{VSNET_BINARY_DIR "/plugins"}};
+
+  PluginInstance<Controller> make(const Params_& params = {}) {
+    return registry_.create_controller(
+        "qp_soft", registry_.make_params(PluginKind::Controller, "qp_soft", params));
+  }
+  Eigen::VectorXd random_q(std::mt19937& rng) const {
+    std::uniform_real_distribution<double> u(0.1, 0.9);
+    Eigen::VectorXd q(7);
+    for (int i = 0; i < 7; ++i) {
+      const auto& l = model_->limits()[i];
+      q[i] = l.lower + (l.upper - l.lower) * u(rng);
+    }
+    return q;
+  }
+  // Pairs on random links at random points with random normals; distances
+  // drawn from [d_lo, d_hi].
+  std::vector<ProximityPair> random_pairs(std::mt19937& rng, const Poses& poses, int count,
+                                          double d_lo, double d_hi) const {
+    std::uniform_int_distribution<int> link(2, model_->link_index("panda_hand"));
+    std::uniform_real_distribution<double> d(d_lo, d_hi), off(-0.05, 0.05);
+    std::normal_distribution<double> g;
+    std::vector<ProximityPair> pairs;
+    Jacobian J;
+    for (int k = 0; k < count; ++k) {
+      ProximityPair p;
+      p.link = link(rng);
+      p.obstacle = k;
+      p.distance = d(rng);
+      p.normal = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+      const Eigen::Vector3d in_link(off(rng), off(rng), off(rng));
+      p.point_robot = poses[p.link] * in_link;
+      p.point_obstacle = p.point_robot - p.distance * p.normal;
+      model_->jacobian(poses, p.link, in_link, J);
+      p.J_point = J.topRows<3>();
+      pairs.push_back(p);
+    }
+    std::sort(pairs.begin(), pairs.end(),
+              [](const ProximityPair& a, const ProximityPair& b) { return a.distance < b.distance; });
+    return pairs;
+  }
+  Jacobian tool_jacobian(const Poses& poses) const {
+    Jacobian J;
+    model_->jacobian(poses, model_->link_index("panda_hand_tcp"), Eigen::Vector3d::Zero(), J);
+    return J;
+  }
+};
+RobotModel* QpSoftDamperTest::model_ = nullptr;
+
+TEST_F(QpSoftDamperTest, DeclaresItNeedsProximity) {
+  EXPECT_TRUE(registry_.find(PluginKind::Controller, "qp_soft").needs_proximity);
+}
+
+// From a moving state (the previous commands a feasible damped motion), every
+// damper row holds on the next command, to the solver's tolerance.
+TEST_F(QpSoftDamperTest, EveryDamperRowHoldsOnRandomInputs) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double dt = 0.001;
+  int binding = 0, rows = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    auto qp = make();
+    RobotState state;
+    state.q = random_q(rng);
+    const Poses poses = model_->forward_kinematics(state.q);
+    const Jacobian J = tool_jacobian(poses);
+    // previous commands zero: 0 satisfies every damper with d > d_s, so the
+    // rows are feasible and the exact penalty must leave the slack at 0
+    state.dq_cmd_prev = Eigen::VectorXd::Zero(7);
+    state.dq_cmd_prevprev = Eigen::VectorXd::Zero(7);
+    Reference ref;
+    ref.v_ref = 0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    ref.w_ref = 0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    ref.progress = 0.5;
+    // distances just above d_s make the rows bind within one tick's box
+    const std::vector<ProximityPair> pairs =
+        random_pairs(rng, poses, 1 + trial % 30, kDs + 1e-5, kDs + 2e-3);
+    ControllerInput in{&state, &ref, &J, &model_->limits(), dt, &pairs};
+    Eigen::VectorXd dq(7);
+    ASSERT_EQ(qp->update(in, dq), ControlStatus::Ok);
+    for (const ProximityPair& p : pairs) {
+      const double approach = -p.normal.dot(p.J_point * dq);
+      const double rhs = kXi * (p.distance - kDs) / (kDi - kDs);
+      EXPECT_LE(approach, rhs + 1e-9) << "trial " << trial;
+      binding += approach > rhs - 1e-9;
+      ++rows;
+    }
+  }
+  EXPECT_GT(binding, 50) << "of " << rows << " rows: the test should make dampers bind";
+}
+
+TEST_F(QpSoftDamperTest, FarPairsAndNoneModeChangeNothing) {
+  std::mt19937 rng(22);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 50; ++trial) {
+    RobotState state;
+    state.q = random_q(rng);
+    const Poses poses = model_->forward_kinematics(state.q);
+    const Jacobian J = tool_jacobian(poses);
+    state.dq_cmd_prev = Eigen::VectorXd::Zero(7);
+    state.dq_cmd_prevprev = Eigen::VectorXd::Zero(7);
+    Reference ref;
+    ref.v_ref = 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    ref.progress = 0.5;
+    const auto near = random_pairs(rng, poses, 10, kDs, kDs + 1e-3);
+    const auto far = random_pairs(rng, poses, 10, kDi + 1e-6, 0.5);
+    Eigen::VectorXd plain(7), with_far(7), none_near(7);
+    auto a = make({{"collision_avoidance", "none"}});
+    ASSERT_EQ(a->update({&state, &ref, &J, &model_->limits(), 0.001, nullptr}, plain), ControlStatus::Ok);
+    auto b = make();
+    ASSERT_EQ(b->update({&state, &ref, &J, &model_->limits(), 0.001, &far}, with_far), ControlStatus::Ok);
+    auto c = make({{"collision_avoidance", "none"}});
+    ASSERT_EQ(c->update({&state, &ref, &J, &model_->limits(), 0.001, &near}, none_near), ControlStatus::Ok);
+    EXPECT_LT((plain - with_far).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_EQ(plain, none_near);
+  }
+}
+
+// Pairs inside d_s ask to move out faster than one tick's acceleration box
+// allows: without the slack the QP would be infeasible and the controller
+// would brake. With it: Ok, within every limit, and each such link moves out
+// (or at least not in) as fast as the box lets it.
+TEST_F(QpSoftDamperTest, SlackKeepsTheQpFeasibleInsideTheStoppingDistance) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double dt = 0.001;
+  int moving_out = 0, total = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    auto qp = make();
+    RobotState state;
+    state.q = random_q(rng);
+    state.dq_cmd_prev = Eigen::VectorXd::Zero(7);
+    state.dq_cmd_prevprev = Eigen::VectorXd::Zero(7);
+    Reference ref;
+    ref.v_ref = 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    ref.progress = 0.5;
+    LimitMonitor monitor(model_->limits(), dt);
+    Eigen::VectorXd dq(7);
+    // a few ticks, penetrating pairs re-sampled at the current configuration
+    for (int tick = 0; tick < 20; ++tick) {
+      const Poses poses = model_->forward_kinematics(state.q);
+      const Jacobian J = tool_jacobian(poses);
+      std::mt19937 pair_rng(1000 + trial);  // the same pairs each tick
+      const auto pairs = random_pairs(pair_rng, poses, 1 + trial % 3, -0.01, kDs - 0.01);
+      ASSERT_EQ(qp->update({&state, &ref, &J, &model_->limits(), dt, &pairs}, dq), ControlStatus::Ok)
+          << "trial " << trial << " tick " << tick;
+      EXPECT_EQ(monitor.update(tick * dt, state.q, dq), 0);
+      if (tick == 19) {
+        for (const ProximityPair& p : pairs) {
+          moving_out += p.normal.dot(p.J_point * dq) > 0.0;
+          ++total;
+        }
+      }
+      state.q += dt * dq;
+      state.dq_cmd_prevprev = state.dq_cmd_prev;
+      state.dq_cmd_prev = dq;
+    }
+  }
+  // conflicting random normals on one link cannot all be served; most are
+  EXPECT_GT(moving_out, 0.8 * total) << moving_out << " of " << total;
+}
+
+TEST_F(QpSoftDamperTest, StoppingDistanceMustBeBelowInfluence) {
+  EXPECT_THROW(make({{"d_i", "0.1"}, {"d_s", "0.2"}}), std::exception);
+  EXPECT_NO_THROW(make({{"d_i", "0.1"}, {"d_s", "0.2"}, {"collision_avoidance", "none"}}));
+}
+
+}  // namespace
+}  // namespace vsnet

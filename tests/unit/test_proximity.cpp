@@ -1,0 +1,213 @@
+// ProximityQuery, the engine's link-obstacle pairs for whole-arm avoidance:
+// the tree search equals the brute force over every shape pair on random
+// configurations in cluttered and voxel worlds, each pair's distance agrees
+// with Bullet's GJK, its normal and witness points are consistent, its
+// Jacobian is the finite difference of the witness point, and the ground
+// gives pairs only to links whose height can change.
+#include <map>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "vsnet/geometry/gjk.h"
+#include "vsnet/sim/proximity.h"
+
+namespace vsnet {
+namespace {
+
+class ProximityTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_ = new RobotModel(RobotModel::load_urdf(VSNET_SOURCE_DIR "/assets/robots/panda.urdf"));
+  }
+  static void TearDownTestSuite() { delete model_; }
+  static RobotModel* model_;
+
+  Eigen::VectorXd random_q(std::mt19937& rng) const {
+    std::uniform_real_distribution<double> u(0, 1);
+    Eigen::VectorXd q(7);
+    for (int i = 0; i < 7; ++i) {
+      const auto& l = model_->limits()[i];
+      q[i] = l.lower + (l.upper - l.lower) * u(rng);
+    }
+    return q;
+  }
+
+  // Primitives scattered around the arm's reach, every kind.
+  static std::vector<Obstacle> clutter(std::mt19937& rng, int count) {
+    std::uniform_real_distribution<double> pos(-0.8, 0.8), z(0.0, 1.1), size(0.02, 0.25), ang(-3, 3);
+    std::vector<Obstacle> out;
+    for (int k = 0; k < count; ++k) {
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.translation() = Eigen::Vector3d(pos(rng), pos(rng), z(rng));
+      pose.linear() = (Eigen::AngleAxisd(ang(rng), Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(ang(rng), Eigen::Vector3d::UnitX()))
+                          .toRotationMatrix();
+      Obstacle o;
+      o.name = "o" + std::to_string(k);
+      switch (k % 4) {
+        case 0: o.shapes.push_back(Shape::box(Eigen::Vector3d(size(rng), size(rng), size(rng)), pose)); break;
+        case 1: o.shapes.push_back(Shape::sphere(size(rng), pose)); break;
+        case 2: o.shapes.push_back(Shape::cylinder(0.5 * size(rng), 4 * size(rng), pose)); break;
+        case 3: o.shapes.push_back(Shape::capsule(0.5 * size(rng), 2 * size(rng), pose)); break;
+      }
+      out.push_back(std::move(o));
+    }
+    return out;
+  }
+
+  // A voxel obstacle: a slab of 2 cm boxes with holes, as an octomap gives.
+  static Obstacle voxels(std::mt19937& rng) {
+    std::bernoulli_distribution keep(0.6);
+    Obstacle o;
+    o.name = "scan";
+    for (int i = 0; i < 30; ++i)
+      for (int j = 0; j < 30; ++j)
+        for (int k = 0; k < 3; ++k)
+          if (keep(rng)) {
+            const Eigen::Vector3d c(0.1 + 0.02 * i, -0.3 + 0.02 * j, 0.3 + 0.02 * k);
+            o.shapes.push_back(Shape::box(Eigen::Vector3d::Constant(0.02),
+                                          Eigen::Isometry3d(Eigen::Translation3d(c))));
+          }
+    return o;
+  }
+
+  static std::map<std::pair<int, int>, ProximityPair> by_key(const std::vector<ProximityPair>& pairs) {
+    std::map<std::pair<int, int>, ProximityPair> m;
+    for (const ProximityPair& p : pairs) {
+      EXPECT_TRUE(m.emplace(std::make_pair(p.link, p.obstacle), p).second) << "duplicate pair";
+    }
+    return m;
+  }
+
+  static void expect_same(const std::vector<ProximityPair>& fast, const std::vector<ProximityPair>& slow) {
+    const auto a = by_key(fast), b = by_key(slow);
+    ASSERT_EQ(a.size(), b.size());
+    for (const auto& [key, p] : b) {
+      const auto it = a.find(key);
+      ASSERT_NE(it, a.end()) << "missing link " << key.first << " obstacle " << key.second;
+      EXPECT_NEAR(it->second.distance, p.distance, 1e-12);
+      EXPECT_LT((it->second.J_point - p.J_point).cwiseAbs().maxCoeff(), 1e-9);
+    }
+    for (std::size_t i = 1; i < fast.size(); ++i) EXPECT_LE(fast[i - 1].distance, fast[i].distance);
+  }
+};
+RobotModel* ProximityTest::model_ = nullptr;
+
+TEST_F(ProximityTest, TreeEqualsBruteForceInClutter) {
+  std::mt19937 rng(11);
+  int pairs_seen = 0;
+  for (int scene = 0; scene < 20; ++scene) {
+    const std::vector<Obstacle> obstacles = clutter(rng, 10);
+    ProximityQuery query(*model_, Eigen::Isometry3d::Identity(), obstacles, true);
+    std::vector<ProximityPair> fast, slow;
+    // a random walk, so that the warm start carries from tick to tick
+    Eigen::VectorXd q = random_q(rng);
+    std::normal_distribution<double> step(0, 0.05);
+    for (int t = 0; t < 25; ++t) {
+      if (t % 10 == 0) q = random_q(rng);
+      for (int i = 0; i < 7; ++i) q[i] += step(rng);
+      const Poses poses = model_->forward_kinematics(q);
+      query.update(poses, fast);
+      query.update_brute_force(poses, slow);
+      expect_same(fast, slow);
+      pairs_seen += static_cast<int>(fast.size());
+    }
+  }
+  EXPECT_GT(pairs_seen, 2000);
+}
+
+TEST_F(ProximityTest, TreeEqualsBruteForceOnVoxels) {
+  std::mt19937 rng(12);
+  std::vector<Obstacle> obstacles = {voxels(rng)};
+  ProximityQuery query(*model_, Eigen::Isometry3d::Identity(), obstacles, false);
+  std::vector<ProximityPair> fast, slow;
+  int pairs_seen = 0;
+  for (int t = 0; t < 60; ++t) {
+    const Poses poses = model_->forward_kinematics(random_q(rng));
+    query.update(poses, fast);
+    query.update_brute_force(poses, slow);
+    expect_same(fast, slow);
+    pairs_seen += static_cast<int>(fast.size());
+  }
+  EXPECT_GT(pairs_seen, 100);
+}
+
+TEST_F(ProximityTest, PairsAgreeWithGjkAndTheirJacobians) {
+  std::mt19937 rng(13);
+  const std::vector<Obstacle> obstacles = clutter(rng, 12);
+  const Eigen::Isometry3d base(Eigen::Translation3d(0.05, -0.02, 0.0));
+  ProximityQuery query(*model_, base, obstacles, true);
+  std::vector<ProximityPair> pairs;
+  int checked = 0;
+  for (int t = 0; t < 40; ++t) {
+    const Eigen::VectorXd q = random_q(rng);
+    const Poses poses = model_->forward_kinematics(q);
+    query.update(poses, pairs);
+    for (const ProximityPair& p : pairs) {
+      EXPECT_LT(p.distance, query.cutoff());
+      EXPECT_NEAR(p.normal.norm(), 1.0, 1e-9);
+      if (p.distance > 1e-4) {
+        // separated: the witnesses are p.distance apart along the normal
+        EXPECT_NEAR((p.point_robot - p.point_obstacle).norm(), p.distance, 1e-7);
+        EXPECT_LT((p.point_robot - p.point_obstacle - p.distance * p.normal).norm(), 1e-6);
+      }
+      // the link's nearest shape against GJK over the obstacle's shapes
+      double gjk = std::numeric_limits<double>::infinity();
+      const Eigen::Isometry3d link_world = base * poses[p.link];
+      for (const Shape& s : model_->links()[p.link].collision) {
+        Shape w = s;
+        w.pose = link_world * s.pose;
+        if (p.obstacle == query.ground_index()) {
+          const Shape slab = Shape::box(Eigen::Vector3d(1e3, 1e3, 1e3),
+                                        Eigen::Isometry3d(Eigen::Translation3d(0, 0, -500)));
+          gjk = std::min(gjk, gjk_distance(w, slab).distance);
+        } else {
+          for (const Shape& o : obstacles[p.obstacle].shapes) gjk = std::min(gjk, gjk_distance(w, o).distance);
+        }
+      }
+      if (p.distance > 0.0) EXPECT_NEAR(p.distance, gjk, 2e-5) << "link " << p.link;
+      // J_point: the witness point fixed on the link, by central differences
+      const Eigen::Vector3d in_link = link_world.inverse() * p.point_robot;
+      for (int j = 0; j < 7; ++j) {
+        Eigen::VectorXd qp = q, qm = q;
+        qp[j] += 1e-6;
+        qm[j] -= 1e-6;
+        const Eigen::Vector3d fd = (base * model_->forward_kinematics(qp)[p.link] * in_link -
+                                    base * model_->forward_kinematics(qm)[p.link] * in_link) / 2e-6;
+        EXPECT_LT((fd - p.J_point.col(j)).norm(), 1e-6);
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST_F(ProximityTest, GroundOnlyForLinksThatCanMoveVertically) {
+  const std::vector<Obstacle> none;
+  ProximityQuery query(*model_, Eigen::Isometry3d::Identity(), none, true);
+  EXPECT_TRUE(query.active());
+  EXPECT_FALSE(query.ground_link(model_->link_index("panda_link0")));
+  EXPECT_FALSE(query.ground_link(model_->link_index("panda_link1")));  // turns about z only
+  EXPECT_TRUE(query.ground_link(model_->link_index("panda_link2")));
+  EXPECT_TRUE(query.ground_link(model_->link_index("panda_hand")));
+  // the hand low over the floor: a ground pair with an upward normal
+  Eigen::VectorXd q(7);
+  q << 0, 0.9, 0, -1.2, 0, 2.1, 0.785;
+  std::vector<ProximityPair> pairs;
+  query.update(model_->forward_kinematics(q), pairs);
+  bool hand = false;
+  for (const ProximityPair& p : pairs) {
+    EXPECT_EQ(p.obstacle, query.ground_index());
+    EXPECT_NE(p.link, model_->link_index("panda_link1"));
+    EXPECT_LT((p.normal - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+    EXPECT_NEAR(p.point_obstacle.z(), 0.0, 1e-12);
+    hand = hand || p.link == model_->link_index("panda_hand");
+  }
+  EXPECT_TRUE(hand);
+  // without a ground and obstacles there is nothing to ask
+  EXPECT_FALSE(ProximityQuery(*model_, Eigen::Isometry3d::Identity(), none, false).active());
+}
+
+}  // namespace
+}  // namespace vsnet
