@@ -182,11 +182,12 @@ TEST(Thesis, S5_3_FasterRunHasTheLargerCrossTrackAtHighCurvature) {
   EXPECT_GT(bend, 30.0) << "curvature near s* = " << s_peak;
 }
 
-// 5.4.1, 5.4.2, B.1: without the joint term the run stops at the named
+// 5.4.1, 5.4.2, B.1 and the joint-7 pair in place of B.2: without the joint term the run stops at the named
 // joint's limit; with it the goal is reached with no violation.
 TEST(Thesis, S5_4_JointTermPairsFailWithoutTheTermAtTheNamedJointAndSucceedWithIt) {
   const std::vector<std::pair<std::string, std::string>> pairs = {
-      {"5_4_1_j1_negative", "joint 1"}, {"5_4_2_j1_positive", "joint 1"}, {"b_1_j3_positive", "joint 3"}};
+      {"5_4_1_j1_negative", "joint 1"}, {"5_4_2_j1_positive", "joint 1"}, {"b_1_j3_positive", "joint 3"},
+      {"b_2_j7_positive", "joint 7"}};
   std::string files;
   for (const auto& [file, joint] : pairs) files += " " + kThesis + file + ".yaml";
   const fs::path out = compare("5_4", files, "with_joint_term,no_joint_term");

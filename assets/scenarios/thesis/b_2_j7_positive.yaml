@@ -1,0 +1,44 @@
+name: thesis_b_2_j7_positive
+description: >
+  In place of the thesis's appendix B.2 (joint 4, Figures B.5-B.8), for
+  which no honest pair came out here (joint 4's value is nearly fixed by
+  the shoulder-wrist distance, so the goal either needs the limit or not),
+  a fourth pair at joint 7's positive limit: from the ready pose with joint
+  7 at 2.3 rad to a goal 0.27 m to the left whose tool yaw the natural
+  motion (joint 1 turning 0.5 rad towards the goal) can only reach with
+  joint 7 at 3.15 rad, 0.25 rad past its limit. Without the joint term the
+  run ends at joint 7's limit (limit_violation, joint 7); with the
+  exponential term (eq. 4.42) joints 1, 3 and 5 swing the elbow round
+  (joint 1 by about 1.3 rad) so that joint 7 stops 0.58 rad short of its
+  limit, and the goal is reached. The outcome is graded by the goal: a yaw
+  needing joint 7 at 2.95 rad is reached without the term too, 0.05 rad
+  from the limit; 3.05 fails without it. In the full chapter 5 cell with
+  the 5.4 parameters (v_max 0.3, kappa 1). Start and goal are ours.
+robot:
+  initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 2.3]
+world:
+  ground: true
+  obstacles:   # the chapter 5 cell of Figure 5.2, as in 5_1_2_obstacles
+    - {name: euro_pallet, box: [1.2, 0.8, 0.144], pose: {xyz: [0.75, 0.0, 0.072]}}
+    - {name: control_box, box: [0.36, 0.48, 0.18], pose: {xyz: [-0.55, 0.0, 0.09]}}
+    - {name: box_a, box: [0.12, 0.12, 0.28], pose: {xyz: [0.40, -0.22, 0.284]}}
+    - {name: box_b, box: [0.12, 0.12, 0.28], pose: {xyz: [0.56, -0.12, 0.284]}}
+    - {name: pole, cylinder: {radius: 0.03, length: 0.85}, pose: {xyz: [0.20, -0.45, 0.425]}}
+map:
+  voxel_size: 0.02
+  bounds: {min: [-1.0, -1.0, 0.0], max: [1.0, 1.0, 1.3]}
+  robot_base_as_obstacle: true
+task:
+  goal: {xyz: [0.4171, 0.2279, 0.4859], rpy: [-3.10652, 0.03564, -1.86397]}   # FK of [0.5, -0.3, 0, -2.0, 0, 1.75, 3.15]
+  tolerance: {position: 0.001, orientation: 0.02}
+  timeout: 30
+pipeline:   # the chapter 5 parameters with the 5.4 exceptions: v_max 0.3, kappa 1
+  planner: {plugin: edt_astar, params: {v_max: 0.3, v_min: 0.04}}
+  trajectory: {plugin: relaxed_bspline}
+  guidance: {plugin: los, params: {v_max: 0.3, v_min: 0.04, orientation_gain: constant, k_w: 1}}
+  controller:
+    plugin: qp_soft
+    params: {gamma: 1, kappa: 1, kappa_mode: constant, mu: 0.002, joint_term: exponential, chi: 1, lambda: 8, c: 1000, collision_avoidance: none}
+variants:
+  with_joint_term: {}
+  no_joint_term: {pipeline: {controller: {params: {joint_term: none}}}}
