@@ -9,8 +9,9 @@ description: >
   joint 7 at 3.15 rad, 0.25 rad past its limit. Without the joint term the
   run ends at joint 7's limit (limit_violation, joint 7); with the
   exponential term (eq. 4.42) joints 1, 3 and 5 swing the elbow round
-  (joint 1 by about 1.3 rad) so that joint 7 stops 0.58 rad short of its
-  limit, and the goal is reached. The outcome is graded by the goal: a yaw
+  (joint 1 by about -1.2 rad, joints 3 and 5 by about +1 rad) while joint 7
+  barely moves (it stays 0.52 rad short of its limit), and the goal is
+  reached. The outcome is graded by the goal: a yaw
   needing joint 7 at 2.95 rad is reached without the term too, 0.05 rad
   from the limit; 3.05 fails without it. In the full chapter 5 cell with
   the 5.4 parameters (v_max 0.3, kappa 1). Start and goal are ours.
