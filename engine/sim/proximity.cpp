@@ -237,12 +237,19 @@ void ProximityQuery::finish(const Poses& root_poses, std::vector<ProximityPair>&
                             std::size_t count) const {
   pairs.resize(count);
   const int n = model_.dof();
+  const std::vector<Link>& links = model_.links();
+  world_.resize(root_poses.size());
+  for (std::size_t i = 0; i < root_poses.size(); ++i) world_[i] = base_ * root_poses[i];
   for (ProximityPair& p : pairs) {
-    // the Jacobian of the witness point as fixed on the link, in the world
-    const Eigen::Vector3d in_link = (base_ * root_poses[p.link]).inverse() * p.point_robot;
-    model_.jacobian(root_poses, p.link, in_link, scratch_);
-    p.J_point.resize(3, n);
-    p.J_point.noalias() = base_.linear() * scratch_.topRows<3>();
+    // the Jacobian of the witness point as fixed on the link, straight in the
+    // world frame (RobotModel::jacobian's columns without the angular rows)
+    p.J_point.setZero(3, n);
+    for (int i = p.link; i >= 0; i = links[i].parent) {
+      const Link& l = links[i];
+      if (l.joint < 0) continue;
+      const Eigen::Vector3d z = world_[i].linear() * l.axis;
+      p.J_point.col(l.joint) = l.prismatic ? z : z.cross(p.point_robot - world_[i].translation());
+    }
   }
   std::sort(pairs.begin(), pairs.end(),
             [](const ProximityPair& a, const ProximityPair& b) { return a.distance < b.distance; });

@@ -104,7 +104,7 @@ class ProximityQuery {
   std::vector<Node> nodes_;
   std::vector<Tree> trees_;   // per obstacle
   std::vector<int> warm_;     // per (robot shape, obstacle): last nearest item, -1 none
-  mutable Jacobian scratch_;
+  mutable Poses world_;  // scratch: every link in the world this tick
 };
 
 }  // namespace vsnet
