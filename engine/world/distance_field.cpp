@@ -46,13 +46,43 @@ std::int64_t VoxelGrid::count_occupied() const {
 
 // ---------------------------------------------------------------------------
 // The squared EDT
+//
+// Three separable passes: along z a two-sweep scan of 1-D distances (plane by
+// plane, contiguous), then per z-slab (in cache) the lower envelope along y
+// and along x. The envelope passes first try a vectorised bounded search:
+// out(u) = min over offsets o of f(u +- o) + o^2, for 16 adjacent outputs in
+// lockstep (16 x-columns for y, 16 consecutive voxels for x), stopping at the
+// first o with o^2 >= every current minimum (no farther offset can be lower,
+// so the result is exact). It costs O(distance) per voxel but is branch-free
+// and contiguous, so it beats the O(1) Meijster scan (which is branchy) up to
+// distances of several dozen voxels; past kCap the tile or line falls back to
+// the Meijster scan.
 
 namespace {
 
 constexpr std::int32_t kFar = DistanceField::kFar;
-// 1-D distances along z in voxels; "no obstacle in the column" saturates here
-// (far above any real distance, far below overflow of g + 1 or g * g in 64 bits)
-constexpr std::int32_t kNone1d = 1 << 30;
+// "no obstacle" inside the passes, both for the 1-D linear distances of the
+// first pass and the squared ones after it: every real squared distance is
+// below it (check_dims) and kNone + o^2 still fits in 31 bits
+constexpr std::int32_t kNone = 1 << 30;
+constexpr int kLanes = 16;
+// the bounded search gives up past this offset (and that tile or line takes
+// the Meijster scan); the break-even against it is well above
+constexpr int kCap = 96;
+// padding of the x-lines for the bounded search (offsets up to kCap + 4)
+constexpr int kPad = kCap + 4;
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(VSNET_EDT_NO_CLONES)
+// one clone per ISA, picked at load time (the build targets baseline x86-64)
+#define VSNET_EDT_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+// lowered to SSE2 the search is several times slower than the Meijster scan:
+// only with AVX2 or better
+bool use_search() { return __builtin_cpu_supports("avx2"); }
+#else
+#define VSNET_EDT_CLONES
+bool use_search() { return false; }
+#endif
 
 // Scratch for the 1-D lower envelope of parabolas of one line.
 struct Envelope {
@@ -65,18 +95,18 @@ struct Envelope {
   }
 };
 
-// Meijster's second phase on one line of n values spaced `stride` apart, in
-// place: out(u) = min_i (u - i)^2 + f(i), with f = kFar meaning "none".
-// Exact in 32-bit integers because the caller checked that every squared
-// distance across the grid fits (see check_dims).
-inline void envelope_line(std::int32_t* line, int n, std::ptrdiff_t stride, Envelope& e) {
+// Meijster's second phase on one contiguous line of n values, in place:
+// out(u) = min_i (u - i)^2 + f(i), with f >= kNone meaning "none" (a line
+// with none stays as it is). Exact in 32-bit integers because the caller
+// checked that every squared distance across the grid fits (see check_dims).
+void envelope_line(std::int32_t* line, int n, Envelope& e) {
   std::int32_t* s = e.s.data();
   std::int32_t* fs = e.fs.data();
   std::int32_t* t = e.t.data();
   int q = -1;
   for (int u = 0; u < n; ++u) {
-    const std::int32_t fu = line[u * stride];
-    if (fu == kFar) continue;
+    const std::int32_t fu = line[u];
+    if (fu >= kNone) continue;
     // drop parabolas that u is below at the start of their own region
     while (q >= 0) {
       const std::int32_t a = t[q] - s[q], b = t[q] - u;
@@ -93,11 +123,11 @@ inline void envelope_line(std::int32_t* line, int n, std::ptrdiff_t stride, Enve
       // the numerator is >= 0 because s[q] is not above u at t[q] >= 0
       const std::int32_t i = s[q];
       const std::int32_t num = u * u - i * i + fu - fs[q];
-      // floor(num / (2 (u - i))) by the reciprocal: num < 2^30, so the
+      // floor(num / (2 (u - i))) by the reciprocal: num < 2^31, so the
       // product is off by far less than 1 / (2 n) and at most one step low
       // (when the quotient is an integer); one exact check corrects it
       std::int32_t w = static_cast<std::int32_t>(num * e.inv2[u - i]);
-      if ((w + 1) * (2 * (u - i)) <= num) ++w;
+      if (std::int64_t(w + 1) * (2 * (u - i)) <= num) ++w;
       ++w;
       if (w < n) {
         ++q;
@@ -107,11 +137,13 @@ inline void envelope_line(std::int32_t* line, int n, std::ptrdiff_t stride, Enve
       }
     }
   }
-  if (q < 0) return;  // nothing on this line: it stays kFar
-  for (int u = n - 1; u >= 0; --u) {
-    const std::int32_t d = u - s[q];
-    line[u * stride] = d * d + fs[q];
-    if (u == t[q]) --q;
+  if (q < 0) return;  // nothing on this line
+  // fill segment by segment (a plain loop per segment, no branch per voxel)
+  int end = n;
+  for (; q >= 0; --q) {
+    const std::int32_t sq = s[q], f = fs[q];
+    for (int u = t[q]; u < end; ++u) line[u] = (u - sq) * (u - sq) + f;
+    end = t[q];
   }
 }
 
@@ -121,7 +153,7 @@ void check_dims(const VoxelGrid& grid) {
   const std::int64_t dz = grid.floor_occupied() ? d.z() : d.z() - 1;
   const std::int64_t worst = std::int64_t(d.x() - 1) * (d.x() - 1) +
                              std::int64_t(d.y() - 1) * (d.y() - 1) + dz * dz;
-  // also leaves room for u * u + f in envelope_line
+  // also leaves room for u * u + f in envelope_line and kNone + o^2
   if (worst >= (std::int64_t(1) << 30))
     throw std::invalid_argument("DistanceField: grid of " + std::to_string(d.x()) + " x " +
                                 std::to_string(d.y()) + " x " + std::to_string(d.z()) +
@@ -129,15 +161,15 @@ void check_dims(const VoxelGrid& grid) {
 }
 
 // Phase 1 over the columns xy in [begin, end): g = distance along z to the
-// nearest occupied voxel, then squared. Plane by plane, so the inner loops
-// are contiguous and vectorise.
+// nearest occupied voxel, then squared (kNone for a column without any).
+// Plane by plane, so the inner loops are contiguous and vectorise.
 void column_pass(const VoxelGrid& grid, std::int32_t* g, std::int64_t begin, std::int64_t end) {
   const Eigen::Vector3i& d = grid.dims();
   const std::int64_t plane = std::int64_t(d.x()) * d.y();
   const std::uint8_t* occ = grid.data().data();
   // forward: from below (the floor layer, when occupied, is at k = -1)
   {
-    const std::int32_t first_free = grid.floor_occupied() ? 1 : kNone1d;
+    const std::int32_t first_free = grid.floor_occupied() ? 1 : kNone;
     const std::uint8_t* o = occ;
     std::int32_t* out = g;
     for (std::int64_t xy = begin; xy < end; ++xy) out[xy] = o[xy] ? 0 : first_free;
@@ -147,7 +179,7 @@ void column_pass(const VoxelGrid& grid, std::int32_t* g, std::int64_t begin, std
     const std::int32_t* prev = g + (k - 1) * plane;
     std::int32_t* out = g + k * plane;
     for (std::int64_t xy = begin; xy < end; ++xy) {
-      const std::int32_t up = std::min(prev[xy] + 1, kNone1d);
+      const std::int32_t up = std::min(prev[xy] + 1, kNone);
       out[xy] = o[xy] ? 0 : up;
     }
   }
@@ -164,40 +196,167 @@ void column_pass(const VoxelGrid& grid, std::int32_t* g, std::int64_t begin, std
     }
     for (std::int64_t xy = begin; xy < end; ++xy) {
       const std::int32_t v = run[xy];
-      out[xy] = v >= kNone1d ? kFar : v * v;
+      out[xy] = v >= kNone ? kNone : v * v;
     }
   }
 }
 
-// Phases 2 and 3 on the z-slabs [k_begin, k_end): along y, then along x. A
-// slab (nx * ny ints) stays in cache for both.
+// 16 lanes of int32 (GCC vector extensions: one zmm, two ymm or four xmm).
+// The helpers are always inlined into the clones, so the warning about the
+// ABI of a 64-byte vector return without AVX-512 does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+typedef std::int32_t Vec __attribute__((vector_size(4 * kLanes)));
+typedef std::int32_t VecU __attribute__((vector_size(4 * kLanes), aligned(4)));
+typedef std::int64_t Vec64 __attribute__((vector_size(4 * kLanes)));
+
+[[gnu::always_inline]] inline Vec load(const std::int32_t* p) { return *reinterpret_cast<const VecU*>(p); }
+[[gnu::always_inline]] inline void store(std::int32_t* p, Vec v) { *reinterpret_cast<VecU*>(p) = v; }
+[[gnu::always_inline]] inline Vec vmin(Vec a, Vec b) { return a < b ? a : b; }
+[[gnu::always_inline]] inline bool any(Vec m) {
+  const Vec64 q = reinterpret_cast<Vec64>(m);
+  return ((q[0] | q[1]) | (q[2] | q[3])) | ((q[4] | q[5]) | (q[6] | q[7]));
+}
+
+// The bounded search along y for the 16 columns x0 .. x0 + 15 of a slab
+// (`in` and `out` point at column x0 of row 0; rows `stride` apart, n rows).
+// Returns false, leaving `out` partly written, when some voxel needs an
+// offset beyond kCap. Lanes whose line has no finite value stay kNone.
+VSNET_EDT_CLONES
+bool tile_search(const std::int32_t* in, std::int32_t* out, std::ptrdiff_t stride, int n) {
+  // lanes with some finite value; the others never ask for more offsets
+  Vec live = load(in);
+  for (int j = 1; j < n; ++j) live = vmin(live, load(in + j * stride));
+  const Vec none = live >= kNone;  // -1 on a lane without any finite value
+  if (!any(~none)) {
+    for (int j = 0; j < n; ++j) store(out + j * stride, live);
+    return true;
+  }
+  const Vec dead = none & kNone;  // subtracted: a dead lane never asks
+  for (int j = 0; j < n; ++j) {
+    const std::int32_t* r = in + j * stride;
+    Vec best = load(r);
+    // the test (a horizontal reduction) once per 4 offsets; more offsets
+    // than needed change nothing
+    for (int o = 1;; o += 4) {
+      // offsets >= o cost >= o^2: done when every live lane is at most that
+      if (!any((best - dead) > o * o)) break;
+      if (j - o < 0 && j + o >= n) break;
+      if (o > kCap) return false;
+      if (j - o - 3 >= 0) {
+        best = vmin(best, load(r - o * stride) + o * o);
+        best = vmin(best, load(r - (o + 1) * stride) + (o + 1) * (o + 1));
+        best = vmin(best, load(r - (o + 2) * stride) + (o + 2) * (o + 2));
+        best = vmin(best, load(r - (o + 3) * stride) + (o + 3) * (o + 3));
+      } else {
+        for (int m = o; m < o + 4 && j - m >= 0; ++m) best = vmin(best, load(r - m * stride) + m * m);
+      }
+      if (j + o + 3 < n) {
+        best = vmin(best, load(r + o * stride) + o * o);
+        best = vmin(best, load(r + (o + 1) * stride) + (o + 1) * (o + 1));
+        best = vmin(best, load(r + (o + 2) * stride) + (o + 2) * (o + 2));
+        best = vmin(best, load(r + (o + 3) * stride) + (o + 3) * (o + 3));
+      } else {
+        for (int m = o; m < o + 4 && j + m < n; ++m) best = vmin(best, load(r + m * stride) + m * m);
+      }
+    }
+    store(out + j * stride, best);
+  }
+  return true;
+}
+
+// The bounded search along a contiguous line of n >= kLanes values, 16
+// consecutive outputs at a time. `p` is the line with kPad values of
+// kNone on either side (p[-kPad] .. p[n + kPad - 1] readable); `out` gets the
+// result with kNone as kFar. The line has a finite value. Returns false when
+// some voxel needs an offset beyond kCap.
+VSNET_EDT_CLONES
+bool line_search(const std::int32_t* p, std::int32_t* out, int n) {
+  for (int i0 = 0;; i0 += kLanes) {
+    if (i0 > n - kLanes) i0 = n - kLanes;  // the last group overlaps the one before
+    const std::int32_t* r = p + i0;
+    Vec best = load(r);
+    const int reach = std::max(i0 + kLanes - 1, n - 1 - i0);  // beyond it: only padding
+    for (int o = 1;; o += 4) {
+      if (!any(best > o * o) || o > reach) break;
+      if (o > kCap) return false;
+      for (int m = o; m < o + 4; ++m) best = vmin(best, vmin(load(r - m), load(r + m)) + m * m);
+    }
+    store(out + i0, best >= kNone ? Vec{} + kFar : best);
+    if (i0 == n - kLanes) return true;
+  }
+}
+
+// Per-thread scratch of the slab passes.
+struct SlabScratch {
+  Envelope env;
+  std::vector<std::int32_t> slab;  // the slab after the y pass
+  std::vector<std::int32_t> tile;  // kLanes y-lines, contiguous, for the fallback
+  std::vector<std::int32_t> pad;   // one x-line with kPad of kNone on each side
+  SlabScratch(int nx, int ny)
+      : env(std::max(nx, ny)),
+        slab(std::size_t(nx) * ny),
+        tile(std::size_t(kLanes) * ny),
+        pad(std::size_t(nx) + 2 * kPad, kNone) {}
+};
+
+// Meijster along y for the w columns x0 .. x0 + w - 1 of `in`, into `out`:
+// gathered into contiguous lines, solved, scattered back.
+void tile_envelope(const std::int32_t* in, std::int32_t* out, int nx, int ny, int x0, int w,
+                   SlabScratch& s) {
+  std::int32_t* tile = s.tile.data();
+  for (int j = 0; j < ny; ++j) {
+    const std::int32_t* row = in + std::int64_t(j) * nx + x0;
+    for (int c = 0; c < w; ++c) tile[std::size_t(c) * ny + j] = row[c];
+  }
+  for (int c = 0; c < w; ++c) envelope_line(tile + std::size_t(c) * ny, ny, s.env);
+  for (int j = 0; j < ny; ++j) {
+    std::int32_t* row = out + std::int64_t(j) * nx + x0;
+    for (int c = 0; c < w; ++c) row[c] = tile[std::size_t(c) * ny + j];
+  }
+}
+
+// Phases 2 and 3 on the z-slabs [k_begin, k_end): along y into the scratch
+// slab, then along x back into g (where kNone becomes kFar).
 void slab_pass(const VoxelGrid& grid, std::int32_t* g, int k_begin, int k_end) {
   const Eigen::Vector3i& d = grid.dims();
   const int nx = d.x(), ny = d.y();
   const std::int64_t plane = std::int64_t(nx) * ny;
-  Envelope e(std::max(nx, ny));
-  // the y lines are strided by nx: gather kTile of them at a time into
-  // contiguous rows (reading whole cache lines), solve, scatter back
-  constexpr int kTile = 16;
-  std::vector<std::int32_t> tile(std::size_t(kTile) * ny);
+  SlabScratch s(nx, ny);
+  std::int32_t* mid = s.slab.data();
+  std::int32_t* pad = s.pad.data() + kPad;
+  const bool search = use_search();
   for (int k = k_begin; k < k_end; ++k) {
     std::int32_t* slab = g + k * plane;
-    if (ny > 1) {
-      for (int i0 = 0; i0 < nx; i0 += kTile) {
-        const int w = std::min(kTile, nx - i0);
-        for (int j = 0; j < ny; ++j) {
-          const std::int32_t* row = slab + std::int64_t(j) * nx + i0;
-          for (int c = 0; c < w; ++c) tile[std::size_t(c) * ny + j] = row[c];
-        }
-        for (int c = 0; c < w; ++c) envelope_line(tile.data() + std::size_t(c) * ny, ny, 1, e);
-        for (int j = 0; j < ny; ++j) {
-          std::int32_t* row = slab + std::int64_t(j) * nx + i0;
-          for (int c = 0; c < w; ++c) row[c] = tile[std::size_t(c) * ny + j];
-        }
+    // along y
+    if (ny == 1) {
+      std::copy(slab, slab + plane, mid);
+    } else if (nx < kLanes || !search) {
+      for (int x0 = 0; x0 < nx; x0 += kLanes) tile_envelope(slab, mid, nx, ny, x0, std::min(kLanes, nx - x0), s);
+    } else {
+      for (int x0 = 0;; x0 += kLanes) {
+        if (x0 > nx - kLanes) x0 = nx - kLanes;  // overlapping last tile: same values again
+        if (!tile_search(slab + x0, mid + x0, nx, ny)) tile_envelope(slab, mid, nx, ny, x0, kLanes, s);
+        if (x0 == nx - kLanes) break;
       }
     }
-    if (nx > 1)
-      for (int j = 0; j < ny; ++j) envelope_line(slab + std::int64_t(j) * nx, nx, 1, e);
+    // along x
+    for (int j = 0; j < ny; ++j) {
+      const std::int32_t* src = mid + std::int64_t(j) * nx;
+      std::int32_t* dst = slab + std::int64_t(j) * nx;
+      std::int32_t lowest = kNone;
+      for (int i = 0; i < nx; ++i) lowest = std::min(lowest, src[i]);
+      if (lowest >= kNone) {
+        std::fill(dst, dst + nx, kFar);
+        continue;
+      }
+      if (nx >= kLanes && search) {
+        std::copy(src, src + nx, pad);
+        if (line_search(pad, dst, nx)) continue;
+      }
+      std::copy(src, src + nx, dst);
+      envelope_line(dst, nx, s.env);
+      for (int i = 0; i < nx; ++i) dst[i] = dst[i] >= kNone ? kFar : dst[i];
+    }
   }
 }
 

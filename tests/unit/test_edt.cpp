@@ -163,6 +163,25 @@ TEST(Edt, TrilinearDistanceAndGradient) {
   }
 }
 
+// Lines longer than the bounded search's reach (96 voxels) with few
+// obstacles: the vectorised search gives up and the Meijster scan takes the
+// tile or line; also rows shorter than 16 lanes and partial last tiles.
+TEST(Edt, LongSparseLinesEqualBruteForce) {
+  std::mt19937 rng(99);
+  for (const Eigen::Vector3i d : {Eigen::Vector3i(130, 121, 4), Eigen::Vector3i(203, 3, 3),
+                                  Eigen::Vector3i(3, 200, 3), Eigen::Vector3i(17, 150, 2),
+                                  Eigen::Vector3i(150, 17, 3), Eigen::Vector3i(33, 31, 120)}) {
+    for (int variant = 0; variant < 4; ++variant) {
+      VoxelGrid g = random_grid(rng, d.x(), d.y(), d.z(), variant < 2 ? 0.0002 : 0.003);
+      if (g.count_occupied() == 0) g.set_occupied(d.x() / 3, d.y() - 1, d.z() / 2);
+      g.set_floor_occupied(variant % 2 == 1);
+      const auto expected = brute_force(g);
+      EXPECT_EQ(DistanceField(g, 1).squared_data(), expected) << d.transpose() << " variant " << variant;
+      EXPECT_EQ(DistanceField(g, 2).squared_data(), expected) << d.transpose() << " variant " << variant;
+    }
+  }
+}
+
 TEST(Edt, ThreadsGiveTheSameField) {
   std::mt19937 rng(11);
   VoxelGrid g = random_grid(rng, 64, 50, 37, 0.01);
