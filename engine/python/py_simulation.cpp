@@ -95,10 +95,10 @@ bool ScriptSimulation::step(long long n) {
     {
       py::gil_scoped_release release;
       for (long long i = 0; i < chunk && !sim.done(); ++i) {
-        const double before = sim.time();
+        const long long before = sim.ticks();
         sim.step(1);
-        // a tick that advanced time wrote a trace row (a fault or a timeout ends the run without one)
-        if (options_.record && sim.time() > before) record_row();
+        // a tick that ran wrote a trace row (a fault or a timeout ends the run without one)
+        if (options_.record && sim.ticks() > before) record_row();
       }
     }
     left -= chunk;
@@ -198,20 +198,18 @@ std::vector<std::string> ScriptSimulation::trace_columns() const {
 }
 
 void ScriptSimulation::record_row() {
-  const Simulation& sim = *engine_->sim;
-  const RobotState& st = sim.state();
-  const Reference& r = sim.reference();
-  const Eigen::VectorXd& cmd = sim.command();
-  // the same values, in the same order, as the engine's trace.csv row
-  trace_.push_back(time());
-  for (const Eigen::VectorXd* v : {&st.q, &st.dq, &cmd}) trace_.insert(trace_.end(), v->data(), v->data() + v->size());
-  const Eigen::Quaterniond quat(st.tool.linear());
-  for (int i = 0; i < 3; ++i) trace_.push_back(st.tool.translation()[i]);
-  trace_.insert(trace_.end(), {quat.w(), quat.x(), quat.y(), quat.z(), r.s_star, r.cross_track.norm()});
-  for (int i = 0; i < 3; ++i) trace_.push_back(r.v_ref[i]);
-  for (int i = 0; i < 3; ++i) trace_.push_back(r.w_ref[i]);
-  trace_.push_back(sim.clearance().distance);
-  trace_.push_back(std::numeric_limits<double>::quiet_NaN());  // controller_us: see trace_columns()
+  // the engine's own trace row, so the in-memory trace equals trace.csv
+  const TraceRow& row = engine_->sim->last_row();
+  trace_.push_back(time_offset_ + row.t);
+  for (const Eigen::VectorXd* v : {&row.q, &row.dq, &row.cmd_dq})
+    trace_.insert(trace_.end(), v->data(), v->data() + v->size());
+  const Eigen::Quaterniond quat(row.tool.linear());
+  for (int i = 0; i < 3; ++i) trace_.push_back(row.tool.translation()[i]);
+  trace_.insert(trace_.end(), {quat.w(), quat.x(), quat.y(), quat.z(), row.s_star, row.cross_track_m});
+  for (int i = 0; i < 3; ++i) trace_.push_back(row.v_ref[i]);
+  for (int i = 0; i < 3; ++i) trace_.push_back(row.w_ref[i]);
+  trace_.push_back(row.min_clearance_m);
+  trace_.push_back(row.controller_us);
 }
 
 py::array_t<double> ScriptSimulation::trace() const {

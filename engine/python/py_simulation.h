@@ -79,8 +79,7 @@ class ScriptSimulation {
   std::shared_ptr<const Simulation> engine() const;  // keeps the current engine alive
   const Scenario& scenario() const { return scenario_; }  // the world as edited
 
-  /// The in-memory trace: trace.csv's columns; controller_us is NaN (the
-  /// engine measures it only into trace.csv and the result's percentiles).
+  /// The in-memory trace: the engine's trace rows, in trace.csv's columns.
   std::vector<std::string> trace_columns() const;
   py::array_t<double> trace() const;
 

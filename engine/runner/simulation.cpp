@@ -295,7 +295,7 @@ struct Simulation::Impl {
 
     // one trace row is one instant: the state the stages saw at t, their
     // reference and command (the step's outcome is the next row)
-    if (trace.is_open()) {
+    {
       row.t = t;
       row.q = state.q;
       row.dq = state.dq;
@@ -307,7 +307,7 @@ struct Simulation::Impl {
       row.w_ref = reference.w_ref;
       row.min_clearance_m = clearance_now;
       row.controller_us = controller_us;
-      trace.write(row);
+      if (trace.is_open()) trace.write(row);
     }
 
     // the Panda's reflex judges the command before it is executed
@@ -474,6 +474,8 @@ const Eigen::VectorXd& Simulation::command() const { return impl_->command; }
 const Path& Simulation::path() const { return impl_->path; }
 const Curve* Simulation::curve() const { return impl_->curve; }
 const Poses& Simulation::link_poses() const { return impl_->world_poses; }
+long long Simulation::ticks() const { return impl_->ticks; }
+const TraceRow& Simulation::last_row() const { return impl_->row; }
 const Clearance& Simulation::clearance() const { return impl_->clearance_monitor.minimum(); }
 const std::vector<Contact>& Simulation::contacts() const { return impl_->contact_monitor.contacts(); }
 

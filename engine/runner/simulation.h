@@ -12,6 +12,7 @@
 #include "vsnet/plugin/plugin_api.h"
 #include "vsnet/runner/result.h"
 #include "vsnet/runner/runner.h"
+#include "vsnet/runner/trace_writer.h"
 #include "vsnet/scenario/scenario.h"
 #include "vsnet/sim/monitors.h"
 #include "vsnet/world/obstacle.h"
@@ -73,6 +74,11 @@ class Simulation {
   /// Every link's pose in the world frame (kinematics of the measured q).
   const Poses& link_poses() const;
   const Clearance& clearance() const;            // of the last tick
+  /// Control ticks so far, and the trace row of the last one (what trace.csv
+  /// holds for it, written or not): the state the stages saw at its start,
+  /// their reference and command. Scripts and the GUI record from here.
+  long long ticks() const;
+  const TraceRow& last_row() const;
   const std::vector<Contact>& contacts() const;  // of the last tick
 
  private:

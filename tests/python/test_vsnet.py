@@ -88,7 +88,7 @@ class CliParity(Tmp):
         keep = [i for i in range(len(trace.columns)) if i != timed]
         # trace.csv holds shortest round-trip text: equality is exact
         np.testing.assert_array_equal(trace.data[:, keep], expected.data[:, keep])
-        self.assertTrue(np.isnan(trace.controller_us).all())
+        self.assertTrue((trace.controller_us > 0).all())  # measured per tick, as in trace.csv
         self.assertEqual(trace.q.shape, (trace.ticks, 7))
         self.assertEqual(trace.tool_quaternion.shape, (trace.ticks, 4))
 
@@ -355,7 +355,8 @@ class WorldEdits(unittest.TestCase):
         self.assertAlmostEqual(sim.segments[0]["replanned_at_s"], 0.5)
         t = sim.trace().t
         self.assertTrue((np.diff(t) > 0).all())
-        self.assertAlmostEqual(t[-1], sim.time)
+        # a row is the state at the start of its tick: the last is one dt before the end
+        self.assertAlmostEqual(t[-1], sim.time - 0.001)
         with self.assertRaises(ValueError):
             sim.replan()  # every task reached
 

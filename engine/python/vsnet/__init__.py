@@ -105,9 +105,8 @@ class Trace(dict):
     ``dq``, ``cmd_dq`` (N, n), ``tool_position`` (N, 3), ``tool_quaternion``
     (N, 4; w, x, y, z), ``s_star``, ``cross_track_m`` (N,), ``v_ref``, ``w_ref``
     (N, 3), ``min_clearance_m``, ``controller_us`` (N,). Also attributes:
-    ``trace.q`` is ``trace["q"]``. In a trace recorded by a script
-    controller_us is NaN: the engine measures it per tick only into
-    trace.csv (``out=``) and into the result's percentiles.
+    ``trace.q`` is ``trace["q"]``. Rows are the engine's own trace rows: the
+    same values as trace.csv, controller_us included.
     """
 
     _GROUPS = {
