@@ -29,9 +29,10 @@ add_custom_target(vsnet_python_files ALL
 add_dependencies(vsnet_python vsnet_python_files)
 
 if(VSNET_BUILD_TESTS)
-  # plain unittest: no pytest needed (the tests also run under pytest)
+  # pytest from Debian (python3-pytest); the tests are unittest classes, so
+  # `python3 -m unittest discover` runs them too where pytest is missing
   add_test(NAME python_module
-    COMMAND ${Python3_EXECUTABLE} -m unittest discover -s ${CMAKE_SOURCE_DIR}/tests/python -t ${CMAKE_SOURCE_DIR}/tests/python -v
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(python_module PROPERTIES
     ENVIRONMENT "PYTHONPATH=${VSNET_PYTHON_DIR};VSNET_SOURCE_DIR=${CMAKE_SOURCE_DIR};VSNET_BINARY_DIR=${CMAKE_BINARY_DIR}"

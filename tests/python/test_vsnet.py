@@ -23,7 +23,7 @@ BINARY = os.environ.get("VSNET_BINARY_DIR") or os.path.abspath(
 VSNET = os.path.join(BINARY, "vsnet")
 DEFAULT = os.path.join(SOURCE, "assets", "scenarios", "default.yaml")
 THESIS = os.path.join(SOURCE, "assets", "scenarios", "thesis", "5_1_1_no_obstacles.yaml")
-EXAMPLES = os.path.join(SOURCE, "examples", "python")
+EXAMPLES = os.path.join(SOURCE, "scripts", "examples")
 
 
 def cli(*args):
@@ -364,7 +364,7 @@ class WorldEdits(unittest.TestCase):
 class PythonStages(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.dls = load_example("04_python_controller.py").PythonDls
+        cls.dls = load_example("python_controller.py").PythonDls
 
     def run_with(self, controller, **kw):
         s = vsnet.Scenario.load(DEFAULT, set={"task.timeout": kw.pop("timeout", 20)})
@@ -495,22 +495,22 @@ class Examples(Tmp):
 
     def test_examples_cover_every_script(self):
         scripts = sorted(f for f in os.listdir(EXAMPLES) if f.endswith(".py"))
-        tested = {"01_run_scenario.py", "02_sweep_mu.py", "03_step_by_step.py", "04_python_controller.py"}
+        tested = {"run_scenario.py", "sweep_mu.py", "step_by_step.py", "python_controller.py"}
         self.assertEqual(set(scripts), tested)
 
     def test_run_scenario(self):
-        self.assertIn("reached (success)", self.run_example("01_run_scenario.py"))
+        self.assertIn("reached (success)", self.run_example("run_scenario.py"))
 
     def test_sweep_mu(self):
-        out = self.run_example("02_sweep_mu.py", "--quick", "--out", self.tmp)
+        out = self.run_example("sweep_mu.py", "--quick", "--out", self.tmp)
         self.assertEqual(out.count("reached"), 3)
         self.assertTrue(os.path.exists(os.path.join(self.tmp, "sweep_mu.png")) or "no matplotlib" in out)
 
     def test_step_by_step(self):
-        self.assertIn("reached, success True", self.run_example("03_step_by_step.py"))
+        self.assertIn("reached, success True", self.run_example("step_by_step.py"))
 
     def test_python_controller(self):
-        self.assertIn("python:dls", self.run_example("04_python_controller.py"))
+        self.assertIn("python:dls", self.run_example("python_controller.py"))
 
 
 if __name__ == "__main__":

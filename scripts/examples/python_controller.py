@@ -3,7 +3,7 @@
 `dls` plugin and compared with it: same law, same limit shaping, so the two
 runs should agree to rounding, and the Python one costs more per tick.
 
-usage: ./scripts/run python examples/python/04_python_controller.py [SCENARIO.yaml]
+usage: ./scripts/run python scripts/examples/python_controller.py [SCENARIO.yaml]
 """
 import os
 import sys

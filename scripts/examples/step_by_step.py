@@ -2,7 +2,7 @@
 """Steps a run, drops an obstacle onto the path ahead of the robot mid-run,
 replans around it, and shows that the run still succeeds.
 
-usage: ./scripts/run python examples/python/03_step_by_step.py
+usage: ./scripts/run python scripts/examples/step_by_step.py
 """
 import os
 import sys

@@ -3,7 +3,7 @@
 prints a table and plots the max cross-track error and the joint-limit margin
 against mu.
 
-usage: ./scripts/run python examples/python/02_sweep_mu.py [--out DIR] [--quick]
+usage: ./scripts/run python scripts/examples/sweep_mu.py [--out DIR] [--quick]
 """
 import argparse
 import os

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Runs a scenario from Python, as `vsnet run` does, and prints what it measured.
 
-usage: ./scripts/run python examples/python/01_run_scenario.py [SCENARIO.yaml] [--variant V] [--set KEY=VALUE]...
+usage: ./scripts/run python scripts/examples/run_scenario.py [SCENARIO.yaml] [--variant V] [--set KEY=VALUE]...
 """
 import argparse
 import os
