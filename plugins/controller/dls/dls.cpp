@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vsnet/model/limit_shaping.h"
+
 namespace vsnet::plugins {
 
 namespace {
@@ -17,50 +19,6 @@ constexpr ParamSpec kParams[] = {
     {.name = "position_margin", .type = ParamType::Number, .default_value = "0.005", .unit = "rad",
      .min = 0.0, .max = kInf, .doc = "distance kept from each joint position limit"},
 };
-
-// Largest speed towards a position limit `d` away that can still stop in
-// time at deceleration a, reached at jerk j. Conservatively no braking happens
-// during this tick nor while the deceleration builds up (tau = a / j):
-// v (dt + tau) + v^2 / (2a) <= d.
-double braking_speed(double d, double a, double j, double dt) {
-  if (d <= 0.0) return 0.0;
-  if (!std::isfinite(a)) return d / dt;
-  const double lag = dt + (std::isfinite(j) ? a / j : 0.0);
-  return std::min(d / dt, a * (std::sqrt(lag * lag + 2.0 * d / a) - lag));
-}
-
-// Highest next command x from which the acceleration (x - prev) / dt can
-// still be brought back to zero at jerk j before the velocity passes v:
-// x + ((x - prev) / dt)^2 / (2 j) <= v. Without this a joint accelerating
-// into its velocity limit overshoots it by a^2 / (2 j).
-double ramp_speed(double v, double prev, double j, double dt) {
-  if (!std::isfinite(j) || !std::isfinite(v) || prev >= v) return v;
-  const double k = 1.0 / (2.0 * j * dt * dt);
-  const double y = (std::sqrt(1.0 + 4.0 * k * (v - prev)) - 1.0) / (2.0 * k);
-  return std::min(v, prev + y);
-}
-
-struct Interval {
-  double lo, hi;
-  bool empty() const { return lo > hi; }
-  double clamp(double v) const { return std::min(std::max(v, lo), hi); }
-};
-
-// Acceleration and jerk bounds on the next command, at a fraction of the limits.
-Interval smooth_interval(const JointLimits& lim, double prev, double prevprev, double dt,
-                         double fraction, bool& conflict) {
-  const double a = fraction * lim.acceleration * dt;
-  const double j = fraction * lim.jerk * dt * dt;
-  const Interval acc{prev - a, prev + a};
-  const double centre = 2.0 * prev - prevprev;  // constant acceleration
-  const Interval jerk{centre - j, centre + j};
-  const Interval both{std::max(acc.lo, jerk.lo), std::min(acc.hi, jerk.hi)};
-  conflict = both.empty();
-  // Empty only when the previous acceleration already broke its limit; then a
-  // jump in acceleration (a jerk violation) is the worse fault, so follow the
-  // jerk bound back into range.
-  return conflict ? jerk : both;
-}
 
 }  // namespace
 
@@ -123,33 +81,14 @@ ControlStatus Dls::update(const ControllerInput& in, Eigen::VectorXd& dq_cmd) {
   dq_cmd.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const JointLimits& lim = limits[i];
-    const double v = margin_ * lim.velocity;
-    const double a = margin_ * lim.acceleration;
-    const double j = margin_ * lim.jerk;
-    const double up = braking_speed(lim.upper - position_margin_ - state.q[i], a, j, dt);
-    const double down = braking_speed(state.q[i] - (lim.lower + position_margin_), a, j, dt);
-    const double v_up = ramp_speed(v, prev[i], j, dt);
-    const double v_down = ramp_speed(v, -prev[i], j, dt);
-    const Interval safe{-std::min(v_down, down), std::min(v_up, up)};
-
-    bool conflict = false;
-    Interval smooth = smooth_interval(lim, prev[i], prevprev[i], dt, margin_, conflict);
-    Interval box{std::max(smooth.lo, safe.lo), std::min(smooth.hi, safe.hi)};
-    if (box.empty()) {
-      // The margin is the reserve for exactly this: smoothness and safety
-      // disagree at the margined limits, so try the full ones; if they still
-      // disagree, get as close to safe as the full limits allow.
-      smooth = smooth_interval(lim, prev[i], prevprev[i], dt, 1.0, conflict);
-      box = {std::max(smooth.lo, safe.lo), std::min(smooth.hi, safe.hi)};
-      if (box.empty()) box = smooth.hi < safe.lo ? Interval{smooth.hi, smooth.hi}
-                                                 : Interval{smooth.lo, smooth.lo};
-      status = ControlStatus::Degraded;
-    }
-    if (conflict) status = ControlStatus::Degraded;
-    const double clamped = box.clamp(dq[i]);
+    const JointBox b = joint_box(lim, lim.upper - position_margin_ - state.q[i],
+                                 state.q[i] - (lim.lower + position_margin_), prev[i], prevprev[i],
+                                 dt, margin_);
+    if (b.reserve_used || b.jerk_conflict) status = ControlStatus::Degraded;
+    const double clamped = b.box.clamp(dq[i]);
     // braking for a position limit is a departure from the reference
-    if ((dq[i] > safe.hi && up < v_up && clamped < dq[i]) ||
-        (dq[i] < safe.lo && down < v_down && clamped > dq[i])) {
+    if ((dq[i] > b.safe.hi && b.braking_up && clamped < dq[i]) ||
+        (dq[i] < b.safe.lo && b.braking_down && clamped > dq[i])) {
       status = ControlStatus::Degraded;
     }
     dq_cmd[i] = clamped;

@@ -63,27 +63,6 @@ constexpr ParamSpec kParams[] = {
      .min = 1e-6, .max = kInf, .doc = "w of the damper slack's penalty w (delta + delta^2): above every multiplier, so delta is 0 when feasible"},
 };
 
-// Largest speed towards a position limit `d` away from which the joint can
-// still stop at deceleration a, reached at jerk j: no braking during this
-// tick nor while the deceleration builds up (a / j), v (dt + a/j) + v^2/(2a) <= d.
-double braking_speed(double d, double a, double j, double dt) {
-  if (d <= 0.0) return 0.0;
-  if (!std::isfinite(a)) return d / dt;
-  const double lag = dt + (std::isfinite(j) ? a / j : 0.0);
-  return std::min(d / dt, a * (std::sqrt(lag * lag + 2.0 * d / a) - lag));
-}
-
-// Highest next command x from which the acceleration (x - prev) / dt can be
-// brought back to zero at jerk j before the velocity passes v:
-// x + ((x - prev) / dt)^2 / (2 j) <= v. Without it a joint accelerating into
-// its velocity limit overshoots by a^2 / (2 j) (or the box turns empty).
-double ramp_speed(double v, double prev, double j, double dt) {
-  if (!std::isfinite(j) || !std::isfinite(v) || prev >= v) return v;
-  const double k = 1.0 / (2.0 * j * dt * dt);
-  const double y = (std::sqrt(1.0 + 4.0 * k * (v - prev)) - 1.0) / (2.0 * k);
-  return std::min(v, prev + y);
-}
-
 }  // namespace
 
 QpSoft::QpSoft(const Params& params)
@@ -211,16 +190,12 @@ QpSoft::Interval QpSoft::box(const JointLimits& lim, double q, double prev, doub
 }
 
 double QpSoft::brake(const JointLimits& lim, double prev, double prevprev, double dt) const {
-  const double a = lim.acceleration * dt, j = lim.jerk * dt * dt;
-  const double centre = 2.0 * prev - prevprev;  // constant acceleration
-  Interval smooth{std::max(prev - a, centre - j), std::min(prev + a, centre + j)};
-  // empty only when the previous commands already broke the acceleration
-  // limit; then a jump in acceleration is the worse fault: follow the jerk bound
-  if (smooth.empty()) smooth = {centre - j, centre + j};
+  bool conflict = false;
+  const Interval smooth = smooth_interval(lim, prev, prevprev, dt, 1.0, conflict);
   const Interval velocity{-ramp_speed(lim.velocity, -prev, lim.jerk, dt),
                           ramp_speed(lim.velocity, prev, lim.jerk, dt)};
   const Interval both{std::max(smooth.lo, velocity.lo), std::min(smooth.hi, velocity.hi)};
-  if (both.empty()) return smooth.hi < velocity.lo ? smooth.hi : smooth.lo;
+  if (both.empty()) return nearest_to(smooth, velocity);
   return both.clamp(0.0);
 }
 

@@ -25,6 +25,7 @@
 
 #include <string>
 
+#include "vsnet/model/limit_shaping.h"
 #include "vsnet/plugin/plugin_api.h"
 #include "vsnet/qp/dense_qp.h"
 
@@ -43,11 +44,7 @@ class QpSoft : public Controller {
   ControlStatus update(const ControllerInput& input, Eigen::VectorXd& dq_cmd) override;
 
  private:
-  struct Interval {
-    double lo, hi;
-    bool empty() const { return lo > hi; }
-    double clamp(double v) const { return v < lo ? lo : (v > hi ? hi : v); }
-  };
+  using Interval = CommandInterval;  // vsnet/model/limit_shaping.h
   // The QP's box on joint i's next command (may be empty).
   Interval box(const JointLimits& lim, double q, double prev, double prevprev, double dt) const;
   // The fall-back: towards rest as fast as the full acceleration and jerk
