@@ -85,25 +85,6 @@ const std::vector<Contact>& ContactMonitor::check_configuration(const Eigen::Vec
 
 // ================================================================ clearance
 
-namespace {
-
-// Lower bound of the distance between anything inside a and anything inside
-// b; overlapping boxes bound nothing (the shapes may penetrate arbitrarily).
-double box_lower_bound(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
-  double d2 = 0.0;
-  bool apart = false;
-  for (int i = 0; i < 3; ++i) {
-    const double gap = std::max(a.min()[i] - b.max()[i], b.min()[i] - a.max()[i]);
-    if (gap > 0.0) {
-      d2 += gap * gap;
-      apart = true;
-    }
-  }
-  return apart ? std::sqrt(d2) : -std::numeric_limits<double>::infinity();
-}
-
-}  // namespace
-
 ClearanceMonitor::ClearanceMonitor(const RobotModel& model, const Eigen::Isometry3d& base,
                                    const std::vector<Obstacle>& obstacles)
     : base_(base) {
@@ -117,43 +98,14 @@ ClearanceMonitor::ClearanceMonitor(const RobotModel& model, const Eigen::Isometr
     for (const Shape& s : obstacles[o].shapes) items_.push_back({s, world_aabb(s), static_cast<int>(o)});
   }
   if (!items_.empty()) {
-    nodes_.reserve(2 * items_.size());
-    build(0, static_cast<int>(items_.size()));
+    tree_.reserve(2 * items_.size());
+    tree_.build(items_, 0, static_cast<int>(items_.size()));
   }
   per_link_.resize(links.size());
   for (std::size_t i = 0; i < links.size(); ++i) {
     per_link_[i].link = link_names_[i];
     per_link_[i].link_index = static_cast<int>(i);
   }
-}
-
-int ClearanceMonitor::build(int first, int count) {
-  const int index = static_cast<int>(nodes_.size());
-  nodes_.emplace_back();
-  Eigen::AlignedBox3d box = items_[first].box;
-  Eigen::AlignedBox3d centres(items_[first].box.center());
-  for (int i = first; i < first + count; ++i) {
-    box.extend(items_[i].box);
-    centres.extend(items_[i].box.center());
-  }
-  nodes_[index].box = box;
-  constexpr int kLeafSize = 4;
-  if (count <= kLeafSize) {
-    nodes_[index].first = first;
-    nodes_[index].count = count;
-    return index;
-  }
-  // median split along the widest spread of centres
-  int axis = 0;
-  centres.sizes().maxCoeff(&axis);
-  const int half = count / 2;
-  std::nth_element(items_.begin() + first, items_.begin() + first + half, items_.begin() + first + count,
-                   [axis](const Item& a, const Item& b) { return a.box.center()[axis] < b.box.center()[axis]; });
-  const int left = build(first, half);
-  const int right = build(first + half, count - half);
-  nodes_[index].left = left;
-  nodes_[index].right = right;
-  return index;
 }
 
 const Clearance& ClearanceMonitor::update(const Poses& poses) { return evaluate(poses, false); }
@@ -190,29 +142,7 @@ const Clearance& ClearanceMonitor::evaluate(const Poses& poses, bool world_frame
     };
     if (rs.warm >= 0) consider(rs.warm);
 
-    int stack[128];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& node = nodes_[stack[--top]];
-      if (box_lower_bound(box, node.box) >= best) continue;
-      if (node.left < 0) {
-        for (int i = node.first; i < node.first + node.count; ++i)
-          if (i != rs.warm && box_lower_bound(box, items_[i].box) < best) consider(i);
-        continue;
-      }
-      // visit the nearer child first: it tightens `best` for the other
-      const double dl = box_lower_bound(box, nodes_[node.left].box);
-      const double dr = box_lower_bound(box, nodes_[node.right].box);
-      if (top + 2 > 128) throw std::logic_error("ClearanceMonitor: tree too deep");
-      if (dl <= dr) {
-        stack[top++] = node.right;
-        stack[top++] = node.left;
-      } else {
-        stack[top++] = node.left;
-        stack[top++] = node.right;
-      }
-    }
+    tree_.search(0, items_, box, best, rs.warm, consider);
     if (best_item >= 0) {
       rs.warm = best_item;
       const int obstacle = items_[best_item].obstacle;

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "vsnet/geometry/aabb_tree.h"
 #include "vsnet/geometry/distance.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/sim/sim_world.h"
@@ -90,11 +91,6 @@ class ClearanceMonitor {
   const std::vector<Clearance>& per_link() const { return per_link_; }
 
  private:
-  struct Node {
-    Eigen::AlignedBox3d box;
-    int left = -1, right = -1;  // children; -1 for a leaf
-    int first = 0, count = 0;   // leaf: range in items_
-  };
   struct Item {
     Shape shape;  // world frame
     Eigen::AlignedBox3d box;
@@ -105,14 +101,13 @@ class ClearanceMonitor {
     Shape shape;             // in the link frame
     int warm = -1;           // last nearest item
   };
-  int build(int first, int count);
   const Clearance& evaluate(const Poses& poses, bool world_frame);
 
   Eigen::Isometry3d base_;
   std::vector<std::string> link_names_, obstacle_names_;
   std::vector<RobotShape> robot_;
   std::vector<Item> items_;
-  std::vector<Node> nodes_;
+  AabbTree tree_;  // over items_, root 0
   std::vector<Clearance> per_link_;
   Clearance minimum_;
 };

@@ -13,21 +13,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Lower bound of the distance between anything inside a and anything inside
-// b; overlapping boxes bound nothing (the shapes may penetrate arbitrarily).
-double box_lower_bound(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
-  double d2 = 0.0;
-  bool apart = false;
-  for (int i = 0; i < 3; ++i) {
-    const double gap = std::max(a.min()[i] - b.max()[i], b.min()[i] - a.max()[i]);
-    if (gap > 0.0) {
-      d2 += gap * gap;
-      apart = true;
-    }
-  }
-  return apart ? std::sqrt(d2) : -kInf;
-}
-
 }  // namespace
 
 ProximityQuery::ProximityQuery(const RobotModel& model, const Eigen::Isometry3d& base,
@@ -62,45 +47,14 @@ ProximityQuery::ProximityQuery(const RobotModel& model, const Eigen::Isometry3d&
     for (const Shape& s : o.shapes) items_.push_back({s, world_aabb(s)});
     trees_.push_back({});
   }
-  nodes_.reserve(2 * items_.size() + 1);
+  forest_.reserve(2 * items_.size() + 1);
   int first = 0;
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
     const int count = static_cast<int>(obstacles[o].shapes.size());
-    if (count > 0) trees_[o].root = build(first, count);
+    if (count > 0) trees_[o].root = forest_.build(items_, first, count);
     first += count;
   }
   warm_.assign(robot_.size() * obstacles.size(), -1);
-}
-
-int ProximityQuery::build(int first, int count) {
-  const int index = static_cast<int>(nodes_.size());
-  nodes_.emplace_back();
-  Eigen::AlignedBox3d box = items_[first].box;
-  Eigen::AlignedBox3d centres(items_[first].box.center());
-  for (int i = first; i < first + count; ++i) {
-    box.extend(items_[i].box);
-    centres.extend(items_[i].box.center());
-  }
-  nodes_[index].box = box;
-  constexpr int kLeafSize = 4;
-  if (count <= kLeafSize) {
-    nodes_[index].first = first;
-    nodes_[index].count = count;
-    return index;
-  }
-  // median split along the widest spread of centres
-  int axis = 0;
-  centres.sizes().maxCoeff(&axis);
-  const int half = count / 2;
-  std::nth_element(items_.begin() + first, items_.begin() + first + half,
-                   items_.begin() + first + count, [axis](const Item& a, const Item& b) {
-                     return a.box.center()[axis] < b.box.center()[axis];
-                   });
-  const int left = build(first, half);
-  const int right = build(first + half, count - half);
-  nodes_[index].left = left;
-  nodes_[index].right = right;
-  return index;
 }
 
 ProximityQuery::Posed ProximityQuery::pose_shape(const RobotShape& rs,
@@ -154,7 +108,6 @@ void ProximityQuery::record(std::vector<ProximityPair>& pairs, std::size_t& coun
 void ProximityQuery::update(const Poses& root_poses, std::vector<ProximityPair>& pairs) {
   std::size_t count = 0;
   const std::size_t n_obstacles = obstacles_.size();
-  int stack[128];
   for (std::size_t r = 0; r < robot_.size(); ++r) {
     const RobotShape& rs = robot_[r];
     const Posed p = pose_shape(rs, base_ * root_poses[rs.link]);
@@ -164,7 +117,7 @@ void ProximityQuery::update(const Poses& root_poses, std::vector<ProximityPair>&
     }
     for (std::size_t o = 0; o < n_obstacles; ++o) {
       const int root = trees_[o].root;
-      if (root < 0 || box_lower_bound(p.box, nodes_[root].box) >= cutoff_) continue;
+      if (root < 0 || box_lower_bound(p.box, forest_.box(root)) >= cutoff_) continue;
       int& warm = warm_[r * n_obstacles + o];
       double best = cutoff_;
       int best_item = -1;
@@ -179,23 +132,7 @@ void ProximityQuery::update(const Poses& root_poses, std::vector<ProximityPair>&
       };
       // last tick's nearest bounds the search from the start
       if (warm >= 0) consider(warm);
-      int top = 0;
-      stack[top++] = root;
-      while (top > 0) {
-        const Node& node = nodes_[stack[--top]];
-        if (box_lower_bound(p.box, node.box) >= best) continue;
-        if (node.left < 0) {
-          for (int i = node.first; i < node.first + node.count; ++i)
-            if (i != warm && box_lower_bound(p.box, items_[i].box) < best) consider(i);
-          continue;
-        }
-        // the nearer child first: it tightens `best` for the other
-        const double dl = box_lower_bound(p.box, nodes_[node.left].box);
-        const double dr = box_lower_bound(p.box, nodes_[node.right].box);
-        if (top + 2 > 128) throw std::logic_error("ProximityQuery: tree too deep");
-        stack[top++] = dl <= dr ? node.right : node.left;
-        stack[top++] = dl <= dr ? node.left : node.right;
-      }
+      forest_.search(root, items_, p.box, best, warm, consider);
       warm = best_item;  // -1 when nothing is within the cutoff: no stale bound
       if (best_item >= 0) record(pairs, count, rs.link, static_cast<int>(o), best_result);
     }

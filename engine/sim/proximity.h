@@ -22,6 +22,7 @@
 
 #include <Eigen/Geometry>
 
+#include "vsnet/geometry/aabb_tree.h"
 #include "vsnet/geometry/distance.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_api.h"
@@ -65,17 +66,12 @@ class ProximityQuery {
     Shape shape;  // link frame
     bool capsule = true;  // a capsule or sphere: closed forms; else GJK
   };
-  struct Node {
-    Eigen::AlignedBox3d box;
-    int left = -1, right = -1;  // children; -1 for a leaf
-    int first = 0, count = 0;   // leaf: range in items_
-  };
   struct Item {
     Shape shape;  // world
     Eigen::AlignedBox3d box;
   };
   struct Tree {
-    int root = -1;  // in nodes_; -1 for an obstacle without shapes
+    int root = -1;  // in forest_; -1 for an obstacle without shapes
   };
   // One robot shape in the world for this tick.
   struct Posed {
@@ -84,7 +80,6 @@ class ProximityQuery {
     Eigen::AlignedBox3d box;
   };
 
-  int build(int first, int count);
   Posed pose_shape(const RobotShape& rs, const Eigen::Isometry3d& link_world) const;
   DistanceResult distance(const RobotShape& rs, const Posed& p, const Shape& other) const;
   DistanceResult ground_distance(const RobotShape& rs, const Posed& p) const;
@@ -101,7 +96,7 @@ class ProximityQuery {
   std::vector<RobotShape> robot_;
   std::vector<std::uint8_t> ground_link_;  // per link
   std::vector<Item> items_;   // every obstacle's shapes, grouped by obstacle
-  std::vector<Node> nodes_;
+  AabbTree forest_;          // one tree per obstacle over its range of items_
   std::vector<Tree> trees_;   // per obstacle
   std::vector<int> warm_;     // per (robot shape, obstacle): last nearest item, -1 none
   mutable Poses world_;  // scratch: every link in the world this tick
