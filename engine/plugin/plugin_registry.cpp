@@ -11,6 +11,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "vsnet/plugin/json_escape.h"
+
 namespace vsnet {
 
 namespace fs = std::filesystem;
@@ -274,27 +276,7 @@ void* PluginRegistry::create_raw(const LoadedPlugin& plugin, const Params& param
 
 namespace {
 
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
-          out += buffer;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
+std::string json_string(std::string_view s) { return "\"" + json_escape(s) + "\""; }
 
 // shortest text that reads back exactly: 0.05, not 0.050000000000000003
 std::string json_number(double v) {

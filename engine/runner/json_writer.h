@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "vsnet/plugin/json_escape.h"  // json_escape
+
 namespace vsnet {
 
 class JsonWriter {
@@ -32,7 +34,6 @@ class JsonWriter {
   bool after_key_ = false;
 };
 
-std::string json_escape(std::string_view s);
 /// Shortest text that reads back as the same double ("%.17g" trimmed).
 std::string format_double(double v);
 
