@@ -6,6 +6,10 @@
 #include <string>
 #include <thread>
 
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 namespace vsnet {
 
 // ---------------------------------------------------------------------------
@@ -55,8 +59,10 @@ std::int64_t VoxelGrid::count_occupied() const {
 // first o with o^2 >= every current minimum (no farther offset can be lower,
 // so the result is exact). It costs O(distance) per voxel but is branch-free
 // and contiguous, so it beats the O(1) Meijster scan (which is branchy) up to
-// distances of several dozen voxels; past kCap the tile or line falls back to
-// the Meijster scan.
+// distances of several dozen voxels; past kCap the tile (16 y-columns) or the
+// group of 16 x-rows is redone by a 16-lane lockstep Meijster scan
+// (envelope_tile_avx512, O(n) whatever the distances), or without AVX-512 by
+// the scalar one.
 
 namespace {
 
@@ -208,6 +214,7 @@ void column_pass(const VoxelGrid& grid, std::int32_t* g, std::int64_t begin, std
 typedef std::int32_t Vec __attribute__((vector_size(4 * kLanes)));
 typedef std::int32_t VecU __attribute__((vector_size(4 * kLanes), aligned(4)));
 typedef std::int64_t Vec64 __attribute__((vector_size(4 * kLanes)));
+typedef double VecD __attribute__((vector_size(8 * kLanes)));
 
 [[gnu::always_inline]] inline Vec load(const std::int32_t* p) { return *reinterpret_cast<const VecU*>(p); }
 [[gnu::always_inline]] inline void store(std::int32_t* p, Vec v) { *reinterpret_cast<VecU*>(p) = v; }
@@ -286,17 +293,135 @@ bool line_search(const std::int32_t* p, std::int32_t* out, int n) {
   }
 }
 
+// Meijster's second phase on 16 lines at once, in lockstep: lane L is the
+// line in[L + u * stride], u = 0 .. n - 1, and its result goes to
+// out[L + u * stride] (out != in; kNone stays kNone). The cost is O(n) per
+// line whatever the distances, the loads and stores of row u are contiguous
+// 16-wide, and each lane keeps its own stack of parabolas.
+//
+// The stack is a linked list stored by apex row, so that a push (all lanes
+// push the row they are at) is a plain vector store: t[u * 16 + L] holds the
+// apex below apex u on lane L's stack (-1 at the bottom) and the first index
+// where that one is lowest. The top of every stack (apex s, height f, start
+// t) is in registers; only a pop reads memory per lane (two gathers).
+// Exact: the pop test is Meijster's integer comparison, and the start of a
+// new region floor(num / (2 (u - s))) + 1 is computed in double, where
+// num < 2^31 and the divisor < 2^16 make the rounded quotient floor
+// correctly (an integer quotient is exact, otherwise it is >= 1 / divisor
+// below the next integer, far more than the rounding error).
+#if defined(__GNUC__) && defined(__x86_64__)
+#define VSNET_EDT_AVX512 1
+// (AVX-512: the per-lane pops are masked gathers; written with GCC vector
+// extensions instead, the pops go lane by lane through memory and the whole
+// is slower than the scalar scan.)
+__attribute__((target("avx512f"))) void envelope_tile_avx512(const std::int32_t* in, std::int32_t* out,
+                                                             std::ptrdiff_t stride, int n,
+                                                             std::int32_t* prev, std::int32_t* t) {
+  const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  // row offsets of lane L: r * stride + L in `in`, r * 16 + L in prev and t
+  // (int32 indices: a slab of 2^31 voxels would be 8 GB)
+  const __m512i vstride = _mm512_set1_epi32(static_cast<std::int32_t>(stride));
+  const __m512i none = _mm512_set1_epi32(kNone), zero = _mm512_setzero_si512();
+  const __m512i one = _mm512_set1_epi32(1), low = _mm512_set1_epi32(0xFFFF);
+  (void)prev;  // the AVX-512 version keeps its links in t
+  // pops: lanes in m step down their stacks. Row s of `t` here holds the
+  // link below apex s packed as (prev + 1) << 16 | t(prev) (both < 2^15,
+  // check_dims), so a pop is one gather of the link and one of f(prev).
+#define VSNET_EDT_POP(m)                                                                               \
+  do {                                                                                                 \
+    const __m512i link = _mm512_mask_i32gather_epi32(zero, m, _mm512_add_epi32(_mm512_slli_epi32(ts, 4), lane), t, 4); \
+    ts = _mm512_mask_mov_epi32(ts, m, _mm512_sub_epi32(_mm512_srli_epi32(link, 16), one));          \
+    tt = _mm512_mask_mov_epi32(tt, m, _mm512_and_si512(link, low));                                 \
+    const __mmask16 h = _mm512_mask_cmpge_epi32_mask(m, ts, zero);                                      \
+    tf = _mm512_mask_i32gather_epi32(tf, h, _mm512_add_epi32(_mm512_mullo_epi32(ts, vstride), lane), in, 4); \
+  } while (0)
+
+  __m512i ts = _mm512_set1_epi32(-1), tf = none, tt = zero;
+  for (int u = 0; u < n; ++u) {
+    const __m512i fu = _mm512_loadu_si512(in + u * stride);
+    const __mmask16 valid = _mm512_cmplt_epi32_mask(fu, none);
+    if (!valid) continue;
+    const __m512i vu = _mm512_set1_epi32(u);
+    __mmask16 has;
+    for (;;) {
+      has = _mm512_cmpge_epi32_mask(ts, zero);
+      const __m512i a = _mm512_sub_epi32(tt, ts), b = _mm512_sub_epi32(tt, vu);
+      const __m512i above = _mm512_add_epi32(_mm512_mullo_epi32(a, a), tf);
+      const __m512i below = _mm512_add_epi32(_mm512_mullo_epi32(b, b), fu);
+      const __mmask16 drop = _mm512_mask_cmpgt_epi32_mask(valid & has, above, below);
+      if (!drop) break;
+      VSNET_EDT_POP(drop);
+    }
+    const __mmask16 hv = has & valid;
+    const __m512i num = _mm512_maskz_sub_epi32(
+        hv, _mm512_add_epi32(_mm512_sub_epi32(_mm512_set1_epi32(u * u), _mm512_mullo_epi32(ts, ts)), fu), tf);
+    const __m512i den = _mm512_mask_slli_epi32(_mm512_set1_epi32(1), hv, _mm512_sub_epi32(vu, ts), 1);
+    const __m512d qlo = _mm512_div_pd(_mm512_cvtepi32_pd(_mm512_castsi512_si256(num)),
+                                      _mm512_cvtepi32_pd(_mm512_castsi512_si256(den)));
+    const __m512d qhi = _mm512_div_pd(_mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(num, 1)),
+                                      _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(den, 1)));
+    __m512i w = _mm512_inserti64x4(_mm512_castsi256_si512(_mm512_cvttpd_epi32(qlo)), _mm512_cvttpd_epi32(qhi), 1);
+    w = _mm512_maskz_add_epi32(hv, w, _mm512_set1_epi32(1));
+    const __mmask16 push = _mm512_mask_cmplt_epi32_mask(valid, w, _mm512_set1_epi32(n));
+    _mm512_storeu_si512(t + u * kLanes, _mm512_or_si512(_mm512_slli_epi32(_mm512_add_epi32(ts, one), 16), tt));
+    ts = _mm512_mask_mov_epi32(ts, push, vu);
+    tf = _mm512_mask_mov_epi32(tf, push, fu);
+    tt = _mm512_mask_mov_epi32(tt, push, w);
+  }
+  for (int u = n - 1; u >= 0; --u) {
+    const __m512i vu = _mm512_set1_epi32(u);
+    for (;;) {
+      const __mmask16 drop = _mm512_mask_cmplt_epi32_mask(_mm512_cmpge_epi32_mask(ts, zero), vu, tt);
+      if (!drop) break;
+      VSNET_EDT_POP(drop);
+    }
+    const __m512i d = _mm512_sub_epi32(vu, ts);
+    const __m512i v = _mm512_add_epi32(_mm512_mullo_epi32(d, d), tf);
+    _mm512_storeu_si512(out + u * stride, _mm512_mask_mov_epi32(none, _mm512_cmpge_epi32_mask(ts, zero), v));
+  }
+#undef VSNET_EDT_POP
+}
+#endif
+
+// The same result without AVX-512: each of the 16 lines through the scalar
+// scan (`prev` is scratch for one line).
+void envelope_tile_scalar(const std::int32_t* in, std::int32_t* out, std::ptrdiff_t stride, int n,
+                          std::int32_t* prev, Envelope& e) {
+  for (int L = 0; L < kLanes; ++L) {
+    for (int u = 0; u < n; ++u) prev[u] = in[u * stride + L];
+    envelope_line(prev, n, e);
+    for (int u = 0; u < n; ++u) out[u * stride + L] = prev[u];
+  }
+}
+
+// envelope_tile_avx512 when the CPU has it, else the scalar scan.
+void envelope_tile_best(const std::int32_t* in, std::int32_t* out, std::ptrdiff_t stride, int n,
+                        std::int32_t* prev, std::int32_t* t, Envelope& e) {
+#ifdef VSNET_EDT_AVX512
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (avx512) return envelope_tile_avx512(in, out, stride, n, prev, t);
+#endif
+  (void)t;
+  envelope_tile_scalar(in, out, stride, n, prev, e);
+}
+
 // Per-thread scratch of the slab passes.
 struct SlabScratch {
   Envelope env;
   std::vector<std::int32_t> slab;  // the slab after the y pass
   std::vector<std::int32_t> tile;  // kLanes y-lines, contiguous, for the fallback
   std::vector<std::int32_t> pad;   // one x-line with kPad of kNone on each side
+  std::vector<std::int32_t> a, b;  // kLanes x-lines, interleaved (x pass fallback)
+  std::vector<std::int32_t> prev, t;  // the stacks of envelope_tile_avx512
   SlabScratch(int nx, int ny)
       : env(std::max(nx, ny)),
         slab(std::size_t(nx) * ny),
         tile(std::size_t(kLanes) * ny),
-        pad(std::size_t(nx) + 2 * kPad, kNone) {}
+        pad(std::size_t(nx) + 2 * kPad, kNone),
+        a(std::size_t(kLanes) * nx),
+        b(std::size_t(kLanes) * nx),
+        prev(std::size_t(kLanes) * std::max(nx, ny)),
+        t(std::size_t(kLanes) * std::max(nx, ny)) {}
 };
 
 // Meijster along y for the w columns x0 .. x0 + w - 1 of `in`, into `out`:
@@ -335,27 +460,51 @@ void slab_pass(const VoxelGrid& grid, std::int32_t* g, int k_begin, int k_end) {
     } else {
       for (int x0 = 0;; x0 += kLanes) {
         if (x0 > nx - kLanes) x0 = nx - kLanes;  // overlapping last tile: same values again
-        if (!tile_search(slab + x0, mid + x0, nx, ny)) tile_envelope(slab, mid, nx, ny, x0, kLanes, s);
+        if (!tile_search(slab + x0, mid + x0, nx, ny))
+          envelope_tile_best(slab + x0, mid + x0, nx, ny, s.prev.data(), s.t.data(), s.env);
         if (x0 == nx - kLanes) break;
       }
     }
-    // along x
-    for (int j = 0; j < ny; ++j) {
-      const std::int32_t* src = mid + std::int64_t(j) * nx;
-      std::int32_t* dst = slab + std::int64_t(j) * nx;
-      std::int32_t lowest = kNone;
-      for (int i = 0; i < nx; ++i) lowest = std::min(lowest, src[i]);
-      if (lowest >= kNone) {
-        std::fill(dst, dst + nx, kFar);
-        continue;
+    // along x: the bounded search row by row; a group of 16 rows where it
+    // gives up on some row is redone by envelope_tile_best, transposed
+    if (ny < kLanes || nx < kLanes || !search) {
+      for (int j = 0; j < ny; ++j) {
+        const std::int32_t* src = mid + std::int64_t(j) * nx;
+        std::int32_t* dst = slab + std::int64_t(j) * nx;
+        std::copy(src, src + nx, dst);
+        envelope_line(dst, nx, s.env);
+        for (int i = 0; i < nx; ++i) dst[i] = dst[i] >= kNone ? kFar : dst[i];
       }
-      if (nx >= kLanes && search) {
-        std::copy(src, src + nx, pad);
-        if (line_search(pad, dst, nx)) continue;
+      continue;
+    }
+    std::int32_t *a = s.a.data(), *b = s.b.data();
+    for (int j0 = 0;; j0 += kLanes) {
+      if (j0 > ny - kLanes) j0 = ny - kLanes;  // overlapping last group: same values again
+      const std::int32_t* src = mid + std::int64_t(j0) * nx;
+      std::int32_t* dst = slab + std::int64_t(j0) * nx;
+      bool done = true;
+      for (int L = 0; L < kLanes && done; ++L) {
+        const std::int32_t* row = src + std::int64_t(L) * nx;
+        std::int32_t lowest = kNone;
+        for (int i = 0; i < nx; ++i) lowest = std::min(lowest, row[i]);
+        if (lowest >= kNone) {
+          std::fill(dst + std::int64_t(L) * nx, dst + std::int64_t(L + 1) * nx, kFar);
+          continue;
+        }
+        std::copy(row, row + nx, pad);
+        done = line_search(pad, dst + std::int64_t(L) * nx, nx);
       }
-      std::copy(src, src + nx, dst);
-      envelope_line(dst, nx, s.env);
-      for (int i = 0; i < nx; ++i) dst[i] = dst[i] >= kNone ? kFar : dst[i];
+      if (!done) {
+        for (int L = 0; L < kLanes; ++L)
+          for (int i = 0; i < nx; ++i) a[i * kLanes + L] = src[std::int64_t(L) * nx + i];
+        envelope_tile_best(a, b, kLanes, nx, s.prev.data(), s.t.data(), s.env);
+        for (int L = 0; L < kLanes; ++L)
+          for (int i = 0; i < nx; ++i) {
+            const std::int32_t v = b[i * kLanes + L];
+            dst[std::int64_t(L) * nx + i] = v >= kNone ? kFar : v;
+          }
+      }
+      if (j0 == ny - kLanes) break;
     }
   }
 }
