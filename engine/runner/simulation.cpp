@@ -321,7 +321,9 @@ struct Simulation::Impl {
     state.dq = sim.dq();
     update_kinematics();
 
-    const auto& tick_contacts = contact_monitor.update(t);
+    const Clearance& cl = clearance_monitor.update(root_poses);
+    tick_contacts = contact_monitor.update(t);
+    add_clearance_contacts(t, clearance_monitor, tick_contacts);
     for (const auto& c : tick_contacts) {
       bool known = false;
       for (auto& rec : result.contacts) {
@@ -332,7 +334,6 @@ struct Simulation::Impl {
       }
       if (!known && result.contacts.size() < 1000) result.contacts.push_back({t, c.link, c.obstacle, c.depth});
     }
-    const Clearance& cl = clearance_monitor.update(root_poses);
     if (cl.distance < result.min_clearance_m) {
       result.min_clearance_m = cl.distance;
       result.min_clearance_link = cl.link;
@@ -394,6 +395,7 @@ struct Simulation::Impl {
   LimitMonitor limit_monitor;
   ProximityQuery proximity;
   std::vector<ProximityPair> proximity_pairs;
+  std::vector<Contact> tick_contacts;  // Bullet's and the exact clearance's, this tick
   bool wants_proximity = false;
   DistanceField field_storage;
   const DistanceField* field = nullptr;
@@ -477,6 +479,6 @@ const Poses& Simulation::link_poses() const { return impl_->world_poses; }
 long long Simulation::ticks() const { return impl_->ticks; }
 const TraceRow& Simulation::last_row() const { return impl_->row; }
 const Clearance& Simulation::clearance() const { return impl_->clearance_monitor.minimum(); }
-const std::vector<Contact>& Simulation::contacts() const { return impl_->contact_monitor.contacts(); }
+const std::vector<Contact>& Simulation::contacts() const { return impl_->tick_contacts; }
 
 }  // namespace vsnet

@@ -63,9 +63,14 @@ CheckReport check_trace(const Scenario& scenario, const std::string& trace_path,
   report.min_clearance_m = std::numeric_limits<double>::infinity();
   Eigen::VectorXd q_prev(n), q(n), qi(n);
   Poses poses;
+  std::vector<Contact> found;
   auto check = [&](const Eigen::VectorXd& config, double t) {
     ++report.configurations;
-    for (const auto& c : contacts.check_configuration(config, t)) {
+    model.forward_kinematics(config, poses);
+    const Clearance& cl = clearance.update(poses);
+    found = contacts.check_configuration(config, t);
+    add_clearance_contacts(t, clearance, found);
+    for (const auto& c : found) {
       bool known = false;
       for (auto& rec : report.contacts) {
         if (rec.link == c.link && rec.obstacle == c.obstacle) {
@@ -75,8 +80,6 @@ CheckReport check_trace(const Scenario& scenario, const std::string& trace_path,
       }
       if (!known) report.contacts.push_back({t, c.link, c.obstacle, c.depth});
     }
-    model.forward_kinematics(config, poses);
-    const Clearance& cl = clearance.update(poses);
     if (cl.distance < report.min_clearance_m) {
       report.min_clearance_m = cl.distance;
       report.min_clearance_link = cl.link;

@@ -242,4 +242,22 @@ std::string LimitMonitor::first_violation_text() const {
   return text;
 }
 
+void add_clearance_contacts(double t, const ClearanceMonitor& clearance, std::vector<Contact>& contacts) {
+  for (const Clearance& c : clearance.per_link()) {
+    if (!(c.distance < 0.0)) continue;
+    bool known = false;
+    for (const Contact& k : contacts) known = known || (!k.self && k.link == c.link && k.obstacle == c.obstacle);
+    if (known) continue;
+    Contact contact;
+    contact.t = t;
+    contact.link = c.link;
+    contact.obstacle = c.obstacle;
+    contact.depth = -c.distance;
+    contact.link_index = c.link_index;
+    contact.obstacle_index = c.obstacle_index;
+    contact.position = c.point_robot;
+    contacts.push_back(contact);
+  }
+}
+
 }  // namespace vsnet

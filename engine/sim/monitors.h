@@ -112,6 +112,14 @@ class ClearanceMonitor {
   Clearance minimum_;
 };
 
+/// Adds to `contacts` every link whose exact clearance (the monitor's last
+/// update) is negative where `contacts` has no entry for that link and
+/// obstacle. Bullet rounds box and cylinder edges by their collision margin
+/// (1 mm), so its narrowphase misses shallow penetrations at edges and
+/// corners (seen in random scenes: 0.3-0.7 mm on panda_link7); a
+/// collision-free claim must hold against the exact distances too.
+void add_clearance_contacts(double t, const ClearanceMonitor& clearance, std::vector<Contact>& contacts);
+
 // ------------------------------------------------------------------- limits
 
 enum class LimitKind { Position = 0, Velocity = 1, Acceleration = 2, Jerk = 3 };

@@ -245,3 +245,18 @@ TEST(Cli, ResultReportsTheDistanceTransformTime) {
   ASSERT_NE(at, std::string::npos);
   EXPECT_GT(std::stod(result.substr(at + 10)), 0.0);
 }
+
+TEST(Cli, AGrazeUnderBulletsEdgeRoundingIsAContact) {
+  // The wrist passes box3's edge by less than Bullet's 1 mm edge rounding:
+  // Bullet alone saw no contact (the run "reached" with min clearance
+  // -0.65 mm); the exact clearance makes it one, at its first micrometre.
+  const fs::path out = temp_dir("graze");
+  const Outcome o = run_vsnet("run " + scenario("graze.yaml") + " --no-trace --out " + out.string());
+  EXPECT_EQ(o.code, 1) << o.out << o.err;
+  const std::string result = slurp(out / "result.json");
+  EXPECT_NE(result.find("\"status\": \"collision\""), std::string::npos) << result;
+  EXPECT_TRUE(std::regex_search(result, std::regex("\"link\": \"panda_link7\",\\s*\"obstacle\": \"box3\""))) << result;
+  const auto at = result.find("\"min_clearance_m\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_LT(std::stod(result.substr(at + 19)), 0.0);
+}
