@@ -11,6 +11,8 @@
 #include "vsnet/sim/monitors.h"
 #include "vsnet/sim/sim_world.h"
 
+#include "panda_fixture.h"
+
 namespace vsnet {
 namespace {
 
@@ -18,13 +20,8 @@ using Eigen::Isometry3d;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-RobotModel panda() { return RobotModel::load_urdf(std::string(VSNET_SOURCE_DIR) + "/assets/robots/panda.urdf"); }
-
-VectorXd ready() {
-  VectorXd q(7);
-  q << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
-  return q;
-}
+using panda_fixture::panda;
+using panda_fixture::ready;
 
 Isometry3d at(const Vector3d& p) {
   Isometry3d T = Isometry3d::Identity();

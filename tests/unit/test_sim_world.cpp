@@ -17,6 +17,8 @@
 #include "vsnet/sim/sim_world.h"
 #include "vsnet/world/obstacle.h"
 
+#include "panda_fixture.h"
+
 namespace vsnet {
 namespace {
 
@@ -24,13 +26,8 @@ using Eigen::Isometry3d;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-RobotModel panda() { return RobotModel::load_urdf(std::string(VSNET_SOURCE_DIR) + "/assets/robots/panda.urdf"); }
-
-VectorXd ready() {
-  VectorXd q(7);
-  q << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
-  return q;
-}
+using panda_fixture::panda;
+using panda_fixture::ready;
 
 Isometry3d some_base() {
   Isometry3d base = Isometry3d::Identity();
