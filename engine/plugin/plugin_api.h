@@ -32,7 +32,7 @@ namespace vsnet {
 
 /// Bumped whenever anything in this header changes incompatibly; the loader
 /// refuses plugins built against another version.
-inline constexpr int kPluginApiVersion = 2;  // 2: ControllerInput::proximity
+inline constexpr int kPluginApiVersion = 3;  // 2: ControllerInput::proximity; 3: Controller::proximity_cutoff
 
 enum class PluginKind { Planner, Trajectory, Guidance, Controller };
 inline constexpr PluginKind kAllPluginKinds[] = {PluginKind::Planner, PluginKind::Trajectory,
@@ -214,9 +214,8 @@ struct ControllerInput {
   const Jacobian* J = nullptr;  // 6 x n tool Jacobian, world frame, rows linear then angular
   const std::vector<JointLimits>* limits = nullptr;  // n entries
   double dt = 0.001;  // [s] control period
-  /// Link-obstacle pairs within the engine's proximity cutoff (0.5 m), nearest
-  /// first; null when the engine computes none. Controllers filter by their
-  /// own influence distance.
+  /// Link-obstacle pairs within the controller's proximity_cutoff(), nearest
+  /// first; null when it asks for none.
   const std::vector<ProximityPair>* proximity = nullptr;
 };
 
@@ -257,6 +256,11 @@ class Controller {
   virtual void reset() = 0;
   /// dq_cmd [rad/s] is resized by the caller to n.
   virtual ControlStatus update(const ControllerInput& input, Eigen::VectorXd& dq_cmd) = 0;
+  /// [m] The engine fills ControllerInput::proximity with the link-obstacle
+  /// pairs nearer than this (at most ProximityQuery's 0.5 m), and counts that
+  /// time in controller_us; 0, the default, computes none. Asked once per run,
+  /// after construction, so it may depend on the parameters.
+  virtual double proximity_cutoff() const { return 0.0; }
 };
 
 template <class Stage> struct StageKind;
@@ -298,9 +302,6 @@ struct PluginInfo {
   const ParamSpec* params = nullptr;
   std::size_t param_count = 0;
   bool needs_distance_field = false;       // refuse to run without one
-  /// A controller that reads ControllerInput::proximity; the engine computes
-  /// the pairs only for those (and counts that time in controller_us).
-  bool needs_proximity = false;
   /// Returns a new Stage* (the plugin's kind) cast to void*, or nullptr with a
   /// message written into `error` (NUL-terminated, at most error_capacity
   /// bytes). Must not throw.

@@ -10,6 +10,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include "vsnet/sim/proximity.h"
 #include "vsnet/plugin/plugin_api.h"
 #include "vsnet/runner/result.h"
 
@@ -72,6 +73,8 @@ class PyController final : public Controller {
   ~PyController() override;
   void reset() override;
   ControlStatus update(const ControllerInput& input, Eigen::VectorXd& dq_cmd) override;
+  /// A Python controller may use the pairs: it gets all the engine offers.
+  double proximity_cutoff() const override { return ProximityQuery::kDefaultCutoff; }
 
  private:
   py::object stage_, update_, reset_;

@@ -74,7 +74,9 @@ struct Simulation::Impl {
     guidance_stage = overrides.guidance != nullptr ? overrides.guidance : guidance.get();
     controller_stage = overrides.controller != nullptr ? overrides.controller : controller.get();
     // a caller's controller (Python) gets the pairs too: it may use them
-    wants_proximity = overrides.controller != nullptr || stages[3].info->needs_proximity;
+    const double cutoff = controller_stage->proximity_cutoff();
+    wants_proximity = cutoff > 0.0;
+    if (wants_proximity) proximity.set_cutoff(cutoff);
     if (overrides.guidance != nullptr) result.plugins[2] = overrides.guidance_stamp;
     if (overrides.controller != nullptr) result.plugins[3] = overrides.controller_stamp;
     // the planner's and the guidance's view of the world (thesis 4.1)

@@ -18,6 +18,7 @@
 // and a damper there would be a constant row no command can satisfy.
 
 #include <cstdint>
+#include <algorithm>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -55,6 +56,8 @@ class ProximityQuery {
   /// False when there is nothing a pair could come from (no obstacle, no ground).
   bool active() const { return !obstacles_.empty() || ground_; }
   double cutoff() const { return cutoff_; }
+  /// [m] Clamped to (0, kDefaultCutoff]: the controller's influence distance.
+  void set_cutoff(double cutoff) { cutoff_ = std::clamp(cutoff, 1e-6, kDefaultCutoff); }
   /// The obstacle index of ground pairs.
   int ground_index() const { return static_cast<int>(obstacles_.size()); }
   /// Whether `link` gets ground pairs (its height can change).

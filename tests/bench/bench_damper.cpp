@@ -78,6 +78,8 @@ void tick(benchmark::State& st, int target, bool dampers, bool query_only, bool 
   auto qp = registry.create_controller(
       "qp_soft", registry.make_params(PluginKind::Controller, "qp_soft",
                                       {{"collision_avoidance", dampers ? "velocity_damper" : "none"}}));
+  // as the runner does: pairs only within the controller's own cutoff (d_i)
+  if (dampers) query.set_cutoff(qp->proximity_cutoff());
   RobotState state;
   state.q = q0;
   state.dq_cmd_prev = Eigen::VectorXd::Zero(7);

@@ -77,8 +77,13 @@ class QpSoftDamperTest : public ::testing::Test {
 };
 RobotModel* QpSoftDamperTest::model_ = nullptr;
 
-TEST_F(QpSoftDamperTest, DeclaresItNeedsProximity) {
-  EXPECT_TRUE(registry_.find(PluginKind::Controller, "qp_soft").needs_proximity);
+TEST_F(QpSoftDamperTest, AsksForPairsWithinItsInfluenceDistanceOnlyWithDampers) {
+  const auto damper = registry_.create_controller(
+      "qp_soft", registry_.make_params(PluginKind::Controller, "qp_soft", {{"d_i", "0.25"}}));
+  EXPECT_DOUBLE_EQ(damper->proximity_cutoff(), 0.25);
+  const auto thesis = registry_.create_controller(
+      "qp_soft", registry_.make_params(PluginKind::Controller, "qp_soft", {{"collision_avoidance", "none"}}));
+  EXPECT_EQ(thesis->proximity_cutoff(), 0.0);
 }
 
 // From a moving state (the previous commands a feasible damped motion), every

@@ -287,16 +287,11 @@ ControlStatus QpSoft::update(const ControllerInput& in, Eigen::VectorXd& dq_cmd)
   return ++brake_ticks_ > failure_ticks_ ? ControlStatus::Failed : ControlStatus::Degraded;
 }
 
-static constexpr PluginInfo kInfo = [] {
-  PluginInfo info = make_plugin_info<QpSoft>(
-      "qp_soft", "1.1.0",
-      "the thesis's soft QP motion controller: velocity tracking, joint-limit term, boxed limits, "
-      "whole-arm velocity dampers",
-      kParams);
-  // the dampers read the engine's link-obstacle pairs
-  info.needs_proximity = true;
-  return info;
-}();
+static constexpr PluginInfo kInfo = make_plugin_info<QpSoft>(
+    "qp_soft", "1.2.0",
+    "the thesis's soft QP motion controller: velocity tracking, joint-limit term, boxed limits, "
+    "whole-arm velocity dampers",
+    kParams);
 
 }  // namespace vsnet::plugins
 

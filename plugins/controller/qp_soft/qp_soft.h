@@ -42,6 +42,10 @@ class QpSoft : public Controller {
   explicit QpSoft(const Params& params);
   void reset() override;
   ControlStatus update(const ControllerInput& input, Eigen::VectorXd& dq_cmd) override;
+  /// d_i with the dampers (pairs farther away get no row), 0 with `none`.
+  double proximity_cutoff() const override {
+    return collision_avoidance_ == CollisionAvoidance::VelocityDamper ? d_i_ : 0.0;
+  }
 
  private:
   using Interval = CommandInterval;  // vsnet/model/limit_shaping.h
