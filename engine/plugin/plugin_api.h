@@ -32,7 +32,7 @@ namespace vsnet {
 
 /// Bumped whenever anything in this header changes incompatibly; the loader
 /// refuses plugins built against another version.
-inline constexpr int kPluginApiVersion = 3;  // 2: ControllerInput::proximity; 3: Controller::proximity_cutoff
+inline constexpr int kPluginApiVersion = 4;  // 2: ControllerInput::proximity; 3: Controller::proximity_cutoff; 4: Path::reason
 
 enum class PluginKind { Planner, Trajectory, Guidance, Controller };
 inline constexpr PluginKind kAllPluginKinds[] = {PluginKind::Planner, PluginKind::Trajectory,
@@ -156,6 +156,9 @@ struct PlannerInput {
 struct Path {
   std::vector<Eigen::Vector3d> waypoints;  // [m] world, first = tool start, last = goal
   Eigen::Quaterniond goal_orientation = Eigen::Quaterniond::Identity();
+  /// Why plan() or build() did not return Ok, for the user ("goal (0.5, 0, 0.3)
+  /// is in an occupied voxel"); result.json's message carries it.
+  std::string reason;
 };
 
 enum class PlanStatus { Ok, NoPath, InvalidInput };

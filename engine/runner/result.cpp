@@ -36,6 +36,10 @@ int RunResult::exit_code() const {
 }
 
 std::string RunResult::summary() const {
+  if (status == RunStatus::PlanningFailed && timing.sim_s == 0.0) {
+    // nothing moved: no errors, clearances or timings to speak of
+    return scenario + " [" + variant + "]: " + to_string(status) + " — " + message;
+  }
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "%s [%s]: %s%s, t=%.3f s, pos err %.2f mm, min clearance %.1f mm (%s/%s), "

@@ -178,7 +178,8 @@ struct Simulation::Impl {
     try {
       const PlanStatus status = planner->plan(input, path);
       if (status != PlanStatus::Ok) {
-        end(RunStatus::PlanningFailed, "planner " + planner_name + ": " + to_string(status));
+        end(RunStatus::PlanningFailed, "planner " + planner_name + ": " + to_string(status) +
+                                           (path.reason.empty() ? "" : ": " + path.reason));
         return false;
       }
       if (path.waypoints.size() < 2) {

@@ -218,6 +218,12 @@ bool EdtAstar::clear(const DistanceField& field, const Eigen::Vector3d& a, const
 }
 
 PlanStatus EdtAstar::plan(const PlannerInput& input, Path& out) {
+  const PlanStatus status = plan_impl(input, out);
+  out.reason = status == PlanStatus::Ok ? std::string() : reason_;
+  return status;
+}
+
+PlanStatus EdtAstar::plan_impl(const PlannerInput& input, Path& out) {
   out.waypoints.clear();
   reason_.clear();
   expanded_ = 0;

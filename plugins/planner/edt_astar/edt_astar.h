@@ -52,6 +52,7 @@ class EdtAstar : public Planner {
   double time_limit_;     // [s] wall time for the whole plan
 
   // per plan
+  PlanStatus plan_impl(const PlannerInput& input, Path& out);
   std::string reason_;
   std::int64_t expanded_ = 0;
   double cost_ = 0.0;
