@@ -99,17 +99,38 @@ bool RelaxedBSplineCurve::assign(const std::vector<Eigen::Vector3d>& control_poi
   }
   knot_speed_[k] = speed(n - 1, 1.0);
   length_ = knot_s_.back();
+  // The farthest Bezier control point of local [t0, t1] of segment i from `centre`:
+  // the piece lies in their convex hull, so in this ball (much tighter than an
+  // arc length where the curve is nearly straight).
+  auto hull_radius = [&](std::size_t i, double t0, double t1, const Eigen::Vector3d& centre) {
+    const Segment& g = segments_[i];
+    const double w = t1 - t0;
+    const Eigen::Vector3d a = g.a + t0 * (g.b + t0 * (g.c + t0 * g.d));  // the piece in power basis
+    const Eigen::Vector3d b = w * (g.b + t0 * (2.0 * g.c + 3.0 * t0 * g.d));
+    const Eigen::Vector3d c = (w * w) * (g.c + 3.0 * t0 * g.d);
+    const Eigen::Vector3d d = (w * w * w) * g.d;
+    const Eigen::Vector3d q1 = a + b / 3.0, q2 = a + 2.0 * b / 3.0 + c / 3.0, q3 = a + b + c + d;
+    return std::max({(a - centre).norm(), (q1 - centre).norm(), (q2 - centre).norm(),
+                     (q3 - centre).norm()});
+  };
+  // both radii are upper bounds; the margins cover rounding in the centre and the hull
+  auto pad = [](double r) { return r * (1.0 + 1e-12) + 1e-15; };
   for (std::size_t i = 0; i < n; ++i) {
     const double s0 = knot_s_[i * m], s1 = knot_s_[(i + 1) * m];
     const double mid = knot_s_[i * m + m / 2];  // exact when subdivisions is even
     segments_[i].centre = point_at_u(static_cast<double>(i) + 0.5);
-    segments_[i].radius = (m % 2 == 0 ? std::max(mid - s0, s1 - mid) : s1 - s0) * (1.0 + 1e-12);
+    const double arc_radius = m % 2 == 0 ? std::max(mid - s0, s1 - mid) : s1 - s0;
+    segments_[i].radius = pad(std::min(arc_radius, hull_radius(i, 0.0, 1.0, segments_[i].centre)));
   }
   piece_centre_.resize(knots - 1);
   piece_radius_.resize(knots - 1);
   for (std::size_t j = 0; j + 1 < knots; ++j) {
     piece_centre_[j] = point_at_u((static_cast<double>(j) + 0.5) * h);
-    piece_radius_[j] = (knot_s_[j + 1] - knot_s_[j]) * (1.0 + 1e-12);
+    const std::size_t i = j / static_cast<std::size_t>(m);
+    const std::size_t jj = j % static_cast<std::size_t>(m);
+    const double t0 = static_cast<double>(jj) * h;
+    const double t1 = jj + 1 == static_cast<std::size_t>(m) ? 1.0 : t0 + h;
+    piece_radius_[j] = pad(std::min(knot_s_[j + 1] - knot_s_[j], hull_radius(i, t0, t1, piece_centre_[j])));
   }
 
   // bucket b holds the knot interval containing s = b * L / B: an O(1) start for U(s)
@@ -393,10 +414,11 @@ void RelaxedBSplineCurve::improve_in_window(const Eigen::Vector3d& p, double lo_
   while (first > 0 && knot_s_[first * m] > lo_s) --first;
   while (last + 1 < segments_.size() && knot_s_[(last + 1) * m] < hi_s) ++last;
   double lo_u = -1.0, hi_u = -1.0;  // the window in U, computed only when needed
+  double d = std::sqrt(d2);
   for (std::size_t i = first; i <= last; ++i) {
     if (i == own) continue;
     const Segment& g = segments_[i];
-    const double reach = std::sqrt(d2) + g.radius;
+    const double reach = d + g.radius;
     if ((g.centre - p).squaredNorm() >= reach * reach) continue;  // nothing nearer in this ball
     if (lo_u < 0.0) {
       std::size_t k;
@@ -405,7 +427,7 @@ void RelaxedBSplineCurve::improve_in_window(const Eigen::Vector3d& p, double lo_
     }
     // the segment's ball reaches nearer than the answer: look at its pieces
     for (std::size_t j = i * m; j < (i + 1) * m; ++j) {
-      const double piece_reach = std::sqrt(d2) + piece_radius_[j];
+      const double piece_reach = d + piece_radius_[j];
       if ((piece_centre_[j] - p).squaredNorm() >= piece_reach * piece_reach) continue;
       const double a = std::max(lo_u, static_cast<double>(j) / m);
       const double b = std::min(hi_u, static_cast<double>(j + 1) / m);
@@ -418,6 +440,7 @@ void RelaxedBSplineCurve::improve_in_window(const Eigen::Vector3d& p, double lo_
       if (dc < d2 * (1.0 - 1e-12)) {  // clearly nearer: a join point of two basins stays put
         d2 = dc;
         u = candidate;
+        d = std::sqrt(d2);
       }
     }
   }

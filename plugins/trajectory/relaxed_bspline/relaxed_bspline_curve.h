@@ -61,8 +61,9 @@ class RelaxedBSplineCurve : public Curve {
   struct Segment {
     Eigen::Vector3d a, b, c, d;
     double q[5];  // |dC/dt|^2 = q0 + t (q1 + t (q2 + t (q3 + t q4))): a scalar speed, cheap
-    // a ball holding the whole segment: centre C(i + 1/2), radius the longer
-    // arc from it to an end (a chord is never longer than its arc)
+    // a ball holding the whole segment: centre C(i + 1/2), radius the smaller of
+    // the longer arc from it to an end (a chord is never longer than its arc) and
+    // the farthest Bezier control point (the convex hull)
     Eigen::Vector3d centre;
     double radius;  // [m]
   };
@@ -117,7 +118,8 @@ class RelaxedBSplineCurve : public Curve {
   std::vector<double> knot_s_;      // [m] arc length at U = k / subdivisions
   std::vector<double> knot_speed_;  // [m] |dC/dU| there
   // a ball holding each table piece [k, k+1] / subdivisions: centre at its
-  // middle U, radius its arc length (never shorter than the arc from the middle)
+  // middle U, radius the smaller of its arc length (never shorter than the arc
+  // from the middle) and the farthest of its Bezier control points (convex hull)
   std::vector<Eigen::Vector3d> piece_centre_;
   std::vector<double> piece_radius_;  // [m]
   std::vector<std::uint32_t> bucket_;  // table interval at s = b / bucket_scale_
