@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "vsnet/geometry/rotation.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/runner/json_writer.h"
@@ -26,7 +27,7 @@ double micros(Clock::time_point a, Clock::time_point b) {
 
 // Angle of the rotation taking the tool's orientation to the goal's.
 double orientation_error(const Eigen::Isometry3d& tool, const Eigen::Isometry3d& goal) {
-  return Eigen::AngleAxisd(goal.linear() * tool.linear().transpose()).angle();
+  return rotation_vector_error(Eigen::Quaterniond(goal.linear()), Eigen::Quaterniond(tool.linear())).norm();
 }
 
 void write_text(const std::filesystem::path& path, const std::string& text) {

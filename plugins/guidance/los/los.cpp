@@ -1,5 +1,7 @@
 #include "los.h"
 
+#include "vsnet/geometry/rotation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -111,12 +113,7 @@ Eigen::Vector3d Los::orientation_error(const Eigen::Quaterniond& tool,
     return roll_pitch_yaw(goal.normalized().toRotationMatrix()) -
            roll_pitch_yaw(tool.normalized().toRotationMatrix());
   }
-  // the rotation vector of R_goal R_tool^T, world frame, the short way round
-  Eigen::Quaterniond q = goal.normalized() * tool.normalized().conjugate();
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
-  const double sin_half = q.vec().norm();
-  if (sin_half < 1e-12) return 2.0 * q.vec();  // small angle: theta u ~ 2 q_vec
-  return 2.0 * std::atan2(sin_half, q.w()) * q.vec() / sin_half;
+  return rotation_vector_error(goal, tool);
 }
 
 double Los::brute_force_closest(const Curve& curve, const Eigen::Vector3d& p) const {

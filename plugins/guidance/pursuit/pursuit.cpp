@@ -1,5 +1,7 @@
 #include "pursuit.h"
 
+#include "vsnet/geometry/rotation.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -58,12 +60,8 @@ Reference Pursuit::update(const Curve& curve, const RobotState& state,
   const double aim_norm = aim.norm();
   if (aim_norm > 1e-12) ref.v_ref = speed * aim / aim_norm;
 
-  // rotation error in the world frame: R_err = R_goal R_tool^T as a rotation vector
-  const Eigen::Quaterniond q_tool(state.tool.rotation());
-  Eigen::Quaterniond q_err = goal_orientation.normalized() * q_tool.conjugate();
-  if (q_err.w() < 0.0) q_err.coeffs() = -q_err.coeffs();  // the short way round
-  const Eigen::AngleAxisd error(q_err);
-  Eigen::Vector3d w = k_w_ * error.angle() * error.axis();
+  // rotation error in the world frame: R_goal R_tool^T as a rotation vector
+  Eigen::Vector3d w = k_w_ * rotation_vector_error(goal_orientation, Eigen::Quaterniond(state.tool.rotation()));
   const double w_norm = w.norm();
   if (w_norm > w_max_) w *= w_max_ / w_norm;
   ref.w_ref = w;
