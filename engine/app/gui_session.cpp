@@ -151,17 +151,7 @@ bool GuiSession::set(const std::string& key_in, const std::string& yaml_value) {
   // the edited scenario is written with `tasks:`; accept the file form too
   std::string key = key_in;
   if (key.rfind("task.", 0) == 0) key = "tasks.0." + key.substr(5);
-  Scenario next;
-  try {
-    next = parse_scenario(to_yaml(edited_), path_, "", {key + "=" + yaml_value});
-    validate_setup(next, registry_);
-  } catch (const std::exception& e) {
-    return fail(e.what());
-  }
-  next.variant = edited_.variant;
-  next.variant_names = edited_.variant_names;
-  edited_ = std::move(next);
-  error_.clear();
+  if (!commit(edited_, {key + "=" + yaml_value})) return false;
   message_ = "set " + key_in + " = " + yaml_value;
   return true;
 }
@@ -171,10 +161,10 @@ bool GuiSession::set_plugin(Stage stage, const std::string& plugin) {
   return set(std::string("pipeline.") + to_string(stage), "{plugin: " + plugin + ", params: {}}");
 }
 
-bool GuiSession::commit(const Scenario& edited) {
+bool GuiSession::commit(const Scenario& edited, const std::vector<std::string>& sets) {
   Scenario next;
   try {
-    next = parse_scenario(to_yaml(edited), path_);
+    next = parse_scenario(to_yaml(edited), path_, "", sets);
     validate_setup(next, registry_);
   } catch (const std::exception& e) {
     return fail(e.what());

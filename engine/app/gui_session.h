@@ -67,8 +67,9 @@ class GuiSession {
   bool set(const std::string& key, const std::string& yaml_value);
   /// Switches a stage to another plugin; its parameters go back to defaults.
   bool set_plugin(Stage stage, const std::string& plugin);
-  /// Replaces the edited scenario (the panel's numeric fields edit a copy).
-  bool commit(const Scenario& edited);
+  /// Replaces the edited scenario (the panel's numeric fields edit a copy),
+  /// with `sets` ("key.path=value", as --set) applied; checked as vsnet run would.
+  bool commit(const Scenario& edited, const std::vector<std::string>& sets = {});
   /// Moves the goal of task `task` or the obstacle `name` ("goal" for task 0).
   bool move(const std::string& what, const Eigen::Vector3d& xyz);
 

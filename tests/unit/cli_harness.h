@@ -8,7 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <cmath>
 #include <string>
+
+#include "vsnet/runner/json_reader.h"
 
 namespace cli_harness {
 
@@ -51,6 +54,17 @@ inline Outcome run_vsnet(const std::string& args) {
   o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   o.err = slurp(err_file);
   return o;
+}
+
+/// A scalar of a result.json read with vsnet::read_flat_json ("" when absent).
+inline std::string text(const vsnet::FlatJson& j, const std::string& key) {
+  const auto it = j.find(key);
+  return it == j.end() ? "" : it->second.text;
+}
+/// The same as a number; NaN when absent or null.
+inline double number(const vsnet::FlatJson& j, const std::string& key) {
+  const std::string t = text(j, key);
+  return t.empty() || t == "null" ? std::nan("") : std::stod(t);
 }
 
 }  // namespace cli_harness

@@ -65,14 +65,6 @@ fs::path compare(const std::string& test, const std::string& files, const std::s
 }
 
 vsnet::FlatJson result(const fs::path& case_dir) { return vsnet::read_flat_json((case_dir / "result.json").string()); }
-std::string text(const vsnet::FlatJson& j, const std::string& key) {
-  const auto it = j.find(key);
-  return it == j.end() ? "" : it->second.text;
-}
-double number(const vsnet::FlatJson& j, const std::string& key) {
-  const std::string t = text(j, key);
-  return t.empty() || t == "null" ? std::nan("") : std::stod(t);
-}
 
 void expect_clean_success(const vsnet::FlatJson& r, const std::string& what) {
   EXPECT_EQ(text(r, "status"), "reached") << what << ": " << text(r, "message");

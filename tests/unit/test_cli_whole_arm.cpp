@@ -23,14 +23,6 @@ vsnet::FlatJson run(const std::string& scenario, const std::string& variant) {
   EXPECT_TRUE(o.code == 0 || o.code == 1) << o.out << o.err;
   return vsnet::read_flat_json((out / "result.json").string());
 }
-std::string text(const vsnet::FlatJson& j, const std::string& key) {
-  const auto it = j.find(key);
-  return it == j.end() ? "" : it->second.text;
-}
-double number(const vsnet::FlatJson& j, const std::string& key) {
-  const std::string t = text(j, key);
-  return t.empty() || t == "null" ? std::nan("") : std::stod(t);
-}
 
 TEST(WholeArm, PoleThesisHitsItWithTheArm) {
   const auto r = run("whole_arm_pole", "thesis");
