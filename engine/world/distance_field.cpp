@@ -1,6 +1,8 @@
 #include "vsnet/world/distance_field.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstring>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -51,46 +53,118 @@ std::int64_t VoxelGrid::count_occupied() const {
 // ---------------------------------------------------------------------------
 // The squared EDT
 //
-// Three separable passes: along z a two-sweep scan of 1-D distances (plane by
-// plane, contiguous), then per z-slab (in cache) the lower envelope along y
-// and along x. The envelope passes first try a vectorised bounded search:
-// out(u) = min over offsets o of f(u +- o) + o^2, for 16 adjacent outputs in
-// lockstep (16 x-columns for y, 16 consecutive voxels for x), stopping at the
-// first o with o^2 >= every current minimum (no farther offset can be lower,
-// so the result is exact). It costs O(distance) per voxel but is branch-free
-// and contiguous, so it beats the O(1) Meijster scan (which is branchy) up to
-// distances of several dozen voxels; past kCap the tile (16 y-columns) or the
-// group of 16 x-rows is redone by a 16-lane lockstep Meijster scan
-// (envelope_tile_avx512, O(n) whatever the distances), or without AVX-512 by
-// the scalar one.
+// Three separable passes (Saito-Toriwaki / Meijster), each along one axis and
+// in place in the output array:
+//   x  per row, the squared 1-D distance to the nearest occupied voxel of the
+//      row: runs between occupied voxels are filled by plain loops, which the
+//      compiler vectorises;
+//   y  per z-slab, the lower envelope of the parabolas (u - i)^2 + f(i);
+//   z  per y-row, the same along z, with the floor (when occupied) as one
+//      more parabola of height 0 at k = -1.
+// The two envelope passes run 16 adjacent x-columns in lockstep, one per lane
+// of an AVX-512 register, so every load and store is 64 contiguous bytes and
+// nothing is transposed. Each lane keeps its own Meijster stack; a pop is a
+// masked gather. A stack walk is a chain of dependent gathers, so kTiles
+// groups of 16 columns run interleaved to give the core independent work.
+// Without AVX-512 (or on grids too long for the float separator) each column
+// goes through the scalar scan instead: the same result, slower.
 
 namespace {
 
 constexpr std::int32_t kFar = DistanceField::kFar;
-// "no obstacle" inside the passes, both for the 1-D linear distances of the
-// first pass and the squared ones after it: every real squared distance is
-// below it (check_dims) and kNone + o^2 still fits in 31 bits
+// "no obstacle" inside the passes: every real squared distance is below it
+// (check_dims), and kNone plus a squared offset still fits in 31 bits
 constexpr std::int32_t kNone = 1 << 30;
 constexpr int kLanes = 16;
-// the bounded search gives up past this offset (and that tile or line takes
-// the Meijster scan); the break-even against it is well above
-constexpr int kCap = 96;
-// padding of the x-lines for the bounded search (offsets up to kCap + 4)
-constexpr int kPad = kCap + 4;
+constexpr int kTiles = 4;  // groups of 16 columns interleaved (measured: 4 > 2 > 1)
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
-    !defined(VSNET_EDT_NO_CLONES)
-// one clone per ISA, picked at load time (the build targets baseline x86-64)
-#define VSNET_EDT_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-// lowered to SSE2 the search is several times slower than the Meijster scan:
-// only with AVX2 or better
-bool use_search() { return __builtin_cpu_supports("avx2"); }
-#else
-#define VSNET_EDT_CLONES
-bool use_search() { return false; }
-#endif
+void check_dims(const VoxelGrid& grid) {
+  const Eigen::Vector3i& d = grid.dims();
+  // the floor layer sits one voxel below k = 0: distances up to nz along z
+  const std::int64_t dz = grid.floor_occupied() ? d.z() : d.z() - 1;
+  const std::int64_t worst = std::int64_t(d.x() - 1) * (d.x() - 1) +
+                             std::int64_t(d.y() - 1) * (d.y() - 1) + dz * dz;
+  // also leaves room for u * u + f in the envelope scans and kNone + o^2
+  if (worst >= (std::int64_t(1) << 30))
+    throw std::invalid_argument("DistanceField: grid of " + std::to_string(d.x()) + " x " +
+                                std::to_string(d.y()) + " x " + std::to_string(d.z()) +
+                                " voxels is too long for 32-bit squared distances");
+}
 
-// Scratch for the 1-D lower envelope of parabolas of one line.
+// The largest squared distance an envelope pass can meet, from the grid's
+// dimensions: the lockstep scan computes separators in float, exact only
+// while every numerator is below 2^24.
+bool fits_float_separator(const VoxelGrid& grid) {
+  const Eigen::Vector3i& d = grid.dims();
+  const std::int64_t dz = d.z() + 1;
+  const std::int64_t worst = std::int64_t(d.x()) * d.x() + std::int64_t(d.y()) * d.y() + dz * dz;
+  return worst < (std::int64_t(1) << 24);
+}
+
+// --- pass x ---------------------------------------------------------------
+
+// First index in [i, n) of a nonzero (occupied) byte, n if none; eight bytes
+// at a time.
+int next_occupied(const std::uint8_t* o, int i, int n) {
+  if constexpr (std::endian::native == std::endian::little) {
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, o + i, 8);
+      if (w) return i + std::countr_zero(w) / 8;
+    }
+  }
+  for (; i < n; ++i)
+    if (o[i]) return i;
+  return n;
+}
+
+// First index in [i, n) of a zero (free) byte, n if none.
+int next_free(const std::uint8_t* o, int i, int n) {
+  if constexpr (std::endian::native == std::endian::little) {
+    constexpr std::uint64_t kOnes = 0x0101010101010101ull, kHighs = 0x8080808080808080ull;
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, o + i, 8);
+      // the lowest flagged byte is the first zero byte (borrows only flag
+      // bytes above a real zero)
+      const std::uint64_t zero = (w - kOnes) & ~w & kHighs;
+      if (zero) return i + std::countr_zero(zero) / 8;
+    }
+  }
+  for (; i < n; ++i)
+    if (!o[i]) return i;
+  return n;
+}
+
+// Squared 1-D distances of one row of n voxels: kNone in a row without any
+// occupied voxel. The free run [i, j) lies between the occupied voxels
+// `left` (-1: none) and j (j == n: none).
+void row_pass(const std::uint8_t* o, std::int32_t* out, int n) {
+  int left = -1;
+  for (int i = 0; i < n;) {
+    const int j = next_occupied(o, i, n);
+    if (left < 0 && j == n) {
+      std::fill(out + i, out + j, kNone);
+    } else if (left < 0) {
+      for (int u = i; u < j; ++u) out[u] = (j - u) * (j - u);
+    } else if (j == n) {
+      for (int u = i; u < j; ++u) out[u] = (u - left) * (u - left);
+    } else {
+      const int mid = std::min(j, (left + j) / 2 + 1);  // [i, mid) nearer left
+      for (int u = i; u < mid; ++u) out[u] = (u - left) * (u - left);
+      for (int u = mid; u < j; ++u) out[u] = (j - u) * (j - u);
+    }
+    if (j == n) break;
+    const int k = next_free(o, j, n);
+    std::fill(out + j, out + k, 0);
+    left = k - 1;
+    i = k;
+  }
+}
+
+// --- the envelope along y or z ---------------------------------------------
+
+// Scratch for the scalar lower envelope of one line.
 struct Envelope {
   std::vector<std::int32_t> s;   // apex index of each parabola kept
   std::vector<std::int32_t> fs;  // its height f(s)
@@ -153,360 +227,189 @@ void envelope_line(std::int32_t* line, int n, Envelope& e) {
   }
 }
 
-void check_dims(const VoxelGrid& grid) {
-  const Eigen::Vector3i& d = grid.dims();
-  // the floor layer sits one voxel below k = 0: distances up to nz along z
-  const std::int64_t dz = grid.floor_occupied() ? d.z() : d.z() - 1;
-  const std::int64_t worst = std::int64_t(d.x() - 1) * (d.x() - 1) +
-                             std::int64_t(d.y() - 1) * (d.y() - 1) + dz * dz;
-  // also leaves room for u * u + f in envelope_line and kNone + o^2
-  if (worst >= (std::int64_t(1) << 30))
-    throw std::invalid_argument("DistanceField: grid of " + std::to_string(d.x()) + " x " +
-                                std::to_string(d.y()) + " x " + std::to_string(d.z()) +
-                                " voxels is too long for 32-bit squared distances");
-}
+// What an envelope pass does besides the envelope itself.
+struct LineKind {
+  bool floor;  // a parabola of height 0 at index -1 (the floor under z)
+  bool final;  // the last pass: "none" becomes kFar
+};
 
-// Phase 1 over the columns xy in [begin, end): g = distance along z to the
-// nearest occupied voxel, then squared (kNone for a column without any).
-// Plane by plane, so the inner loops are contiguous and vectorise.
-void column_pass(const VoxelGrid& grid, std::int32_t* g, std::int64_t begin, std::int64_t end) {
-  const Eigen::Vector3i& d = grid.dims();
-  const std::int64_t plane = std::int64_t(d.x()) * d.y();
-  const std::uint8_t* occ = grid.data().data();
-  // forward: from below (the floor layer, when occupied, is at k = -1)
-  {
-    const std::int32_t first_free = grid.floor_occupied() ? 1 : kNone;
-    const std::uint8_t* o = occ;
-    std::int32_t* out = g;
-    for (std::int64_t xy = begin; xy < end; ++xy) out[xy] = o[xy] ? 0 : first_free;
-  }
-  for (int k = 1; k < d.z(); ++k) {
-    const std::uint8_t* o = occ + k * plane;
-    const std::int32_t* prev = g + (k - 1) * plane;
-    std::int32_t* out = g + k * plane;
-    for (std::int64_t xy = begin; xy < end; ++xy) {
-      const std::int32_t up = std::min(prev[xy] + 1, kNone);
-      out[xy] = o[xy] ? 0 : up;
-    }
-  }
-  // backward: from above, squaring each plane as it becomes final; `run`
-  // carries the linear distance of the plane above
-  std::vector<std::int32_t> run_buffer(static_cast<std::size_t>(end - begin));
-  std::int32_t* run = run_buffer.data() - begin;
-  for (int k = d.z() - 1; k >= 0; --k) {
-    std::int32_t* out = g + k * plane;
-    if (k == d.z() - 1) {
-      for (std::int64_t xy = begin; xy < end; ++xy) run[xy] = out[xy];
-    } else {
-      for (std::int64_t xy = begin; xy < end; ++xy) run[xy] = std::min(out[xy], run[xy] + 1);
-    }
-    for (std::int64_t xy = begin; xy < end; ++xy) {
-      const std::int32_t v = run[xy];
-      out[xy] = v >= kNone ? kNone : v * v;
-    }
+// One strided column through the scalar scan (the floor as element 0 of the
+// copied line).
+void envelope_column(std::int32_t* col, std::ptrdiff_t stride, int n, LineKind kind, std::int32_t* line,
+                     Envelope& e) {
+  const int off = kind.floor ? 1 : 0;
+  line[0] = 0;
+  for (int u = 0; u < n; ++u) line[u + off] = col[u * stride];
+  envelope_line(line, n + off, e);
+  for (int u = 0; u < n; ++u) {
+    const std::int32_t v = line[u + off];
+    col[u * stride] = kind.final && v >= kNone ? kFar : v;
   }
 }
 
-// 16 lanes of int32 (GCC vector extensions: one zmm, two ymm or four xmm).
-// The helpers are always inlined into the clones, so the warning about the
-// ABI of a 64-byte vector return without AVX-512 does not apply.
-#pragma GCC diagnostic ignored "-Wpsabi"
-typedef std::int32_t Vec __attribute__((vector_size(4 * kLanes)));
-typedef std::int32_t VecU __attribute__((vector_size(4 * kLanes), aligned(4)));
-typedef std::int64_t Vec64 __attribute__((vector_size(4 * kLanes)));
-typedef double VecD __attribute__((vector_size(8 * kLanes)));
-
-[[gnu::always_inline]] inline Vec load(const std::int32_t* p) { return *reinterpret_cast<const VecU*>(p); }
-[[gnu::always_inline]] inline void store(std::int32_t* p, Vec v) { *reinterpret_cast<VecU*>(p) = v; }
-[[gnu::always_inline]] inline Vec vmin(Vec a, Vec b) { return a < b ? a : b; }
-[[gnu::always_inline]] inline bool any(Vec m) {
-  const Vec64 q = reinterpret_cast<Vec64>(m);
-  return ((q[0] | q[1]) | (q[2] | q[3])) | ((q[4] | q[5]) | (q[6] | q[7]));
-}
-
-// The bounded search along y for the 16 columns x0 .. x0 + 15 of a slab
-// (`in` and `out` point at column x0 of row 0; rows `stride` apart, n rows).
-// Returns false, leaving `out` partly written, when some voxel needs an
-// offset beyond kCap. Lanes whose line has no finite value stay kNone.
-VSNET_EDT_CLONES
-bool tile_search(const std::int32_t* in, std::int32_t* out, std::ptrdiff_t stride, int n) {
-  // lanes with some finite value; the others never ask for more offsets
-  Vec live = load(in);
-  for (int j = 1; j < n; ++j) live = vmin(live, load(in + j * stride));
-  const Vec none = live >= kNone;  // -1 on a lane without any finite value
-  if (!any(~none)) {
-    for (int j = 0; j < n; ++j) store(out + j * stride, live);
-    return true;
-  }
-  const Vec dead = none & kNone;  // subtracted: a dead lane never asks
-  for (int j = 0; j < n; ++j) {
-    const std::int32_t* r = in + j * stride;
-    Vec best = load(r);
-    // the test (a horizontal reduction) once per 4 offsets; more offsets
-    // than needed change nothing
-    for (int o = 1;; o += 4) {
-      // offsets >= o cost >= o^2: done when every live lane is at most that
-      if (!any((best - dead) > o * o)) break;
-      if (j - o < 0 && j + o >= n) break;
-      if (o > kCap) return false;
-      if (j - o - 3 >= 0) {
-        best = vmin(best, load(r - o * stride) + o * o);
-        best = vmin(best, load(r - (o + 1) * stride) + (o + 1) * (o + 1));
-        best = vmin(best, load(r - (o + 2) * stride) + (o + 2) * (o + 2));
-        best = vmin(best, load(r - (o + 3) * stride) + (o + 3) * (o + 3));
-      } else {
-        for (int m = o; m < o + 4 && j - m >= 0; ++m) best = vmin(best, load(r - m * stride) + m * m);
-      }
-      if (j + o + 3 < n) {
-        best = vmin(best, load(r + o * stride) + o * o);
-        best = vmin(best, load(r + (o + 1) * stride) + (o + 1) * (o + 1));
-        best = vmin(best, load(r + (o + 2) * stride) + (o + 2) * (o + 2));
-        best = vmin(best, load(r + (o + 3) * stride) + (o + 3) * (o + 3));
-      } else {
-        for (int m = o; m < o + 4 && j + m < n; ++m) best = vmin(best, load(r + m * stride) + m * m);
-      }
-    }
-    store(out + j * stride, best);
-  }
-  return true;
-}
-
-// The bounded search along a contiguous line of n >= kLanes values, 16
-// consecutive outputs at a time. `p` is the line with kPad values of
-// kNone on either side (p[-kPad] .. p[n + kPad - 1] readable); `out` gets the
-// result with kNone as kFar. The line has a finite value. Returns false when
-// some voxel needs an offset beyond kCap.
-VSNET_EDT_CLONES
-bool line_search(const std::int32_t* p, std::int32_t* out, int n) {
-  for (int i0 = 0;; i0 += kLanes) {
-    if (i0 > n - kLanes) i0 = n - kLanes;  // the last group overlaps the one before
-    const std::int32_t* r = p + i0;
-    Vec best = load(r);
-    const int reach = std::max(i0 + kLanes - 1, n - 1 - i0);  // beyond it: only padding
-    for (int o = 1;; o += 4) {
-      if (!any(best > o * o) || o > reach) break;
-      if (o > kCap) return false;
-      for (int m = o; m < o + 4; ++m) best = vmin(best, vmin(load(r - m), load(r + m)) + m * m);
-    }
-    store(out + i0, best >= kNone ? Vec{} + kFar : best);
-    if (i0 == n - kLanes) return true;
-  }
-}
-
-// Meijster's second phase on 16 lines at once, in lockstep: lane L is the
-// line in[L + u * stride], u = 0 .. n - 1, and its result goes to
-// out[L + u * stride] (out != in; kNone stays kNone). The cost is O(n) per
-// line whatever the distances, the loads and stores of row u are contiguous
-// 16-wide, and each lane keeps its own stack of parabolas.
-//
-// The stack is a linked list stored by apex row, so that a push (all lanes
-// push the row they are at) is a plain vector store: t[u * 16 + L] holds the
-// apex below apex u on lane L's stack (-1 at the bottom) and the first index
-// where that one is lowest. The top of every stack (apex s, height f, start
-// t) is in registers; only a pop reads memory per lane (two gathers).
-// Exact: the pop test is Meijster's integer comparison, and the start of a
-// new region floor(num / (2 (u - s))) + 1 is computed in double, where
-// num < 2^31 and the divisor < 2^16 make the rounded quotient floor
-// correctly (an integer quotient is exact, otherwise it is >= 1 / divisor
-// below the next integer, far more than the rounding error).
 #if defined(__GNUC__) && defined(__x86_64__)
 #define VSNET_EDT_AVX512 1
-// (AVX-512: the per-lane pops are masked gathers; written with GCC vector
-// extensions instead, the pops go lane by lane through memory and the whole
-// is slower than the scalar scan.)
-__attribute__((target("avx512f"))) void envelope_tile_avx512(const std::int32_t* in, std::int32_t* out,
-                                                             std::ptrdiff_t stride, int n,
-                                                             std::int32_t* prev, std::int32_t* t) {
+// Lanes in m step down their stacks (see envelope_tiles_avx512): one gather
+// of the link and one of the height, both at the row of the current apex.
+__attribute__((target("avx512f"), always_inline)) inline void pop_lanes(__m512i& s, __m512i& f, __m512i& t,
+                                                                        __mmask16 m, const std::int32_t* link,
+                                                                        const std::int32_t* below) {
   const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  // row offsets of lane L: r * stride + L in `in`, r * 16 + L in prev and t
-  // (int32 indices: a slab of 2^31 voxels would be 8 GB)
-  const __m512i vstride = _mm512_set1_epi32(static_cast<std::int32_t>(stride));
-  const __m512i none = _mm512_set1_epi32(kNone), zero = _mm512_setzero_si512();
-  const __m512i one = _mm512_set1_epi32(1), low = _mm512_set1_epi32(0xFFFF);
-  (void)prev;  // the AVX-512 version keeps its links in t
-  // pops: lanes in m step down their stacks. Row s of `t` here holds the
-  // link below apex s packed as (prev + 1) << 16 | t(prev) (both < 2^15,
-  // check_dims), so a pop is one gather of the link and one of f(prev).
-#define VSNET_EDT_POP(m)                                                                               \
-  do {                                                                                                 \
-    const __m512i link = _mm512_mask_i32gather_epi32(zero, m, _mm512_add_epi32(_mm512_slli_epi32(ts, 4), lane), t, 4); \
-    ts = _mm512_mask_mov_epi32(ts, m, _mm512_sub_epi32(_mm512_srli_epi32(link, 16), one));          \
-    tt = _mm512_mask_mov_epi32(tt, m, _mm512_and_si512(link, low));                                 \
-    const __mmask16 h = _mm512_mask_cmpge_epi32_mask(m, ts, zero);                                      \
-    tf = _mm512_mask_i32gather_epi32(tf, h, _mm512_add_epi32(_mm512_mullo_epi32(ts, vstride), lane), in, 4); \
-  } while (0)
+  const __m512i at = _mm512_add_epi32(_mm512_slli_epi32(_mm512_add_epi32(s, _mm512_set1_epi32(1)), 4), lane);
+  const __m512i l = _mm512_mask_i32gather_epi32(t, m, at, link, 4);
+  f = _mm512_mask_i32gather_epi32(f, m, at, below, 4);
+  s = _mm512_mask_sub_epi32(s, m, _mm512_srli_epi32(l, 16), _mm512_set1_epi32(2));
+  t = _mm512_mask_and_epi32(t, m, l, _mm512_set1_epi32(0xFFFF));
+}
 
-  __m512i ts = _mm512_set1_epi32(-1), tf = none, tt = zero;
-  for (int u = 0; u < n; ++u) {
-    const __m512i fu = _mm512_loadu_si512(in + u * stride);
-    const __mmask16 valid = _mm512_cmplt_epi32_mask(fu, none);
-    if (!valid) continue;
-    const __m512i vu = _mm512_set1_epi32(u);
-    __mmask16 has;
-    for (;;) {
-      has = _mm512_cmpge_epi32_mask(ts, zero);
-      const __m512i a = _mm512_sub_epi32(tt, ts), b = _mm512_sub_epi32(tt, vu);
-      const __m512i above = _mm512_add_epi32(_mm512_mullo_epi32(a, a), tf);
-      const __m512i below = _mm512_add_epi32(_mm512_mullo_epi32(b, b), fu);
-      const __mmask16 drop = _mm512_mask_cmpgt_epi32_mask(valid & has, above, below);
-      if (!drop) break;
-      VSNET_EDT_POP(drop);
-    }
-    const __mmask16 hv = has & valid;
-    const __m512i num = _mm512_maskz_sub_epi32(
-        hv, _mm512_add_epi32(_mm512_sub_epi32(_mm512_set1_epi32(u * u), _mm512_mullo_epi32(ts, ts)), fu), tf);
-    const __m512i den = _mm512_mask_slli_epi32(_mm512_set1_epi32(1), hv, _mm512_sub_epi32(vu, ts), 1);
-    const __m512d qlo = _mm512_div_pd(_mm512_cvtepi32_pd(_mm512_castsi512_si256(num)),
-                                      _mm512_cvtepi32_pd(_mm512_castsi512_si256(den)));
-    const __m512d qhi = _mm512_div_pd(_mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(num, 1)),
-                                      _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(den, 1)));
-    __m512i w = _mm512_inserti64x4(_mm512_castsi256_si512(_mm512_cvttpd_epi32(qlo)), _mm512_cvttpd_epi32(qhi), 1);
-    w = _mm512_maskz_add_epi32(hv, w, _mm512_set1_epi32(1));
-    const __mmask16 push = _mm512_mask_cmplt_epi32_mask(valid, w, _mm512_set1_epi32(n));
-    _mm512_storeu_si512(t + u * kLanes, _mm512_or_si512(_mm512_slli_epi32(_mm512_add_epi32(ts, one), 16), tt));
-    ts = _mm512_mask_mov_epi32(ts, push, vu);
-    tf = _mm512_mask_mov_epi32(tf, push, fu);
-    tt = _mm512_mask_mov_epi32(tt, push, w);
+// The lockstep scan over kTiles groups of 16 columns, in place. Tile k starts
+// at col[k] (row u at col[k] + u * stride) and covers the lanes in mask[k]
+// (0: no such tile; col[k] must still be a valid address). `link` and `below`
+// are scratch of kTiles * (n + 1) * 16 ints: row r = apex + 1 of tile k holds,
+// for the parabola with apex r - 1, the one under it on the lane's stack:
+// link = (apex + 2) << 16 | region start, below = its height. The stack top
+// (apex s, height f, region start t) stays in registers; s = -2 is an empty
+// stack, s = -1 the floor.
+__attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* const* col, const __mmask16* mask,
+                                                              std::ptrdiff_t stride, int n, LineKind kind,
+                                                              std::int32_t* link, std::int32_t* below) {
+  const __m512i none = _mm512_set1_epi32(kNone), minus1 = _mm512_set1_epi32(-1);
+  const __m512i one = _mm512_set1_epi32(1), two = _mm512_set1_epi32(2);
+  const __m512i vn = _mm512_set1_epi32(n);
+  const std::ptrdiff_t tile_rows = std::ptrdiff_t(n + 1) * kLanes;
+  __m512i s[kTiles], f[kTiles], t[kTiles];
+  for (int k = 0; k < kTiles; ++k) {
+    s[k] = _mm512_set1_epi32(kind.floor ? -1 : -2);
+    f[k] = _mm512_setzero_si512();
+    t[k] = _mm512_setzero_si512();
+    // under the floor (or an empty stack): nothing
+    _mm512_storeu_si512(link + k * tile_rows, _mm512_setzero_si512());
   }
+  const int ahead = 8;  // rows prefetched ahead: the z pass strides by a whole plane
+  for (int u = 0; u < n; ++u) {
+    const __m512i vu = _mm512_set1_epi32(u);
+    __m512i fu[kTiles];
+    __mmask16 valid[kTiles];
+    for (int k = 0; k < kTiles; ++k) {
+      if (u + ahead < n) _mm_prefetch(reinterpret_cast<const char*>(col[k] + (u + ahead) * stride), _MM_HINT_T0);
+      fu[k] = _mm512_mask_loadu_epi32(none, mask[k], col[k] + u * stride);
+      valid[k] = _mm512_cmplt_epi32_mask(fu[k], none);
+    }
+    // drop the parabolas that u is below at the start of their own region
+    for (;;) {
+      __mmask16 drop[kTiles];
+      __mmask16 any = 0;
+      for (int k = 0; k < kTiles; ++k) {
+        const __mmask16 has = _mm512_mask_cmpge_epi32_mask(valid[k], s[k], minus1);
+        const __m512i a = _mm512_sub_epi32(t[k], s[k]), b = _mm512_sub_epi32(t[k], vu);
+        const __m512i above = _mm512_add_epi32(_mm512_mullo_epi32(a, a), f[k]);
+        const __m512i under = _mm512_add_epi32(_mm512_mullo_epi32(b, b), fu[k]);
+        drop[k] = _mm512_mask_cmpgt_epi32_mask(has, above, under);
+        any |= drop[k];
+      }
+      if (!any) break;
+      for (int k = 0; k < kTiles; ++k) pop_lanes(s[k], f[k], t[k], drop[k], link + k * tile_rows, below + k * tile_rows);
+    }
+    // push u where its region starts inside the line: at Meijster's Sep + 1,
+    // floor(num / den) by a float division corrected to the exact floor
+    for (int k = 0; k < kTiles; ++k) {
+      const __mmask16 has = _mm512_mask_cmpge_epi32_mask(valid[k], s[k], minus1);
+      const __m512i num = _mm512_sub_epi32(
+          _mm512_add_epi32(_mm512_sub_epi32(_mm512_mullo_epi32(vu, vu), _mm512_mullo_epi32(s[k], s[k])), fu[k]), f[k]);
+      const __m512i den = _mm512_slli_epi32(_mm512_sub_epi32(vu, s[k]), 1);
+      __m512i w = _mm512_cvttps_epi32(_mm512_div_ps(_mm512_cvtepi32_ps(num), _mm512_cvtepi32_ps(den)));
+      w = _mm512_mask_sub_epi32(w, _mm512_cmpgt_epi32_mask(_mm512_mullo_epi32(w, den), num), w, one);
+      w = _mm512_mask_add_epi32(w, _mm512_cmple_epi32_mask(_mm512_mullo_epi32(_mm512_add_epi32(w, one), den), num),
+                                w, one);
+      w = _mm512_maskz_add_epi32(has, w, one);  // an empty stack: u rules from 0
+      const __mmask16 push = _mm512_mask_cmplt_epi32_mask(valid[k], w, vn);
+      const std::ptrdiff_t row = k * tile_rows + std::ptrdiff_t(u + 1) * kLanes;
+      _mm512_storeu_si512(link + row, _mm512_or_si512(_mm512_slli_epi32(_mm512_add_epi32(s[k], two), 16), t[k]));
+      _mm512_storeu_si512(below + row, f[k]);
+      s[k] = _mm512_mask_mov_epi32(s[k], push, vu);
+      f[k] = _mm512_mask_mov_epi32(f[k], push, fu[k]);
+      t[k] = _mm512_mask_mov_epi32(t[k], push, w);
+    }
+  }
+  // fill from the end: a lane pops while u lies before its top's region
+  const __m512i empty = _mm512_set1_epi32(kind.final ? kFar : kNone);
   for (int u = n - 1; u >= 0; --u) {
     const __m512i vu = _mm512_set1_epi32(u);
     for (;;) {
-      const __mmask16 drop = _mm512_mask_cmplt_epi32_mask(_mm512_cmpge_epi32_mask(ts, zero), vu, tt);
-      if (!drop) break;
-      VSNET_EDT_POP(drop);
+      __mmask16 drop[kTiles];
+      __mmask16 any = 0;
+      for (int k = 0; k < kTiles; ++k) {
+        drop[k] = _mm512_cmpgt_epi32_mask(t[k], vu);
+        any |= drop[k];
+      }
+      if (!any) break;
+      for (int k = 0; k < kTiles; ++k) pop_lanes(s[k], f[k], t[k], drop[k], link + k * tile_rows, below + k * tile_rows);
     }
-    const __m512i d = _mm512_sub_epi32(vu, ts);
-    const __m512i v = _mm512_add_epi32(_mm512_mullo_epi32(d, d), tf);
-    _mm512_storeu_si512(out + u * stride, _mm512_mask_mov_epi32(none, _mm512_cmpge_epi32_mask(ts, zero), v));
+    for (int k = 0; k < kTiles; ++k) {
+      const __m512i d = _mm512_sub_epi32(vu, s[k]);
+      const __m512i v = _mm512_add_epi32(_mm512_mullo_epi32(d, d), f[k]);
+      const __mmask16 has = _mm512_cmpge_epi32_mask(s[k], minus1);
+      _mm512_mask_storeu_epi32(col[k] + u * stride, mask[k], _mm512_mask_mov_epi32(empty, has, v));
+    }
   }
-#undef VSNET_EDT_POP
 }
 #endif
 
-// The same result without AVX-512: each of the 16 lines through the scalar
-// scan (`prev` is scratch for one line).
-void envelope_tile_scalar(const std::int32_t* in, std::int32_t* out, std::ptrdiff_t stride, int n,
-                          std::int32_t* prev, Envelope& e) {
-  for (int L = 0; L < kLanes; ++L) {
-    for (int u = 0; u < n; ++u) prev[u] = in[u * stride + L];
-    envelope_line(prev, n, e);
-    for (int u = 0; u < n; ++u) out[u * stride + L] = prev[u];
-  }
-}
-
-// envelope_tile_avx512 when the CPU has it, else the scalar scan.
-void envelope_tile_best(const std::int32_t* in, std::int32_t* out, std::ptrdiff_t stride, int n,
-                        std::int32_t* prev, std::int32_t* t, Envelope& e) {
-#ifdef VSNET_EDT_AVX512
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
-  if (avx512) return envelope_tile_avx512(in, out, stride, n, prev, t);
-#endif
-  (void)t;
-  envelope_tile_scalar(in, out, stride, n, prev, e);
-}
-
-// Per-thread scratch of the slab passes.
-struct SlabScratch {
+// Per-thread scratch of an envelope pass.
+struct EnvelopeScratch {
   Envelope env;
-  std::vector<std::int32_t> slab;  // the slab after the y pass
-  std::vector<std::int32_t> tile;  // kLanes y-lines, contiguous, for the fallback
-  std::vector<std::int32_t> pad;   // one x-line with kPad of kNone on each side
-  std::vector<std::int32_t> a, b;  // kLanes x-lines, interleaved (x pass fallback)
-  std::vector<std::int32_t> prev, t;  // the stacks of envelope_tile_avx512
-  SlabScratch(int nx, int ny)
-      : env(std::max(nx, ny)),
-        slab(std::size_t(nx) * ny),
-        tile(std::size_t(kLanes) * ny),
-        pad(std::size_t(nx) + 2 * kPad, kNone),
-        a(std::size_t(kLanes) * nx),
-        b(std::size_t(kLanes) * nx),
-        prev(std::size_t(kLanes) * std::max(nx, ny)),
-        t(std::size_t(kLanes) * std::max(nx, ny)) {}
+  std::vector<std::int32_t> line, link, below;
+  explicit EnvelopeScratch(int n)
+      : env(n + 1),
+        line(std::size_t(n) + 1),
+        link(std::size_t(kTiles) * (n + 1) * kLanes),
+        below(std::size_t(kTiles) * (n + 1) * kLanes) {}
 };
 
-// Meijster along y for the w columns x0 .. x0 + w - 1 of `in`, into `out`:
-// gathered into contiguous lines, solved, scattered back.
-void tile_envelope(const std::int32_t* in, std::int32_t* out, int nx, int ny, int x0, int w,
-                   SlabScratch& s) {
-  std::int32_t* tile = s.tile.data();
-  for (int j = 0; j < ny; ++j) {
-    const std::int32_t* row = in + std::int64_t(j) * nx + x0;
-    for (int c = 0; c < w; ++c) tile[std::size_t(c) * ny + j] = row[c];
-  }
-  for (int c = 0; c < w; ++c) envelope_line(tile + std::size_t(c) * ny, ny, s.env);
-  for (int j = 0; j < ny; ++j) {
-    std::int32_t* row = out + std::int64_t(j) * nx + x0;
-    for (int c = 0; c < w; ++c) row[c] = tile[std::size_t(c) * ny + j];
-  }
+bool use_lockstep(const VoxelGrid& grid) {
+#ifdef VSNET_EDT_AVX512
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  return avx512 && fits_float_separator(grid);
+#else
+  (void)grid;
+  return false;
+#endif
 }
 
-// Phases 2 and 3 on the z-slabs [k_begin, k_end): along y into the scratch
-// slab, then along x back into g (where kNone becomes kFar).
-void slab_pass(const VoxelGrid& grid, std::int32_t* g, int k_begin, int k_end) {
-  const Eigen::Vector3i& d = grid.dims();
-  const int nx = d.x(), ny = d.y();
-  const std::int64_t plane = std::int64_t(nx) * ny;
-  SlabScratch s(nx, ny);
-  std::int32_t* mid = s.slab.data();
-  std::int32_t* pad = s.pad.data() + kPad;
-  const bool search = use_search();
-  for (int k = k_begin; k < k_end; ++k) {
-    std::int32_t* slab = g + k * plane;
-    // along y
-    if (ny == 1) {
-      std::copy(slab, slab + plane, mid);
-    } else if (nx < kLanes || !search) {
-      for (int x0 = 0; x0 < nx; x0 += kLanes) tile_envelope(slab, mid, nx, ny, x0, std::min(kLanes, nx - x0), s);
-    } else {
-      for (int x0 = 0;; x0 += kLanes) {
-        if (x0 > nx - kLanes) x0 = nx - kLanes;  // overlapping last tile: same values again
-        if (!tile_search(slab + x0, mid + x0, nx, ny))
-          envelope_tile_best(slab + x0, mid + x0, nx, ny, s.prev.data(), s.t.data(), s.env);
-        if (x0 == nx - kLanes) break;
+// The envelope along one axis of the nx columns that start at `first`
+// (column x at first + x, row u at + u * stride), n rows.
+void envelope_columns(std::int32_t* first, int nx, std::ptrdiff_t stride, int n, LineKind kind, bool lockstep,
+                      EnvelopeScratch& scratch) {
+#ifdef VSNET_EDT_AVX512
+  if (lockstep) {
+    constexpr int kGroup = kTiles * kLanes;
+    for (int x0 = 0; x0 < nx; x0 += kGroup) {
+      std::int32_t* col[kTiles];
+      __mmask16 mask[kTiles];
+      for (int k = 0; k < kTiles; ++k) {
+        const int left = nx - (x0 + k * kLanes);  // columns of this tile inside the row
+        col[k] = left > 0 ? first + x0 + k * kLanes : first;
+        mask[k] = left >= kLanes ? __mmask16(0xFFFF) : left > 0 ? __mmask16((1u << left) - 1) : __mmask16(0);
       }
+      envelope_tiles_avx512(col, mask, stride, n, kind, scratch.link.data(), scratch.below.data());
     }
-    // along x: the bounded search row by row; a group of 16 rows where it
-    // gives up on some row is redone by envelope_tile_best, transposed
-    if (ny < kLanes || nx < kLanes || !search) {
-      for (int j = 0; j < ny; ++j) {
-        const std::int32_t* src = mid + std::int64_t(j) * nx;
-        std::int32_t* dst = slab + std::int64_t(j) * nx;
-        std::copy(src, src + nx, dst);
-        envelope_line(dst, nx, s.env);
-        for (int i = 0; i < nx; ++i) dst[i] = dst[i] >= kNone ? kFar : dst[i];
-      }
-      continue;
-    }
-    std::int32_t *a = s.a.data(), *b = s.b.data();
-    for (int j0 = 0;; j0 += kLanes) {
-      if (j0 > ny - kLanes) j0 = ny - kLanes;  // overlapping last group: same values again
-      const std::int32_t* src = mid + std::int64_t(j0) * nx;
-      std::int32_t* dst = slab + std::int64_t(j0) * nx;
-      bool done = true;
-      for (int L = 0; L < kLanes && done; ++L) {
-        const std::int32_t* row = src + std::int64_t(L) * nx;
-        std::int32_t lowest = kNone;
-        for (int i = 0; i < nx; ++i) lowest = std::min(lowest, row[i]);
-        if (lowest >= kNone) {
-          std::fill(dst + std::int64_t(L) * nx, dst + std::int64_t(L + 1) * nx, kFar);
-          continue;
-        }
-        std::copy(row, row + nx, pad);
-        done = line_search(pad, dst + std::int64_t(L) * nx, nx);
-      }
-      if (!done) {
-        for (int L = 0; L < kLanes; ++L)
-          for (int i = 0; i < nx; ++i) a[i * kLanes + L] = src[std::int64_t(L) * nx + i];
-        envelope_tile_best(a, b, kLanes, nx, s.prev.data(), s.t.data(), s.env);
-        for (int L = 0; L < kLanes; ++L)
-          for (int i = 0; i < nx; ++i) {
-            const std::int32_t v = b[i * kLanes + L];
-            dst[std::int64_t(L) * nx + i] = v >= kNone ? kFar : v;
-          }
-      }
-      if (j0 == ny - kLanes) break;
-    }
+    return;
   }
+#endif
+  (void)lockstep;
+  for (int x = 0; x < nx; ++x) envelope_column(first + x, stride, n, kind, scratch.line.data(), scratch.env);
+}
+
+// Runs body(begin, end) over [0, count) split into `threads` contiguous parts.
+template <class Body>
+void split(int count, int threads, Body body) {
+  threads = std::max(1, std::min(threads, count));
+  if (threads == 1) return body(0, count);
+  std::vector<std::thread> pool;
+  pool.reserve(threads);
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back(body, int(std::int64_t(count) * t / threads), int(std::int64_t(count) * (t + 1) / threads));
+  for (auto& th : pool) th.join();
 }
 
 }  // namespace
@@ -517,35 +420,29 @@ DistanceField::DistanceField(VoxelGrid grid, int threads) : grid_(std::move(grid
   if (threads < 1) throw std::invalid_argument("DistanceField: threads must be >= 1");
   if (grid_.size() == 0) return;
   check_dims(grid_);
-  sq_.resize(static_cast<std::size_t>(grid_.size()));
+  sq_.resize(static_cast<std::size_t>(grid_.size()));  // uninitialised: every pass writes it all
   std::int32_t* g = sq_.data();
-  const Eigen::Vector3i& d = grid_.dims();
-  const std::int64_t plane = std::int64_t(d.x()) * d.y();
-  const int n_threads = static_cast<int>(std::min<std::int64_t>(threads, d.z()));
-
-  if (n_threads <= 1) {
-    column_pass(grid_, g, 0, plane);
-    slab_pass(grid_, g, 0, d.z());
-    return;
+  const int nx = grid_.dims().x(), ny = grid_.dims().y(), nz = grid_.dims().z();
+  const std::ptrdiff_t plane = std::ptrdiff_t(nx) * ny;
+  const std::uint8_t* occ = grid_.data().data();
+  const bool lockstep = use_lockstep(grid_);
+  // x: rows, in order of memory
+  split(ny * nz, threads, [&](int begin, int end) {
+    for (int r = begin; r < end; ++r) row_pass(occ + std::ptrdiff_t(r) * nx, g + std::ptrdiff_t(r) * nx, nx);
+  });
+  // y: z-slabs (each slab stays in cache)
+  if (ny > 1) {
+    split(nz, threads, [&](int begin, int end) {
+      EnvelopeScratch scratch(ny);
+      for (int k = begin; k < end; ++k) envelope_columns(g + k * plane, nx, nx, ny, {false, false}, lockstep, scratch);
+    });
   }
-  // columns split across threads (aligned to 16 ints so no two threads share
-  // a cache line), then slabs split across threads
-  std::vector<std::thread> pool;
-  pool.reserve(n_threads);
-  for (int t = 0; t < n_threads; ++t) {
-    std::int64_t b = plane * t / n_threads, e = plane * (t + 1) / n_threads;
-    b = t == 0 ? 0 : b & ~std::int64_t(15);
-    e = t == n_threads - 1 ? plane : e & ~std::int64_t(15);
-    pool.emplace_back([this, g, b, e] { column_pass(grid_, g, b, e); });
-  }
-  for (auto& th : pool) th.join();
-  pool.clear();
-  for (int t = 0; t < n_threads; ++t) {
-    const int b = static_cast<int>(std::int64_t(d.z()) * t / n_threads);
-    const int e = static_cast<int>(std::int64_t(d.z()) * (t + 1) / n_threads);
-    pool.emplace_back([this, g, b, e] { slab_pass(grid_, g, b, e); });
-  }
-  for (auto& th : pool) th.join();
+  // z: y-rows of columns, with the floor
+  split(ny, threads, [&](int begin, int end) {
+    EnvelopeScratch scratch(nz);
+    for (int j = begin; j < end; ++j)
+      envelope_columns(g + std::ptrdiff_t(j) * nx, nx, plane, nz, {grid_.floor_occupied(), true}, lockstep, scratch);
+  });
 }
 
 double DistanceField::distance_at(const Eigen::Vector3i& v) const {

@@ -14,6 +14,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "vsnet/world/large_buffer.h"
+
 namespace vsnet {
 
 /// A dense boolean occupancy grid over an axis-aligned box. Voxel (i, j, k)
@@ -62,6 +64,8 @@ class DistanceField {
   DistanceField() = default;
   /// squared_voxels() of every voxel when nothing is occupied.
   static constexpr std::int32_t kFar = std::numeric_limits<std::int32_t>::max();
+  /// Squared distances of every voxel, in grid order (x fastest).
+  using SquaredData = std::vector<std::int32_t, LargeBufferAllocator<std::int32_t>>;
 
   /// The exact squared EDT of `grid` (separable, Saito-Toriwaki / Meijster).
   /// Throws std::invalid_argument when a squared distance across the grid
@@ -84,11 +88,11 @@ class DistanceField {
   /// [1] gradient of distance(p) (of the trilinear interpolant).
   Eigen::Vector3d gradient(const Eigen::Vector3d& p) const;
   bool empty() const { return sq_.empty(); }
-  const std::vector<std::int32_t>& squared_data() const { return sq_; }
+  const SquaredData& squared_data() const { return sq_; }
 
  private:
   VoxelGrid grid_;
-  std::vector<std::int32_t> sq_;
+  SquaredData sq_;
 };
 
 }  // namespace vsnet

@@ -67,8 +67,9 @@ void BM_Edt(benchmark::State& state) {
     DistanceField f(std::move(copy), threads);
     benchmark::DoNotOptimize(f.squared_data().data());
     state.PauseTiming();
-    checksum = 0;
-    for (std::int32_t v : f.squared_data()) checksum += v;
+    std::int64_t sum = 0;  // integer: exact, and fast enough not to dominate the run
+    for (std::int32_t v : f.squared_data()) sum += v;
+    checksum = double(sum);
     state.ResumeTiming();
   }
   state.counters["checksum"] = checksum;

@@ -12,14 +12,14 @@ namespace {
 
 // min over occupied voxels of the squared centre distance (the floor layer,
 // when occupied, is every voxel at k = -1); kFar when none.
-std::vector<std::int32_t> brute_force(const VoxelGrid& g) {
+DistanceField::SquaredData brute_force(const VoxelGrid& g) {
   const Eigen::Vector3i d = g.dims();
   std::vector<Eigen::Vector3i> occ;
   for (int k = 0; k < d.z(); ++k)
     for (int j = 0; j < d.y(); ++j)
       for (int i = 0; i < d.x(); ++i)
         if (g.occupied(i, j, k)) occ.emplace_back(i, j, k);
-  std::vector<std::int32_t> out(g.size(), DistanceField::kFar);
+  DistanceField::SquaredData out(g.size(), DistanceField::kFar);
   for (int k = 0; k < d.z(); ++k)
     for (int j = 0; j < d.y(); ++j)
       for (int i = 0; i < d.x(); ++i) {
@@ -163,9 +163,8 @@ TEST(Edt, TrilinearDistanceAndGradient) {
   }
 }
 
-// Lines longer than the bounded search's reach (96 voxels) with few
-// obstacles: the vectorised search gives up and the Meijster scan takes the
-// tile or line; also rows shorter than 16 lanes and partial last tiles.
+// Long lines with few obstacles (deep stacks, long pops), rows shorter than
+// the 16 lanes of the lockstep scan and partial last groups of columns.
 TEST(Edt, LongSparseLinesEqualBruteForce) {
   std::mt19937 rng(99);
   for (const Eigen::Vector3i d : {Eigen::Vector3i(130, 121, 4), Eigen::Vector3i(203, 3, 3),
@@ -178,6 +177,21 @@ TEST(Edt, LongSparseLinesEqualBruteForce) {
       const auto expected = brute_force(g);
       EXPECT_EQ(DistanceField(g, 1).squared_data(), expected) << d.transpose() << " variant " << variant;
       EXPECT_EQ(DistanceField(g, 2).squared_data(), expected) << d.transpose() << " variant " << variant;
+    }
+  }
+}
+
+// Grids so long that the lockstep scan's float separator would not be exact
+// (squared extent >= 2^24) go through the scalar scan: the same field.
+TEST(Edt, LinesTooLongForTheFloatSeparatorEqualBruteForce) {
+  std::mt19937 rng(5);
+  for (const Eigen::Vector3i d : {Eigen::Vector3i(4200, 3, 2), Eigen::Vector3i(2, 4200, 3),
+                                  Eigen::Vector3i(3, 2, 4200)}) {
+    for (int variant = 0; variant < 2; ++variant) {
+      VoxelGrid g = random_grid(rng, d.x(), d.y(), d.z(), 0.0005);
+      if (g.count_occupied() == 0) g.set_occupied(d.x() / 3, d.y() / 2, d.z() / 2);
+      g.set_floor_occupied(variant == 1);
+      EXPECT_EQ(DistanceField(g).squared_data(), brute_force(g)) << d.transpose() << " variant " << variant;
     }
   }
 }
