@@ -249,30 +249,45 @@ void envelope_column(std::int32_t* col, std::ptrdiff_t stride, int n, LineKind k
 
 #if defined(__GNUC__) && defined(__x86_64__)
 #define VSNET_EDT_AVX512 1
-// Lanes in m step down their stacks (see envelope_tiles_avx512): one gather
-// of the link and one of the height, both at the row of the current apex.
+// Lanes in m step down their stacks (see envelope_tiles_avx512): the record
+// at the row of the current apex holds the parabola under it. One 64-bit
+// record per lane halves the gathered elements against separate link and
+// height arrays (the gathers are what this scan spends its time on).
 __attribute__((target("avx512f"), always_inline)) inline void pop_lanes(__m512i& s, __m512i& f, __m512i& t,
-                                                                        __mmask16 m, const std::int32_t* link,
-                                                                        const std::int32_t* below) {
+                                                                        __mmask16 m, const std::int64_t* rec) {
   const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const __m512i at = _mm512_add_epi32(_mm512_slli_epi32(_mm512_add_epi32(s, _mm512_set1_epi32(1)), 4), lane);
-  const __m512i l = _mm512_mask_i32gather_epi32(t, m, at, link, 4);
-  f = _mm512_mask_i32gather_epi32(f, m, at, below, 4);
+  const __m512i zero = _mm512_setzero_si512();
+  const __m512i r0 = _mm512_mask_i32gather_epi64(zero, __mmask8(m), _mm512_castsi512_si256(at), rec, 8);
+  const __m512i r1 = _mm512_mask_i32gather_epi64(zero, __mmask8(m >> 8), _mm512_extracti64x4_epi64(at, 1), rec, 8);
+  // dwords of r0, r1: link, height of lanes 0-7, then of lanes 8-15
+  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  const __m512i l = _mm512_permutex2var_epi32(r0, even, r1);
+  f = _mm512_mask_mov_epi32(f, m, _mm512_permutex2var_epi32(r0, _mm512_add_epi32(even, _mm512_set1_epi32(1)), r1));
   s = _mm512_mask_sub_epi32(s, m, _mm512_srli_epi32(l, 16), _mm512_set1_epi32(2));
   t = _mm512_mask_and_epi32(t, m, l, _mm512_set1_epi32(0xFFFF));
 }
 
+// Stores the records of 16 lanes (link, height) at rec.
+__attribute__((target("avx512f"), always_inline)) inline void store_records(std::int64_t* rec, __m512i link,
+                                                                            __m512i height) {
+  const __m512i lo = _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
+  const __m512i hi = _mm512_add_epi32(lo, _mm512_set1_epi32(8));
+  _mm512_storeu_si512(rec, _mm512_permutex2var_epi32(link, lo, height));
+  _mm512_storeu_si512(rec + 8, _mm512_permutex2var_epi32(link, hi, height));
+}
+
 // The lockstep scan over kTiles groups of 16 columns, in place. Tile k starts
 // at col[k] (row u at col[k] + u * stride) and covers the lanes in mask[k]
-// (0: no such tile; col[k] must still be a valid address). `link` and `below`
-// are scratch of kTiles * (n + 1) * 16 ints: row r = apex + 1 of tile k holds,
-// for the parabola with apex r - 1, the one under it on the lane's stack:
-// link = (apex + 2) << 16 | region start, below = its height. The stack top
+// (0: no such tile; col[k] must still be a valid address). `rec` is scratch of
+// kTiles * (n + 1) * 16 records: row r = apex + 1 of tile k holds, for the
+// parabola with apex r - 1, the one under it on the lane's stack, as
+// (apex + 2) << 16 | region start in the low 32 bits and its height above. The stack top
 // (apex s, height f, region start t) stays in registers; s = -2 is an empty
 // stack, s = -1 the floor.
 __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* const* col, const __mmask16* mask,
                                                               std::ptrdiff_t stride, int n, LineKind kind,
-                                                              std::int32_t* link, std::int32_t* below) {
+                                                              std::int64_t* rec) {
   const __m512i none = _mm512_set1_epi32(kNone), minus1 = _mm512_set1_epi32(-1);
   const __m512i one = _mm512_set1_epi32(1), two = _mm512_set1_epi32(2);
   const __m512i vn = _mm512_set1_epi32(n);
@@ -283,7 +298,7 @@ __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* cons
     f[k] = _mm512_setzero_si512();
     t[k] = _mm512_setzero_si512();
     // under the floor (or an empty stack): nothing
-    _mm512_storeu_si512(link + k * tile_rows, _mm512_setzero_si512());
+    std::fill(rec + k * tile_rows, rec + k * tile_rows + kLanes, 0);
   }
   const int ahead = 8;  // rows prefetched ahead: the z pass strides by a whole plane
   for (int u = 0; u < n; ++u) {
@@ -308,7 +323,7 @@ __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* cons
         any |= drop[k];
       }
       if (!any) break;
-      for (int k = 0; k < kTiles; ++k) pop_lanes(s[k], f[k], t[k], drop[k], link + k * tile_rows, below + k * tile_rows);
+      for (int k = 0; k < kTiles; ++k) pop_lanes(s[k], f[k], t[k], drop[k], rec + k * tile_rows);
     }
     // push u where its region starts inside the line: at Meijster's Sep + 1,
     // floor(num / den) by a float division corrected to the exact floor
@@ -324,8 +339,7 @@ __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* cons
       w = _mm512_maskz_add_epi32(has, w, one);  // an empty stack: u rules from 0
       const __mmask16 push = _mm512_mask_cmplt_epi32_mask(valid[k], w, vn);
       const std::ptrdiff_t row = k * tile_rows + std::ptrdiff_t(u + 1) * kLanes;
-      _mm512_storeu_si512(link + row, _mm512_or_si512(_mm512_slli_epi32(_mm512_add_epi32(s[k], two), 16), t[k]));
-      _mm512_storeu_si512(below + row, f[k]);
+      store_records(rec + row, _mm512_or_si512(_mm512_slli_epi32(_mm512_add_epi32(s[k], two), 16), t[k]), f[k]);
       s[k] = _mm512_mask_mov_epi32(s[k], push, vu);
       f[k] = _mm512_mask_mov_epi32(f[k], push, fu[k]);
       t[k] = _mm512_mask_mov_epi32(t[k], push, w);
@@ -343,7 +357,7 @@ __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* cons
         any |= drop[k];
       }
       if (!any) break;
-      for (int k = 0; k < kTiles; ++k) pop_lanes(s[k], f[k], t[k], drop[k], link + k * tile_rows, below + k * tile_rows);
+      for (int k = 0; k < kTiles; ++k) pop_lanes(s[k], f[k], t[k], drop[k], rec + k * tile_rows);
     }
     for (int k = 0; k < kTiles; ++k) {
       const __m512i d = _mm512_sub_epi32(vu, s[k]);
@@ -358,12 +372,12 @@ __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* cons
 // Per-thread scratch of an envelope pass.
 struct EnvelopeScratch {
   Envelope env;
-  std::vector<std::int32_t> line, link, below;
+  std::vector<std::int32_t> line;
+  std::vector<std::int64_t> rec;
   explicit EnvelopeScratch(int n)
       : env(n + 1),
         line(std::size_t(n) + 1),
-        link(std::size_t(kTiles) * (n + 1) * kLanes),
-        below(std::size_t(kTiles) * (n + 1) * kLanes) {}
+        rec(std::size_t(kTiles) * (n + 1) * kLanes) {}
 };
 
 bool use_lockstep(const VoxelGrid& grid) {
@@ -391,7 +405,7 @@ void envelope_columns(std::int32_t* first, int nx, std::ptrdiff_t stride, int n,
         col[k] = left > 0 ? first + x0 + k * kLanes : first;
         mask[k] = left >= kLanes ? __mmask16(0xFFFF) : left > 0 ? __mmask16((1u << left) - 1) : __mmask16(0);
       }
-      envelope_tiles_avx512(col, mask, stride, n, kind, scratch.link.data(), scratch.below.data());
+      envelope_tiles_avx512(col, mask, stride, n, kind, scratch.rec.data());
     }
     return;
   }
