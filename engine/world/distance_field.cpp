@@ -76,7 +76,9 @@ constexpr std::int32_t kFar = DistanceField::kFar;
 // (check_dims), and kNone plus a squared offset still fits in 31 bits
 constexpr std::int32_t kNone = 1 << 30;
 constexpr int kLanes = 16;
-constexpr int kTiles = 4;  // groups of 16 columns interleaved (measured: 4 > 2 > 1)
+// groups of 16 columns interleaved; measured at 256^3 on one thread: 1 group
+// 69 ms, 2 groups 50 ms, 4 groups 39 ms, 8 groups slower again (registers spill)
+constexpr int kTiles = 4;
 
 void check_dims(const VoxelGrid& grid) {
   const Eigen::Vector3i& d = grid.dims();
@@ -91,9 +93,9 @@ void check_dims(const VoxelGrid& grid) {
                                 " voxels is too long for 32-bit squared distances");
 }
 
-// The largest squared distance an envelope pass can meet, from the grid's
-// dimensions: the lockstep scan computes separators in float, exact only
-// while every numerator is below 2^24.
+// Whether the lockstep scan's float separators are exact on this grid: every
+// numerator u^2 - s^2 + f(u) - f(s) is below nx^2 + ny^2 + (nz + 1)^2, and a
+// float holds every integer below 2^24 exactly.
 bool fits_float_separator(const VoxelGrid& grid) {
   const Eigen::Vector3i& d = grid.dims();
   const std::int64_t dz = d.z() + 1;
@@ -281,10 +283,10 @@ __attribute__((target("avx512f"), always_inline)) inline void store_records(std:
 // at col[k] (row u at col[k] + u * stride) and covers the lanes in mask[k]
 // (0: no such tile; col[k] must still be a valid address). `rec` is scratch of
 // kTiles * (n + 1) * 16 records: row r = apex + 1 of tile k holds, for the
-// parabola with apex r - 1, the one under it on the lane's stack, as
-// (apex + 2) << 16 | region start in the low 32 bits and its height above. The stack top
-// (apex s, height f, region start t) stays in registers; s = -2 is an empty
-// stack, s = -1 the floor.
+// parabola with apex r - 1, the one under it on the lane's stack: (its apex +
+// 2) << 16 | its region start in the low 32 bits, its height in the high 32.
+// The stack top (apex s, height f, region start t) stays in registers; s = -2
+// is an empty stack, s = -1 the floor.
 __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* const* col, const __mmask16* mask,
                                                               std::ptrdiff_t stride, int n, LineKind kind,
                                                               std::int64_t* rec) {
