@@ -322,6 +322,102 @@ TEST(RelaxedBSplineCurve, WarmStartedClosestPointIsExactNearTheHint) {
   }
 }
 
+TEST(RelaxedBSplineCurve, ConvexityBoundHoldsWhereItClaims) {
+  // The nearer-basin check leaves out a piece when D(U) = |C(U) - p|^2 is
+  // provably convex from the answer's piece to it. Wherever the bound says
+  // so, D'' must be positive all over the piece; and near the curve it must
+  // say so for most pieces, or the check searches them all again.
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), offset(-1.0, 1.0);
+  int near_pieces = 0, near_convex = 0, claimed = 0;
+  for (int curve = 0; curve < 5; ++curve) {
+    const auto c = make(curve < 3 ? random_walk(rng, 12) : random_polygon(rng, 10, 0.3));
+    const double m = static_cast<double>(c.pieces()) / static_cast<double>(c.segments());
+    for (int q = 0; q < 200; ++q) {
+      const double reach = q % 4 == 0 ? 0.1 : 0.005;  // some far, most a few mm off
+      const double s = unit(rng) * c.length();
+      const V3 p = c.position(s) + reach * V3(offset(rng), offset(rng), offset(rng));
+      const std::size_t own = std::min(static_cast<std::size_t>(c.u_of_s(s) * m), c.pieces() - 1);
+      for (std::size_t k = 0; k < c.pieces(); ++k) {
+        if (curve < 3 && reach < 0.01 && k == own) {
+          ++near_pieces;
+          near_convex += c.provably_convex(k, p);
+        }
+        if (!c.provably_convex(k, p)) continue;
+        ++claimed;
+        for (int j = 0; j <= 40; ++j) {
+          const double u = (static_cast<double>(k) + j / 40.0) / m;
+          const bool left = j == 40;  // the piece's own segment at its end
+          const double half_d2 = c.d1_at_u(u, left).squaredNorm() + (c.point_at_u(u) - p).dot(c.d2_at_u(u, left));
+          ASSERT_GT(half_d2, 0.0) << "D''/2, curve " << curve << " piece " << k << " u " << u;
+        }
+      }
+    }
+  }
+  std::printf("convexity bound: %d of %d answer pieces provably convex at <= 5 mm, %d claims checked\n",
+              near_convex, near_pieces, claimed);
+  EXPECT_GT(claimed, 1000);
+  EXPECT_GT(near_convex, 0.9 * near_pieces);
+}
+
+// Straight legs sampled every <= 2 cm, as the straight_line planner makes them.
+std::vector<V3> legs(const std::vector<V3>& corners, double spacing = 0.02) {
+  std::vector<V3> b = {corners.front()};
+  for (std::size_t i = 1; i < corners.size(); ++i) {
+    const int steps = static_cast<int>(std::ceil((corners[i] - corners[i - 1]).norm() / spacing));
+    for (int k = 1; k <= steps; ++k) b.push_back(corners[i - 1] + (corners[i] - corners[i - 1]) * k / steps);
+  }
+  return b;
+}
+
+TEST(RelaxedBSplineCurve, WarmStartedTrackingFindsTheBestPointInTheWindow) {
+  // Each tick warm-started from the last answer, which must be the nearest
+  // point of the window (dense sampling): a tool weaving up to 15 mm about
+  // planner-like curves, and one cutting the corners of straight legs by
+  // centimetres, where the nearest point passes to the next leg's basin
+  // while the old basin is still a minimum (the stale-basin case, tick by tick).
+  std::mt19937 rng(37);
+  std::uniform_real_distribution<double> leg(0.15, 0.25), turn(-1.0, 1.0);
+  for (int curve = 0; curve < 6; ++curve) {
+    std::vector<V3> tool_path;  // [m] the tool, every 0.5 mm
+    RelaxedBSplineCurve c;
+    if (curve < 3) {
+      c = make(random_walk(rng, 15));
+      for (double along = 0.0; along <= c.length(); along += 5e-4) {
+        const double k = static_cast<double>(tool_path.size());
+        tool_path.push_back(c.position(along) + 0.015 * V3(std::sin(0.031 * k), std::cos(0.023 * k),
+                                                            std::sin(0.017 * k + 1.0)));
+      }
+    } else {
+      std::vector<V3> corners = {V3(0.3, 0.0, 0.4)};
+      V3 dir(1, 0, 0);
+      for (int i = 0; i < 6; ++i) {
+        dir = (dir + 1.5 * V3(turn(rng), turn(rng), 0.3 * turn(rng))).normalized();
+        corners.push_back(corners.back() + leg(rng) * dir);
+      }
+      c = make(legs(corners));
+      // through the legs' midpoints: a chord that cuts every corner
+      for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
+        const V3 from = 0.5 * (corners[i - 1] + corners[i]), to = 0.5 * (corners[i] + corners[i + 1]);
+        const int steps = static_cast<int>((to - from).norm() / 5e-4);
+        for (int k = 0; k < steps; ++k) tool_path.push_back(from + (to - from) * k / steps);
+      }
+    }
+    double s = c.closest(tool_path.front(), kNaN);
+    for (std::size_t tick = 0; tick < tool_path.size(); ++tick) {
+      const V3& tool = tool_path[tick];
+      const double hint = s;
+      s = c.closest(tool, hint);
+      const double found = (c.position(s) - tool).norm();
+      ASSERT_LE(std::abs(s - hint), 0.1 + 1e-9);
+      for (int j = -250; j <= 250; ++j) {
+        const double q = std::clamp(hint + 0.1 * j / 250.0, 0.0, c.length());
+        ASSERT_LE(found, (c.position(q) - tool).norm() + 1e-9) << "curve " << curve << " tick " << tick;
+      }
+    }
+  }
+}
+
 TEST(RelaxedBSplineCurve, NewtonFailureFallsBackSafely) {
   // a quarter circle of control points, queried at its centre and on the
   // concave side, where D'' <= 0 near the hint and plain Newton would climb
@@ -382,16 +478,6 @@ TEST(RelaxedBSplineCurve, WindowedSearchKeepsItsBranchOnACurveThatApproachesItse
   eager.relock_distance = 0.0;
   const auto e = make(hairpin(), eager);
   EXPECT_GT(e.closest(p, 0.49), half);
-}
-
-// Straight legs sampled every <= 2 cm, as the straight_line planner makes them.
-std::vector<V3> legs(const std::vector<V3>& corners, double spacing = 0.02) {
-  std::vector<V3> b = {corners.front()};
-  for (std::size_t i = 1; i < corners.size(); ++i) {
-    const int steps = static_cast<int>(std::ceil((corners[i] - corners[i - 1]).norm() / spacing));
-    for (int k = 1; k <= steps; ++k) b.push_back(corners[i - 1] + (corners[i] - corners[i - 1]) * k / steps);
-  }
-  return b;
 }
 
 TEST(RelaxedBSplineCurve, DoesNotStayBehindInAStaleBasinWhenTheToolCutsACorner) {

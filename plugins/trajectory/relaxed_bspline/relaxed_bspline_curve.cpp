@@ -26,6 +26,20 @@ constexpr int kMaxNewton = 12;
 constexpr double kNewtonTolerance = 1e-12;  // [1] step in U
 constexpr int kSamplesPerSegment = 16;     // global search and fallback
 
+// The index of the largest of three values, exactly as
+// d0 >= d1 ? (d0 >= d2 ? 0 : 2) : (d1 >= d2 ? 1 : 2) (ties included), and of
+// the smallest, as integer arithmetic on the comparisons: the nested
+// ternaries compile to branches on the D values, measured slower in the warm
+// query (the quadratic minimisation picks its estimate to drop with these).
+inline int worst_of(const double d[3]) {
+  const int c01 = d[0] >= d[1], c02 = d[0] >= d[2], c12 = d[1] >= d[2];
+  return c01 * (2 - 2 * c02) + (1 - c01) * (2 - c12);
+}
+inline int best_of(const double d[3]) {  // d0 <= d1 ? (d0 <= d2 ? 0 : 2) : (d1 <= d2 ? 1 : 2)
+  const int c01 = d[0] <= d[1], c02 = d[0] <= d[2], c12 = d[1] <= d[2];
+  return c01 * (2 - 2 * c02) + (1 - c01) * (2 - c12);
+}
+
 }  // namespace
 
 bool RelaxedBSplineCurve::assign(const std::vector<Eigen::Vector3d>& control_points) {
@@ -34,8 +48,7 @@ bool RelaxedBSplineCurve::assign(const std::vector<Eigen::Vector3d>& control_poi
   segments_.clear();
   knot_s_.clear();
   knot_speed_.clear();
-  piece_centre_.clear();
-  piece_radius_.clear();
+  pieces_.clear();
   bucket_.clear();
   length_ = 0.0;
   for (const Eigen::Vector3d& b : control_points) {
@@ -109,9 +122,14 @@ bool RelaxedBSplineCurve::assign(const std::vector<Eigen::Vector3d>& control_poi
     const Eigen::Vector3d b = w * (g.b + t0 * (2.0 * g.c + 3.0 * t0 * g.d));
     const Eigen::Vector3d c = (w * w) * (g.c + 3.0 * t0 * g.d);
     const Eigen::Vector3d d = (w * w * w) * g.d;
-    const Eigen::Vector3d q1 = a + b / 3.0, q2 = a + 2.0 * b / 3.0 + c / 3.0, q3 = a + b + c + d;
-    return std::max({(a - centre).norm(), (q1 - centre).norm(), (q2 - centre).norm(),
-                     (q3 - centre).norm()});
+    // times 1/3, not divided by 3: six divisions were a fifth of the build;
+    // the last-bit difference is far inside `pad`
+    constexpr double kThird = 1.0 / 3.0;
+    const Eigen::Vector3d q1 = a + kThird * b, q2 = a + (2.0 * kThird) * b + kThird * c, q3 = a + b + c + d;
+    // one square root of the largest squared distance: the same value (sqrt is
+    // monotone and correctly rounded), a quarter of the square roots
+    return std::sqrt(std::max({(a - centre).squaredNorm(), (q1 - centre).squaredNorm(),
+                               (q2 - centre).squaredNorm(), (q3 - centre).squaredNorm()}));
   };
   // both radii are upper bounds; the margins cover rounding in the centre and the hull
   auto pad = [](double r) { return r * (1.0 + 1e-12) + 1e-15; };
@@ -122,15 +140,40 @@ bool RelaxedBSplineCurve::assign(const std::vector<Eigen::Vector3d>& control_poi
     const double arc_radius = m % 2 == 0 ? std::max(mid - s0, s1 - mid) : s1 - s0;
     segments_[i].radius = pad(std::min(arc_radius, hull_radius(i, 0.0, 1.0, segments_[i].centre)));
   }
-  piece_centre_.resize(knots - 1);
-  piece_radius_.resize(knots - 1);
-  for (std::size_t j = 0; j + 1 < knots; ++j) {
-    piece_centre_[j] = point_at_u((static_cast<double>(j) + 0.5) * h);
-    const std::size_t i = j / static_cast<std::size_t>(m);
-    const std::size_t jj = j % static_cast<std::size_t>(m);
-    const double t0 = static_cast<double>(jj) * h;
-    const double t1 = jj + 1 == static_cast<std::size_t>(m) ? 1.0 : t0 + h;
-    piece_radius_[j] = pad(std::min(knot_s_[j + 1] - knot_s_[j], hull_radius(i, t0, t1, piece_centre_[j])));
+  pieces_.resize(knots - 1);
+  // local t of each piece start, as s_of_u had it (k % m / m): one division per jj
+  double t0_of[64];
+  const bool t0_table = m <= 64;
+  if (t0_table)
+    for (int jj = 0; jj < m; ++jj) t0_of[jj] = static_cast<double>(jj) / m;
+  for (std::size_t i = 0, j = 0; i < n; ++i) {
+    const Segment& g = segments_[i];
+    // |C''| at the piece ends (for the convexity balls, see Piece::convex2):
+    // C'' is affine in t, so on a piece its norm peaks at an end
+    double acc_lo = (2.0 * g.c).norm();
+    for (std::size_t jj = 0; jj < static_cast<std::size_t>(m); ++jj, ++j) {
+      Piece& pc = pieces_[j];
+      pc.seg = static_cast<std::uint32_t>(i);
+      pc.t0 = t0_table ? t0_of[jj] : static_cast<double>(jj) / m;
+      const double tc = (static_cast<double>(j) + 0.5) * h - static_cast<double>(i);  // as point_at_u
+      pc.centre = g.a + tc * (g.b + tc * (g.c + tc * g.d));
+      const double t0 = static_cast<double>(jj) * h;
+      const double t1 = jj + 1 == static_cast<std::size_t>(m) ? 1.0 : t0 + h;
+      pc.radius = pad(std::min(knot_s_[j + 1] - knot_s_[j], hull_radius(i, t0, t1, pc.centre)));
+      // |C'| >= the smaller end speed - a_max * half-width (the knot speeds;
+      // at a join the next segment's, equal to rounding since C is C1)
+      const double acc_hi = (2.0 * g.c + 6.0 * t1 * g.d).norm();
+      const double a_max = pad(std::max(acc_lo, acc_hi));
+      acc_lo = acc_hi;
+      const double v_lo = std::max(0.0, std::min(knot_speed_[j], knot_speed_[j + 1]) * (1.0 - 1e-12) -
+                                             a_max * 0.5 * (t1 - t0));
+      // convex where |p - centre| a_max < v_lo^2 - radius a_max =: w, i.e. where
+      // |p - centre|^2 a_max^2 < w^2 with w > 0 (no division, no square root);
+      // the factor is a margin for rounding in the query's distance and here
+      const double w = (v_lo * v_lo - pc.radius * a_max) * (1.0 - 1e-9);
+      pc.convex_a2 = a_max * a_max;
+      pc.convex_w2 = w > 0.0 ? w * w : -1.0;
+    }
   }
 
   // bucket b holds the knot interval containing s = b * L / B: an O(1) start for U(s)
@@ -144,6 +187,12 @@ bool RelaxedBSplineCurve::assign(const std::vector<Eigen::Vector3d>& control_poi
     bucket_[b] = static_cast<std::uint32_t>(interval);
   }
   return true;
+}
+
+double RelaxedBSplineCurve::quad_spacing(std::size_t k) const {
+  // kQuadSpacing in arc length; a division, but not on the query's dependency chain
+  const double speed0 = knot_speed_[k];
+  return speed0 > 1e-9 ? kQuadSpacing / speed0 : 1e-3;
 }
 
 double RelaxedBSplineCurve::speed(std::size_t i, double t) const {
@@ -173,9 +222,21 @@ double RelaxedBSplineCurve::s_of_u(double u) const {
   u = std::clamp(u, 0.0, n);
   const std::size_t last = knot_s_.size() - 2;
   const std::size_t k = std::min(static_cast<std::size_t>(u * m), last);
-  const std::size_t i = k / static_cast<std::size_t>(m);
-  const double t0 = static_cast<double>(k % static_cast<std::size_t>(m)) / m;
-  return knot_s_[k] + arc(i, t0, u - static_cast<double>(i));
+  const Piece& pc = pieces_[k];
+  return knot_s_[k] + arc(pc.seg, pc.t0, u - static_cast<double>(pc.seg));
+}
+
+double RelaxedBSplineCurve::s_of_u_near(double u, std::size_t k) const {
+  const int m = std::max(1, options_.subdivisions);
+  const double n = static_cast<double>(segments_.size());
+  const std::size_t last = knot_s_.size() - 2;
+  // s_of_u's own interval test, as a branch: when it holds (nearly always, the
+  // answer is near the hint) the table entries are loaded while U is searched
+  if (u >= 0.0 && u <= n && std::min(static_cast<std::size_t>(u * m), last) == k) [[likely]] {
+    const Piece& pc = pieces_[k];
+    return knot_s_[k] + arc(pc.seg, pc.t0, u - static_cast<double>(pc.seg));
+  }
+  return s_of_u(u);
 }
 
 std::size_t RelaxedBSplineCurve::interval_of(double s) const {
@@ -214,8 +275,9 @@ double RelaxedBSplineCurve::u_of_s(double s) const {
   std::size_t k;
   double u = u_of_s_approx(s, k);
   // exact: safeguarded Newton on s(U) = s inside the table interval
-  const std::size_t i = k / static_cast<std::size_t>(m);
-  const double t0 = static_cast<double>(k % static_cast<std::size_t>(m)) / m;
+  const Piece& pc = pieces_[k];
+  const std::size_t i = pc.seg;
+  const double t0 = pc.t0;
   double lo = static_cast<double>(k) / m, hi = static_cast<double>(k + 1) / m;
   for (int it = 0; it < 40; ++it) {
     const double t = u - static_cast<double>(i);
@@ -278,44 +340,67 @@ Eigen::Vector3d RelaxedBSplineCurve::second_derivative(double s) const {
   return (a - a.dot(t) * t) / v2;
 }
 
-bool RelaxedBSplineCurve::local_search(const Eigen::Vector3d& p, double u0, double speed0,
-                                       double lo, double hi, double& u_out, double& d2_out) const {
+bool RelaxedBSplineCurve::local_search(const Eigen::Vector3d& p, double u0, double du_start,
+                                       std::size_t seg, double lo, double hi, double& u_out,
+                                       double& d2_out) const {
   if (!(hi > lo)) {
     u_out = lo;
     d2_out = distance2(p, lo);
     return true;
   }
+  Cursor cur = cursor(seg);
   // Quadratic minimisation (eq. 4.8) from three estimates about kQuadSpacing apart.
-  const double du = std::min(speed0 > 1e-9 ? kQuadSpacing / speed0 : 1e-3, 0.5 * (hi - lo));
+  const double du = std::min(du_start, 0.5 * (hi - lo));
   double x[3] = {u0 - du, u0, u0 + du};
   if (x[0] < lo) { x[0] = lo; x[1] = lo + du; x[2] = lo + 2 * du; }
   if (x[2] > hi) { x[0] = hi - 2 * du; x[1] = hi - du; x[2] = hi; }
-  double d[3] = {distance2(p, x[0]), distance2(p, x[1]), distance2(p, x[2])};
+  double d[3] = {distance2(p, x[0], cur), distance2(p, x[1], cur), distance2(p, x[2], cur)};
   const double ref = x[1];  // work relative to it: U^2 terms would cancel badly at large U
+  int newest = -1;          // the slot of the last estimate taken in
+  double newest_x = 0.0;    // and its U
   for (int it = 0; it < kQuadIterations; ++it) {
     const double a = x[0] - ref, b = x[1] - ref, c = x[2] - ref;
-    const double num = (b * b - c * c) * d[0] + (c * c - a * a) * d[1] + (a * a - b * b) * d[2];
+    // the vertex is ref + num / (2 den); the factor 1/2 is applied to the
+    // coefficients, which are ready before the D values: exact (a power of
+    // two), so bit for bit ref + 0.5 * num / den, one multiply off the chain
+    const double num = (0.5 * (b * b - c * c)) * d[0] + (0.5 * (c * c - a * a)) * d[1] +
+                       (0.5 * (a * a - b * b)) * d[2];
     const double den = (b - c) * d[0] + (c - a) * d[1] + (a - b) * d[2];
     if (den == 0.0) break;
-    const double candidate = std::clamp(ref + 0.5 * num / den, lo, hi);
+    const double candidate = std::clamp(ref + num / den, lo, hi);
     if (!std::isfinite(candidate)) break;
-    const double dc = distance2(p, candidate);
+    const double dc = distance2(p, candidate, cur);
     // drop the estimate with the largest value, if the new one beats it
-    const int worst = d[0] >= d[1] ? (d[0] >= d[2] ? 0 : 2) : (d[1] >= d[2] ? 1 : 2);
+    const int worst = worst_of(d);
     if (!(dc < d[worst])) break;
-    x[worst] = candidate;
-    d[worst] = dc;
+    // written as selects, not an indexed store: the estimates stay in
+    // registers (an indexed store makes the next iteration reload them)
+    const bool w0 = worst == 0, w1 = worst == 1, w2 = worst == 2;
+    x[0] = w0 ? candidate : x[0];
+    x[1] = w1 ? candidate : x[1];
+    x[2] = w2 ? candidate : x[2];
+    d[0] = w0 ? dc : d[0];
+    d[1] = w1 ? dc : d[1];
+    d[2] = w2 ? dc : d[2];
+    newest = worst;
+    newest_x = candidate;
   }
-  const int best = d[0] <= d[1] ? (d[0] <= d[2] ? 0 : 2) : (d[1] <= d[2] ? 1 : 2);
+  const int best = best_of(d);
 
   // Newton on D'(U) = 0 (eq. 4.10), projected onto the window.
-  double u = x[best];
+  // The best estimate is nearly always the newest; a branch on that (well
+  // predicted) lets Newton start from it while D there is still being
+  // computed, instead of waiting for the comparison: same start either way.
+  double u;
+  if (best == newest) [[likely]]
+    u = newest_x;
+  else
+    u = x[best];
   double d_last = d[best];  // D at the last Newton iterate
   bool converged = false;
   for (int it = 0; it < kMaxNewton; ++it) {
-    const Local l = locate(u);
-    const Segment& g = segments_[l.i];
-    const double t = l.t;
+    double t;
+    const Segment& g = at(u, cur, t);
     const Eigen::Vector3d r = g.a + t * (g.b + t * (g.c + t * g.d)) - p;
     const Eigen::Vector3d v = g.b + t * (2.0 * g.c + 3.0 * t * g.d);
     const Eigen::Vector3d acc = 2.0 * g.c + 6.0 * t * g.d;
@@ -406,34 +491,48 @@ double RelaxedBSplineCurve::sampled_search(const Eigen::Vector3d& p, double lo, 
 }
 
 void RelaxedBSplineCurve::improve_in_window(const Eigen::Vector3d& p, double lo_s, double hi_s,
-                                            double& u, double& d2) const {
+                                            std::size_t seg, double& u, double& d2) const {
   const std::size_t m = static_cast<std::size_t>(std::max(1, options_.subdivisions));
   const std::size_t own = locate(u).i;
-  // the segments overlapping [lo_s, hi_s], walking out from our own
-  std::size_t first = own, last = own;
+  // the segments overlapping [lo_s, hi_s], walking out from one inside it
+  std::size_t first = seg, last = seg;
   while (first > 0 && knot_s_[first * m] > lo_s) --first;
   while (last + 1 < segments_.size() && knot_s_[(last + 1) * m] < hi_s) ++last;
   double lo_u = -1.0, hi_u = -1.0;  // the window in U, computed only when needed
   double d = std::sqrt(d2);
+  // The answer's piece, while the answer is the local search's minimum over
+  // [0, n]; a replacement may sit on a clipped end, not a minimum of D, so
+  // then the convexity argument is off.
+  const std::size_t anchor = std::min(static_cast<std::size_t>(u * static_cast<double>(m)), pieces_.size() - 1);
+  bool anchored = true;
+  auto convex_from_anchor = [&](std::size_t j) {
+    for (std::size_t k = std::min(anchor, j), e = std::max(anchor, j); k <= e; ++k)
+      if (!provably_convex(k, p)) return false;
+    return true;
+  };
   for (std::size_t i = first; i <= last; ++i) {
     if (i == own) continue;
     const Segment& g = segments_[i];
     const double reach = d + g.radius;
     if ((g.centre - p).squaredNorm() >= reach * reach) continue;  // nothing nearer in this ball
-    if (lo_u < 0.0) {
-      std::size_t k;
-      lo_u = lo_s <= 0.0 ? 0.0 : u_of_s_approx(lo_s, k);
-      hi_u = hi_s >= length_ ? static_cast<double>(segments_.size()) : u_of_s_approx(hi_s, k);
-    }
     // the segment's ball reaches nearer than the answer: look at its pieces
     for (std::size_t j = i * m; j < (i + 1) * m; ++j) {
-      const double piece_reach = d + piece_radius_[j];
-      if ((piece_centre_[j] - p).squaredNorm() >= piece_reach * piece_reach) continue;
+      const Piece& pc = pieces_[j];
+      const double piece_reach = d + pc.radius;
+      if ((pc.centre - p).squaredNorm() >= piece_reach * piece_reach) continue;
+      // the same basin as the answer (typically the next segment's first
+      // piece, with the tool near the join): nothing nearer there
+      if (anchored && convex_from_anchor(j)) continue;
+      if (lo_u < 0.0) {
+        std::size_t k;
+        lo_u = lo_s <= 0.0 ? 0.0 : u_of_s_approx(lo_s, k);
+        hi_u = hi_s >= length_ ? static_cast<double>(segments_.size()) : u_of_s_approx(hi_s, k);
+      }
       const double a = std::max(lo_u, static_cast<double>(j) / m);
       const double b = std::min(hi_u, static_cast<double>(j + 1) / m);
       if (!(b > a)) continue;
       double candidate, dc;
-      if (!local_search(p, 0.5 * (a + b), knot_speed_[j], a, b, candidate, dc)) {
+      if (!local_search(p, 0.5 * (a + b), quad_spacing(j), i, a, b, candidate, dc)) {
         candidate = refine(p, a, b, 0.5 * (a + b));
         dc = distance2(p, candidate);
       }
@@ -441,6 +540,7 @@ void RelaxedBSplineCurve::improve_in_window(const Eigen::Vector3d& p, double lo_
         d2 = dc;
         u = candidate;
         d = std::sqrt(d2);
+        anchored = false;
       }
     }
   }
@@ -457,17 +557,18 @@ double RelaxedBSplineCurve::closest(const Eigen::Vector3d& p, double hint_s) con
   const double hint = std::clamp(hint_s, 0.0, length_);
   std::size_t k;
   const double u0 = u_of_s_approx(hint, k, 1);  // a starting point: one Hermite step is plenty
+  const std::size_t seg = pieces_[k].seg;          // the hint's segment, in the window
   // Search the whole parameter range from the hint and check the window
   // afterwards: a warm start rarely leaves it, and s(U*) is needed anyway.
   double u, d2 = 0.0;
   double s = -1.0;
-  if (local_search(p, u0, knot_speed_[k], 0.0, n, u, d2)) {
-    s = s_of_u(u);
+  if (local_search(p, u0, quad_spacing(k), seg, 0.0, n, u, d2)) {
+    s = s_of_u_near(u, k);
     if (std::abs(s - hint) > options_.window) {
       s = -1.0;
     } else {
       const double u_local = u;
-      improve_in_window(p, hint - options_.window, hint + options_.window, u, d2);
+      improve_in_window(p, hint - options_.window, hint + options_.window, seg, u, d2);
       if (u != u_local) s = s_of_u(u);
     }
   }
