@@ -66,8 +66,10 @@ std::int64_t VoxelGrid::count_occupied() const {
 // nothing is transposed. Each lane keeps its own Meijster stack; a pop is a
 // masked gather. A stack walk is a chain of dependent gathers, so kTiles
 // groups of 16 columns run interleaved to give the core independent work.
-// Without AVX-512 (or on grids too long for the float separator) each column
-// goes through the scalar scan instead: the same result, slower.
+// Without AVX-512 (or on grids too long for the float separator) the columns
+// go through the scalar scan, 16 at a time copied into contiguous lines: the
+// same result, about 5x slower at 256^3 (measured here with the lockstep scan
+// switched off: 220 ms; 536 ms when it took one strided column at a time).
 
 namespace {
 
@@ -235,17 +237,27 @@ struct LineKind {
   bool final;  // the last pass: "none" becomes kFar
 };
 
-// One strided column through the scalar scan (the floor as element 0 of the
-// copied line).
-void envelope_column(std::int32_t* col, std::ptrdiff_t stride, int n, LineKind kind, std::int32_t* line,
-                     Envelope& e) {
-  const int off = kind.floor ? 1 : 0;
-  line[0] = 0;
-  for (int u = 0; u < n; ++u) line[u + off] = col[u * stride];
-  envelope_line(line, n + off, e);
+// The scalar scan over the columns x0 .. x0 + w - 1 (w <= kLanes): copied
+// row by row into contiguous lines (each row's w values are one cache line,
+// where a column at a time would touch a line per voxel), solved, copied
+// back. `lines` holds kLanes lines of n + 1; the floor is element 0 of a line.
+void envelope_block(std::int32_t* first, int x0, int w, std::ptrdiff_t stride, int n, LineKind kind,
+                    std::int32_t* lines, Envelope& e) {
+  const int off = kind.floor ? 1 : 0, len = n + off;
   for (int u = 0; u < n; ++u) {
-    const std::int32_t v = line[u + off];
-    col[u * stride] = kind.final && v >= kNone ? kFar : v;
+    const std::int32_t* row = first + u * stride + x0;
+    for (int c = 0; c < w; ++c) lines[c * len + u + off] = row[c];
+  }
+  for (int c = 0; c < w; ++c) {
+    if (off) lines[c * len] = 0;
+    envelope_line(lines + c * len, len, e);
+  }
+  for (int u = 0; u < n; ++u) {
+    std::int32_t* row = first + u * stride + x0;
+    for (int c = 0; c < w; ++c) {
+      const std::int32_t v = lines[c * len + u + off];
+      row[c] = kind.final && v >= kNone ? kFar : v;
+    }
   }
 }
 
@@ -374,11 +386,11 @@ __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* cons
 // Per-thread scratch of an envelope pass.
 struct EnvelopeScratch {
   Envelope env;
-  std::vector<std::int32_t> line;
+  std::vector<std::int32_t> lines;
   std::vector<std::int64_t> rec;
   explicit EnvelopeScratch(int n)
       : env(n + 1),
-        line(std::size_t(n) + 1),
+        lines(std::size_t(kLanes) * (n + 1)),
         rec(std::size_t(kTiles) * (n + 1) * kLanes) {}
 };
 
@@ -413,7 +425,8 @@ void envelope_columns(std::int32_t* first, int nx, std::ptrdiff_t stride, int n,
   }
 #endif
   (void)lockstep;
-  for (int x = 0; x < nx; ++x) envelope_column(first + x, stride, n, kind, scratch.line.data(), scratch.env);
+  for (int x0 = 0; x0 < nx; x0 += kLanes)
+    envelope_block(first, x0, std::min(kLanes, nx - x0), stride, n, kind, scratch.lines.data(), scratch.env);
 }
 
 // Runs body(begin, end) over [0, count) split into `threads` contiguous parts.
