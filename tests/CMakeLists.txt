@@ -11,6 +11,9 @@ foreach(test_source ${unit_tests})
     VSNET_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VSNET_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${test_name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
+# The EDT once more with its scalar scan (what CPUs without AVX-512 run).
+gtest_discover_tests(test_edt TEST_SUFFIX .scalar WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT VSNET_EDT_KERNEL=scalar)
 
 # Benchmarks: built, never run by ctest (performance is measured, not asserted).
 find_package(benchmark REQUIRED)

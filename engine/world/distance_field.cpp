@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstdlib>
 #include <cstring>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <thread>
 
 #if defined(__GNUC__) && defined(__x86_64__)
@@ -68,8 +70,8 @@ std::int64_t VoxelGrid::count_occupied() const {
 // groups of 16 columns run interleaved to give the core independent work.
 // Without AVX-512 (or on grids too long for the float separator) the columns
 // go through the scalar scan, 16 at a time copied into contiguous lines: the
-// same result, about 5x slower at 256^3 (measured here with the lockstep scan
-// switched off: 220 ms; 536 ms when it took one strided column at a time).
+// same result, 3-5x slower at 256^3 (measured here with VSNET_EDT_KERNEL=scalar:
+// 153-220 ms; 536 ms when it took one strided column at a time).
 
 namespace {
 
@@ -394,7 +396,12 @@ struct EnvelopeScratch {
         rec(std::size_t(kTiles) * (n + 1) * kLanes) {}
 };
 
+// The lockstep scan where the CPU and the grid allow it. VSNET_EDT_KERNEL=scalar
+// in the environment forces the scalar scan: the tests run that way too, so
+// the path of CPUs without AVX-512 is checked against brute force everywhere.
 bool use_lockstep(const VoxelGrid& grid) {
+  const char* kernel = std::getenv("VSNET_EDT_KERNEL");
+  if (kernel != nullptr && std::string_view(kernel) == "scalar") return false;
 #ifdef VSNET_EDT_AVX512
   static const bool avx512 = __builtin_cpu_supports("avx512f");
   return avx512 && fits_float_separator(grid);
