@@ -11,9 +11,12 @@ foreach(test_source ${unit_tests})
     VSNET_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VSNET_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${test_name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endforeach()
-# The EDT once more with its scalar scan (what CPUs without AVX-512 run).
-gtest_discover_tests(test_edt TEST_SUFFIX .scalar WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT VSNET_EDT_KERNEL=scalar)
+# The EDT once more with each narrower kernel (what CPUs without AVX-512 run);
+# on a CPU without AVX2 the avx2 run takes the scalar scan.
+foreach(edt_kernel scalar avx2)
+  gtest_discover_tests(test_edt TEST_SUFFIX .${edt_kernel} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+    DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT VSNET_EDT_KERNEL=${edt_kernel})
+endforeach()
 
 # Benchmarks: built, never run by ctest (performance is measured, not asserted).
 find_package(benchmark REQUIRED)

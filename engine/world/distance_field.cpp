@@ -68,10 +68,12 @@ std::int64_t VoxelGrid::count_occupied() const {
 // nothing is transposed. Each lane keeps its own Meijster stack; a pop is a
 // masked gather. A stack walk is a chain of dependent gathers, so kTiles
 // groups of 16 columns run interleaved to give the core independent work.
-// Without AVX-512 (or on grids too long for the float separator) the columns
-// go through the scalar scan, 16 at a time copied into contiguous lines: the
-// same result, 3-5x slower at 256^3 (measured here with VSNET_EDT_KERNEL=scalar:
-// 153-220 ms; 536 ms when it took one strided column at a time).
+// With AVX2 but not AVX-512 the same scan runs 8 lanes a tile (about 1.5x
+// the time). Without either (or on grids too long for the float separator)
+// the columns go through the scalar scan, 16 at a time copied into
+// contiguous lines: the same result, 3-5x slower at 256^3 (measured here with
+// VSNET_EDT_KERNEL=scalar: 149-220 ms; 536 ms when it took one strided
+// column at a time).
 
 namespace {
 
@@ -383,6 +385,113 @@ __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* cons
     }
   }
 }
+// The same scan in AVX2 for CPUs without AVX-512: 8 lanes a tile, lane masks
+// as vectors. Tile k covers the lanes set in mask[k] (all-zero: no such tile).
+constexpr int kLanesAvx2 = 8;
+// measured at 256^3 on one thread (VSNET_EDT_KERNEL=avx2 on this Zen 4): 1 tile
+// 126 ms, 2 tiles 75, 3 tiles 63, 4 tiles 56, 6 tiles 67, 8 tiles 63
+constexpr int kTilesAvx2 = 4;
+
+__attribute__((target("avx2"), always_inline)) inline void pop_lanes_avx2(__m256i& s, __m256i& f, __m256i& t,
+                                                                         __m256i m, const std::int64_t* rec) {
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i at = _mm256_add_epi32(_mm256_slli_epi32(_mm256_add_epi32(s, _mm256_set1_epi32(1)), 3), lane);
+  const __m256i zero = _mm256_setzero_si256();
+  const auto base = reinterpret_cast<const long long*>(rec);
+  const __m256i r0 = _mm256_mask_i32gather_epi64(zero, base, _mm256_castsi256_si128(at),
+                                                 _mm256_cvtepi32_epi64(_mm256_castsi256_si128(m)), 8);
+  const __m256i r1 = _mm256_mask_i32gather_epi64(zero, base, _mm256_extracti128_si256(at, 1),
+                                                 _mm256_cvtepi32_epi64(_mm256_extracti128_si256(m, 1)), 8);
+  // [l0 f0 .. l3 f3], [l4 f4 .. l7 f7] -> links and heights of lanes 0-7
+  const __m256i split = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+  const __m256i p0 = _mm256_permutevar8x32_epi32(r0, split), p1 = _mm256_permutevar8x32_epi32(r1, split);
+  const __m256i l = _mm256_permute2x128_si256(p0, p1, 0x20);
+  f = _mm256_blendv_epi8(f, _mm256_permute2x128_si256(p0, p1, 0x31), m);
+  s = _mm256_blendv_epi8(s, _mm256_sub_epi32(_mm256_srli_epi32(l, 16), _mm256_set1_epi32(2)), m);
+  t = _mm256_blendv_epi8(t, _mm256_and_si256(l, _mm256_set1_epi32(0xFFFF)), m);
+}
+
+__attribute__((target("avx2"))) void envelope_tiles_avx2(std::int32_t* const* col, const __m256i* mask,
+                                                         std::ptrdiff_t stride, int n, LineKind kind,
+                                                         std::int64_t* rec) {
+  const __m256i none = _mm256_set1_epi32(kNone), minus2 = _mm256_set1_epi32(-2);
+  const __m256i one = _mm256_set1_epi32(1), two = _mm256_set1_epi32(2);
+  const __m256i vn = _mm256_set1_epi32(n);
+  const std::ptrdiff_t tile_rows = std::ptrdiff_t(n + 1) * kLanesAvx2;
+  __m256i s[kTilesAvx2], f[kTilesAvx2], t[kTilesAvx2];
+  for (int k = 0; k < kTilesAvx2; ++k) {
+    s[k] = _mm256_set1_epi32(kind.floor ? -1 : -2);
+    f[k] = _mm256_setzero_si256();
+    t[k] = _mm256_setzero_si256();
+    std::fill(rec + k * tile_rows, rec + k * tile_rows + kLanesAvx2, 0);
+  }
+  const int ahead = 8;
+  for (int u = 0; u < n; ++u) {
+    const __m256i vu = _mm256_set1_epi32(u);
+    __m256i fu[kTilesAvx2], valid[kTilesAvx2];
+    for (int k = 0; k < kTilesAvx2; ++k) {
+      if (u + ahead < n) _mm_prefetch(reinterpret_cast<const char*>(col[k] + (u + ahead) * stride), _MM_HINT_T0);
+      fu[k] = _mm256_blendv_epi8(none, _mm256_maskload_epi32(col[k] + u * stride, mask[k]), mask[k]);
+      valid[k] = _mm256_cmpgt_epi32(none, fu[k]);
+    }
+    for (;;) {
+      __m256i drop[kTilesAvx2];
+      __m256i any = _mm256_setzero_si256();
+      for (int k = 0; k < kTilesAvx2; ++k) {
+        const __m256i has = _mm256_and_si256(valid[k], _mm256_cmpgt_epi32(s[k], minus2));
+        const __m256i a = _mm256_sub_epi32(t[k], s[k]), b = _mm256_sub_epi32(t[k], vu);
+        const __m256i above = _mm256_add_epi32(_mm256_mullo_epi32(a, a), f[k]);
+        const __m256i under = _mm256_add_epi32(_mm256_mullo_epi32(b, b), fu[k]);
+        drop[k] = _mm256_and_si256(has, _mm256_cmpgt_epi32(above, under));
+        any = _mm256_or_si256(any, drop[k]);
+      }
+      if (_mm256_testz_si256(any, any)) break;
+      for (int k = 0; k < kTilesAvx2; ++k) pop_lanes_avx2(s[k], f[k], t[k], drop[k], rec + k * tile_rows);
+    }
+    for (int k = 0; k < kTilesAvx2; ++k) {
+      const __m256i has = _mm256_and_si256(valid[k], _mm256_cmpgt_epi32(s[k], minus2));
+      const __m256i num = _mm256_sub_epi32(
+          _mm256_add_epi32(_mm256_sub_epi32(_mm256_mullo_epi32(vu, vu), _mm256_mullo_epi32(s[k], s[k])), fu[k]), f[k]);
+      const __m256i den = _mm256_slli_epi32(_mm256_sub_epi32(vu, s[k]), 1);
+      __m256i w = _mm256_cvttps_epi32(_mm256_div_ps(_mm256_cvtepi32_ps(num), _mm256_cvtepi32_ps(den)));
+      // the exact floor: a comparison is -1 where true
+      w = _mm256_add_epi32(w, _mm256_cmpgt_epi32(_mm256_mullo_epi32(w, den), num));
+      w = _mm256_sub_epi32(w, _mm256_andnot_si256(
+                                  _mm256_cmpgt_epi32(_mm256_mullo_epi32(_mm256_add_epi32(w, one), den), num),
+                                  _mm256_set1_epi32(-1)));
+      w = _mm256_and_si256(_mm256_add_epi32(w, one), has);  // an empty stack: u rules from 0
+      const __m256i push = _mm256_and_si256(valid[k], _mm256_cmpgt_epi32(vn, w));
+      const __m256i link = _mm256_or_si256(_mm256_slli_epi32(_mm256_add_epi32(s[k], two), 16), t[k]);
+      const __m256i lo = _mm256_unpacklo_epi32(link, f[k]), hi = _mm256_unpackhi_epi32(link, f[k]);
+      std::int64_t* row = rec + k * tile_rows + std::ptrdiff_t(u + 1) * kLanesAvx2;
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(row), _mm256_permute2x128_si256(lo, hi, 0x20));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(row + 4), _mm256_permute2x128_si256(lo, hi, 0x31));
+      s[k] = _mm256_blendv_epi8(s[k], vu, push);
+      f[k] = _mm256_blendv_epi8(f[k], fu[k], push);
+      t[k] = _mm256_blendv_epi8(t[k], w, push);
+    }
+  }
+  const __m256i empty = _mm256_set1_epi32(kind.final ? kFar : kNone);
+  for (int u = n - 1; u >= 0; --u) {
+    const __m256i vu = _mm256_set1_epi32(u);
+    for (;;) {
+      __m256i drop[kTilesAvx2];
+      __m256i any = _mm256_setzero_si256();
+      for (int k = 0; k < kTilesAvx2; ++k) {
+        drop[k] = _mm256_cmpgt_epi32(t[k], vu);
+        any = _mm256_or_si256(any, drop[k]);
+      }
+      if (_mm256_testz_si256(any, any)) break;
+      for (int k = 0; k < kTilesAvx2; ++k) pop_lanes_avx2(s[k], f[k], t[k], drop[k], rec + k * tile_rows);
+    }
+    for (int k = 0; k < kTilesAvx2; ++k) {
+      const __m256i d = _mm256_sub_epi32(vu, s[k]);
+      const __m256i v = _mm256_add_epi32(_mm256_mullo_epi32(d, d), f[k]);
+      const __m256i has = _mm256_cmpgt_epi32(s[k], minus2);
+      _mm256_maskstore_epi32(col[k] + u * stride, mask[k], _mm256_blendv_epi8(empty, v, has));
+    }
+  }
+}
 #endif
 
 // Per-thread scratch of an envelope pass.
@@ -396,27 +505,31 @@ struct EnvelopeScratch {
         rec(std::size_t(kTiles) * (n + 1) * kLanes) {}
 };
 
-// The lockstep scan where the CPU and the grid allow it. VSNET_EDT_KERNEL=scalar
-// in the environment forces the scalar scan: the tests run that way too, so
-// the path of CPUs without AVX-512 is checked against brute force everywhere.
-bool use_lockstep(const VoxelGrid& grid) {
-  const char* kernel = std::getenv("VSNET_EDT_KERNEL");
-  if (kernel != nullptr && std::string_view(kernel) == "scalar") return false;
+// Which envelope scan: the widest the CPU has, where the grid allows the
+// float separator. VSNET_EDT_KERNEL=scalar|avx2 in the environment forces a
+// narrower one: the tests run every kernel against brute force this way.
+enum class Kernel { Scalar, Avx2, Avx512 };
+
+Kernel pick_kernel(const VoxelGrid& grid) {
 #ifdef VSNET_EDT_AVX512
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
-  return avx512 && fits_float_separator(grid);
+  static const bool avx512 = __builtin_cpu_supports("avx512f"), avx2 = __builtin_cpu_supports("avx2");
+  const char* forced = std::getenv("VSNET_EDT_KERNEL");
+  const std::string_view want = forced != nullptr ? forced : "";
+  if (want == "scalar" || !fits_float_separator(grid)) return Kernel::Scalar;
+  if (avx512 && want != "avx2") return Kernel::Avx512;
+  return avx2 ? Kernel::Avx2 : Kernel::Scalar;
 #else
   (void)grid;
-  return false;
+  return Kernel::Scalar;
 #endif
 }
 
 // The envelope along one axis of the nx columns that start at `first`
 // (column x at first + x, row u at + u * stride), n rows.
-void envelope_columns(std::int32_t* first, int nx, std::ptrdiff_t stride, int n, LineKind kind, bool lockstep,
+void envelope_columns(std::int32_t* first, int nx, std::ptrdiff_t stride, int n, LineKind kind, Kernel kernel,
                       EnvelopeScratch& scratch) {
 #ifdef VSNET_EDT_AVX512
-  if (lockstep) {
+  if (kernel == Kernel::Avx512) {
     constexpr int kGroup = kTiles * kLanes;
     for (int x0 = 0; x0 < nx; x0 += kGroup) {
       std::int32_t* col[kTiles];
@@ -430,8 +543,24 @@ void envelope_columns(std::int32_t* first, int nx, std::ptrdiff_t stride, int n,
     }
     return;
   }
+  if (kernel == Kernel::Avx2) {
+    constexpr int kGroup = kTilesAvx2 * kLanesAvx2;
+    for (int x0 = 0; x0 < nx; x0 += kGroup) {
+      std::int32_t* col[kTilesAvx2];
+      alignas(32) std::int32_t lanes[kTilesAvx2][kLanesAvx2];
+      __m256i mask[kTilesAvx2];
+      for (int k = 0; k < kTilesAvx2; ++k) {
+        const int left = nx - (x0 + k * kLanesAvx2);
+        col[k] = left > 0 ? first + x0 + k * kLanesAvx2 : first;
+        for (int L = 0; L < kLanesAvx2; ++L) lanes[k][L] = L < left ? -1 : 0;
+        std::memcpy(&mask[k], lanes[k], sizeof(mask[k]));
+      }
+      envelope_tiles_avx2(col, mask, stride, n, kind, scratch.rec.data());
+    }
+    return;
+  }
 #endif
-  (void)lockstep;
+  (void)kernel;
   for (int x0 = 0; x0 < nx; x0 += kLanes)
     envelope_block(first, x0, std::min(kLanes, nx - x0), stride, n, kind, scratch.lines.data(), scratch.env);
 }
@@ -461,7 +590,7 @@ DistanceField::DistanceField(VoxelGrid grid, int threads) : grid_(std::move(grid
   const int nx = grid_.dims().x(), ny = grid_.dims().y(), nz = grid_.dims().z();
   const std::ptrdiff_t plane = std::ptrdiff_t(nx) * ny;
   const std::uint8_t* occ = grid_.data().data();
-  const bool lockstep = use_lockstep(grid_);
+  const Kernel kernel = pick_kernel(grid_);
   // x: rows, in order of memory
   split(ny * nz, threads, [&](int begin, int end) {
     for (int r = begin; r < end; ++r) row_pass(occ + std::ptrdiff_t(r) * nx, g + std::ptrdiff_t(r) * nx, nx);
@@ -470,14 +599,14 @@ DistanceField::DistanceField(VoxelGrid grid, int threads) : grid_(std::move(grid
   if (ny > 1) {
     split(nz, threads, [&](int begin, int end) {
       EnvelopeScratch scratch(ny);
-      for (int k = begin; k < end; ++k) envelope_columns(g + k * plane, nx, nx, ny, {false, false}, lockstep, scratch);
+      for (int k = begin; k < end; ++k) envelope_columns(g + k * plane, nx, nx, ny, {false, false}, kernel, scratch);
     });
   }
   // z: y-rows of columns, with the floor
   split(ny, threads, [&](int begin, int end) {
     EnvelopeScratch scratch(nz);
     for (int j = begin; j < end; ++j)
-      envelope_columns(g + std::ptrdiff_t(j) * nx, nx, plane, nz, {grid_.floor_occupied(), true}, lockstep, scratch);
+      envelope_columns(g + std::ptrdiff_t(j) * nx, nx, plane, nz, {grid_.floor_occupied(), true}, kernel, scratch);
   });
 }
 
