@@ -295,14 +295,15 @@ __attribute__((target("avx512f"), always_inline)) inline void store_records(std:
   _mm512_storeu_si512(rec + 8, _mm512_permutex2var_epi32(link, hi, height));
 }
 
-// The lockstep scan over kTiles groups of 16 columns, in place. Tile k starts
+// The lockstep scan over T <= kTiles groups of 16 columns, in place. Tile k starts
 // at col[k] (row u at col[k] + u * stride) and covers the lanes in mask[k]
 // (0: no such tile; col[k] must still be a valid address). `rec` is scratch of
-// kTiles * (n + 1) * 16 records: row r = apex + 1 of tile k holds, for the
+// T * (n + 1) * 16 records: row r = apex + 1 of tile k holds, for the
 // parabola with apex r - 1, the one under it on the lane's stack: (its apex +
 // 2) << 16 | its region start in the low 32 bits, its height in the high 32.
 // The stack top (apex s, height f, region start t) stays in registers; s = -2
 // is an empty stack, s = -1 the floor.
+template <int T>
 __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* const* col, const __mmask16* mask,
                                                               std::ptrdiff_t stride, int n, LineKind kind,
                                                               std::int64_t* rec) {
@@ -310,8 +311,8 @@ __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* cons
   const __m512i one = _mm512_set1_epi32(1), two = _mm512_set1_epi32(2);
   const __m512i vn = _mm512_set1_epi32(n);
   const std::ptrdiff_t tile_rows = std::ptrdiff_t(n + 1) * kLanes;
-  __m512i s[kTiles], f[kTiles], t[kTiles];
-  for (int k = 0; k < kTiles; ++k) {
+  __m512i s[T], f[T], t[T];
+  for (int k = 0; k < T; ++k) {
     s[k] = _mm512_set1_epi32(kind.floor ? -1 : -2);
     f[k] = _mm512_setzero_si512();
     t[k] = _mm512_setzero_si512();
@@ -321,18 +322,18 @@ __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* cons
   const int ahead = 8;  // rows prefetched ahead: the z pass strides by a whole plane
   for (int u = 0; u < n; ++u) {
     const __m512i vu = _mm512_set1_epi32(u);
-    __m512i fu[kTiles];
-    __mmask16 valid[kTiles];
-    for (int k = 0; k < kTiles; ++k) {
+    __m512i fu[T];
+    __mmask16 valid[T];
+    for (int k = 0; k < T; ++k) {
       if (u + ahead < n) _mm_prefetch(reinterpret_cast<const char*>(col[k] + (u + ahead) * stride), _MM_HINT_T0);
       fu[k] = _mm512_mask_loadu_epi32(none, mask[k], col[k] + u * stride);
       valid[k] = _mm512_cmplt_epi32_mask(fu[k], none);
     }
     // drop the parabolas that u is below at the start of their own region
     for (;;) {
-      __mmask16 drop[kTiles];
+      __mmask16 drop[T];
       __mmask16 any = 0;
-      for (int k = 0; k < kTiles; ++k) {
+      for (int k = 0; k < T; ++k) {
         const __mmask16 has = _mm512_mask_cmpge_epi32_mask(valid[k], s[k], minus1);
         const __m512i a = _mm512_sub_epi32(t[k], s[k]), b = _mm512_sub_epi32(t[k], vu);
         const __m512i above = _mm512_add_epi32(_mm512_mullo_epi32(a, a), f[k]);
@@ -341,11 +342,11 @@ __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* cons
         any |= drop[k];
       }
       if (!any) break;
-      for (int k = 0; k < kTiles; ++k) pop_lanes(s[k], f[k], t[k], drop[k], rec + k * tile_rows);
+      for (int k = 0; k < T; ++k) pop_lanes(s[k], f[k], t[k], drop[k], rec + k * tile_rows);
     }
     // push u where its region starts inside the line: at Meijster's Sep + 1,
     // floor(num / den) by a float division corrected to the exact floor
-    for (int k = 0; k < kTiles; ++k) {
+    for (int k = 0; k < T; ++k) {
       const __mmask16 has = _mm512_mask_cmpge_epi32_mask(valid[k], s[k], minus1);
       const __m512i num = _mm512_sub_epi32(
           _mm512_add_epi32(_mm512_sub_epi32(_mm512_mullo_epi32(vu, vu), _mm512_mullo_epi32(s[k], s[k])), fu[k]), f[k]);
@@ -368,16 +369,16 @@ __attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* cons
   for (int u = n - 1; u >= 0; --u) {
     const __m512i vu = _mm512_set1_epi32(u);
     for (;;) {
-      __mmask16 drop[kTiles];
+      __mmask16 drop[T];
       __mmask16 any = 0;
-      for (int k = 0; k < kTiles; ++k) {
+      for (int k = 0; k < T; ++k) {
         drop[k] = _mm512_cmpgt_epi32_mask(t[k], vu);
         any |= drop[k];
       }
       if (!any) break;
-      for (int k = 0; k < kTiles; ++k) pop_lanes(s[k], f[k], t[k], drop[k], rec + k * tile_rows);
+      for (int k = 0; k < T; ++k) pop_lanes(s[k], f[k], t[k], drop[k], rec + k * tile_rows);
     }
-    for (int k = 0; k < kTiles; ++k) {
+    for (int k = 0; k < T; ++k) {
       const __m512i d = _mm512_sub_epi32(vu, s[k]);
       const __m512i v = _mm512_add_epi32(_mm512_mullo_epi32(d, d), f[k]);
       const __mmask16 has = _mm512_cmpge_epi32_mask(s[k], minus1);
@@ -539,7 +540,16 @@ void envelope_columns(std::int32_t* first, int nx, std::ptrdiff_t stride, int n,
         col[k] = left > 0 ? first + x0 + k * kLanes : first;
         mask[k] = left >= kLanes ? __mmask16(0xFFFF) : left > 0 ? __mmask16((1u << left) - 1) : __mmask16(0);
       }
-      envelope_tiles_avx512(col, mask, stride, n, kind, scratch.rec.data());
+      // the last group of a row runs only the tiles it has (at 100^3: 3 of 4)
+      const int tiles = std::min(kTiles, (nx - x0 + kLanes - 1) / kLanes);
+      static_assert(kTiles == 4, "one instantiation per tile count");
+      std::int64_t* rec = scratch.rec.data();
+      switch (tiles) {
+        case 1: envelope_tiles_avx512<1>(col, mask, stride, n, kind, rec); break;
+        case 2: envelope_tiles_avx512<2>(col, mask, stride, n, kind, rec); break;
+        case 3: envelope_tiles_avx512<3>(col, mask, stride, n, kind, rec); break;
+        default: envelope_tiles_avx512<4>(col, mask, stride, n, kind, rec); break;
+      }
     }
     return;
   }
