@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Our EDT, scipy.ndimage.distance_transform_edt and OctoMap's DynamicEDT3D on
 the same 100^3 and 256^3 grids, side by side: times, ratios, and a checksum
-(sum of squared voxel distances) showing that the three agree.
+(sum of squared voxel distances) showing that the three agree. Ours also with
+its narrower kernels (VSNET_EDT_KERNEL=avx2, =scalar: what CPUs without
+AVX-512 run).
 
     scripts/bench_edt.py [--build BUILD_DIR]
 
@@ -54,15 +56,22 @@ def main():
             grids[n] = make_grid(n, rng)
             grids[n].tofile(os.path.join(tmp, f"grid_{n}.u8"))  # C order [z][y][x]: x fastest
         env = dict(os.environ, VSNET_EDT_GRID_DIR=tmp)
+        env.pop("VSNET_EDT_KERNEL", None)
         out = subprocess.run([bench, "--benchmark_format=json"], env=env, check=True,
                              capture_output=True, text=True).stdout
-        rows = json.loads(out)["benchmarks"]
+        rows = [("vsnet", r) for r in json.loads(out)["benchmarks"]]
+        # the narrower kernels that CPUs without AVX-512 run, one thread
+        for kernel in ("avx2", "scalar"):
+            out = subprocess.run([bench, "--benchmark_format=json", "--benchmark_filter=BM_Edt/[0-9]+/1/"],
+                                 env=dict(env, VSNET_EDT_KERNEL=kernel), check=True,
+                                 capture_output=True, text=True).stdout
+            rows += [(f"vsnet {kernel}", r) for r in json.loads(out)["benchmarks"]]
     ours = {}
-    for r in rows:
+    for who, r in rows:
         name = r["name"].split("/")
         ms = r["real_time"] if r["time_unit"] == "ms" else r["real_time"] * 1e-6
         if name[0] == "BM_Edt":
-            ours[("vsnet", int(name[1]), int(name[2]))] = (ms, r["checksum"])
+            ours[(who, int(name[1]), int(name[2]))] = (ms, r["checksum"])
         elif name[0] == "BM_DynamicEdt3d":
             ours[("DynamicEDT3D", int(name[1]), 1)] = (ms, r["checksum"])
     print(f"{'grid':>6} {'implementation':<22} {'ms':>9} {'vs scipy':>9} {'vs DynEDT3D':>11}  checksum")
@@ -72,10 +81,10 @@ def main():
         table = [("scipy", 1, scipy_ms, scipy_sum)]
         if dyn:
             table.append(("DynamicEDT3D", 1, dyn[0], dyn[1]))
-        for threads in (1, 2):
-            if ("vsnet", n, threads) in ours:
-                ms, s = ours[("vsnet", n, threads)]
-                table.append((f"vsnet ({threads} thread{'s' if threads > 1 else ''})", threads, ms, s))
+        for who, threads in (("vsnet", 1), ("vsnet", 2), ("vsnet avx2", 1), ("vsnet scalar", 1)):
+            if (who, n, threads) in ours:
+                ms, s = ours[(who, n, threads)]
+                table.append((f"{who} ({threads} thread{'s' if threads > 1 else ''})", threads, ms, s))
         for name, _, ms, s in table:
             ratio_dyn = f"{dyn[0] / ms:10.1f}x" if dyn else "        -"
             agree = "ok" if s == scipy_sum else f"DIFFERS ({s:.0f} vs {scipy_sum:.0f})"
