@@ -82,8 +82,9 @@ constexpr std::int32_t kFar = DistanceField::kFar;
 // (check_dims), and kNone plus a squared offset still fits in 31 bits
 constexpr std::int32_t kNone = 1 << 30;
 constexpr int kLanes = 16;
-// groups of 16 columns interleaved; measured at 256^3 on one thread: 1 group
-// 69 ms, 2 groups 50 ms, 4 groups 39 ms, 8 groups slower again (registers spill)
+// groups of 16 columns interleaved; measured at 256^3 on one thread: 2 groups
+// 50 ms, 4 groups 39 ms (with separate link and height arrays, before the
+// 64-bit records: 1 group 69 ms, 8 groups 71 ms, the registers spill)
 constexpr int kTiles = 4;
 
 void check_dims(const VoxelGrid& grid) {
@@ -266,7 +267,9 @@ void envelope_block(std::int32_t* first, int x0, int w, std::ptrdiff_t stride, i
 }
 
 #if defined(__GNUC__) && defined(__x86_64__)
-#define VSNET_EDT_AVX512 1
+// the lockstep kernels (AVX-512 and AVX2), each compiled for its own ISA and
+// picked at run time by pick_kernel()
+#define VSNET_EDT_SIMD_KERNELS 1
 // Lanes in m step down their stacks (see envelope_tiles_avx512): the record
 // at the row of the current apex holds the parabola under it. One 64-bit
 // record per lane halves the gathered elements against separate link and
@@ -512,7 +515,7 @@ struct EnvelopeScratch {
 enum class Kernel { Scalar, Avx2, Avx512 };
 
 Kernel pick_kernel(const VoxelGrid& grid) {
-#ifdef VSNET_EDT_AVX512
+#ifdef VSNET_EDT_SIMD_KERNELS
   static const bool avx512 = __builtin_cpu_supports("avx512f"), avx2 = __builtin_cpu_supports("avx2");
   const char* forced = std::getenv("VSNET_EDT_KERNEL");
   const std::string_view want = forced != nullptr ? forced : "";
@@ -529,7 +532,7 @@ Kernel pick_kernel(const VoxelGrid& grid) {
 // (column x at first + x, row u at + u * stride), n rows.
 void envelope_columns(std::int32_t* first, int nx, std::ptrdiff_t stride, int n, LineKind kind, Kernel kernel,
                       EnvelopeScratch& scratch) {
-#ifdef VSNET_EDT_AVX512
+#ifdef VSNET_EDT_SIMD_KERNELS
   if (kernel == Kernel::Avx512) {
     constexpr int kGroup = kTiles * kLanes;
     for (int x0 = 0; x0 < nx; x0 += kGroup) {

@@ -2,10 +2,8 @@
 // The occupancy voxel grid of the world and its exact squared Euclidean
 // distance transform (thesis 2.2, 4.1): an engine service, read-only to every
 // plugin (plugins get `const DistanceField*`, which may be null).
-//
-// Interface fixed by the lead so planner and guidance plugins can be written
-// in parallel; the implementation (distance_field.cpp) may add members but
-// keeps these signatures.
+// The squared distances live in huge pages, uninitialised until the
+// transform writes them (large_buffer.h).
 
 #include <cstdint>
 #include <limits>
