@@ -31,7 +31,10 @@ vsnet_install_deps() {
 
 vsnet_build() {
   if [ ! -f "$VSNET_BUILD/CMakeCache.txt" ]; then
-    cmake -S "$VSNET_ROOT" -B "$VSNET_BUILD" -DCMAKE_BUILD_TYPE=Release >&2
+    # a developer's ccache (not installed by us) makes rebuilds across clones cheap
+    local launcher=()
+    command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+    cmake -S "$VSNET_ROOT" -B "$VSNET_BUILD" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >&2
   fi
   cmake --build "$VSNET_BUILD" -j "$(nproc)" >&2
 }
