@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <tuple>
 
 #include "vsnet/runner/json_reader.h"
@@ -61,9 +62,77 @@ std::vector<std::string> parse_csv_line(const std::string& line) {
   return fields;
 }
 
-std::string get(const FlatJson& json, const std::string& key) {
-  auto it = json.find(key);
+std::string get(const FlatJson& json, std::string_view key) {
+  auto it = json.find(std::string(key));
   return it == json.end() || it->second.type == JsonScalar::Type::Null ? "" : it->second.text;
+}
+
+// One column of results.csv: its header name, the CaseRow field it holds
+// (text as written, a true/false flag or an integer) and the result.json key
+// it is copied from ("": the batch computes it). The table below is the one
+// definition of the file; writing and reading both walk it.
+struct Column {
+  std::string_view name;
+  std::string CaseRow::*text = nullptr;
+  bool CaseRow::*flag = nullptr;
+  int CaseRow::*integer = nullptr;
+  std::string_view json_key;
+};
+
+constexpr Column text_column(std::string_view name, std::string CaseRow::*field,
+                             std::string_view json_key = "") {
+  return {name, field, nullptr, nullptr, json_key};
+}
+constexpr Column flag_column(std::string_view name, bool CaseRow::*field, std::string_view json_key) {
+  return {name, nullptr, field, nullptr, json_key};
+}
+constexpr Column integer_column(std::string_view name, int CaseRow::*field) {
+  return {name, nullptr, nullptr, field, ""};
+}
+
+constexpr Column kColumns[] = {
+    text_column("scenario", &CaseRow::scenario),
+    text_column("variant", &CaseRow::variant),
+    text_column("status", &CaseRow::status, "status"),
+    flag_column("success", &CaseRow::success, "success"),
+    integer_column("exit_code", &CaseRow::exit_code),
+    text_column("time_to_goal_s", &CaseRow::time_to_goal_s, "time_to_goal_s"),
+    text_column("cross_track_max_m", &CaseRow::cross_track_max_m, "cross_track_error_m.max"),
+    text_column("cross_track_rms_m", &CaseRow::cross_track_rms_m, "cross_track_error_m.rms"),
+    text_column("min_clearance_m", &CaseRow::min_clearance_m, "min_clearance_m"),
+    text_column("min_clearance_link", &CaseRow::min_clearance_link, "min_clearance_link"),
+    text_column("joint_limit_margin_min_rad", &CaseRow::joint_limit_margin_min_rad,
+                "joint_limit_margin_min_rad"),
+    text_column("contacts", &CaseRow::contacts),
+    text_column("limit_violations", &CaseRow::limit_violations),
+    text_column("controller_us_median", &CaseRow::controller_us_median,
+                "timing.controller_us.median"),
+    text_column("controller_us_p99", &CaseRow::controller_us_p99, "timing.controller_us.p99"),
+    text_column("wall_s", &CaseRow::wall_s, "timing.wall_s"),
+    text_column("message", &CaseRow::message, "message"),
+    text_column("result_path", &CaseRow::result_path),
+};
+
+std::string cell(const CaseRow& row, const Column& column) {
+  if (column.flag) return row.*column.flag ? "true" : "false";
+  if (column.integer) return std::to_string(row.*column.integer);
+  return row.*column.text;
+}
+
+// Sets the column's field from its text; "" for a malformed integer.
+std::string set_cell(CaseRow& row, const Column& column, const std::string& text) {
+  if (column.flag) {
+    row.*column.flag = text == "true";
+  } else if (column.integer) {
+    try {
+      row.*column.integer = std::stoi(text);
+    } catch (const std::exception&) {
+      return "expected an integer";
+    }
+  } else {
+    row.*column.text = text;
+  }
+  return "";
 }
 
 }  // namespace
@@ -123,15 +192,8 @@ CaseRow row_from_result(const BatchCase& c, int exit_code, const std::string& er
     return row;
   }
   row.result_path = path;
-  row.status = get(json, "status");
-  row.message = get(json, "message");
-  row.success = get(json, "success") == "true";
-  row.time_to_goal_s = get(json, "time_to_goal_s");
-  row.cross_track_max_m = get(json, "cross_track_error_m.max");
-  row.cross_track_rms_m = get(json, "cross_track_error_m.rms");
-  row.min_clearance_m = get(json, "min_clearance_m");
-  row.min_clearance_link = get(json, "min_clearance_link");
-  row.joint_limit_margin_min_rad = get(json, "joint_limit_margin_min_rad");
+  for (const Column& column : kColumns)
+    if (!column.json_key.empty()) set_cell(row, column, get(json, column.json_key));
   int contacts = 0;
   while (json.count("contacts[" + std::to_string(contacts) + "].link")) ++contacts;
   row.contacts = std::to_string(contacts);
@@ -141,27 +203,21 @@ CaseRow row_from_result(const BatchCase& c, int exit_code, const std::string& er
     if (!v.empty()) violations += std::stoll(v);
   }
   row.limit_violations = std::to_string(violations);
-  row.controller_us_median = get(json, "timing.controller_us.median");
-  row.controller_us_p99 = get(json, "timing.controller_us.p99");
-  row.wall_s = get(json, "timing.wall_s");
   return row;
 }
 
 std::vector<std::string> results_csv_header() {
-  return {"scenario", "variant", "status", "success", "exit_code", "time_to_goal_s",
-          "cross_track_max_m", "cross_track_rms_m", "min_clearance_m", "min_clearance_link",
-          "joint_limit_margin_min_rad", "contacts", "limit_violations", "controller_us_median",
-          "controller_us_p99", "wall_s", "message", "result_path"};
+  std::vector<std::string> names;
+  for (const Column& column : kColumns) names.emplace_back(column.name);
+  return names;
 }
 
 std::string results_csv_line(const CaseRow& r) {
-  const std::vector<std::string> fields = {
-      r.scenario, r.variant, r.status, r.success ? "true" : "false", std::to_string(r.exit_code),
-      r.time_to_goal_s, r.cross_track_max_m, r.cross_track_rms_m, r.min_clearance_m,
-      r.min_clearance_link, r.joint_limit_margin_min_rad, r.contacts, r.limit_violations,
-      r.controller_us_median, r.controller_us_p99, r.wall_s, r.message, r.result_path};
   std::string line;
-  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + csv_field(fields[i]);
+  for (const Column& column : kColumns) {
+    if (&column != &kColumns[0]) line += ',';
+    line += csv_field(cell(r, column));
+  }
   return line;
 }
 
@@ -194,33 +250,22 @@ std::vector<CaseRow> read_results_csv(const std::string& path) {
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
+    const int first_line = line_no;
+    // a quoted field may hold a newline (a message): the record goes on
+    std::string more;
+    while (std::count(line.begin(), line.end(), '"') % 2 == 1 && std::getline(in, more)) {
+      ++line_no;
+      line += '\n' + more;
+    }
     const auto f = parse_csv_line(line);
     if (f.size() != header.size())
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected " +
+      throw std::runtime_error(path + ":" + std::to_string(first_line) + ": expected " +
                                std::to_string(header.size()) + " fields, got " + std::to_string(f.size()));
     CaseRow r;
-    r.scenario = f[0];
-    r.variant = f[1];
-    r.status = f[2];
-    r.success = f[3] == "true";
-    try {
-      r.exit_code = std::stoi(f[4]);
-    } catch (const std::exception&) {
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": exit_code: expected an integer");
-    }
-    r.time_to_goal_s = f[5];
-    r.cross_track_max_m = f[6];
-    r.cross_track_rms_m = f[7];
-    r.min_clearance_m = f[8];
-    r.min_clearance_link = f[9];
-    r.joint_limit_margin_min_rad = f[10];
-    r.contacts = f[11];
-    r.limit_violations = f[12];
-    r.controller_us_median = f[13];
-    r.controller_us_p99 = f[14];
-    r.wall_s = f[15];
-    r.message = f[16];
-    r.result_path = f[17];
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (const std::string error = set_cell(r, kColumns[i], f[i]); !error.empty())
+        throw std::runtime_error(path + ":" + std::to_string(first_line) + ": " +
+                                 std::string(kColumns[i].name) + ": " + error);
     rows.push_back(std::move(r));
   }
   return rows;

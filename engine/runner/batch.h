@@ -27,7 +27,7 @@ std::vector<BatchCase> enumerate_cases(const std::vector<std::string>& files, co
 /// std::invalid_argument for a malformed spec.
 std::vector<BatchCase> select_shard(const std::vector<BatchCase>& cases, const std::string& spec);
 
-/// One row of results.csv.
+/// One row of results.csv (its columns: the one table of them in batch.cpp).
 struct CaseRow {
   std::string scenario, variant, status, message;
   bool success = false;
