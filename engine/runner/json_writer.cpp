@@ -1,19 +1,8 @@
 #include "vsnet/runner/json_writer.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace vsnet {
-
-std::string format_double(double v) {
-  char buf[32];
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
 
 void JsonWriter::newline() {
   out_ += '\n';

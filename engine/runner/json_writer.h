@@ -6,7 +6,8 @@
 #include <string_view>
 #include <vector>
 
-#include "vsnet/plugin/json_escape.h"  // json_escape
+#include "vsnet/plugin/json_escape.h"     // json_escape
+#include "vsnet/common/format_double.h"  // format_double, for every writer
 
 namespace vsnet {
 
@@ -33,8 +34,5 @@ class JsonWriter {
   std::vector<bool> first_;  // per open container: no element written yet
   bool after_key_ = false;
 };
-
-/// Shortest text that reads back as the same double ("%.17g" trimmed).
-std::string format_double(double v);
 
 }  // namespace vsnet

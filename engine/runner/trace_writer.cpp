@@ -1,10 +1,12 @@
 #include "vsnet/runner/trace_writer.h"
 
-#include <charconv>
+#include <charconv>  // from_chars
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "vsnet/common/format_double.h"
 
 namespace vsnet {
 
@@ -33,9 +35,7 @@ void TraceWriter::open(const std::string& path, int dof) {
 
 void TraceWriter::put(double v) {
   if (!line_.empty()) line_ += ',';
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  line_.append(buf, ec == std::errc() ? end : buf);
+  append_double(line_, v);
 }
 
 void TraceWriter::write(const TraceRow& r) {

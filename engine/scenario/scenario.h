@@ -1,6 +1,7 @@
 #pragma once
-// A scenario file as typed structs: one plain struct per YAML block, each
-// field with its default and unit. The comments here are the schema.
+// A scenario file as typed structs: one plain struct per YAML block, its
+// members with their defaults and a visit() naming each key once; the
+// comments in visit() (units, frames, meaning) are the schema.
 
 #include <array>
 #include <cstdint>
@@ -8,7 +9,10 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
+
+#include "vsnet/scenario/archive.h"
 
 namespace vsnet {
 
@@ -20,11 +24,19 @@ struct SourceMark {
   int line = 0;         // 1-based; 0 = nowhere in particular (the file as a whole)
   int column = 0;       // 1-based
   std::string set_arg;  // "key.path=value" when the value came from --set
+  std::string variant;  // the variant whose overrides hold the value ("" = the base or --set);
+                        // messages then name the key as variants.<variant>.key.path
+
+  SourceMark() = default;
+  SourceMark(int at_line, int at_column, std::string from_set = "", std::string in_variant = "")
+      : line(at_line), column(at_column), set_arg(std::move(from_set)),
+        variant(std::move(in_variant)) {}
 };
 
 /// A bad scenario. what() is exactly
 /// `FILE:LINE:COL: key.path: expected ..., got ...`, or
-/// `--set key.path=value: key.path: expected ..., got ...`.
+/// `--set key.path=value: key.path: expected ..., got ...`; a value written
+/// in a variant's overrides is named `variants.NAME.key.path`.
 class ScenarioError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -32,79 +44,215 @@ class ScenarioError : public std::runtime_error {
 
 using Vec3 = std::array<double, 3>;
 
+// Every config struct below: the members with their defaults, then visit(),
+// which names each YAML key once, in file order, with its schema comment
+// (archive.h says what an archive offers). Reader, writer and the allowed
+// keys all come from visit(): a new field is one member and one line there.
+
 /// A rigid transform as URDF writes it.
 struct Pose {
-  Vec3 xyz{0, 0, 0};  // [m]
-  Vec3 rpy{0, 0, 0};  // [rad] roll-pitch-yaw about fixed x, y, z
+  Vec3 xyz{0, 0, 0};
+  Vec3 rpy{0, 0, 0};
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // [m]
+    a("xyz", xyz, field::with_block("3 numbers [m]"));
+    // [rad] roll-pitch-yaw about fixed x, y, z
+    a("rpy", rpy, field::with_block("3 numbers [rad]"));
+  }
 };
 
 /// The controlled point; the default is the Panda's panda_hand_tcp.
 struct ToolConfig {
-  std::string parent = "panda_link8";  // link the tool is fixed to
-  Vec3 xyz{0, 0, 0.1034};              // [m] in the parent link frame
-  Vec3 rpy{0, 0, -0.7854};             // [rad]
+  std::string parent = "panda_link8";
+  Vec3 xyz{0, 0, 0.1034};
+  Vec3 rpy{0, 0, -0.7854};
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // the link the tool is fixed to
+    a("parent", parent, field::non_empty("a link name"));
+    // [m] in the parent link frame
+    a("xyz", xyz);
+    // [rad] roll-pitch-yaw in the parent link frame
+    a("rpy", rpy);
+  }
 };
 
 /// The bundled Panda URDF (absolute), the default of robot.urdf.
 std::string bundled_urdf_path();
 
 struct RobotConfig {
-  std::string urdf = bundled_urdf_path();  // absolute path of the URDF
-  std::string limits;                      // absolute path of an acceleration / jerk YAML;
-                                           // empty = `<stem>_limits.yaml` beside the URDF
-  Pose base;                               // robot base in the world frame
-  std::vector<double> initial_q;           // [rad] required, one per joint
+  std::string urdf = bundled_urdf_path();
+  std::string limits;
+  Pose base;
+  std::vector<double> initial_q;
   ToolConfig tool;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // the URDF, read as an absolute path
+    a("urdf", urdf, field::text(Text::File));
+    // an acceleration / jerk YAML, read as an absolute path;
+    // empty = `<stem>_limits.yaml` beside the URDF
+    a("limits", limits, field::text(Text::OptionalFile));
+    // the robot base in the world frame
+    a("base", base);
+    // [rad] one per joint
+    a("initial_q", initial_q, field::required("a list of joint positions [rad]") |
+                                 field::non_empty("a list of joint positions [rad]"));
+    a("tool", tool);
+  }
 };
 
 struct ObstacleConfig {
   enum class Kind { Box, Cylinder, Sphere, Octomap };
-  std::string name;      // unique within the world
+  std::string name;
   Kind kind = Kind::Box;
-  Vec3 size{0, 0, 0};    // [m] box: full extents
-  double radius = 0.0;   // [m] sphere, cylinder
-  double length = 0.0;   // [m] cylinder: full length along its local z
-  std::string octomap;   // absolute path of an OctoMap .bt (occupied voxels)
-  Pose pose;             // in the world frame
+  Vec3 size{0, 0, 0};
+  double radius = 0.0;
+  double length = 0.0;
+  std::string octomap;
+  Pose pose;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // unique within the world
+    a("name", name, field::required("an obstacle name") | field::non_empty("a name"));
+    // the shape: exactly one of these keys
+    a.choice(kind, {{"box", Kind::Box}, {"cylinder", Kind::Cylinder},
+                    {"sphere", Kind::Sphere}, {"octomap", Kind::Octomap}});
+    switch (kind) {
+      case Kind::Box:
+        // [m] full extents
+        a("box", size, field::positive("[m]"));
+        break;
+      case Kind::Cylinder:
+        a.block("cylinder", [this](auto& c) {
+          // [m]
+          c("radius", radius, field::required("a radius [m]") | field::positive("[m]"));
+          // [m] full length along the cylinder's local z
+          c("length", length, field::required("a length [m]") | field::positive("[m]"));
+        });
+        break;
+      case Kind::Sphere:
+        // [m]
+        a("sphere", radius, field::positive("[m]"));
+        break;
+      case Kind::Octomap:
+        // an OctoMap .bt (its occupied voxels), read as an absolute path
+        a("octomap", octomap, field::text(Text::File));
+        break;
+    }
+    // in the world frame
+    a("pose", pose);
+  }
 };
 
 struct WorldConfig {
-  bool ground = true;  // the plane z = 0
+  bool ground = true;
   std::vector<ObstacleConfig> obstacles;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // the plane z = 0
+    a("ground", ground);
+    a("obstacles", obstacles, field::list("a list of obstacles") | field::unique("obstacle name"));
+  }
 };
 
 struct MapConfig {
   struct Bounds {
-    Vec3 min{-1.0, -1.0, 0.0};  // [m] world frame
-    Vec3 max{1.0, 1.0, 1.3};    // [m] > min on every axis
+    Vec3 min{-1.0, -1.0, 0.0};
+    Vec3 max{1.0, 1.0, 1.3};
+
+    template <class Archive>
+    void visit(Archive& a) {
+      // [m] world frame
+      a("min", min);
+      // [m] world frame, > min on every axis
+      a("max", max);
+    }
   };
-  double voxel_size = 0.02;              // [m] edge of one voxel
+  double voxel_size = 0.02;
   Bounds bounds;
-  bool robot_base_as_obstacle = true;    // mark the base's footprint occupied
-  std::int64_t max_voxels = 50'000'000;  // a bigger map is an error (memory, EDT time)
+  bool robot_base_as_obstacle = true;
+  std::int64_t max_voxels = 50'000'000;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // [m] the edge of one voxel
+    a("voxel_size", voxel_size, field::positive("[m]"));
+    a("bounds", bounds);
+    // mark the base's footprint occupied
+    a("robot_base_as_obstacle", robot_base_as_obstacle);
+    // a bigger map is an error (memory, EDT time)
+    a("max_voxels", max_voxels, field::positive());
+  }
 };
 
 struct TaskConfig {
   struct Approach {
-    Vec3 direction{0, 0, -1};  // unit (normalised on load), world frame
-    double distance = 0.10;    // [m] the approach point lies this far before the goal
+    Vec3 direction{0, 0, -1};
+    double distance = 0.10;
+
+    template <class Archive>
+    void visit(Archive& a) {
+      // unit (normalised on load), world frame
+      a("direction", direction, field::unit_vector());
+      // [m] the approach point lies this far before the goal
+      a("distance", distance, field::non_negative("[m]"));
+    }
   };
   struct Tolerance {
-    double position = 0.001;    // [m]
-    double orientation = 0.02;  // [rad]
+    double position = 0.001;
+    double orientation = 0.02;
+
+    template <class Archive>
+    void visit(Archive& a) {
+      // [m]
+      a("position", position, field::positive("[m]"));
+      // [rad]
+      a("orientation", orientation, field::positive("[rad]"));
+    }
   };
-  Pose goal;              // required: the tool pose in the world frame
-  std::vector<Vec3> via;  // [m] intermediate goals, in order
+  Pose goal;
+  std::vector<Vec3> via;
   Approach approach;
   Tolerance tolerance;
-  double timeout = 30.0;  // [s] of simulated time
+  double timeout = 30.0;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // the tool pose in the world frame
+    a("goal", goal, field::required("a pose {xyz, rpy}"));
+    // [m] intermediate goals, in order
+    a("via", via, field::list("a list of [x, y, z]"));
+    a("approach", approach);
+    a("tolerance", tolerance);
+    // [s] of simulated time
+    a("timeout", timeout, field::positive("[s]"));
+  }
 };
 
 struct SimConfig {
-  double dt = 0.001;                     // [s] control and physics step
-  Vec3 gravity{0, 0, -9.81};             // [m/s^2]
-  bool abort_on_limit_violation = true;  // emulate the Panda's reflex
-  bool stop_on_contact = true;           // end the run at the first robot-obstacle contact
+  double dt = 0.001;
+  Vec3 gravity{0, 0, -9.81};
+  bool abort_on_limit_violation = true;
+  bool stop_on_contact = true;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // [s] the control and physics step
+    a("dt", dt, field::positive("[s]"));
+    // [m/s^2]
+    a("gravity", gravity);
+    // emulate the Panda's reflex
+    a("abort_on_limit_violation", abort_on_limit_violation);
+    // end the run at the first robot-obstacle contact
+    a("stop_on_contact", stop_on_contact);
+  }
 };
 
 enum class Stage { Planner, Trajectory, Guidance, Controller };
@@ -135,10 +283,18 @@ struct ParamEntry {
 };
 
 struct PluginConfig {
-  std::string plugin;              // a plugin name, never a path
-  std::vector<ParamEntry> params;  // in file order
+  std::string plugin;
+  std::vector<ParamEntry> params;
   /// The entry named `key`, or nullptr.
   const ParamEntry* find(std::string_view key) const;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // a plugin name, never a path
+    a("plugin", plugin, field::non_empty("a plugin name") | field::text(Text::PluginName));
+    // in file order; checked against the plugin's declared parameters by the runner
+    a("params", params);
+  }
 };
 
 struct PipelineConfig {
@@ -148,15 +304,20 @@ struct PipelineConfig {
   PluginConfig controller{default_plugin(Stage::Controller), {}};
   PluginConfig& operator[](Stage stage);
   const PluginConfig& operator[](Stage stage) const;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    for (Stage stage : kStages) a(to_string(stage), (*this)[stage]);
+  }
 };
 
 struct Scenario {
-  std::string name;  // required, [a-z0-9_-]+
+  std::string name;
   std::string description;
   RobotConfig robot;
   WorldConfig world;
   MapConfig map;
-  std::vector<TaskConfig> tasks;  // `task:` (one) or `tasks:` (done in order); never empty
+  std::vector<TaskConfig> tasks;
   SimConfig sim;
   PipelineConfig pipeline;
   std::vector<std::string> variant_names;  // the file's variants, in order ("base" not listed)
@@ -168,6 +329,23 @@ struct Scenario {
 
   /// The mark of `key_path`, else of its nearest recorded parent, else {}.
   SourceMark mark(std::string_view key_path) const;
+
+  /// The file's keys (the members above `variant_names`).
+  template <class Archive>
+  void visit(Archive& a) {
+    // [a-z0-9_-]+: output folders are named after it
+    a("name", name, field::required("a scenario name") | field::text(Text::Name));
+    a("description", description);
+    a("robot", robot);
+    a("world", world);
+    a("map", map);
+    // `task:` (one) or `tasks:` (done in order); never empty
+    a.one_or_list("task", "tasks", tasks, field::required("a task {goal, ...}"));
+    a("sim", sim);
+    a("pipeline", pipeline);
+    // name -> overrides, applied (and removed) before the rest is read
+    a.reserved("variants");
+  }
 };
 
 /// Loads a scenario file: parse, apply `variant` ("" or "base": none), apply

@@ -2,13 +2,13 @@
 // that `vsnet validate` can report file errors before any URDF is parsed.
 
 #include "vsnet/model/robot_model.h"
+#include "vsnet/common/format_double.h"
 #include "vsnet/scenario/scenario.h"
 #include "vsnet/scenario/yaml_reader.h"
 
 namespace vsnet {
 
 void check_against_robot(const Scenario& s, const RobotModel& robot) {
-  using scenario_detail::format_double;
   using scenario_detail::index_path;
   const std::vector<double>& q = s.robot.initial_q;
   if (static_cast<int>(q.size()) != robot.dof())

@@ -1,15 +1,20 @@
-// The effective scenario as YAML: written by hand rather than with
-// YAML::Emitter so that numbers use the shortest exact text and the layout
-// stays stable (re-loading and re-writing gives the same bytes).
+// The effective scenario as YAML, written through the structs' visit() so
+// that its keys and their order are the reader's. Written by hand rather
+// than with YAML::Emitter so that numbers use the shortest exact text and
+// the layout stays stable (re-loading and re-writing gives the same bytes):
+// the top-level blocks and the tasks as block mappings, everything deeper
+// in flow style, lists of blocks one item a line.
 
+#include <concepts>
+#include <initializer_list>
 #include <sstream>
+#include <type_traits>
 
+#include "vsnet/common/format_double.h"
 #include "vsnet/scenario/scenario.h"
-#include "vsnet/scenario/yaml_reader.h"
 
 namespace vsnet {
 namespace {
-using scenario_detail::format_double;
 
 std::string quote(const std::string& s) {
   static const char* hex = "0123456789abcdef";
@@ -38,90 +43,146 @@ std::string list(const double* x, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) out += (i ? ", " : "") + format_double(x[i]);
   return out + "]";
 }
-std::string vec(const Vec3& v) { return list(v.data(), 3); }
-std::string vec(const std::vector<double>& v) { return list(v.data(), v.size()); }
-std::string boolean(bool b) { return b ? "true" : "false"; }
-std::string pose(const Pose& p) { return "{xyz: " + vec(p.xyz) + ", rpy: " + vec(p.rpy) + "}"; }
 
-std::string param(const ParamValue& v) {
+// The flow text of one plain value.
+std::string text(double x) { return format_double(x); }
+std::string text(bool b) { return b ? "true" : "false"; }
+std::string text(std::int64_t n) { return std::to_string(n); }
+std::string text(const std::string& s) { return quote(s); }
+std::string text(const Vec3& v) { return list(v.data(), 3); }
+std::string text(const std::vector<double>& v) { return list(v.data(), v.size()); }
+std::string text(const std::vector<Vec3>& vs) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < vs.size(); ++i) out += (i ? ", " : "") + text(vs[i]);
+  return out + "]";
+}
+std::string text(const ParamValue& v) {
   switch (v.type) {
-    case ParamValue::Type::Number: return format_double(v.number);
-    case ParamValue::Type::Bool: return boolean(v.boolean);
-    case ParamValue::Type::NumberList: return vec(v.numbers);
+    case ParamValue::Type::Number: return text(v.number);
+    case ParamValue::Type::Bool: return text(v.boolean);
+    case ParamValue::Type::NumberList: return text(v.numbers);
     case ParamValue::Type::String: break;
   }
   return quote(v.text);  // quoted, so that "0.5" stays a string
 }
-
-std::string obstacle(const ObstacleConfig& o) {
-  std::string shape;
-  switch (o.kind) {
-    case ObstacleConfig::Kind::Box: shape = "box: " + vec(o.size); break;
-    case ObstacleConfig::Kind::Cylinder:
-      shape = "cylinder: {radius: " + format_double(o.radius) +
-              ", length: " + format_double(o.length) + "}";
-      break;
-    case ObstacleConfig::Kind::Sphere: shape = "sphere: " + format_double(o.radius); break;
-    case ObstacleConfig::Kind::Octomap: shape = "octomap: " + quote(o.octomap); break;
-  }
-  return "{name: " + quote(o.name) + ", " + shape + ", pose: " + pose(o.pose) + "}";
+std::string text(const std::vector<ParamEntry>& params) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < params.size(); ++i)
+    out += (i ? ", " : "") + quote(params[i].key) + ": " + text(params[i].value);
+  return out + "}";
 }
+
+template <class T>
+concept Plain = requires(const T& value) { text(value); };
+
+// A block in flow style: {key: value, ...}.
+class FlowWriter {
+ public:
+  template <class T>
+  void operator()(std::string_view key, const T& value, const Field& = {}) {
+    add(key, flow(value));
+  }
+  template <class Fields>
+  void block(std::string_view key, Fields&& fields) {
+    FlowWriter inner;
+    fields(inner);
+    add(key, inner.str());
+  }
+  template <class E>
+  void choice(E&, std::initializer_list<std::pair<std::string_view, std::type_identity_t<E>>>) {}
+  void reserved(std::string_view) {}
+
+  std::string str() const { return "{" + out_ + "}"; }
+
+  template <class T>
+  static std::string flow(const T& value) {
+    if constexpr (Plain<T>) {
+      return text(value);
+    } else if constexpr (requires { value.begin(); }) {
+      std::string out = "[";
+      for (const auto& item : value) out += (out.size() > 1 ? ", " : "") + flow(item);
+      return out + "]";
+    } else {
+      FlowWriter inner;
+      const_cast<T&>(value).visit(inner);  // visit() only reads through a writer
+      return inner.str();
+    }
+  }
+
+ private:
+  void add(std::string_view key, const std::string& value) {
+    out_ += (out_.empty() ? "" : ", ") + std::string(key) + ": " + value;
+  }
+  std::string out_;
+};
+
+// A block in block style: one `key: value` line a field, at `indent`; the
+// first line of a list item starts with `- ` instead. Blocks at the top
+// level (depth 0) and the items of its lists are block mappings too.
+class BlockWriter {
+ public:
+  BlockWriter(std::ostringstream& out, int depth, std::string indent, std::string first_prefix)
+      : out_(out), depth_(depth), indent_(std::move(indent)), prefix_(std::move(first_prefix)) {}
+
+  template <class T>
+  void operator()(std::string_view key, const T& value, const Field& = {}) {
+    if constexpr (Plain<T>) {
+      line(std::string(key) + ": " + text(value));
+    } else if constexpr (requires { value.begin(); }) {
+      list(key, value);
+    } else if (depth_ == 0) {
+      line(std::string(key) + ":");
+      BlockWriter inner(out_, depth_ + 1, indent_ + "  ", "");
+      const_cast<T&>(value).visit(inner);  // visit() only reads through a writer
+    } else {
+      line(std::string(key) + ": " + FlowWriter::flow(value));
+    }
+  }
+  template <class Fields>
+  void block(std::string_view key, Fields&& fields) {
+    FlowWriter inner;
+    fields(inner);
+    line(std::string(key) + ": " + inner.str());
+  }
+  template <class E>
+  void choice(E&, std::initializer_list<std::pair<std::string_view, std::type_identity_t<E>>>) {}
+  template <class T>
+  void one_or_list(std::string_view, std::string_view many, const std::vector<T>& items,
+                   const Field&) {
+    list(many, items);
+  }
+  void reserved(std::string_view) {}
+
+ private:
+  template <class T>
+  void list(std::string_view key, const std::vector<T>& items) {
+    line(std::string(key) + ":" + (items.empty() ? " []" : ""));
+    for (const T& item : items) {
+      if (depth_ == 0) {
+        BlockWriter inner(out_, depth_ + 1, indent_ + "    ", indent_ + "  - ");
+        const_cast<T&>(item).visit(inner);
+      } else {
+        out_ << indent_ << "  - " << FlowWriter::flow(item) << "\n";
+      }
+    }
+  }
+  void line(const std::string& s) {
+    out_ << (prefix_.empty() ? indent_ : prefix_) << s << "\n";
+    prefix_.clear();
+  }
+
+  std::ostringstream& out_;
+  int depth_;
+  std::string indent_;
+  std::string prefix_;  // the first line's indent, "  - " for a list item
+};
 
 }  // namespace
 
 std::string to_yaml(const Scenario& s) {
   std::ostringstream y;
-  y << "name: " << quote(s.name) << "\n";
-  y << "description: " << quote(s.description) << "\n";
-
-  const RobotConfig& r = s.robot;
-  y << "robot:\n";
-  y << "  urdf: " << quote(r.urdf) << "\n";
-  y << "  limits: " << quote(r.limits) << "\n";
-  y << "  base: " << pose(r.base) << "\n";
-  y << "  initial_q: " << vec(r.initial_q) << "\n";
-  y << "  tool: {parent: " << quote(r.tool.parent) << ", xyz: " << vec(r.tool.xyz)
-    << ", rpy: " << vec(r.tool.rpy) << "}\n";
-
-  y << "world:\n";
-  y << "  ground: " << boolean(s.world.ground) << "\n";
-  y << "  obstacles:" << (s.world.obstacles.empty() ? " []" : "") << "\n";
-  for (const ObstacleConfig& o : s.world.obstacles) y << "    - " << obstacle(o) << "\n";
-
-  const MapConfig& m = s.map;
-  y << "map:\n";
-  y << "  voxel_size: " << format_double(m.voxel_size) << "\n";
-  y << "  bounds: {min: " << vec(m.bounds.min) << ", max: " << vec(m.bounds.max) << "}\n";
-  y << "  robot_base_as_obstacle: " << boolean(m.robot_base_as_obstacle) << "\n";
-  y << "  max_voxels: " << m.max_voxels << "\n";
-
-  y << "tasks:\n";
-  for (const TaskConfig& t : s.tasks) {
-    y << "  - goal: " << pose(t.goal) << "\n";
-    y << "    via: [";
-    for (std::size_t i = 0; i < t.via.size(); ++i) y << (i ? ", " : "") << vec(t.via[i]);
-    y << "]\n";
-    y << "    approach: {direction: " << vec(t.approach.direction)
-      << ", distance: " << format_double(t.approach.distance) << "}\n";
-    y << "    tolerance: {position: " << format_double(t.tolerance.position)
-      << ", orientation: " << format_double(t.tolerance.orientation) << "}\n";
-    y << "    timeout: " << format_double(t.timeout) << "\n";
-  }
-
-  y << "sim:\n";
-  y << "  dt: " << format_double(s.sim.dt) << "\n";
-  y << "  gravity: " << vec(s.sim.gravity) << "\n";
-  y << "  abort_on_limit_violation: " << boolean(s.sim.abort_on_limit_violation) << "\n";
-  y << "  stop_on_contact: " << boolean(s.sim.stop_on_contact) << "\n";
-
-  y << "pipeline:\n";
-  for (Stage stage : kStages) {
-    const PluginConfig& p = s.pipeline[stage];
-    y << "  " << to_string(stage) << ": {plugin: " << quote(p.plugin) << ", params: {";
-    for (std::size_t i = 0; i < p.params.size(); ++i)
-      y << (i ? ", " : "") << quote(p.params[i].key) << ": " << param(p.params[i].value);
-    y << "}}\n";
-  }
+  BlockWriter root(y, 0, "", "");
+  const_cast<Scenario&>(s).visit(root);  // visit() only reads through a writer
   return y.str();
 }
 

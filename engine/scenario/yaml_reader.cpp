@@ -170,13 +170,6 @@ std::string describe(const YamlNode& node) {
   return "?";
 }
 
-std::string format_double(double x) {
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  (void)ec;  // 32 characters always suffice for a double
-  return std::string(buf, end);
-}
-
 std::string join_path(std::string_view parent, std::string_view key) {
   if (parent.empty()) return std::string(key);
   return std::string(parent) + "." + std::string(key);

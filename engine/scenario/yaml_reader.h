@@ -50,9 +50,6 @@ std::string format_message(const std::string& file, const SourceMark& mark,
 /// The "got ..." part of a message: `"fast"`, `-1`, `a list of 2`, `a mapping`.
 std::string describe(const YamlNode& node);
 
-/// Shortest text that reads back as exactly `x`.
-std::string format_double(double x);
-
 /// "a.b" + "c" -> "a.b.c"; "" + "c" -> "c".
 std::string join_path(std::string_view parent, std::string_view key);
 std::string index_path(std::string_view parent, std::size_t index);

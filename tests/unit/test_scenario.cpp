@@ -199,6 +199,41 @@ TEST(Scenario, VariantDeepMerges) {
   EXPECT_FALSE(slow.world.ground);
 }
 
+TEST(Scenario, VariantErrorsNameTheWholeKeyPath) {
+  const std::string yaml = kMinimal +
+                           "sim: {dt: 0.002}\n"
+                           "variants:\n"
+                           "  bad_type: {sim: {dt: fast}}\n"
+                           "  bad_key: {sim: {dtt: 1}}\n"
+                           "  bad_item: {robot: {initial_q: [0, x]}}\n"
+                           "  good: {pipeline: {controller: {params: {mu: 0.5}}}}\n";
+  auto error = [&](const std::string& variant, const std::vector<std::string>& sets = {}) {
+    return error_of([&] { parse_scenario(yaml, "s.yaml", variant, sets); });
+  };
+  EXPECT_EQ(error("bad_type"),
+            "s.yaml:6:24: variants.bad_type.sim.dt: expected a positive number [s], got \"fast\"");
+  EXPECT_EQ(error("bad_key"),
+            "s.yaml:7:19: variants.bad_key.sim.dtt: expected one of dt, gravity, "
+            "abort_on_limit_violation, stop_on_contact, got unknown key \"dtt\"");
+  EXPECT_EQ(error("bad_item"),
+            "s.yaml:8:37: variants.bad_item.robot.initial_q[1]: expected a number, got \"x\"");
+  // the base's values and --set arguments keep their plain paths
+  EXPECT_EQ(error("", {"sim.dt=fast"}),
+            "--set sim.dt=fast: sim.dt: expected a positive number [s], got \"fast\"");
+  EXPECT_EQ(error("bad_type", {"sim.dt=-1"}),
+            "--set sim.dt=-1: sim.dt: expected a positive number [s], got -1");
+
+  // marks stay under the plain key path; checks after loading name the variant too
+  const Scenario s = parse_scenario(yaml, "s.yaml", "good");
+  EXPECT_EQ(s.mark("pipeline.controller.params.mu").line, 9);
+  EXPECT_EQ(s.mark("pipeline.controller.params.mu").variant, "good");
+  EXPECT_EQ(s.mark("sim.dt").variant, "");
+  const ParamEntry& mu = s.pipeline.controller.params.at(0);
+  EXPECT_EQ(std::string(error_at(s, mu.mark, mu.path, "expected a number <= 0.1, got 0.5").what()),
+            "s.yaml:9:47: variants.good.pipeline.controller.params.mu: expected a number <= 0.1, "
+            "got 0.5");
+}
+
 TEST(Scenario, SetOverridesNumbersBoolsListsAndStrings) {
   const Scenario s = parse_scenario(
       kMinimal, "s.yaml", "",
