@@ -52,6 +52,14 @@ struct Field {
   Text text = Text::Any;
   bool unit_vector = false;    // Vec3: non-zero, normalised on load
   std::string_view unique;     // a list of named blocks: "obstacle name", each name once
+
+  /// A copy with `member` set to `value` (the makers below are built with it).
+  template <class T, class V>
+  constexpr Field set(T Field::*member, V value) const {
+    Field copy = *this;
+    copy.*member = value;
+    return copy;
+  }
 };
 
 /// Both specifications: what `right` sets wins over `left`.
@@ -72,63 +80,31 @@ namespace field {
 
 /// Must be given; a missing one is "expected <what> (required), got nothing".
 constexpr Field required(std::string_view what) {
-  Field f;
-  f.need = Need::Required;
-  f.what = what;
-  return f;
+  return Field{}.set(&Field::need, Need::Required).set(&Field::what, what);
 }
 /// Must be given where its block is required (Need::WithBlock).
 constexpr Field with_block(std::string_view what) {
-  Field f;
-  f.need = Need::WithBlock;
-  f.what = what;
-  return f;
+  return Field{}.set(&Field::need, Need::WithBlock).set(&Field::what, what);
 }
 /// A list: anything else is "expected <what>, got ...".
-constexpr Field list(std::string_view what) {
-  Field f;
-  f.what = what;
-  return f;
-}
+constexpr Field list(std::string_view what) { return Field{}.set(&Field::what, what); }
 /// "" or [] is "expected <what>, got ...".
-constexpr Field non_empty(std::string_view what) {
-  Field f;
-  f.non_empty = what;
-  return f;
-}
+constexpr Field non_empty(std::string_view what) { return Field{}.set(&Field::non_empty, what); }
 /// A number (or each number of a vector) > 0; `unit` ("[m]") is shown in messages.
 constexpr Field positive(std::string_view unit = "") {
-  Field f;
-  f.range = Range::Positive;
-  f.unit = unit;
-  return f;
+  return Field{}.set(&Field::range, Range::Positive).set(&Field::unit, unit);
 }
 /// A number >= 0.
 constexpr Field non_negative(std::string_view unit = "") {
-  Field f;
-  f.range = Range::NonNegative;
-  f.unit = unit;
-  return f;
+  return Field{}.set(&Field::range, Range::NonNegative).set(&Field::unit, unit);
 }
 /// What a string must be.
-constexpr Field text(Text rule) {
-  Field f;
-  f.text = rule;
-  return f;
-}
+constexpr Field text(Text rule) { return Field{}.set(&Field::text, rule); }
 /// A non-zero Vec3, normalised on load.
-constexpr Field unit_vector() {
-  Field f;
-  f.unit_vector = true;
-  return f;
-}
+constexpr Field unit_vector() { return Field{}.set(&Field::unit_vector, true); }
 /// The items of a list of named blocks have different names; `what`
 /// ("obstacle name") names them in messages.
-constexpr Field unique(std::string_view what) {
-  Field f;
-  f.unique = what;
-  return f;
-}
+constexpr Field unique(std::string_view what) { return Field{}.set(&Field::unique, what); }
 
 }  // namespace field
 

@@ -193,20 +193,6 @@ void tag_variant(YamlNode& node, const std::string& variant) {
   }
 }
 
-// The typed reads record a variant's values under the paths their messages
-// show (variants.NAME.key.path); Scenario::mark() looks up plain key paths.
-void unprefix_variant_marks(std::map<std::string, SourceMark>& marks) {
-  for (auto it = marks.begin(); it != marks.end();) {
-    const std::string prefix = "variants." + it->second.variant + ".";
-    if (it->second.variant.empty() || !it->first.starts_with(prefix)) {
-      ++it;
-      continue;
-    }
-    marks[it->first.substr(prefix.size())] = it->second;
-    it = marks.erase(it);
-  }
-}
-
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
@@ -245,7 +231,6 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
              "expected variants only at the top level of the file, got them inside an override");
 
   BlockReader::read(&root, "", ctx, root.mark, false, s);
-  unprefix_variant_marks(s.marks);
   return s;
 }
 

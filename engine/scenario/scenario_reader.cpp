@@ -32,21 +32,20 @@ bool is_yaml_bool(const YamlNode& node) {
 // A plugin parameter: kept as written (number, bool, string or list of
 // numbers) until the runner checks it against the plugin's declaration.
 ParamValue read_param(const YamlNode& node, const std::string& path, const ReadContext& ctx) {
-  const std::string shown = shown_path(path, node.mark);
   ParamValue v;
   switch (node.kind) {
     case YamlNode::Kind::Scalar: {
       double x;
       const NumberParse number = parse_number(node, x);
       if (number == NumberParse::NonFinite)
-        ctx.fail(node.mark, shown, "expected a finite number, got " + node.scalar);
+        ctx.fail(node.mark, path, "expected a finite number, got " + node.scalar);
       if (number == NumberParse::Ok) {
         v.type = ParamValue::Type::Number;
         v.number = x;
         v.text = format_double(x);  // canonical, so the effective scenario reads back equal
       } else if (is_yaml_bool(node)) {
         v.type = ParamValue::Type::Bool;
-        v.boolean = read_bool(node, shown, ctx);
+        v.boolean = read_bool(node, path, ctx);
         v.text = v.boolean ? "true" : "false";
       } else {
         v.type = ParamValue::Type::String;
@@ -56,7 +55,7 @@ ParamValue read_param(const YamlNode& node, const std::string& path, const ReadC
     }
     case YamlNode::Kind::Sequence:
       v.type = ParamValue::Type::NumberList;
-      v.numbers = read_numbers(node, shown, ctx);
+      v.numbers = read_numbers(node, path, ctx);
       v.text.assign(1, '[');
       for (std::size_t i = 0; i < v.numbers.size(); ++i) {
         if (i) v.text += ", ";
@@ -65,7 +64,7 @@ ParamValue read_param(const YamlNode& node, const std::string& path, const ReadC
       v.text += "]";
       break;
     default:
-      ctx.fail(node.mark, shown,
+      ctx.fail(node.mark, path,
                "expected a number, true/false, a string or a list of numbers, got " +
                    describe(node));
   }
@@ -170,19 +169,23 @@ const YamlNode* BlockReader::list_node(const YamlNode* node, const std::string& 
 void BlockReader::read_value(const YamlNode* node, const std::string& path, double& value,
                              const Field& field) const {
   if (node)
-    value = read_number(*node, shown_path(path, node->mark), ctx_, bound_of(field.range),
-                        field.unit);
+    value = typed(*node, path, [&](const std::string& shown) {
+      return read_number(*node, shown, ctx_, bound_of(field.range), field.unit);
+    });
 }
 
 void BlockReader::read_value(const YamlNode* node, const std::string& path, bool& value,
                              const Field&) const {
-  if (node) value = read_bool(*node, shown_path(path, node->mark), ctx_);
+  if (node)
+    value = typed(*node, path, [&](const std::string& shown) { return read_bool(*node, shown, ctx_); });
 }
 
 void BlockReader::read_value(const YamlNode* node, const std::string& path, std::int64_t& value,
                              const Field& field) const {
   if (!node) return;
-  const double x = read_number(*node, shown_path(path, node->mark), ctx_, bound_of(field.range));
+  const double x = typed(*node, path, [&](const std::string& shown) {
+    return read_number(*node, shown, ctx_, bound_of(field.range));
+  });
   // 9e15 < 2^53: every whole number up to it is exact in a double
   if (x != std::floor(x) || x > 9e15)
     fail(node->mark, path, "expected a whole number, got " + node->scalar);
@@ -195,7 +198,7 @@ void BlockReader::read_value(const YamlNode* node, const std::string& path, std:
     value = file_path(node, path, value);
     return;
   }
-  if (node) value = read_string(*node, shown_path(path, node->mark), ctx_);
+  if (node) value = string_at(*node, path);
   const SourceMark& at = node ? node->mark : mark_;
   if (field.text == Text::OptionalFile && !value.empty()) value = file_path(node, path, "");
   if (field.text == Text::Name && !is_valid_name(value))
@@ -211,8 +214,9 @@ void BlockReader::read_value(const YamlNode* node, const std::string& path, std:
 void BlockReader::read_value(const YamlNode* node, const std::string& path, Vec3& value,
                              const Field& field) const {
   if (node)
-    value = read_vec3(*node, shown_path(path, node->mark), ctx_, bound_of(field.range),
-                      field.unit);
+    value = typed(*node, path, [&](const std::string& shown) {
+      return read_vec3(*node, shown, ctx_, bound_of(field.range), field.unit);
+    });
   if (!field.unit_vector) return;
   const double norm = std::sqrt(value[0] * value[0] + value[1] * value[1] + value[2] * value[2]);
   if (!(norm > 1e-12))
@@ -226,7 +230,8 @@ void BlockReader::read_value(const YamlNode* node, const std::string& path, Vec3
 void BlockReader::read_value(const YamlNode* node, const std::string& path,
                              std::vector<double>& value, const Field& field) const {
   if (!node) return;
-  value = read_numbers(*node, shown_path(path, node->mark), ctx_);
+  value = typed(*node, path,
+                [&](const std::string& shown) { return read_numbers(*node, shown, ctx_); });
   if (!field.non_empty.empty() && value.empty())
     fail(node->mark, path, "expected " + std::string(field.non_empty) + ", got an empty list");
 }
@@ -237,7 +242,8 @@ void BlockReader::read_value(const YamlNode* node, const std::string& path,
   if (!items) return;
   for (std::size_t i = 0; i < items->items.size(); ++i) {
     const YamlNode& item = items->items[i];
-    value.push_back(read_vec3(item, shown_path(index_path(path, i), item.mark), ctx_));
+    value.push_back(typed(item, index_path(path, i),
+                          [&](const std::string& shown) { return read_vec3(item, shown, ctx_); }));
   }
 }
 
@@ -250,14 +256,17 @@ void BlockReader::read_value(const YamlNode* node, const std::string& path,
   for (const YamlEntry& e : node->entries) {
     const std::string key_path = join_path(path, e.key);
     value.push_back(
-        {e.key, read_param(e.value, key_path, ctx_), key_path, e.key_mark, e.value.mark});
+        {e.key,
+         typed(e.value, key_path,
+               [&](const std::string& shown) { return read_param(e.value, shown, ctx_); }),
+         key_path, e.key_mark, e.value.mark});
   }
 }
 
 std::string BlockReader::file_path(const YamlNode* node, const std::string& path,
                                    const std::string& fallback) const {
   const std::string given =
-      node ? read_string(*node, shown_path(path, node->mark), ctx_) : fallback;
+      node ? string_at(*node, path) : fallback;
   const SourceMark& at = node ? node->mark : mark_;
   if (given.empty()) fail(at, path, "expected a file path, got an empty string");
   fs::path resolved(given);
@@ -270,6 +279,23 @@ std::string BlockReader::file_path(const YamlNode* node, const std::string& path
              (fs::exists(resolved, ec) ? "not a regular file: " : "no such file: ") +
              resolved.string() + ")");
   return resolved.string();
+}
+
+std::string BlockReader::string_at(const YamlNode& node, const std::string& path) const {
+  return typed(node, path, [&](const std::string& shown) { return read_string(node, shown, ctx_); });
+}
+
+void BlockReader::refile_marks(const std::string& shown, const std::string& path) const {
+  std::map<std::string, SourceMark>& marks = *ctx_.marks;
+  for (auto it = marks.lower_bound(shown); it != marks.end() && it->first.starts_with(shown);) {
+    const std::string rest = it->first.substr(shown.size());  // "", "[2]" or ".key"
+    if (!rest.empty() && rest[0] != '[' && rest[0] != '.') {
+      ++it;
+      continue;
+    }
+    marks[path + rest] = it->second;
+    it = marks.erase(it);
+  }
 }
 
 void BlockReader::check_unique_name(std::vector<std::pair<std::string, SourceMark>>& seen,

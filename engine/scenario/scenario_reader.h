@@ -8,6 +8,7 @@
 
 #include <concepts>
 #include <initializer_list>
+#include <map>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -163,6 +164,19 @@ class BlockReader {
   template <Visitable T>
   void read_value(const YamlNode* node, const std::string& path, std::vector<T>& list,
                   const Field& field) const;
+
+  /// `read(shown)`: a typed read (yaml_reader.h) of the value at `path`,
+  /// which names `shown` (shown_path()) in its messages and records its marks
+  /// under it; they are filed under `path` again, where lookups expect them.
+  template <class Read>
+  auto typed(const YamlNode& node, const std::string& path, Read&& read) const {
+    const std::string shown = shown_path(path, node.mark);
+    auto value = read(shown);
+    if (shown != path && ctx_.marks) refile_marks(shown, path);
+    return value;
+  }
+  void refile_marks(const std::string& shown, const std::string& path) const;
+  std::string string_at(const YamlNode& node, const std::string& path) const;
 
   /// A file path (given, or the default), resolved and checked to exist.
   std::string file_path(const YamlNode* node, const std::string& path,
