@@ -1,14 +1,23 @@
 #include "vsnet/runner/setup.h"
 
+#include <cmath>
+
 #include "vsnet/runner/json_writer.h"
 
 namespace vsnet {
 namespace {
 
+// A whole number as an integer ("100000", not the shorter "1e+05"), so that
+// an Integer parameter can read it; anything else in its shortest form.
+std::string number_text(double x) {
+  const bool whole = std::trunc(x) == x && std::abs(x) < 9e15 && !(x == 0 && std::signbit(x));
+  return whole ? std::to_string(static_cast<long long>(x)) : format_double(x);
+}
+
 // The YAML text make_params() parses, from the scenario's typed value.
 std::string param_text(const ParamValue& v) {
   switch (v.type) {
-    case ParamValue::Type::Number: return format_double(v.number);
+    case ParamValue::Type::Number: return number_text(v.number);
     case ParamValue::Type::Bool: return v.boolean ? "true" : "false";
     case ParamValue::Type::NumberList: {
       std::string s = "[";
