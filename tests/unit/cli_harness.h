@@ -33,9 +33,11 @@ inline std::string slurp(const fs::path& path) {
   return ss.str();
 }
 
-/// A fresh, empty folder under the system temp dir.
+/// A fresh, empty folder under this build's tree: builds of other checkouts
+/// on the same machine run the same tests, and a shared /tmp folder let one
+/// wipe another's outputs mid-test.
 inline fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vsnet_test_" + name);
+  const fs::path dir = fs::path(VSNET_BINARY_DIR) / "test_tmp" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
