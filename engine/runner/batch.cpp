@@ -83,7 +83,8 @@ constexpr Column text_column(std::string_view name, std::string CaseRow::*field,
                              std::string_view json_key = "") {
   return {name, field, nullptr, nullptr, json_key};
 }
-constexpr Column flag_column(std::string_view name, bool CaseRow::*field, std::string_view json_key) {
+constexpr Column flag_column(std::string_view name, bool CaseRow::*field,
+                             std::string_view json_key) {
   return {name, nullptr, field, nullptr, json_key};
 }
 constexpr Column integer_column(std::string_view name, int CaseRow::*field) {

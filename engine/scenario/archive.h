@@ -45,7 +45,7 @@ enum class Text {
 ///   a("radius", radius, field::required("a radius [m]") | field::positive("[m]"));
 struct Field {
   Need need = Need::Optional;
-  std::string_view what;       // the value as messages name it ("a scenario name", "a list of obstacles")
+  std::string_view what;       // the value as messages name it ("a scenario name")
   std::string_view non_empty;  // set: "" or [] is an error, "expected <non_empty>, got ..."
   Range range = Range::Any;
   std::string_view unit;       // "[m]": follows the expectation in number errors

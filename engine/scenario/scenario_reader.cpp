@@ -177,7 +177,8 @@ void BlockReader::read_value(const YamlNode* node, const std::string& path, doub
 void BlockReader::read_value(const YamlNode* node, const std::string& path, bool& value,
                              const Field&) const {
   if (node)
-    value = typed(*node, path, [&](const std::string& shown) { return read_bool(*node, shown, ctx_); });
+    value = typed(*node, path,
+                  [&](const std::string& shown) { return read_bool(*node, shown, ctx_); });
 }
 
 void BlockReader::read_value(const YamlNode* node, const std::string& path, std::int64_t& value,
@@ -282,7 +283,8 @@ std::string BlockReader::file_path(const YamlNode* node, const std::string& path
 }
 
 std::string BlockReader::string_at(const YamlNode& node, const std::string& path) const {
-  return typed(node, path, [&](const std::string& shown) { return read_string(node, shown, ctx_); });
+  return typed(node, path,
+               [&](const std::string& shown) { return read_string(node, shown, ctx_); });
 }
 
 void BlockReader::refile_marks(const std::string& shown, const std::string& path) const {

@@ -39,7 +39,8 @@ class KeyList {
     add(key);
   }
   template <class E>
-  void choice(E&, std::initializer_list<std::pair<std::string_view, std::type_identity_t<E>>> options) {
+  void choice(E&,
+              std::initializer_list<std::pair<std::string_view, std::type_identity_t<E>>> options) {
     for (const auto& option : options) add(option.first);
   }
   template <class T>

@@ -27,7 +27,8 @@ TEST_F(StageSetupTest, WholeNumbersOfAnySizeReadAsIntegers) {
     EXPECT_EQ(controller("pipeline.controller.params.failure_ticks=" + std::to_string(ticks))
                   .params.integer("failure_ticks"),
               ticks);
-  EXPECT_EQ(controller("pipeline.controller.params.failure_ticks=1.0e5").params.integer("failure_ticks"),
+  EXPECT_EQ(controller("pipeline.controller.params.failure_ticks=1.0e5")
+                .params.integer("failure_ticks"),
             100000);
 }
 
