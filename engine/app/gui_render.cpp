@@ -1,8 +1,5 @@
 #include "vsnet/app/gui_render.h"
 
-#define GL_GLEXT_PROTOTYPES
-#include <GL/gl.h>
-#include <GL/glext.h>
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
@@ -10,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "vsnet/app/gui_gl.h"
 #include "vsnet/app/gui_session.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/runner/setup.h"
@@ -23,7 +21,8 @@ using Eigen::Matrix4f;
 using Eigen::Vector3f;
 using Eigen::Vector4f;
 
-constexpr float kPi = 3.14159265358979f;
+using gl::BoxInstances;
+using gl::Mesh;
 
 // ---------------------------------------------------------------- colours
 const Vector3f kRobotWhite{0.90f, 0.90f, 0.88f};
@@ -35,264 +34,6 @@ const Vector3f kGround{0.20f, 0.21f, 0.23f};
 const Vector4f kWaypoint{1.00f, 0.78f, 0.20f, 1.0f};
 const Vector4f kCurve{0.25f, 0.85f, 0.95f, 1.0f};
 const Vector4f kTrace{0.95f, 0.35f, 0.85f, 1.0f};
-
-// ---------------------------------------------------------------- shaders
-const char* kLitVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-layout(location = 2) in vec3 instance_centre;
-layout(location = 3) in vec3 instance_size;
-uniform mat4 model;
-uniform mat3 normal_matrix;
-uniform mat4 view_projection;
-uniform int instanced;
-out vec3 world_position;
-out vec3 world_normal;
-void main() {
-  vec4 w;
-  if (instanced == 1) {
-    w = vec4(position * instance_size + instance_centre, 1.0);
-    world_normal = normal;
-  } else {
-    w = model * vec4(position, 1.0);
-    world_normal = normal_matrix * normal;
-  }
-  world_position = w.xyz;
-  gl_Position = view_projection * w;
-})";
-
-// A key light from the camera's upper side, a cool fill, and a sky/ground
-// hemisphere ambient: reads as a lit workcell without shadows.
-const char* kLitFragment = R"(#version 330 core
-in vec3 world_position;
-in vec3 world_normal;
-uniform vec3 colour;
-uniform float alpha;
-uniform vec3 eye;
-uniform vec3 key_direction;
-out vec4 fragment;
-void main() {
-  vec3 n = normalize(world_normal);
-  if (!gl_FrontFacing) n = -n;
-  vec3 v = normalize(eye - world_position);
-  vec3 l = normalize(key_direction);
-  vec3 fill = normalize(vec3(-0.6, 0.5, 0.3));
-  float hemi = 0.5 + 0.5 * n.z;
-  vec3 ambient = mix(vec3(0.16, 0.15, 0.14), vec3(0.36, 0.38, 0.42), hemi);
-  float key = max(dot(n, l), 0.0);
-  float f = max(dot(n, fill), 0.0) * 0.25;
-  float spec = pow(max(dot(n, normalize(l + v)), 0.0), 40.0) * 0.30;
-  float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * 0.12;
-  vec3 c = colour * (ambient + 0.72 * key + f) + vec3(spec + rim);
-  fragment = vec4(c, alpha);
-})";
-
-const char* kLineVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec4 colour;
-uniform mat4 view_projection;
-out vec4 line_colour;
-void main() {
-  line_colour = colour;
-  gl_Position = view_projection * vec4(position, 1.0);
-})";
-
-const char* kLineFragment = R"(#version 330 core
-in vec4 line_colour;
-out vec4 fragment;
-void main() { fragment = line_colour; })";
-
-const char* kTextureVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec2 uv;
-uniform mat4 view_projection;
-out vec2 texture_uv;
-void main() {
-  texture_uv = uv;
-  gl_Position = view_projection * vec4(position, 1.0);
-})";
-
-const char* kTextureFragment = R"(#version 330 core
-in vec2 texture_uv;
-uniform sampler2D image;
-uniform float alpha;
-out vec4 fragment;
-void main() { fragment = vec4(texture(image, texture_uv).rgb, alpha); })";
-
-// A full-viewport triangle with a vertical gradient, no vertex buffer.
-const char* kBackgroundVertex = R"(#version 330 core
-out float height;
-void main() {
-  vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0);
-  height = 0.5 * (p.y + 1.0);
-  gl_Position = vec4(p, 0.999, 1.0);
-})";
-
-const char* kBackgroundFragment = R"(#version 330 core
-in float height;
-out vec4 fragment;
-void main() {
-  vec3 bottom = vec3(0.085, 0.090, 0.105);
-  vec3 top = vec3(0.20, 0.22, 0.26);
-  fragment = vec4(mix(bottom, top, clamp(height, 0.0, 1.0)), 1.0);
-})";
-
-GLuint compile(GLenum type, const char* source, std::string& error) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    error = std::string("shader: ") + log;
-    glDeleteShader(shader);
-    return 0;
-  }
-  return shader;
-}
-
-GLuint link_program(const char* vertex, const char* fragment, std::string& error) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, error);
-  if (!vs) return 0;
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, error);
-  if (!fs) return 0;
-  const GLuint program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    error = std::string("shader link: ") + log;
-    return 0;
-  }
-  return program;
-}
-
-// ---------------------------------------------------------------- meshes
-// Interleaved position + normal triangles.
-struct MeshData {
-  std::vector<float> v;
-  void add(const Vector3f& p, const Vector3f& n) {
-    v.insert(v.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
-  }
-};
-
-MeshData sphere_mesh(int slices, int stacks) {
-  MeshData m;
-  auto point = [&](int i, int j) {
-    const float theta = kPi * static_cast<float>(j) / static_cast<float>(stacks);
-    const float phi = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(slices);
-    return Vector3f(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
-  };
-  for (int j = 0; j < stacks; ++j)
-    for (int i = 0; i < slices; ++i) {
-      const Vector3f a = point(i, j), b = point(i + 1, j), c = point(i + 1, j + 1), d = point(i, j + 1);
-      m.add(a, a), m.add(d, d), m.add(c, c);
-      m.add(a, a), m.add(c, c), m.add(b, b);
-    }
-  return m;
-}
-
-// Radius 1, z in [-0.5, 0.5].
-MeshData cylinder_mesh(int slices, bool caps) {
-  MeshData m;
-  for (int i = 0; i < slices; ++i) {
-    const float a0 = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(slices);
-    const float a1 = 2.0f * kPi * static_cast<float>(i + 1) / static_cast<float>(slices);
-    const Vector3f n0(std::cos(a0), std::sin(a0), 0), n1(std::cos(a1), std::sin(a1), 0);
-    const Vector3f lo0 = n0 - Vector3f(0, 0, 0.5f), hi0 = n0 + Vector3f(0, 0, 0.5f);
-    const Vector3f lo1 = n1 - Vector3f(0, 0, 0.5f), hi1 = n1 + Vector3f(0, 0, 0.5f);
-    m.add(lo0, n0), m.add(lo1, n1), m.add(hi1, n1);
-    m.add(lo0, n0), m.add(hi1, n1), m.add(hi0, n0);
-    if (caps) {
-      const Vector3f up(0, 0, 1), down(0, 0, -1);
-      m.add(Vector3f(0, 0, 0.5f), up), m.add(hi0, up), m.add(hi1, up);
-      m.add(Vector3f(0, 0, -0.5f), down), m.add(lo1, down), m.add(lo0, down);
-    }
-  }
-  return m;
-}
-
-// The unit cube [-0.5, 0.5]^3.
-MeshData box_mesh() {
-  MeshData m;
-  for (int axis = 0; axis < 3; ++axis)
-    for (float sign : {-1.0f, 1.0f}) {
-      Vector3f n = Vector3f::Zero();
-      n[axis] = sign;
-      const Vector3f u = Vector3f::Unit((axis + 1) % 3) * 0.5f, w = Vector3f::Unit((axis + 2) % 3) * 0.5f;
-      const Vector3f c = n * 0.5f;
-      const Vector3f a = c - u - w, b = c + u - w, cc = c + u + w, d = c - u + w;
-      m.add(a, n), m.add(b, n), m.add(cc, n);
-      m.add(a, n), m.add(cc, n), m.add(d, n);
-    }
-  return m;
-}
-
-struct Mesh {
-  GLuint vao = 0, vbo = 0;
-  GLsizei count = 0;
-};
-
-Mesh upload(const MeshData& data) {
-  Mesh mesh;
-  glGenVertexArrays(1, &mesh.vao);
-  glGenBuffers(1, &mesh.vbo);
-  glBindVertexArray(mesh.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, mesh.vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.v.size() * sizeof(float)), data.v.data(),
-               GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-  glBindVertexArray(0);
-  mesh.count = static_cast<GLsizei>(data.v.size() / 6);
-  return mesh;
-}
-
-// Axis-aligned boxes drawn in one call: occupied voxels, OctoMap leaves.
-struct BoxInstances {
-  GLuint vao = 0, vbo = 0;
-  GLsizei count = 0;
-  void release() {
-    if (vbo) glDeleteBuffers(1, &vbo);
-    if (vao) glDeleteVertexArrays(1, &vao);
-    *this = BoxInstances();
-  }
-};
-
-BoxInstances upload_boxes(const Mesh& box, const std::vector<float>& centre_size) {
-  BoxInstances inst;
-  inst.count = static_cast<GLsizei>(centre_size.size() / 6);
-  if (inst.count == 0) return inst;
-  glGenVertexArrays(1, &inst.vao);
-  glGenBuffers(1, &inst.vbo);
-  glBindVertexArray(inst.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, box.vbo);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-  glBindBuffer(GL_ARRAY_BUFFER, inst.vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(centre_size.size() * sizeof(float)),
-               centre_size.data(), GL_STATIC_DRAW);
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glVertexAttribDivisor(2, 1);
-  glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-  glVertexAttribDivisor(3, 1);
-  glBindVertexArray(0);
-  return inst;
-}
 
 Matrix4f look_at(const Vector3f& eye, const Vector3f& target, const Vector3f& up) {
   const Vector3f f = (target - eye).normalized();
@@ -360,7 +101,8 @@ void Camera::zoom(float wheel_steps) { distance = std::clamp(distance * std::pow
 // ---------------------------------------------------------------- renderer
 
 struct Renderer::Impl {
-  GLuint lit = 0, line = 0, texture = 0, background = 0;
+  gl::Programs programs;
+  GLuint lit = 0, line = 0, texture = 0, background = 0;  // programs', for short
   GLuint empty_vao = 0, line_vao = 0, line_vbo = 0, quad_vao = 0, quad_vbo = 0, heat_texture = 0;
   Mesh sphere, cylinder, cylinder_open, box;
   std::vector<float> lines;  // position (3) + colour (4) per vertex
@@ -477,7 +219,7 @@ struct Renderer::Impl {
                                    float(s.size.y()), float(s.size.z())});
         }
       }
-      obstacle_boxes.push_back(upload_boxes(box, data));
+      obstacle_boxes.push_back(gl::upload_boxes(box, data));
     }
     voxels.release();
     voxels_built = false;
@@ -508,7 +250,7 @@ struct Renderer::Impl {
           const Eigen::Vector3d c = g.centre({i, j, k});
           data.insert(data.end(), {float(c.x()), float(c.y()), float(c.z()), size, size, size});
         }
-    voxels = upload_boxes(box, data);
+    voxels = gl::upload_boxes(box, data);
     voxels_built = true;
   }
 
@@ -540,6 +282,15 @@ struct Renderer::Impl {
     heat_max = max_distance;
   }
 
+  void begin(const Camera& camera, const Viewport& vp);
+  void draw_ground();
+  void draw_robot(const Simulation& sim, double clock);
+  void draw_obstacles(const GuiSession& session, const std::optional<Handle>& drag);
+  void draw_paths(const GuiSession& session, const ViewOptions& opt);
+  void draw_frames(const GuiSession& session, const std::optional<Handle>& drag);
+  void draw_clearance(const Clearance& cl);
+  void draw_handles(const GuiSession& session, const std::optional<Handle>& drag, const std::string& hovered);
+
   void draw_heat() {
     const float x0 = heat_min.x(), y0 = heat_min.y(), x1 = x0 + heat_extent.x(), y1 = y0 + heat_extent.y();
     const float z = heat_min.z();
@@ -564,15 +315,13 @@ Renderer::~Renderer() { delete impl_; }
 
 bool Renderer::init(std::string& error) {
   Impl& r = *impl_;
-  r.lit = link_program(kLitVertex, kLitFragment, error);
-  r.line = r.lit ? link_program(kLineVertex, kLineFragment, error) : 0;
-  r.texture = r.line ? link_program(kTextureVertex, kTextureFragment, error) : 0;
-  r.background = r.texture ? link_program(kBackgroundVertex, kBackgroundFragment, error) : 0;
-  if (!r.background) return false;
-  r.sphere = upload(sphere_mesh(28, 16));
-  r.cylinder = upload(cylinder_mesh(32, true));
-  r.cylinder_open = upload(cylinder_mesh(32, false));
-  r.box = upload(box_mesh());
+  if (!r.programs.build(error)) return false;
+  r.lit = r.programs.lit, r.line = r.programs.line, r.texture = r.programs.texture;
+  r.background = r.programs.background;
+  r.sphere = gl::upload(gl::sphere_mesh(28, 16));
+  r.cylinder = gl::upload(gl::cylinder_mesh(32, true));
+  r.cylinder_open = gl::upload(gl::cylinder_mesh(32, false));
+  r.box = gl::upload(gl::box_mesh());
   glGenVertexArrays(1, &r.empty_vao);
 
   glGenVertexArrays(1, &r.line_vao);
@@ -605,7 +354,7 @@ std::vector<Handle> Renderer::handles(const GuiSession& session) {
   std::vector<Handle> out;
   if (!session.sim()) return out;
   const Scenario& s = session.edited();
-  const auto& g = s.tasks.front().goal.xyz;
+  const auto& g = s.tasks[session.current_task()].goal.xyz;
   out.push_back({"goal", Vector3f(float(g[0]), float(g[1]), float(g[2]))});
   for (const auto& o : s.world.obstacles) {
     if (o.kind == ObstacleConfig::Kind::Octomap) continue;
@@ -624,16 +373,16 @@ bool Renderer::project(const Vector3f& world, const Viewport& vp, int window_hei
   return true;
 }
 
-void Renderer::draw(const GuiSession& session, const Camera& camera, const ViewOptions& opt, const Viewport& vp,
-                    double clock, const std::optional<Handle>& drag, const std::string& hovered) {
-  Impl& r = *impl_;
+// ---------------------------------------------------------------- layers
+
+void Renderer::Impl::begin(const Camera& camera, const Viewport& vp) {
   glViewport(vp.x, vp.y, vp.width, vp.height);
   glEnable(GL_SCISSOR_TEST);
   glScissor(vp.x, vp.y, vp.width, vp.height);
   glClear(GL_DEPTH_BUFFER_BIT);
   glDisable(GL_DEPTH_TEST);
-  glUseProgram(r.background);
-  glBindVertexArray(r.empty_vao);
+  glUseProgram(background);
+  glBindVertexArray(empty_vao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -641,43 +390,37 @@ void Renderer::draw(const GuiSession& session, const Camera& camera, const ViewO
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glEnable(GL_LINE_SMOOTH);
-
   const float aspect = static_cast<float>(vp.width) / static_cast<float>(std::max(1, vp.height));
-  r.view_projection = camera.projection(aspect) * camera.view();
-  view_projection_ = r.view_projection;
-  r.eye = camera.eye();
+  view_projection = camera.projection(aspect) * camera.view();
+  eye = camera.eye();
   const Vector3f key = (camera.eye() - camera.target).normalized() + Vector3f(0.3f, 0.2f, 1.4f);
+  use_lit();
+  glUniform3fv(glGetUniformLocation(lit, "key_direction"), 1, key.data());
+}
 
-  const Simulation* sim = session.sim();
-  r.use_lit();
-  glUniform3fv(glGetUniformLocation(r.lit, "key_direction"), 1, key.data());
-
-  // ground: a dark plate with a metric grid (0.1 m, 0.5 m majors)
-  if (opt.grid) {
-    r.solid(r.box, Eigen::Affine3f(Eigen::Translation3f(0, 0, -0.0015f) * Eigen::Scaling(3.0f, 3.0f, 0.002f)),
-            kGround);
-    const float half = 1.5f;
-    for (int i = -15; i <= 15; ++i) {
-      const float x = 0.1f * static_cast<float>(i);
-      const bool major = i % 5 == 0;
-      const Vector4f c = major ? Vector4f(0.48f, 0.50f, 0.54f, 0.9f) : Vector4f(0.34f, 0.35f, 0.38f, 0.7f);
-      r.segment(Vector3f(x, -half, 0.0005f), Vector3f(x, half, 0.0005f), c);
-      r.segment(Vector3f(-half, x, 0.0005f), Vector3f(half, x, 0.0005f), c);
-    }
-    r.flush_lines(1.0f);
-    // world axes at the origin
-    r.axes(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.001)), 0.15f);
-    r.flush_lines(2.0f);
+// A dark plate with a metric grid (0.1 m, 0.5 m majors) and the world axes.
+void Renderer::Impl::draw_ground() {
+  solid(box, Eigen::Affine3f(Eigen::Translation3f(0, 0, -0.0015f) * Eigen::Scaling(3.0f, 3.0f, 0.002f)), kGround);
+  const float half = 1.5f;
+  for (int i = -15; i <= 15; ++i) {
+    const float x = 0.1f * static_cast<float>(i);
+    const bool major = i % 5 == 0;
+    const Vector4f c = major ? Vector4f(0.48f, 0.50f, 0.54f, 0.9f) : Vector4f(0.34f, 0.35f, 0.38f, 0.7f);
+    segment(Vector3f(x, -half, 0.0005f), Vector3f(x, half, 0.0005f), c);
+    segment(Vector3f(-half, x, 0.0005f), Vector3f(half, x, 0.0005f), c);
   }
-  if (!sim) return;
-  if (r.generation != session.generation()) r.rebuild(*sim, session.generation());
-  r.use_lit();
+  flush_lines(1.0f);
+  axes(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.001)), 0.15f);
+  flush_lines(2.0f);
+}
 
-  // ---- robot: capsules, white links, dark hand; a link in contact flashes red
-  const RobotModel& model = sim->model();
-  const Poses& poses = sim->link_poses();
+// Capsules, white links and a dark hand; a link in contact flashes red.
+void Renderer::Impl::draw_robot(const Simulation& sim, double clock) {
+  use_lit();
+  const RobotModel& model = sim.model();
+  const Poses& poses = sim.link_poses();
   std::vector<char> touching(model.links().size(), 0);
-  for (const Contact& c : sim->contacts())
+  for (const Contact& c : sim.contacts())
     if (c.link_index >= 0 && c.link_index < static_cast<int>(touching.size())) touching[c.link_index] = 1;
   const float flash = 0.5f + 0.5f * static_cast<float>(std::sin(clock * 12.0));
   for (std::size_t i = 0; i < model.links().size() && i < poses.size(); ++i) {
@@ -686,125 +429,144 @@ void Renderer::draw(const GuiSession& session, const Camera& camera, const ViewO
     const bool dark = link.name.find("hand") != std::string::npos || link.name.find("finger") != std::string::npos;
     Vector3f colour = dark ? kRobotDark : kRobotWhite;
     if (touching[i]) colour = colour + (kContactRed - colour) * (0.55f + 0.45f * flash);
-    for (const Shape& s : shapes) r.shape(s, poses[i], colour);
+    for (const Shape& s : shapes) shape(s, poses[i], colour);
   }
+}
 
-  // ---- obstacles
-  if (opt.obstacles) {
-    const auto& obstacles = sim->obstacles();
-    for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      if (i < r.obstacle_boxes.size() && r.obstacle_boxes[i].count > 0) {
-        r.draw_instances(r.obstacle_boxes[i], kObstacle);
-        continue;
-      }
-      for (const Shape& s : obstacles[i].shapes) r.shape(s, Eigen::Isometry3d::Identity(), kObstacle);
+// The obstacles, and a ghost of the one being dragged where it will go.
+void Renderer::Impl::draw_obstacles(const GuiSession& session, const std::optional<Handle>& drag) {
+  const auto& obstacles = session.sim()->obstacles();
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (i < obstacle_boxes.size() && obstacle_boxes[i].count > 0) {
+      draw_instances(obstacle_boxes[i], kObstacle);
+      continue;
     }
-    // a ghost of the obstacle being dragged, where it will go
-    if (drag && drag->name != "goal") {
-      for (std::size_t i = 0; i < obstacles.size(); ++i) {
-        if (obstacles[i].name != drag->name) continue;
-        for (const auto& o : session.running().world.obstacles) {
-          if (o.name != drag->name) continue;
-          const Vector3f from(float(o.pose.xyz[0]), float(o.pose.xyz[1]), float(o.pose.xyz[2]));
-          for (const Shape& s : obstacles[i].shapes)
-            r.shape(s, Eigen::Isometry3d::Identity(), Vector3f(0.95f, 0.75f, 0.45f), drag->position - from, 0.45f);
-        }
-      }
+    for (const Shape& s : obstacles[i].shapes) shape(s, Eigen::Isometry3d::Identity(), kObstacle);
+  }
+  if (!drag || drag->name == "goal") return;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (obstacles[i].name != drag->name) continue;
+    for (const auto& o : session.running().world.obstacles) {
+      if (o.name != drag->name) continue;
+      const Vector3f from(float(o.pose.xyz[0]), float(o.pose.xyz[1]), float(o.pose.xyz[2]));
+      for (const Shape& s : obstacles[i].shapes)
+        shape(s, Eigen::Isometry3d::Identity(), Vector3f(0.95f, 0.75f, 0.45f), drag->position - from, 0.45f);
     }
   }
+}
 
-  // ---- the planner's map
-  const DistanceField* field = sim->field();
-  if (opt.voxels && field && !field->empty()) {
-    if (!r.voxels_built) r.build_voxels(*field);
-    r.draw_instances(r.voxels, kVoxel, 0.9f);
-  }
-
-  // ---- path, curve, trace
-  const Path& path = sim->path();
+// Waypoints, the spline and the tool trace.
+void Renderer::Impl::draw_paths(const GuiSession& session, const ViewOptions& opt) {
+  const Simulation& sim = *session.sim();
+  const Path& path = sim.path();
   if (opt.waypoints)
-    for (const auto& w : path.waypoints) r.ball(w.cast<float>(), 0.0042f, kWaypoint.head<3>());
-  if (opt.curve && sim->curve()) {
-    if (r.task != sim->task_index() || r.curve_points.empty()) {
-      r.curve_points.clear();
-      const Curve& c = *sim->curve();
+    for (const auto& w : path.waypoints) ball(w.cast<float>(), 0.0042f, kWaypoint.head<3>());
+  if (opt.curve && sim.curve()) {
+    if (task != sim.task_index() || curve_points.empty()) {
+      curve_points.clear();
+      const Curve& c = *sim.curve();
       const int n = std::clamp(static_cast<int>(c.length() / 0.004) + 2, 2, 20000);
-      for (int i = 0; i < n; ++i) r.curve_points.push_back(c.position(c.length() * i / (n - 1)).cast<float>());
-      r.task = sim->task_index();
+      for (int i = 0; i < n; ++i) curve_points.push_back(c.position(c.length() * i / (n - 1)).cast<float>());
+      task = sim.task_index();
     }
-    for (std::size_t i = 1; i < r.curve_points.size(); ++i) r.segment(r.curve_points[i - 1], r.curve_points[i], kCurve);
-    r.flush_lines(2.5f);
-  } else if (!sim->curve()) {
-    r.curve_points.clear();
+    for (std::size_t i = 1; i < curve_points.size(); ++i) segment(curve_points[i - 1], curve_points[i], kCurve);
+    flush_lines(2.5f);
+  } else if (!sim.curve()) {
+    curve_points.clear();
   }
   if (opt.trace) {
     const auto& tool = session.history().tool;
-    for (std::size_t i = 1; i < tool.size(); ++i) r.segment(tool[i - 1], tool[i], kTrace);
-    r.flush_lines(2.0f);
+    for (std::size_t i = 1; i < tool.size(); ++i) segment(tool[i - 1], tool[i], kTrace);
+    flush_lines(2.0f);
   }
   if (opt.waypoints && path.waypoints.size() > 1) {
     for (std::size_t i = 1; i < path.waypoints.size(); ++i)
-      r.segment(path.waypoints[i - 1].cast<float>(), path.waypoints[i].cast<float>(), Vector4f(1.0f, 0.78f, 0.2f, 0.35f));
-    r.flush_lines(1.0f);
+      segment(path.waypoints[i - 1].cast<float>(), path.waypoints[i].cast<float>(), Vector4f(1.0f, 0.78f, 0.2f, 0.35f));
+    flush_lines(1.0f);
   }
+}
 
-  // ---- frames: goal, approach point, via points, tool
-  r.use_lit();
-  if (opt.frames) {
-    const auto& tasks = sim->scenario().tasks;
-    for (std::size_t t = 0; t < tasks.size(); ++t) {
-      const TaskConfig& task = tasks[t];
-      const float alpha = t == sim->task_index() ? 1.0f : 0.45f;
-      Eigen::Isometry3d goal = to_isometry(task.goal);
-      if (drag && drag->name == "goal" && t == 0) goal.translation() = drag->position.cast<double>();
-      const Eigen::Vector3d dir = to_vector(task.approach.direction);
-      Eigen::Isometry3d approach = goal;
-      approach.translation() -= task.approach.distance * dir;
-      r.axes(goal, 0.10f, alpha);
-      r.axes(approach, 0.05f, alpha * 0.8f);
-      r.segment(approach.translation().cast<float>(), goal.translation().cast<float>(),
-                Vector4f(0.85f, 0.85f, 0.85f, 0.6f * alpha));
-      r.ball(goal.translation().cast<float>(), 0.008f, Vector3f(0.95f, 0.95f, 0.95f), alpha);
-      r.ball(approach.translation().cast<float>(), 0.006f, Vector3f(0.70f, 0.85f, 1.0f), alpha);
-      for (const auto& v : task.via) r.ball(to_vector(v).cast<float>(), 0.009f, Vector3f(0.6f, 0.9f, 0.5f), alpha);
+// Goal, approach point and via points of every task; the tool frame.
+void Renderer::Impl::draw_frames(const GuiSession& session, const std::optional<Handle>& drag) {
+  use_lit();
+  const Simulation& sim = *session.sim();
+  const auto& tasks = sim.scenario().tasks;
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    const TaskConfig& task_config = tasks[t];
+    const float alpha = t == sim.task_index() ? 1.0f : 0.45f;
+    Eigen::Isometry3d goal = to_isometry(task_config.goal);
+    if (drag && drag->name == "goal" && t == sim.task_index()) goal.translation() = drag->position.cast<double>();
+    const Eigen::Vector3d dir = to_vector(task_config.approach.direction);
+    Eigen::Isometry3d approach = goal;
+    approach.translation() -= task_config.approach.distance * dir;
+    axes(goal, 0.10f, alpha);
+    axes(approach, 0.05f, alpha * 0.8f);
+    segment(approach.translation().cast<float>(), goal.translation().cast<float>(),
+            Vector4f(0.85f, 0.85f, 0.85f, 0.6f * alpha));
+    ball(goal.translation().cast<float>(), 0.008f, Vector3f(0.95f, 0.95f, 0.95f), alpha);
+    ball(approach.translation().cast<float>(), 0.006f, Vector3f(0.70f, 0.85f, 1.0f), alpha);
+    for (const auto& v : task_config.via) ball(to_vector(v).cast<float>(), 0.009f, Vector3f(0.6f, 0.9f, 0.5f), alpha);
+  }
+  axes(sim.state().tool, 0.06f);
+  flush_lines(3.0f);
+}
+
+// The closest link-obstacle pair, coloured by distance.
+void Renderer::Impl::draw_clearance(const Clearance& cl) {
+  if (!std::isfinite(cl.distance) || cl.link_index < 0) return;
+  use_lit();
+  const Vector3f a = cl.point_robot.cast<float>(), b = cl.point_obstacle.cast<float>();
+  const Vector3f c = cl.distance > 0.05   ? Vector3f(0.35f, 0.95f, 0.45f)
+                     : cl.distance > 0.02 ? Vector3f(1.0f, 0.85f, 0.2f)
+                                          : Vector3f(1.0f, 0.25f, 0.2f);
+  ball(a, 0.007f, c);
+  ball(b, 0.007f, c);
+  glDisable(GL_DEPTH_TEST);  // the pair is often hidden behind the link it measures
+  segment(a, b, Vector4f(c.x(), c.y(), c.z(), 1.0f));
+  flush_lines(2.0f);
+  glEnable(GL_DEPTH_TEST);
+}
+
+void Renderer::Impl::draw_handles(const GuiSession& session, const std::optional<Handle>& drag,
+                                  const std::string& hovered) {
+  use_lit();
+  glDisable(GL_DEPTH_TEST);  // a handle sits inside its obstacle: always show it
+  for (const Handle& h : Renderer::handles(session)) {
+    const bool active = (drag && drag->name == h.name) || hovered == h.name;
+    const Vector3f p = drag && drag->name == h.name ? drag->position : h.position;
+    ball(p, active ? 0.026f : 0.02f, active ? Vector3f(1.0f, 0.9f, 0.3f) : Vector3f(0.35f, 0.65f, 1.0f), 0.9f);
+  }
+  glEnable(GL_DEPTH_TEST);
+}
+
+void Renderer::draw(const GuiSession& session, const Camera& camera, const ViewOptions& opt, const Viewport& vp,
+                    double clock, const std::optional<Handle>& drag, const std::string& hovered) {
+  Impl& r = *impl_;
+  r.begin(camera, vp);
+  view_projection_ = r.view_projection;
+  if (opt.grid) r.draw_ground();
+  const Simulation* sim = session.sim();
+  if (sim) {
+    if (r.generation != session.generation()) r.rebuild(*sim, session.generation());
+    r.draw_robot(*sim, clock);
+    if (opt.obstacles) r.draw_obstacles(session, drag);
+    const DistanceField* field = sim->field();
+    if (opt.voxels && field && !field->empty()) {
+      if (!r.voxels_built) r.build_voxels(*field);
+      r.use_lit();
+      r.draw_instances(r.voxels, kVoxel, 0.9f);
     }
-    r.axes(sim->state().tool, 0.06f);
-    r.flush_lines(3.0f);
-    r.use_lit();
-  }
-
-  // ---- closest link-obstacle pair
-  const Clearance& cl = sim->clearance();
-  if (opt.clearance && std::isfinite(cl.distance) && cl.link_index >= 0) {
-    const Vector3f a = cl.point_robot.cast<float>(), b = cl.point_obstacle.cast<float>();
-    const Vector3f c = cl.distance > 0.05 ? Vector3f(0.35f, 0.95f, 0.45f)
-                       : cl.distance > 0.02 ? Vector3f(1.0f, 0.85f, 0.2f) : Vector3f(1.0f, 0.25f, 0.2f);
-    r.ball(a, 0.007f, c);
-    r.ball(b, 0.007f, c);
-    glDisable(GL_DEPTH_TEST);  // the pair is often hidden behind the link it measures
-    r.segment(a, b, Vector4f(c.x(), c.y(), c.z(), 1.0f));
-    r.flush_lines(2.0f);
-    glEnable(GL_DEPTH_TEST);
-    r.use_lit();
-  }
-
-  // ---- drag handles
-  if (opt.handles) {
-    glDisable(GL_DEPTH_TEST);  // a handle sits inside its obstacle: always show it
-    for (const Handle& h : handles(session)) {
-      const bool active = (drag && drag->name == h.name) || hovered == h.name;
-      const Vector3f p = drag && drag->name == h.name ? drag->position : h.position;
-      r.ball(p, active ? 0.02f : 0.014f, active ? Vector3f(1.0f, 0.9f, 0.3f) : Vector3f(0.35f, 0.65f, 1.0f), 0.9f);
+    r.draw_paths(session, opt);
+    if (opt.frames) r.draw_frames(session, drag);
+    if (opt.clearance) r.draw_clearance(sim->clearance());
+    if (opt.handles) r.draw_handles(session, drag, hovered);
+    // the distance-field slice last: it is translucent
+    if (opt.heat_map && field && !field->empty()) {
+      if (r.heat_z != opt.heat_z || r.heat_max != opt.heat_max) r.build_heat(*field, opt.heat_z, opt.heat_max);
+      glDepthMask(GL_FALSE);
+      r.draw_heat();
+      glDepthMask(GL_TRUE);
     }
-    glEnable(GL_DEPTH_TEST);
-  }
-
-  // ---- distance-field slice, last: it is translucent
-  if (opt.heat_map && field && !field->empty()) {
-    if (r.heat_z != opt.heat_z || r.heat_max != opt.heat_max) r.build_heat(*field, opt.heat_z, opt.heat_max);
-    glDepthMask(GL_FALSE);
-    r.draw_heat();
-    glDepthMask(GL_TRUE);
   }
   glBindVertexArray(0);
   glDisable(GL_SCISSOR_TEST);

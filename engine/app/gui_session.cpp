@@ -1,11 +1,15 @@
 #include "vsnet/app/gui_session.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <exception>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 
+#include "vsnet/runner/replan.h"
 #include "vsnet/runner/runner.h"
 
 namespace vsnet {
@@ -24,22 +28,8 @@ void halve(std::vector<T>& v) {
 // The runner's controller percentiles sort every sample so far: refreshing
 // them this rarely keeps the plot cheap on long runs.
 constexpr long long kControllerRefreshTicks = 250;
-
-std::string join(const std::vector<std::string>& words, std::size_t from) {
-  std::string s;
-  for (std::size_t i = from; i < words.size(); ++i) s += (i > from ? " " : "") + words[i];
-  return s;
-}
-
-bool parse_number(const std::string& text, double& out) {
-  try {
-    std::size_t used = 0;
-    out = std::stod(text, &used);
-    return used == text.size() && std::isfinite(out);
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+constexpr std::size_t kUndoDepth = 100;
+constexpr std::size_t kLogCapacity = 2000;
 
 }  // namespace
 
@@ -48,9 +38,16 @@ void PlotHistory::clear(int dof) {
   q.assign(static_cast<std::size_t>(dof), {});
 }
 
-void PlotHistory::record(const Simulation& sim, double us) {
+void PlotHistory::record(const Simulation& sim, double time_offset, double us) {
   const bool refresh = ticks_seen % kControllerRefreshTicks == 0;
   ++ticks_seen;
+  const Clearance& cl = sim.clearance();
+  if (cl.distance < min_clearance_m) {
+    min_clearance_m = cl.distance;
+    min_clearance_link = cl.link;
+    min_clearance_obstacle = cl.obstacle;
+  }
+  cross_track_max_m = std::max(cross_track_max_m, sim.reference().cross_track.norm());
   if (refresh || controller_p50.empty()) {
     const RunResult& r = sim.result();
     last_p50_ = static_cast<float>(r.timing.controller_us.median);
@@ -58,7 +55,7 @@ void PlotHistory::record(const Simulation& sim, double us) {
   }
   if ((ticks_seen - 1) % stride != 0) return;
   const RobotState& s = sim.state();
-  t.push_back(static_cast<float>(sim.time()));
+  t.push_back(static_cast<float>(time_offset + sim.time()));
   cross_track.push_back(static_cast<float>(sim.reference().cross_track.norm()));
   speed.push_back(static_cast<float>(s.tool_linear_velocity.norm()));
   v_ref.push_back(static_cast<float>(sim.reference().v_ref.norm()));
@@ -79,37 +76,73 @@ void PlotHistory::record(const Simulation& sim, double us) {
 GuiSession::GuiSession(std::vector<std::string> plugin_search_path)
     : registry_(std::move(plugin_search_path)) {}
 
+void GuiSession::note(const std::string& text, bool error) {
+  message_ = error ? "error: " + text : text;
+  log_.push_back({time(), message_, error});
+  if (log_.size() > kLogCapacity) log_.erase(log_.begin(), log_.begin() + static_cast<std::ptrdiff_t>(log_.size() / 2));
+  ++revision_;
+}
+
 bool GuiSession::fail(const std::string& what) {
   error_ = what;
-  message_ = "error: " + what;
+  note(what, true);
   return false;
 }
 
+bool GuiSession::say(const std::string& what) {
+  error_.clear();
+  note(what);
+  return true;
+}
+
 void GuiSession::remember(const std::string& path) {
-  recent_.erase(std::remove(recent_.begin(), recent_.end(), path), recent_.end());
-  recent_.insert(recent_.begin(), path);
+  // absolute, so that the list works from any folder
+  std::error_code ec;
+  const std::string absolute = std::filesystem::absolute(path, ec).lexically_normal().string();
+  const std::string& key = ec ? path : absolute;
+  recent_.erase(std::remove(recent_.begin(), recent_.end(), key), recent_.end());
+  recent_.insert(recent_.begin(), key);
   if (recent_.size() > 10) recent_.resize(10);
 }
 
 void GuiSession::set_recent(std::vector<std::string> recent) { recent_ = std::move(recent); }
 
-bool GuiSession::start(const Scenario& scenario) {
+std::size_t GuiSession::current_task() const {
+  if (edited_.tasks.empty()) return 0;
+  const std::size_t index = first_task_ + (sim_ ? sim_->task_index() : 0);
+  return std::min(index, edited_.tasks.size() - 1);
+}
+
+double GuiSession::time() const { return time_offset_ + (sim_ ? sim_->time() : 0.0); }
+
+// Builds and plans `scenario`; only then replaces the current run (a failed
+// set-up keeps the old one).
+bool GuiSession::start(const Scenario& scenario, bool keep_history) {
   std::unique_ptr<Simulation> next;
   try {
     next = std::make_unique<Simulation>(scenario, registry_);
+    if (keep_history) check_replan_start(*next);
   } catch (const std::exception& e) {
     return fail(e.what());
   }
   // planning at once shows the new path before the first tick
   next->plan();
+  if (keep_history && sim_) {
+    time_offset_ += sim_->time();
+    history_.replans.push_back(static_cast<float>(time_offset_));
+  } else {
+    time_offset_ = 0.0;
+    first_task_ = 0;
+    history_.clear(next->model().dof());
+  }
   sim_ = std::move(next);
   running_ = scenario;
-  history_.clear(sim_->model().dof());
   ++generation_;
-  error_.clear();
   const RunResult& r = sim_->result();
-  message_ = sim_->done() ? std::string("planning failed: ") + r.message
-                          : "planned " + std::to_string(sim_->path().waypoints.size()) + " waypoints";
+  const std::string what = sim_->done() ? "planning failed: " + r.message
+                                        : "planned " + std::to_string(sim_->path().waypoints.size()) + " waypoints";
+  error_.clear();
+  note(what, sim_->done());  // a failed plan is a result to show, not a refused call
   return true;
 }
 
@@ -121,13 +154,14 @@ bool GuiSession::open(const std::string& path, const std::string& variant) {
   } catch (const std::exception& e) {
     return fail(e.what());
   }
-  if (!start(loaded)) return false;
+  note("opened " + path + (loaded.variant == "base" ? "" : " (variant " + loaded.variant + ")"));
+  if (!start(loaded, false)) return false;
   path_ = path;
   variant_names_ = loaded.variant_names;
   edited_ = loaded;
+  undo_.clear(), redo_.clear();
+  unsaved_ = false;
   remember(path);
-  message_ = "opened " + path + (loaded.variant == "base" ? "" : " (variant " + loaded.variant + ")") +
-             "; " + message_;
   return true;
 }
 
@@ -138,12 +172,13 @@ bool GuiSession::select_variant(const std::string& variant) {
 
 bool GuiSession::save(const std::string& path) {
   if (!sim_) return fail("nothing to save: no scenario is open");
+  if (path.empty()) return fail("save: no file name given");
   std::ofstream out(path);
   out << to_yaml(running_);
-  if (!out) return fail(path + ": cannot write");
-  error_.clear();
-  message_ = "saved " + path;
-  return true;
+  out.close();
+  if (!out) return fail("save " + path + ": cannot write (" + std::strerror(errno) + ")");
+  unsaved_ = false;
+  return say("saved " + path + " (the scenario of the current run)");
 }
 
 bool GuiSession::set(const std::string& key_in, const std::string& yaml_value) {
@@ -152,8 +187,7 @@ bool GuiSession::set(const std::string& key_in, const std::string& yaml_value) {
   std::string key = key_in;
   if (key.rfind("task.", 0) == 0) key = "tasks.0." + key.substr(5);
   if (!commit(edited_, {key + "=" + yaml_value})) return false;
-  message_ = "set " + key_in + " = " + yaml_value;
-  return true;
+  return say("set " + key_in + " = " + yaml_value);
 }
 
 bool GuiSession::set_plugin(Stage stage, const std::string& plugin) {
@@ -171,38 +205,71 @@ bool GuiSession::commit(const Scenario& edited, const std::vector<std::string>& 
   }
   next.variant = edited_.variant;
   next.variant_names = edited_.variant_names;
+  undo_.push_back(std::move(edited_));
+  if (undo_.size() > kUndoDepth) undo_.erase(undo_.begin());
+  redo_.clear();
   edited_ = std::move(next);
+  unsaved_ = true;
   error_.clear();
+  ++revision_;
   return true;
+}
+
+bool GuiSession::undo() {
+  if (undo_.empty()) return fail("nothing to undo");
+  redo_.push_back(std::move(edited_));
+  edited_ = std::move(undo_.back());
+  undo_.pop_back();
+  unsaved_ = true;
+  return say("undone (" + std::to_string(undo_.size()) + " more)");
+}
+
+bool GuiSession::redo() {
+  if (redo_.empty()) return fail("nothing to redo");
+  undo_.push_back(std::move(edited_));
+  edited_ = std::move(redo_.back());
+  redo_.pop_back();
+  unsaved_ = true;
+  return say("redone (" + std::to_string(redo_.size()) + " more)");
 }
 
 bool GuiSession::move(const std::string& what, const Eigen::Vector3d& xyz) {
   if (!sim_) return fail("no scenario is open");
   Scenario next = edited_;
   if (what == "goal") {
-    next.tasks[0].goal.xyz = {xyz.x(), xyz.y(), xyz.z()};
+    next.tasks[current_task()].goal.xyz = {xyz.x(), xyz.y(), xyz.z()};
   } else {
     auto it = std::find_if(next.world.obstacles.begin(), next.world.obstacles.end(),
                            [&](const ObstacleConfig& o) { return o.name == what; });
     if (it == next.world.obstacles.end()) return fail("no obstacle named \"" + what + "\" (and not \"goal\")");
     it->pose.xyz = {xyz.x(), xyz.y(), xyz.z()};
   }
-  if (!commit(next)) return false;
-  message_ = "moved " + what;
-  return true;
+  if (!commit(next, {})) return false;
+  char text[128];
+  std::snprintf(text, sizeof text, " to (%.3f, %.3f, %.3f) m", xyz.x(), xyz.y(), xyz.z());
+  return say("moved " + what + text);
 }
 
 bool GuiSession::replan() {
   if (!sim_) return fail("no scenario is open");
-  Scenario next = edited_;
-  const Eigen::VectorXd& q = sim_->state().q;
-  next.robot.initial_q.assign(q.data(), q.data() + q.size());
-  return start(next);
+  std::optional<ReplanStart> next;
+  try {
+    next = replan_start(*sim_, first_task_, edited_);
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  char text[96];
+  std::snprintf(text, sizeof text, "replan at t = %.3f s, from task %zu", time(), next->first_task + 1);
+  note(text);
+  if (!start(next->scenario, true)) return false;
+  first_task_ = next->first_task;
+  return true;
 }
 
 bool GuiSession::reset() {
   if (!sim_) return fail("no scenario is open");
-  return start(edited_);
+  note("reset");
+  return start(edited_, false);
 }
 
 long long GuiSession::step(long long n) {
@@ -212,96 +279,18 @@ long long GuiSession::step(long long n) {
     const auto start_time = Clock::now();
     sim_->step(1);
     const double us = std::chrono::duration<double, std::micro>(Clock::now() - start_time).count();
-    history_.record(*sim_, us);
+    history_.record(*sim_, time_offset_, us);
+  }
+  if (done > 0) ++revision_;
+  if (done > 0 && sim_->done()) {
+    const RunResult& r = sim_->result();
+    note(std::string(to_string(r.status)) + (r.message.empty() ? "" : ": " + r.message), !r.success());
   }
   return done;
 }
 
 void GuiSession::run_to_end() {
   while (sim_ && !sim_->done()) step(1000);
-}
-
-std::vector<std::string> split_command(const std::string& line) {
-  std::vector<std::string> words;
-  std::istringstream in(line.substr(0, line.find('#')));
-  for (std::string w; in >> w;) words.push_back(w);
-  return words;
-}
-
-bool run_session_command(GuiSession& session, const std::vector<std::string>& words, std::string& error) {
-  const std::string& verb = words.at(0);
-  const std::size_t n = words.size();
-  auto usage = [&](const char* text) {
-    error = std::string("expected ") + text;
-    return false;
-  };
-  auto result_of = [&](bool ok) {
-    if (!ok) error = session.error();
-    return ok;
-  };
-  if (verb == "open") {
-    if (n < 2 || n > 3) return usage("open PATH [VARIANT]");
-    return result_of(session.open(words[1], n == 3 ? words[2] : ""));
-  }
-  if (verb == "variant") {
-    if (n != 2) return usage("variant NAME");
-    return result_of(session.select_variant(words[1]));
-  }
-  if (verb == "set") {
-    if (n < 3) return usage("set KEY VALUE");
-    return result_of(session.set(words[1], join(words, 2)));
-  }
-  if (verb == "plugin") {
-    if (n != 3) return usage("plugin STAGE NAME");
-    for (Stage stage : kStages)
-      if (words[1] == to_string(stage)) return result_of(session.set_plugin(stage, words[2]));
-    return usage("a stage: planner, trajectory, guidance or controller");
-  }
-  if (verb == "move") {
-    Eigen::Vector3d p;
-    if (n != 5 || !parse_number(words[2], p.x()) || !parse_number(words[3], p.y()) ||
-        !parse_number(words[4], p.z()))
-      return usage("move goal|OBSTACLE X Y Z");
-    return result_of(session.move(words[1], p));
-  }
-  if (verb == "replan") {
-    if (n != 1) return usage("replan");
-    return result_of(session.replan());
-  }
-  if (verb == "reset") {
-    if (n != 1) return usage("reset");
-    return result_of(session.reset());
-  }
-  if (verb == "step") {
-    double ticks = 0;
-    if (n != 2 || !parse_number(words[1], ticks) || ticks < 0) return usage("step N (ticks)");
-    if (!session.sim()) return usage("an open scenario before step");
-    session.step(static_cast<long long>(ticks));
-    return true;
-  }
-  if (verb == "run") {
-    if (n != 1) return usage("run");
-    session.run_to_end();
-    return true;
-  }
-  if (verb == "save") {
-    if (n != 2) return usage("save FILE.yaml");
-    return result_of(session.save(words[1]));
-  }
-  if (verb == "result") {
-    if (n != 2 || !session.sim()) return usage("result FILE.json, with a scenario open");
-    std::ofstream out(words[1]);
-    out << to_json(session.sim()->result());
-    if (!out) {
-      error = words[1] + ": cannot write";
-      return false;
-    }
-    return true;
-  }
-  error = "unknown command \"" + verb +
-          "\" (open, variant, set, plugin, move, replan, reset, step, run, save, result, "
-          "screenshot, frames, speed, play, pause, show, slice, camera)";
-  return false;
 }
 
 }  // namespace vsnet

@@ -1,16 +1,24 @@
 #pragma once
 // What the GUI edits and runs, without any window: the scenario being edited,
 // the plugin registry and the one Simulation that runs it. Every button of the
-// panel and every line of a `--commands` file ends up in one of these calls,
-// so the panel can be driven (and tested) headless of any widget.
+// panel and every line of a `--commands` file becomes a command line that
+// run_command (gui_commands.h) turns into one of these calls, between frames,
+// so the panel can be driven (and tested) without any widget.
 //
 // "One runner": an edit never patches a running simulation. It changes the
 // Scenario (validated by the same YAML loader as `vsnet run`, by writing it
 // with to_yaml and reading it back with --set style overrides) and a replan
-// constructs a new Simulation from it. save() writes the scenario of the
-// current run, so `vsnet run` of the saved file reproduces that run.
+// constructs a new Simulation from it (runner/replan.h, as Python does).
+// save() writes the scenario of the current run, so `vsnet run` of the saved
+// file reproduces that run.
+//
+// Lifetime: the mutating calls below may replace the Simulation. The GUI's
+// drawing code gets only a `const GuiSession&` and queues commands, which the
+// app runs after the frame is drawn: nothing drawn can hold a view of a
+// Simulation across a call that replaces it.
 
 #include <chrono>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,8 +34,9 @@ namespace vsnet {
 
 /// Time series for the live plots, one sample every `stride` ticks so that a
 /// long run stays within `capacity` samples (the stride doubles when full).
+/// A replan keeps it (the times run on); a reset or an open clears it.
 struct PlotHistory {
-  std::vector<float> t;            // [s]
+  std::vector<float> t;            // [s] since the reset, across replans
   std::vector<float> cross_track;  // [m]
   std::vector<float> speed;        // [m/s] |tool linear velocity|
   std::vector<float> v_ref;        // [m/s] |v_ref|
@@ -35,15 +44,28 @@ struct PlotHistory {
   std::vector<float> controller_p50, controller_p99;  // [us] the runner's controller timing so far
   std::vector<std::vector<float>> q;                  // [rad] per joint
   std::vector<Eigen::Vector3f> tool;                  // [m] tool trace, world
+  std::vector<float> replans;                         // [s] when each replan started
+  // the least clearance of every tick so far (every tick, not only the sampled ones)
+  double min_clearance_m = std::numeric_limits<double>::infinity();
+  std::string min_clearance_link, min_clearance_obstacle;
+  double cross_track_max_m = 0.0;  // of every tick so far
   long long stride = 1;
   long long ticks_seen = 0;
   std::size_t capacity = 4000;
 
   void clear(int dof);
-  void record(const Simulation& sim, double tick_us);
+  /// After a tick of `sim`, whose t = 0 is `time_offset` [s] into the history.
+  void record(const Simulation& sim, double time_offset, double tick_us);
 
  private:
   float last_p50_ = 0.0f, last_p99_ = 0.0f;
+};
+
+/// One status message, kept whole for the log panel.
+struct LogEntry {
+  double t = 0.0;  // [s] history time when it was said
+  std::string text;
+  bool error = false;
 };
 
 class GuiSession {
@@ -59,7 +81,7 @@ class GuiSession {
   bool select_variant(const std::string& variant);
   /// Writes the scenario of the current run as YAML.
   bool save(const std::string& path);
-  /// The recent-files list shown by the panel (most recent first).
+  /// The recent-files list shown by the panel (most recent first, absolute).
   void set_recent(std::vector<std::string> recent);
 
   // ---- edits (take effect at the next replan / reset)
@@ -67,15 +89,17 @@ class GuiSession {
   bool set(const std::string& key, const std::string& yaml_value);
   /// Switches a stage to another plugin; its parameters go back to defaults.
   bool set_plugin(Stage stage, const std::string& plugin);
-  /// Replaces the edited scenario (the panel's numeric fields edit a copy),
-  /// with `sets` ("key.path=value", as --set) applied; checked as vsnet run would.
-  bool commit(const Scenario& edited, const std::vector<std::string>& sets = {});
-  /// Moves the goal of task `task` or the obstacle `name` ("goal" for task 0).
+  /// Moves the goal of the current task ("goal") or the obstacle `name`.
   bool move(const std::string& what, const Eigen::Vector3d& xyz);
+  /// Undoes / redoes the last edit of the edited scenario. False when none.
+  bool undo();
+  bool redo();
 
   // ---- running
-  /// A new Simulation of the edited scenario starting from the current
-  /// joint positions (at rest), planned at once.
+  /// A new Simulation of the edited scenario continuing from the current
+  /// joint positions (clamped into the limits, at rest) with the tasks not
+  /// yet reached, planned at once; refused (false, the old run stays) when
+  /// every task is reached or that start is in collision in the edited world.
   bool replan();
   /// A new Simulation of the edited scenario from its initial_q.
   bool reset();
@@ -84,7 +108,11 @@ class GuiSession {
   /// Steps until the run ends (bounded by the tasks' timeouts).
   void run_to_end();
 
-  // ---- views
+  // ---- messages
+  /// Adds a message to the log (and the status line).
+  void note(const std::string& text, bool error = false);
+
+  // ---- views (valid until the next non-const call)
   const Simulation* sim() const { return sim_.get(); }
   const Scenario& edited() const { return edited_; }
   /// The scenario the current run was built from (what save() writes).
@@ -94,16 +122,32 @@ class GuiSession {
   const std::vector<std::string>& variant_names() const { return variant_names_; }
   const std::vector<std::string>& recent() const { return recent_; }
   const PlotHistory& history() const { return history_; }
+  /// Index into edited().tasks of the current run's task 0 (> 0 after a
+  /// replan that followed a reached task).
+  std::size_t first_task() const { return first_task_; }
+  /// Index into edited().tasks of the task being run (clamped to the last).
+  std::size_t current_task() const;
+  /// [s] since the last reset or open, across replans.
+  double time() const;
+  /// Edits made since the file was opened or saved.
+  bool unsaved() const { return unsaved_; }
+  bool can_undo() const { return !undo_.empty(); }
+  bool can_redo() const { return !redo_.empty(); }
   /// The last error (empty when the last call succeeded).
   const std::string& error() const { return error_; }
-  /// A one-line message for the status bar (last action or error).
+  /// The last message (last action or error), whole.
   const std::string& message() const { return message_; }
+  const std::vector<LogEntry>& log() const { return log_; }
   /// Bumped whenever the Simulation is replaced (the renderer rebuilds caches).
   int generation() const { return generation_; }
+  /// Bumped whenever anything shown may have changed (the GUI redraws).
+  long long revision() const { return revision_; }
 
  private:
   bool fail(const std::string& what);
-  bool start(const Scenario& scenario);
+  bool say(const std::string& what);
+  bool start(const Scenario& scenario, bool keep_history);
+  bool commit(const Scenario& edited, const std::vector<std::string>& sets);
   void remember(const std::string& path);
 
   PluginRegistry registry_;
@@ -111,22 +155,16 @@ class GuiSession {
   std::vector<std::string> variant_names_;
   std::vector<std::string> recent_;
   Scenario edited_, running_;
+  std::vector<Scenario> undo_, redo_;
   std::unique_ptr<Simulation> sim_;
   PlotHistory history_;
+  std::size_t first_task_ = 0;
+  double time_offset_ = 0.0;  // [s] of the runs before the current one, since the reset
+  bool unsaved_ = false;
   std::string error_, message_;
+  std::vector<LogEntry> log_;
   int generation_ = 0;
+  long long revision_ = 0;
 };
-
-/// Runs one line of a command file on the session. The lines:
-///   open PATH [VARIANT] | variant NAME | set KEY VALUE | plugin STAGE NAME |
-///   move goal|OBSTACLE X Y Z | replan | reset | step N | run |
-///   save FILE.yaml | result FILE.json
-/// (screenshot, frames, speed, play and pause need the window: gui.cpp).
-/// Returns false with session.error() on a bad line.
-bool run_session_command(GuiSession& session, const std::vector<std::string>& words,
-                         std::string& error);
-
-/// Splits a command line into words; `#` starts a comment.
-std::vector<std::string> split_command(const std::string& line);
 
 }  // namespace vsnet

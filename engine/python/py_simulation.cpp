@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "vsnet/model/robot_model.h"
+#include "vsnet/runner/replan.h"
 #include "vsnet/runner/trace_writer.h"
 
 namespace vsnet::python {
@@ -115,24 +116,16 @@ void ScriptSimulation::run_to_end() {
 bool ScriptSimulation::replan() {
   BusyGuard guard(*this);
   const Simulation& old = *engine_->sim;
-  const std::size_t next_task = task_base_ + old.task_index();
-  if (next_task >= scenario_.tasks.size()) throw py::value_error("replan(): every task is already reached");
-  Scenario next = scenario_;
-  next.tasks.assign(scenario_.tasks.begin() + static_cast<std::ptrdiff_t>(next_task), scenario_.tasks.end());
-  // from where the robot is; physics may leave q a hair outside a limit
-  const Eigen::VectorXd& q = old.state().q;
-  const auto& limits = old.model().limits();
-  next.robot.initial_q.resize(static_cast<std::size_t>(q.size()));
-  for (Eigen::Index i = 0; i < q.size(); ++i) {
-    const JointLimits& l = limits[static_cast<std::size_t>(i)];
-    next.robot.initial_q[static_cast<std::size_t>(i)] = std::clamp(q[i], l.lower, l.upper);
-  }
+  // the engine's one replan: from the current q clamped into the limits, at
+  // rest, the tasks not yet reached (ReplanError is a ValueError in Python)
+  const ReplanStart next = replan_start(old, task_base_, scenario_);
   const std::string out_dir =
       options_.out_dir.empty() ? "" : options_.out_dir + "/replan_" + std::to_string(segments_.size() + 1);
-  std::shared_ptr<Engine> engine = build(next, out_dir);
+  std::shared_ptr<Engine> engine = build(next.scenario, out_dir);
+  check_replan_start(*engine->sim);
   segments_.push_back({to_json(old.result()), old.done(), time_offset_ + old.time()});
   time_offset_ += old.time();
-  task_base_ = next_task;
+  task_base_ = next.first_task;
   engine_ = std::move(engine);
   world_changed_ = false;
   py::gil_scoped_release release;

@@ -55,7 +55,9 @@ class ScriptSimulation {
   bool step(long long n);  // true once done
   void run_to_end();
   /// Rebuilds the engine on the edited world from the current configuration,
-  /// at rest, with the remaining tasks, and plans. False when planning failed.
+  /// at rest, with the remaining tasks, and plans (the engine's replan_start,
+  /// runner/replan.h). False when planning failed; ReplanError (ValueError)
+  /// when every task is reached or the start pose is in collision.
   bool replan();
 
   bool done() const;

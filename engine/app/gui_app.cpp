@@ -1,0 +1,460 @@
+#include "vsnet/app/gui_app.h"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "vsnet/app/gui_plots.h"
+#include "vsnet/runner/json_writer.h"
+
+namespace vsnet {
+namespace {
+
+constexpr double kFrameTime = 1.0 / 60.0;  // [s] of wall time per frame at speed 1 (batch)
+constexpr int kSettleFrames = 3;           // frames drawn after an event (ImGui's hover and popups settle)
+constexpr double kIdleWait = 1.0;          // [s] longest sleep while idle
+
+std::filesystem::path recent_file() {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  if (xdg && *xdg) return std::filesystem::path(xdg) / "vsnet" / "gui_recent.txt";
+  if (home && *home) return std::filesystem::path(home) / ".config" / "vsnet" / "gui_recent.txt";
+  return {};
+}
+
+bool is_edit(const std::string& verb) {
+  return verb == "set" || verb == "plugin" || verb == "move" || verb == "undo" || verb == "redo";
+}
+
+}  // namespace
+
+GuiApp::GuiApp(GLFWwindow* window, std::vector<std::string> plugin_path, GuiOptions options)
+    : window_(window), options_(std::move(options)), session_(std::move(plugin_path)), speed_(options_.speed) {
+  install_key_callback();
+  load_recent();
+}
+
+GuiApp::~GuiApp() {
+  glfwSetKeyCallback(window_, ImGui_ImplGlfw_KeyCallback);
+  glfwSetWindowUserPointer(window_, nullptr);
+}
+
+// Key presses are queued by our own callback (ImGui 1.86 keeps only whether a
+// key is down at the frame's start, so a press released within one frame was
+// lost); it hands every key on to ImGui's backend.
+void GuiApp::install_key_callback() {
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetKeyCallback(window_, &GuiApp::on_key);
+}
+
+void GuiApp::on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
+  ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+  auto* app = static_cast<GuiApp*>(glfwGetWindowUserPointer(window));
+  if (app && (action == GLFW_PRESS || action == GLFW_REPEAT)) app->keys_.emplace_back(key, mods);
+}
+
+void GuiApp::load_recent() {
+  const auto file = recent_file();
+  if (!options_.persist_recent || file.empty()) return;
+  std::ifstream in(file);
+  std::vector<std::string> recent;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && std::filesystem::path(line).is_absolute()) recent.push_back(line);
+  session_.set_recent(recent);
+}
+
+void GuiApp::save_recent() const {
+  const auto file = recent_file();
+  if (!options_.persist_recent || file.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  std::ofstream out(file);
+  for (const auto& r : session_.recent()) out << r << '\n';
+}
+
+bool GuiApp::open(const std::string& path, const std::string& variant) {
+  if (!session_.open(path, variant)) return false;
+  panel_.open_path = path;
+  panel_.save_path = std::filesystem::path(path).stem().string() + "_edited.yaml";
+  edits_pending_ = false;
+  set_playing(false);  // a new file starts paused
+  fit_camera();
+  save_recent();
+  return true;
+}
+
+void GuiApp::set_playing(bool playing) {
+  playing_ = playing;
+  last_frame_ = Clock::now();
+  tick_budget_ = 0.0;
+}
+
+// The default camera, moved back until every handle fits (the pole of
+// whole_arm_pole.yaml started off-screen).
+void GuiApp::fit_camera() {
+  camera_ = Camera();
+  float reach = 0.0f;  // [m] from the camera's target
+  for (const Handle& h : Renderer::handles(session_)) reach = std::max(reach, (h.position - camera_.target).norm() + 0.15f);
+  camera_.distance = std::max(camera_.distance, 1.1f * reach / std::sin(0.5f * camera_.fov_y));
+  camera_.distance = std::min(camera_.distance, 6.0f);
+}
+
+bool GuiApp::run(const std::vector<std::string>& words, std::string& error) {
+  if (words.empty()) return true;
+  const std::string& verb = words[0];
+  const bool ok = run_command(session_, this, words, error);
+  if (ok && (verb == "open" || verb == "variant")) {
+    // the file's own paths, paused, the camera on it
+    if (verb == "open") panel_.open_path = words[1], panel_.save_path = std::filesystem::path(words[1]).stem().string() + "_edited.yaml";
+    set_playing(false);
+    fit_camera();
+    save_recent();
+  }
+  if (ok && (verb == "open" || verb == "variant" || verb == "reset" || verb == "replan")) edits_pending_ = false;
+  if (ok && is_edit(verb)) edits_pending_ = true;
+  return ok;
+}
+
+// A command from the panel, a key or the mouse: errors go to the log, an
+// edit replans at once when live replan is on, and leaving edits unsaved
+// (open, variant, quit) asks first.
+void GuiApp::run_user(const std::vector<std::string>& words) {
+  if (needs_confirm(words)) {
+    confirm_open_ = true;
+    confirm_command_ = words;
+    return;
+  }
+  std::string error;
+  const bool ok = run(words, error);
+  if (!ok && session_.message() != "error: " + error) session_.note(error, true);
+  if (!ok) panel_.show_log = true;  // the whole reason, not a cut status line
+  after_edit(words[0], ok);
+}
+
+void GuiApp::after_edit(const std::string& verb, bool ok) {
+  if (!ok || !is_edit(verb) || !panel_.live_replan) return;
+  std::string error;
+  if (!run({"replan"}, error)) panel_.show_log = true;
+}
+
+bool GuiApp::needs_confirm(const std::vector<std::string>& words) const {
+  if (options_.batch || !session_.unsaved() || confirm_open_) return false;
+  return words[0] == "open" || words[0] == "variant" || words[0] == "quit";
+}
+
+void GuiApp::answer_confirm() {
+  const PanelState::Confirm answer = std::exchange(panel_.confirm, PanelState::Confirm::None);
+  if (answer == PanelState::Confirm::None) return;
+  confirm_open_ = false;
+  const std::vector<std::string> command = std::exchange(confirm_command_, {});
+  if (answer == PanelState::Confirm::Cancel) return session_.note("kept the edits (" + command[0] + " cancelled)");
+  std::string error;
+  if (answer == PanelState::Confirm::Save && !run({"save", panel_.save_path}, error)) {
+    panel_.show_log = true;
+    return;  // not saved: do not throw the edits away
+  }
+  if (!run(command, error)) {
+    if (session_.message() != "error: " + error) session_.note(error, true);
+    panel_.show_log = true;
+  }
+}
+
+void GuiApp::run_queued() {
+  answer_confirm();
+  for (const auto& words : commands_.take()) run_user(words);
+  if (quit_requested_) {
+    quit_requested_ = false;
+    if (needs_confirm({"quit"})) {
+      confirm_open_ = true;
+      confirm_command_ = {"quit"};
+    } else {
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    }
+  }
+}
+
+void GuiApp::advance() {
+  const Simulation* sim = session_.sim();
+  if (!playing_ || !sim || sim->done()) return;
+  const double dt = sim->scenario().sim.dt;
+  if (speed_ >= kMaxSpeed) {
+    // as fast as possible: keep the frame responsive (~25 ms of stepping)
+    const auto until = Clock::now() + std::chrono::milliseconds(25);
+    while (Clock::now() < until && session_.step(50) > 0) {
+    }
+    return;
+  }
+  const double frame_s = options_.batch ? kFrameTime : std::min(0.1, std::chrono::duration<double>(Clock::now() - last_frame_).count());
+  last_frame_ = Clock::now();
+  tick_budget_ += speed_ * frame_s / dt;
+  const auto ticks = static_cast<long long>(tick_budget_);
+  tick_budget_ -= static_cast<double>(ticks);
+  session_.step(ticks);
+}
+
+// Sleeps until something happens unless the simulation runs or ImGui still
+// settles: an idle window costs no CPU.
+void GuiApp::wait_for_events() {
+  const Simulation* sim = session_.sim();
+  const bool running = playing_ && sim && !sim->done();
+  if (options_.batch || running || drag_ || orbiting_ || busy_frames_ > 0 || !commands_.empty() || !keys_.empty()) {
+    glfwPollEvents();
+  } else {
+    glfwWaitEventsTimeout(kIdleWait);
+    last_frame_ = Clock::now();  // the wait is not simulated time
+  }
+}
+
+void GuiApp::frame() {
+  const long long revision = session_.revision();
+  const std::size_t keys_before = keys_.size();
+  wait_for_events();
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool input = keys_.size() != keys_before || io.MouseDelta.x != 0 || io.MouseDelta.y != 0 ||
+                     io.MouseWheel != 0 || ImGui::IsAnyMouseDown();
+  run_queued();
+  advance();
+  draw_and_swap();
+  // an event or a change keeps a few frames coming
+  if (input || session_.revision() != revision || !commands_.empty()) busy_frames_ = kSettleFrames;
+  else if (busy_frames_ > 0) --busy_frames_;
+}
+
+void GuiApp::loop() {
+  while (true) {
+    if (glfwWindowShouldClose(window_)) {
+      if (!needs_confirm({"quit"})) break;
+      glfwSetWindowShouldClose(window_, GLFW_FALSE);
+      confirm_open_ = true;
+      confirm_command_ = {"quit"};
+    }
+    frame();
+  }
+}
+
+void GuiApp::frames(long long n) {
+  set_playing(true);
+  for (long long f = 0; f < n; ++f) {
+    glfwPollEvents();
+    advance();
+    draw_and_swap();
+  }
+  set_playing(false);
+}
+
+bool GuiApp::screenshot(const std::string& path, std::string& error) {
+  shot_pending_ = path;
+  advance();  // a frame like any other (it steps only while playing)
+  draw_and_swap();
+  error = shot_error_;
+  return shot_error_.empty();
+}
+
+void GuiApp::layout() {
+  glfwGetFramebufferSize(window_, &fb_w_, &fb_h_);
+  glfwGetWindowSize(window_, &win_w_, &win_h_);
+  scale_ = win_w_ > 0 ? static_cast<float>(fb_w_) / static_cast<float>(win_w_) : 1.0f;
+  viewport_.x = static_cast<int>(kPanelWidth * scale_);
+  viewport_.y = static_cast<int>((kPlotsHeight + kStatusHeight) * scale_);
+  viewport_.width = std::max(1, fb_w_ - viewport_.x);
+  viewport_.height = std::max(1, fb_h_ - viewport_.y);
+}
+
+void GuiApp::draw_and_swap() {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  layout();
+  probe_.clear();
+  handle_keys();
+  handle_mouse();
+  const float w = static_cast<float>(win_w_), h = static_cast<float>(win_h_);
+  PanelStatus status{playing_, speed_, edits_pending_, confirm_open_,
+                   confirm_command_.empty() ? "" : (confirm_command_[0] == "quit" ? "quitting" : confirm_command_[0] + "ing")};
+  draw_panel(session_, status, panel_, view_, commands_, probe_, h, kStatusHeight);
+  draw_plots(session_, kPanelWidth, h - kStatusHeight - kPlotsHeight, w - kPanelWidth, kPlotsHeight);
+  draw_status();
+  draw_log(session_, panel_, probe_, w - 560.0f, h - kStatusHeight - kPlotsHeight - 250.0f, 550.0f, 240.0f);
+  draw_help();
+
+  glViewport(0, 0, fb_w_, fb_h_);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(0.105f, 0.11f, 0.125f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const double clock = std::chrono::duration<double>(Clock::now() - start_).count();
+  renderer_.draw(session_, camera_, view_, viewport_, clock, drag_, hovered_);
+  draw_overlay();
+  ImGui::Render();
+  glViewport(0, 0, fb_w_, fb_h_);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+  if (!shot_pending_.empty()) {
+    std::string error;
+    bool ok = write_framebuffer_png(shot_pending_, fb_w_, fb_h_, error);
+    if (ok && !options_.probe_path.empty() && options_.batch) ok = write_probe(error);
+    shot_error_ = ok ? "" : error;
+    session_.note(ok ? "wrote screenshot " + shot_pending_ : "screenshot " + shot_pending_ + ": " + error, !ok);
+    if (!ok) panel_.show_log = true;
+    shot_pending_.clear();
+  }
+  if (!options_.batch && !options_.probe_path.empty()) {
+    std::string error;
+    write_probe(error);
+  }
+  glfwSwapBuffers(window_);
+  ++frames_;
+  measure_rates();
+}
+
+void GuiApp::measure_rates() {
+  ++rate_frames_;
+  const double wall = std::chrono::duration<double>(Clock::now() - rate_start_).count();
+  if (wall < 0.5) return;
+  fps_ = static_cast<double>(rate_frames_) / wall;
+  rtf_ = (session_.time() - rate_sim_start_) / wall;
+  if (rtf_ < 0) rtf_ = 0;  // a reset went back in time
+  rate_frames_ = 0;
+  rate_start_ = Clock::now();
+  rate_sim_start_ = session_.time();
+}
+
+void GuiApp::handle_keys() {
+  const bool typing = ImGui::GetIO().WantTextInput;
+  for (const auto& [key, mods] : std::exchange(keys_, {})) {
+    const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0, shift = (mods & GLFW_MOD_SHIFT) != 0;
+    if (ctrl && key == GLFW_KEY_Q) commands_.push({"quit"});
+    else if (ctrl && key == GLFW_KEY_S) commands_.push({"save", panel_.save_path});
+    else if (typing) continue;  // the key is the text field's
+    else if (ctrl && key == GLFW_KEY_Z) commands_.push({shift ? "redo" : "undo"});
+    else if (ctrl && key == GLFW_KEY_Y) commands_.push({"redo"});
+    else if (ctrl) continue;
+    else if (key == GLFW_KEY_SPACE) commands_.push({"toggle"});
+    else if (key == GLFW_KEY_RIGHT || key == GLFW_KEY_PERIOD) commands_.push({"step", shift ? "100" : "1"});
+    else if (key == GLFW_KEY_R) commands_.push({"reset"});
+    else if (key == GLFW_KEY_P) commands_.push({"replan"});
+    else if (key == GLFW_KEY_C) commands_.push({"camera", "reset"});
+    else if (key == GLFW_KEY_L) panel_.show_log = !panel_.show_log;
+    else if (key == GLFW_KEY_H || key == GLFW_KEY_F1) help_ = !help_;
+    else if (key == GLFW_KEY_ESCAPE) help_ = false, panel_.show_log = false;
+  }
+}
+
+// A ray from the camera through the mouse (window pixels, origin top left).
+bool GuiApp::mouse_ray(float mx, float my, Eigen::Vector3f& origin, Eigen::Vector3f& dir) const {
+  const float fx = mx * scale_, fy = (static_cast<float>(win_h_) - my) * scale_;
+  const float nx = 2.0f * (fx - static_cast<float>(viewport_.x)) / static_cast<float>(viewport_.width) - 1.0f;
+  const float ny = 2.0f * (fy - static_cast<float>(viewport_.y)) / static_cast<float>(viewport_.height) - 1.0f;
+  const Eigen::Matrix4f inv = renderer_.view_projection().inverse();
+  Eigen::Vector4f a = inv * Eigen::Vector4f(nx, ny, -1.0f, 1.0f), b = inv * Eigen::Vector4f(nx, ny, 1.0f, 1.0f);
+  if (std::abs(a.w()) < 1e-9f || std::abs(b.w()) < 1e-9f) return false;
+  origin = a.head<3>() / a.w();
+  dir = (b.head<3>() / b.w() - origin).normalized();
+  return true;
+}
+
+// Moves the dragged handle: on its horizontal plane, or (shift) vertically
+// on the plane through it that faces the camera.
+void GuiApp::drag_handle(const ImVec2& m) {
+  Eigen::Vector3f o, d;
+  if (!mouse_ray(m.x, m.y, o, d)) return;
+  if (ImGui::GetIO().KeyShift) {
+    Eigen::Vector3f n = camera_.eye() - drag_->position;
+    n.z() = 0.0f;
+    if (n.norm() < 1e-6f || std::abs(d.dot(n.normalized())) < 1e-4f) return;
+    n.normalize();
+    const float t = (drag_->position - o).dot(n) / d.dot(n);
+    if (t > 0) drag_->position.z() = std::max(0.0f, (o + t * d).z());
+  } else if (std::abs(d.z()) > 1e-4f) {
+    const float t = (drag_->position.z() - o.z()) / d.z();
+    if (t > 0) drag_->position.head<2>() = (o + t * d).head<2>();
+  }
+}
+
+void GuiApp::handle_mouse() {
+  ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 m = io.MousePos;
+  const float fx = m.x * scale_, fy = (static_cast<float>(win_h_) - m.y) * scale_;
+  const bool inside = fx >= static_cast<float>(viewport_.x) && fy >= static_cast<float>(viewport_.y) &&
+                      fx < static_cast<float>(viewport_.x + viewport_.width) &&
+                      fy < static_cast<float>(viewport_.y + viewport_.height);
+  const bool free = inside && !io.WantCaptureMouse;
+  // hover: the nearest handle within 16 px
+  hovered_.clear();
+  if (free && view_.handles && !drag_) {
+    float best = 16.0f;
+    for (const Handle& h : Renderer::handles(session_)) {
+      Eigen::Vector2f px;
+      if (!renderer_.project(h.position, viewport_, fb_h_, px)) continue;
+      const float d = (px / scale_ - Eigen::Vector2f(m.x, m.y)).norm();
+      if (d < best) best = d, hovered_ = h.name;
+    }
+  }
+  if (free && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    for (const Handle& h : Renderer::handles(session_))
+      if (h.name == hovered_) drag_ = h;
+    orbiting_ = !drag_;
+  }
+  if (drag_ && ImGui::IsMouseDown(ImGuiMouseButton_Left)) drag_handle(m);
+  if (drag_ && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    const Eigen::Vector3f p = drag_->position;
+    commands_.push({"move", drag_->name, format_double(p.x()), format_double(p.y()), format_double(p.z())});
+    drag_.reset();
+  }
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) orbiting_ = false;
+  if (orbiting_) camera_.orbit(io.MouseDelta.x, io.MouseDelta.y);
+  if (free && (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle)))
+    camera_.pan(io.MouseDelta.x, io.MouseDelta.y, static_cast<float>(viewport_.height) / scale_);
+  if (free && io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
+}
+
+bool GuiApp::view(const std::vector<std::string>& words, std::string& error) {
+  auto number = [&](std::size_t i, float& out) {
+    double v = 0;
+    if (!parse_number(words[i], v)) return false;
+    out = static_cast<float>(v);
+    return true;
+  };
+  if (words[0] == "slice") {
+    if (words.size() != 2 || !number(1, view_.heat_z)) return error = "expected slice Z (m)", false;
+    view_.heat_map = true;
+    return true;
+  }
+  if (words[0] == "camera") {
+    if (words.size() == 2 && words[1] == "reset") return fit_camera(), true;
+    Camera c = camera_;
+    const bool ok = (words.size() == 4 || words.size() == 7) && number(1, c.yaw) && number(2, c.pitch) &&
+                    number(3, c.distance) && (words.size() == 4 || (number(4, c.target.x()) && number(5, c.target.y()) &&
+                                                                    number(6, c.target.z())));
+    if (!ok) return error = "expected camera YAW PITCH DISTANCE [X Y Z] (rad, rad, m, m) or camera reset", false;
+    c.distance = std::max(0.15f, c.distance);
+    camera_ = c;
+    return true;
+  }
+  if (words.size() != 3 || (words[2] != "on" && words[2] != "off")) return error = "expected show NAME on|off", false;
+  const std::map<std::string, bool*> toggles = {
+      {"grid", &view_.grid},      {"obstacles", &view_.obstacles}, {"voxels", &view_.voxels},
+      {"slice", &view_.heat_map}, {"waypoints", &view_.waypoints}, {"spline", &view_.curve},
+      {"trace", &view_.trace},    {"frames", &view_.frames},       {"clearance", &view_.clearance},
+      {"handles", &view_.handles}};
+  auto it = toggles.find(words[1]);
+  if (it == toggles.end())
+    return error = "unknown view item \"" + words[1] +
+                   "\" (grid, obstacles, voxels, slice, waypoints, spline, trace, frames, clearance, handles)",
+           false;
+  *it->second = words[2] == "on";
+  return true;
+}
+
+}  // namespace vsnet

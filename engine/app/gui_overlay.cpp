@@ -1,0 +1,201 @@
+// The GuiApp's read-only views: the status bar, the labels and rates over the
+// 3D view, the help overlay and the --probe file.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "vsnet/app/gui_app.h"
+#include "vsnet/runner/json_writer.h"
+
+namespace vsnet {
+namespace {
+
+ImU32 rgba(float r, float g, float b, float a = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(r, g, b, a)); }
+
+const char* const kShortcuts =
+    "space        play / pause\n"
+    "right or .   step one tick   (shift: 100 ticks)\n"
+    "r            reset            p        replan\n"
+    "c            camera reset     l        message log\n"
+    "ctrl+z / y   undo / redo      ctrl+s   save\n"
+    "ctrl+q       quit             h or F1  this help\n"
+    "\n"
+    "left drag: orbit   right drag: pan   wheel: zoom\n"
+    "drag a blue handle: move the goal or an obstacle (shift: height)\n"
+    "click a number field and type; Enter or click away applies it";
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    if (static_cast<unsigned char>(ch) < 0x20) continue;
+    out += ch;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+void GuiApp::draw_status() {
+  const float w = static_cast<float>(win_w_), h = static_cast<float>(win_h_);
+  ImGui::SetNextWindowPos(ImVec2(0, h - kStatusHeight));
+  ImGui::SetNextWindowSize(ImVec2(w, kStatusHeight));
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.075f, 0.08f, 0.09f, 1.0f));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10, 5));
+  ImGui::Begin("status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove);
+  if (const Simulation* sim = session_.sim()) {
+    const bool done = sim->done();
+    // the result is final once done; until then everything shown comes from the state and the history
+    if (done && status_revision_ != session_.revision()) status_result_ = sim->result(), status_revision_ = session_.revision();
+    const bool success = done && status_result_->success();
+    const ImVec4 colour = !done ? ImVec4(0.45f, 0.72f, 1.0f, 1.0f)
+                          : success ? ImVec4(0.4f, 0.9f, 0.45f, 1.0f) : ImVec4(1.0f, 0.4f, 0.35f, 1.0f);
+    ImGui::TextColored(colour, "%s", done ? to_string(status_result_->status) : (playing_ ? "running" : "paused"));
+    ImGui::SameLine();
+    const PlotHistory& hist = session_.history();
+    const Clearance& now = sim->clearance();
+    const bool any = std::isfinite(hist.min_clearance_m);
+    const double min_m = any ? hist.min_clearance_m : now.distance;
+    const std::string& link = any ? hist.min_clearance_link : now.link;
+    const std::string& obstacle = any ? hist.min_clearance_obstacle : now.obstacle;
+    ImGui::Text("t %.3f s   contacts %zu   clearance %.1f mm, min %.1f mm (%s / %s)   cross-track max %.1f mm",
+                session_.time(), done ? status_result_->contacts.size() : sim->contacts().size(),
+                std::isfinite(now.distance) ? 1000.0 * now.distance : 0.0, std::isfinite(min_m) ? 1000.0 * min_m : 0.0,
+                link.c_str(), obstacle.c_str(), 1000.0 * hist.cross_track_max_m);
+  } else {
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "open a scenario");
+  }
+  ImGui::SameLine();
+  // the last message; the whole text (and every earlier one) in the log
+  const bool error = !session_.log().empty() && session_.log().back().error;
+  const float room = ImGui::GetContentRegionAvail().x - 60.0f;
+  ImGui::PushStyleColor(ImGuiCol_Text, error ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f) : ImVec4(0.6f, 0.62f, 0.66f, 1.0f));
+  ImGui::PushClipRect(ImGui::GetCursorScreenPos(), ImVec2(ImGui::GetCursorScreenPos().x + room, h), true);
+  ImGui::TextUnformatted(session_.message().c_str());
+  ImGui::PopClipRect();
+  ImGui::PopStyleColor();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n(click: message log)", session_.message().c_str());
+  if (ImGui::IsItemClicked()) panel_.show_log = !panel_.show_log;
+  ImGui::SameLine(w - 58.0f);
+  if (ImGui::SmallButton(panel_.show_log ? "hide log" : "log")) panel_.show_log = !panel_.show_log;
+  probe_.note("status.log");
+  ImGui::End();
+  ImGui::PopStyleVar();
+  ImGui::PopStyleColor();
+}
+
+void GuiApp::draw_rates() {
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  char text[128];
+  std::snprintf(text, sizeof text, "sim t %.2f s   RTF %.2f   %.0f fps", session_.time(), playing_ ? rtf_ : 0.0,
+                fps_);
+  const ImVec2 size = ImGui::CalcTextSize(text);
+  const ImVec2 at(static_cast<float>(win_w_) - size.x - 12.0f, 10.0f);
+  dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2), rgba(0, 0, 0, 0.45f), 3.0f);
+  dl->AddText(at, rgba(0.75f, 0.85f, 0.95f), text);
+}
+
+// Labels in the 3D view: the clearance of the closest pair, handle names, contacts, hints.
+void GuiApp::draw_overlay() {
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const ImVec2 corner(static_cast<float>(viewport_.x) / scale_ + 10.0f, 10.0f);
+  dl->AddText(corner, rgba(0.62f, 0.65f, 0.7f), "space: play/pause   r: reset   p: replan   h: all shortcuts");
+  draw_rates();
+  const Simulation* sim = session_.sim();
+  if (!sim) return;
+  auto label = [&](const Eigen::Vector3f& world, float dx, float dy, ImU32 colour, const char* text, bool box) {
+    Eigen::Vector2f px;
+    if (!renderer_.project(world, viewport_, fb_h_, px)) return;
+    const ImVec2 p(px.x() / scale_ + dx, px.y() / scale_ + dy);
+    const ImVec2 sz = ImGui::CalcTextSize(text);
+    if (box) dl->AddRectFilled(ImVec2(p.x - 3, p.y - 1), ImVec2(p.x + sz.x + 3, p.y + sz.y + 1), rgba(0, 0, 0, 0.55f), 3.0f);
+    dl->AddText(p, colour, text);
+  };
+  char text[160];
+  const Clearance& cl = sim->clearance();
+  if (view_.clearance && std::isfinite(cl.distance) && cl.link_index >= 0) {
+    std::snprintf(text, sizeof text, "%.1f mm  %s / %s", cl.distance * 1000.0, cl.link.c_str(), cl.obstacle.c_str());
+    label((0.5 * (cl.point_robot + cl.point_obstacle)).cast<float>(), 8.0f, -8.0f, rgba(0.95f, 0.95f, 0.95f), text, true);
+  }
+  const std::string name = drag_ ? drag_->name : hovered_;
+  for (const Handle& h : Renderer::handles(session_)) {
+    if (name.empty() || h.name != name) continue;
+    const Eigen::Vector3f p = drag_ ? drag_->position : h.position;
+    std::snprintf(text, sizeof text, "%s  (%.3f, %.3f, %.3f)", name.c_str(), p.x(), p.y(), p.z());
+    label(p, 12.0f, 4.0f, rgba(1.0f, 0.9f, 0.4f), text, false);
+  }
+  for (const Contact& c : sim->contacts()) {
+    std::snprintf(text, sizeof text, "contact %s / %s", c.link.c_str(), c.obstacle.c_str());
+    label(c.position.cast<float>(), 10.0f, 0.0f, rgba(1.0f, 0.35f, 0.3f), text, false);
+  }
+}
+
+void GuiApp::draw_help() {
+  if (!help_) return;
+  ImGui::SetNextWindowPos(ImVec2(kPanelWidth + 30.0f, 40.0f), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.9f);
+  ImGui::Begin("Shortcuts (h to close)", &help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
+  ImGui::TextUnformatted(kShortcuts);
+  ImGui::End();
+}
+
+// The camera, the robot's q, the widgets' and handles' window rectangles and
+// the session's state, so tests find the robot in the image and the widgets
+// on the screen from the GUI's own layout. Written whole, then renamed: a
+// reader never sees half a file.
+bool GuiApp::write_probe(std::string& error) const {
+  std::ostringstream out;
+  const Eigen::Matrix4f& m = renderer_.view_projection();
+  int wx = 0, wy = 0;
+  glfwGetWindowPos(window_, &wx, &wy);
+  out << "{\"width\": " << fb_w_ << ", \"height\": " << fb_h_ << ", \"window\": {\"x\": " << wx << ", \"y\": " << wy
+      << "}, \"viewport\": {\"x\": " << viewport_.x << ", \"y\": " << viewport_.y << ", \"width\": " << viewport_.width
+      << ", \"height\": " << viewport_.height << "}, \"view_projection\": [";
+  for (int i = 0; i < 16; ++i) out << (i ? ", " : "") << format_double(m.data()[i]);  // column-major
+  out << "], \"q\": [";
+  const Simulation* sim = session_.sim();
+  if (sim)
+    for (int i = 0; i < sim->state().q.size(); ++i) out << (i ? ", " : "") << format_double(sim->state().q[i]);
+  out << "], \"t\": " << format_double(session_.time()) << ", \"frames\": " << frames_
+      << ", \"playing\": " << (playing_ ? "true" : "false") << ", \"generation\": " << session_.generation()
+      << ", \"unsaved\": " << (session_.unsaved() ? "true" : "false")
+      << ", \"confirm_open\": " << (confirm_open_ ? "true" : "false") << ", \"log_size\": " << session_.log().size()
+      << ", \"message\": " << json_string(session_.message()) << ", \"path\": " << json_string(session_.path());
+  if (sim) {
+    const auto& g = session_.edited().tasks[session_.current_task()].goal.xyz;
+    out << ", \"goal\": [" << format_double(g[0]) << ", " << format_double(g[1]) << ", " << format_double(g[2]) << "]";
+  }
+  out << ", \"widgets\": {";
+  bool first = true;
+  for (const auto& [name, r] : probe_.rects()) {
+    out << (first ? "" : ", ") << json_string(name) << ": {\"x\": " << r.x << ", \"y\": " << r.y << ", \"w\": " << r.w
+        << ", \"h\": " << r.h << "}";
+    first = false;
+  }
+  out << "}, \"handles\": {";
+  first = true;
+  for (const Handle& h : Renderer::handles(session_)) {
+    Eigen::Vector2f px;
+    if (!renderer_.project(h.position, viewport_, fb_h_, px)) continue;
+    out << (first ? "" : ", ") << json_string(h.name) << ": {\"x\": " << px.x() / scale_ << ", \"y\": " << px.y() / scale_ << "}";
+    first = false;
+  }
+  out << "}}\n";
+  const std::string tmp = options_.probe_path + ".tmp";
+  {
+    std::ofstream file(tmp);
+    file << out.str();
+    if (!file) return error = options_.probe_path + ": cannot write", false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, options_.probe_path, ec);
+  if (ec) return error = options_.probe_path + ": " + ec.message(), false;
+  return true;
+}
+
+}  // namespace vsnet
