@@ -24,7 +24,6 @@ namespace {
 
 constexpr double kFrameTime = 1.0 / 60.0;  // [s] of wall time per frame at speed 1 (batch)
 constexpr int kSettleFrames = 3;           // frames drawn after an event (ImGui's hover and popups settle)
-constexpr double kIdleWait = 1.0;          // [s] longest sleep while idle
 
 std::filesystem::path recent_file() {
   const char* xdg = std::getenv("XDG_CONFIG_HOME");
@@ -41,29 +40,15 @@ bool is_edit(const std::string& verb) {
 }  // namespace
 
 GuiApp::GuiApp(GLFWwindow* window, std::vector<std::string> plugin_path, GuiOptions options)
-    : window_(window), options_(std::move(options)), session_(std::move(plugin_path)), speed_(options_.speed) {
-  install_key_callback();
+    : window_(window),
+      options_(std::move(options)),
+      session_(std::move(plugin_path)),
+      input_(window),
+      speed_(options_.speed) {
   load_recent();
 }
 
-GuiApp::~GuiApp() {
-  glfwSetKeyCallback(window_, ImGui_ImplGlfw_KeyCallback);
-  glfwSetWindowUserPointer(window_, nullptr);
-}
-
-// Key presses are queued by our own callback (ImGui 1.86 keeps only whether a
-// key is down at the frame's start, so a press released within one frame was
-// lost); it hands every key on to ImGui's backend.
-void GuiApp::install_key_callback() {
-  glfwSetWindowUserPointer(window_, this);
-  glfwSetKeyCallback(window_, &GuiApp::on_key);
-}
-
-void GuiApp::on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
-  ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
-  auto* app = static_cast<GuiApp*>(glfwGetWindowUserPointer(window));
-  if (app && (action == GLFW_PRESS || action == GLFW_REPEAT)) app->keys_.emplace_back(key, mods);
-}
+GuiApp::~GuiApp() = default;
 
 void GuiApp::load_recent() {
   const auto file = recent_file();
@@ -165,6 +150,11 @@ void GuiApp::answer_confirm() {
     panel_.show_log = true;
     return;  // not saved: do not throw the edits away
   }
+  if (command[0] == "quit") {
+    quit_confirmed_ = true;
+    glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    return;
+  }
   if (!run(command, error)) {
     if (session_.message() != "error: " + error) session_.note(error, true);
     panel_.show_log = true;
@@ -206,28 +196,30 @@ void GuiApp::advance() {
 
 // Sleeps until something happens unless the simulation runs or ImGui still
 // settles: an idle window costs no CPU.
-void GuiApp::wait_for_events() {
+bool GuiApp::wait_for_events() {
   const Simulation* sim = session_.sim();
   const bool running = playing_ && sim && !sim->done();
-  if (options_.batch || running || drag_ || orbiting_ || busy_frames_ > 0 || !commands_.empty() || !keys_.empty()) {
+  if (options_.batch || running || drag_ || orbiting_ || busy_frames_ > 0 || !commands_.empty() || input_.pending()) {
     glfwPollEvents();
-  } else {
-    glfwWaitEventsTimeout(kIdleWait);
-    last_frame_ = Clock::now();  // the wait is not simulated time
+    return false;
   }
+  glfwWaitEvents();
+  last_frame_ = Clock::now();  // the wait is not simulated time
+  return true;
 }
 
 void GuiApp::frame() {
   const long long revision = session_.revision();
-  const std::size_t keys_before = keys_.size();
-  wait_for_events();
-  const ImGuiIO& io = ImGui::GetIO();
-  const bool input = keys_.size() != keys_before || io.MouseDelta.x != 0 || io.MouseDelta.y != 0 ||
-                     io.MouseWheel != 0 || ImGui::IsAnyMouseDown();
+  const bool woken = wait_for_events();
   run_queued();
   advance();
   draw_and_swap();
-  // an event or a change keeps a few frames coming
+  // an event (woken, or seen by the frame just drawn) or a change keeps a few
+  // frames coming: a click is a press frame and a release frame
+  const ImGuiIO& io = ImGui::GetIO();
+  bool input = woken || input_.pending() || io.MouseDelta.x != 0 ||
+               io.MouseDelta.y != 0 || io.MouseWheel != 0 || ImGui::IsAnyMouseDown();
+  for (int b = 0; b < 5; ++b) input |= io.MouseReleased[b];
   if (input || session_.revision() != revision || !commands_.empty()) busy_frames_ = kSettleFrames;
   else if (busy_frames_ > 0) --busy_frames_;
 }
@@ -235,7 +227,7 @@ void GuiApp::frame() {
 void GuiApp::loop() {
   while (true) {
     if (glfwWindowShouldClose(window_)) {
-      if (!needs_confirm({"quit"})) break;
+      if (quit_confirmed_ || !needs_confirm({"quit"})) break;
       glfwSetWindowShouldClose(window_, GLFW_FALSE);
       confirm_open_ = true;
       confirm_command_ = {"quit"};
@@ -275,6 +267,7 @@ void GuiApp::layout() {
 void GuiApp::draw_and_swap() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  input_.deliver();
   ImGui::NewFrame();
   layout();
   probe_.clear();
@@ -286,7 +279,8 @@ void GuiApp::draw_and_swap() {
   draw_panel(session_, status, panel_, view_, commands_, probe_, h, kStatusHeight);
   draw_plots(session_, kPanelWidth, h - kStatusHeight - kPlotsHeight, w - kPanelWidth, kPlotsHeight);
   draw_status();
-  draw_log(session_, panel_, probe_, w - 560.0f, h - kStatusHeight - kPlotsHeight - 250.0f, 550.0f, 240.0f);
+  // the log in the view's top right corner, under the rates
+  draw_log(session_, panel_, probe_, w - 560.0f, 34.0f, 550.0f, 210.0f);
   draw_help();
 
   glViewport(0, 0, fb_w_, fb_h_);
@@ -332,7 +326,7 @@ void GuiApp::measure_rates() {
 
 void GuiApp::handle_keys() {
   const bool typing = ImGui::GetIO().WantTextInput;
-  for (const auto& [key, mods] : std::exchange(keys_, {})) {
+  for (const auto& [key, mods] : input_.take_presses()) {
     const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0, shift = (mods & GLFW_MOD_SHIFT) != 0;
     if (ctrl && key == GLFW_KEY_Q) commands_.push({"quit"});
     else if (ctrl && key == GLFW_KEY_S) commands_.push({"save", panel_.save_path});
@@ -406,7 +400,8 @@ void GuiApp::handle_mouse() {
       if (h.name == hovered_) drag_ = h;
     orbiting_ = !drag_;
   }
-  if (drag_ && ImGui::IsMouseDown(ImGuiMouseButton_Left)) drag_handle(m);
+  // the release frame moves it too: its moves may have come with the release
+  if (drag_) drag_handle(m);
   if (drag_ && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
     const Eigen::Vector3f p = drag_->position;
     commands_.push({"move", drag_->name, format_double(p.x()), format_double(p.y()), format_double(p.z())});

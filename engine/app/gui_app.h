@@ -5,6 +5,7 @@
 // by the last frame (the only place the Simulation can be replaced), step
 // the simulation, draw everything from const views, swap.
 
+#include <array>
 #include <chrono>
 #include <deque>
 #include <optional>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "vsnet/app/gui_commands.h"
+#include "vsnet/app/gui_input.h"
 #include "vsnet/app/gui_panel.h"
 #include "vsnet/app/gui_render.h"
 #include "vsnet/app/gui_session.h"
@@ -62,9 +64,7 @@ class GuiApp : public GuiWindow {
  private:
   using Clock = std::chrono::steady_clock;
 
-  void install_key_callback();
-  static void on_key(GLFWwindow* window, int key, int scancode, int action, int mods);
-  void wait_for_events();
+  bool wait_for_events();  // true when it slept until an event
   void run_queued();
   void run_user(const std::vector<std::string>& words);
   bool needs_confirm(const std::vector<std::string>& words) const;
@@ -97,12 +97,12 @@ class GuiApp : public GuiWindow {
   PanelState panel_;
   CommandQueue commands_;
   WidgetProbe probe_;
-  std::deque<std::pair<int, int>> keys_;  // (GLFW key, mods) pressed since the last frame
+  InputTrickle input_;
   std::optional<Handle> drag_;
   std::string hovered_;
   bool orbiting_ = false;
   bool playing_ = false, edits_pending_ = false, quit_requested_ = false, help_ = false;
-  bool confirm_open_ = false;
+  bool confirm_open_ = false, quit_confirmed_ = false;
   std::vector<std::string> confirm_command_;
   double speed_ = 1.0, tick_budget_ = 0.0;
   float scale_ = 1.0f;      // framebuffer px per window px

@@ -165,7 +165,9 @@ bool GuiApp::write_probe(std::string& error) const {
       << ", \"playing\": " << (playing_ ? "true" : "false") << ", \"generation\": " << session_.generation()
       << ", \"unsaved\": " << (session_.unsaved() ? "true" : "false")
       << ", \"confirm_open\": " << (confirm_open_ ? "true" : "false") << ", \"log_size\": " << session_.log().size()
-      << ", \"message\": " << json_string(session_.message()) << ", \"path\": " << json_string(session_.path());
+      << ", \"message\": " << json_string(session_.message()) << ", \"path\": " << json_string(session_.path())
+      << ", \"open_path\": " << json_string(panel_.open_path) << ", \"save_path\": " << json_string(panel_.save_path)
+      << ", \"shot_path\": " << json_string(panel_.shot_path);
   if (sim) {
     const auto& g = session_.edited().tasks[session_.current_task()].goal.xyz;
     out << ", \"goal\": [" << format_double(g[0]) << ", " << format_double(g[1]) << ", " << format_double(g[2]) << "]";
