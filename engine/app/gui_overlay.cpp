@@ -15,8 +15,6 @@
 namespace vsnet {
 namespace {
 
-ImU32 rgba(float r, float g, float b, float a = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(r, g, b, a)); }
-
 const char* const kShortcuts =
     "space        play / pause\n"
     "right or .   step one tick   (shift: 100 ticks)\n"

@@ -18,6 +18,11 @@ namespace vsnet {
 
 class GuiSession;
 
+/// An ImGui colour from components in [0, 1].
+inline ImU32 rgba(float r, float g, float b, float a = 1.0f) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(r, g, b, a));
+}
+
 /// Command lines queued by the panel, keys and the mouse during one frame.
 class CommandQueue {
  public:

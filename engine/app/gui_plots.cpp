@@ -6,13 +6,12 @@
 #include <cstdio>
 #include <vector>
 
+#include "vsnet/app/gui_panel.h"
 #include "vsnet/app/gui_session.h"
 #include "vsnet/model/robot_model.h"
 
 namespace vsnet {
 namespace {
-
-ImU32 rgba(float r, float g, float b, float a = 1.0f) { return ImGui::ColorConvertFloat4ToU32(ImVec4(r, g, b, a)); }
 
 struct Series {
   const std::vector<float>* values;

@@ -34,7 +34,7 @@ std::string start_collision(const Simulation& fresh) {
   char depth[64];
   std::snprintf(depth, sizeof depth, "%.1f mm", -1000.0 * c.distance);
   return "replan: the start pose is in collision: " + c.link + " is inside " + c.obstacle + " by " + depth +
-         " (move the obstacle away or Reset)";
+         " (move the obstacle away, or start again from initial_q)";
 }
 
 void check_replan_start(const Simulation& fresh) {

@@ -238,3 +238,77 @@ TEST(Gui, BadCommandNamesFileAndLine) {
 }
 
 }  // namespace
+
+namespace {
+
+// A command file run under the display wrapper; its probe (written with each screenshot).
+struct CommandRun {
+  Outcome outcome;
+  vsnet::FlatJson probe;
+};
+
+CommandRun run_commands(const std::string& name, const std::string& lines) {
+  bool skip = false;
+  const std::string prefix = display_prefix(skip);
+  const fs::path dir = temp_dir(name);
+  {
+    std::ofstream cmd(dir / "commands.txt");
+    cmd << lines;
+  }
+  CommandRun r;
+  r.outcome = run_gui(prefix,
+                      "gui " + kDefault + " --commands " + (dir / "commands.txt").string() + " --probe " +
+                          (dir / "probe.json").string(),
+                      dir);
+  if (fs::exists(dir / "probe.json")) r.probe = vsnet::read_flat_json((dir / "probe.json").string());
+  return r;
+}
+
+TEST(Gui, GarbageNumbersInACommandFileExitTwoWithFileAndLine) {
+  bool skip = false;
+  display_prefix(skip);
+  if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+  // each was accepted by atof/atoll before (as 1, 0.5 0 0.3, 0, ...)
+  for (const std::string bad : {"step 1x", "move goal 0.5 abc 0.3", "camera 1 2 x", "frames 3.5", "slice nan",
+                                "speed 1e", "move goal 0.5 0 0.3 4", "step -5"}) {
+    const CommandRun r = run_commands("gui_garbage", "step 2\n\n" + bad + "\n");
+    EXPECT_EQ(r.outcome.code, 2) << bad << "\n" << r.outcome.err;
+    EXPECT_NE(r.outcome.err.find("commands.txt:3: expected"), std::string::npos) << bad << "\n" << r.outcome.err;
+  }
+}
+
+TEST(Gui, ReplanAfterAnEditKeepsTheRunsTimeAndRefusesAStartInCollision) {
+  bool skip = false;
+  display_prefix(skip);
+  if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+  // the history runs on across a replan: t is 0.3 + 0.2 s, not 0.2
+  const CommandRun ok = run_commands("gui_history", "step 300\nmove side_box 0.45 0.40 0.15\nreplan\nstep 200\n"
+                                                    "screenshot /dev/null\n");
+  ASSERT_EQ(ok.outcome.code, 0) << ok.outcome.err;
+  EXPECT_NEAR(number(ok.probe, "t"), 0.5, 1e-9);
+  EXPECT_EQ(number(ok.probe, "generation"), 2);
+
+  // the box moved onto the arm: the replan is refused, and says why
+  const CommandRun refused = run_commands("gui_collision", "step 300\nmove side_box 0.30 0.0 0.45\nreplan\n");
+  EXPECT_EQ(refused.outcome.code, 2) << refused.outcome.err;
+  EXPECT_NE(refused.outcome.err.find("commands.txt:3: replan: the start pose is in collision: panda_"), std::string::npos)
+      << refused.outcome.err;
+  EXPECT_NE(refused.outcome.err.find("side_box"), std::string::npos) << refused.outcome.err;
+}
+
+TEST(Gui, EveryTaskReachedRefusesReplanAndUndoRedoRestoreEdits) {
+  bool skip = false;
+  display_prefix(skip);
+  if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+  const CommandRun done = run_commands("gui_all_reached", "run\nreplan\n");
+  EXPECT_EQ(done.outcome.code, 2);
+  EXPECT_NE(done.outcome.err.find("commands.txt:2: replan: every task is already reached (1 of 1)"), std::string::npos)
+      << done.outcome.err;
+  const CommandRun undo = run_commands("gui_undo", "move goal 0.45 -0.3 0.3\nmove goal 0.40 -0.3 0.3\nundo\n"
+                                                   "screenshot /dev/null\nundo\nredo\nredo\nscreenshot /dev/null\nredo\n");
+  EXPECT_EQ(undo.outcome.code, 2);  // the last redo has nothing to redo
+  EXPECT_NE(undo.outcome.err.find("commands.txt:9: nothing to redo"), std::string::npos) << undo.outcome.err;
+  EXPECT_DOUBLE_EQ(number(undo.probe, "goal[0]"), 0.40);
+}
+
+}  // namespace
