@@ -90,8 +90,8 @@ void GuiApp::draw_status() {
 void GuiApp::draw_rates() {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   char text[128];
-  std::snprintf(text, sizeof text, "sim t %.2f s   RTF %.2f   %.0f fps", session_.time(), playing_ ? rtf_ : 0.0,
-                fps_);
+  if (playing_) std::snprintf(text, sizeof text, "sim t %.2f s   RTF %.2f   %.0f fps", session_.time(), rtf_, fps_);
+  else std::snprintf(text, sizeof text, "sim t %.2f s   paused", session_.time());
   const ImVec2 size = ImGui::CalcTextSize(text);
   const ImVec2 at(static_cast<float>(win_w_) - size.x - 12.0f, 10.0f);
   dl->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2), rgba(0, 0, 0, 0.45f), 3.0f);

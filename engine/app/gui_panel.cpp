@@ -355,7 +355,7 @@ void draw_world_section(Ctx& c) {
     c.probe.note("tree." + s.world.obstacles[i].name);
     ImGui::PopID();
   }
-  ImGui::TextDisabled("click a field to type; or drag the handles in the view (shift: height)");
+  ImGui::TextDisabled("click a field to type, or drag a handle (shift: height)");
 }
 
 void draw_view_section(Ctx& c) {
