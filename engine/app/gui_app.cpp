@@ -86,14 +86,23 @@ void GuiApp::set_playing(bool playing) {
   tick_budget_ = 0.0;
 }
 
-// The default camera, moved back until every handle fits (the pole of
+// The default camera when every handle is in its view; otherwise one that
+// looks at the box around the robot and the handles (the pole of
 // whole_arm_pole.yaml started off-screen).
 void GuiApp::fit_camera() {
   camera_ = Camera();
-  float reach = 0.0f;  // [m] from the camera's target
-  for (const Handle& h : Renderer::handles(session_)) reach = std::max(reach, (h.position - camera_.target).norm() + 0.15f);
-  camera_.distance = std::max(camera_.distance, 1.1f * reach / std::sin(0.5f * camera_.fov_y));
-  camera_.distance = std::min(camera_.distance, 6.0f);
+  const float half_view = std::sin(0.5f * camera_.fov_y) / 1.1f;  // radius seen per metre of distance
+  Eigen::AlignedBox3f box(Eigen::Vector3f(0.0f, 0.0f, 0.0f));     // the robot's base ...
+  box.extend(Eigen::Vector3f(0.3f, 0.0f, 0.8f));                  // ... and its ready pose
+  float reach = 0.0f;  // [m] from the default target, with a margin for the handle's object
+  for (const Handle& h : Renderer::handles(session_)) {
+    reach = std::max(reach, (h.position - camera_.target).norm() + 0.15f);
+    box.extend(h.position);
+  }
+  if (reach <= camera_.distance * half_view) return;
+  camera_.target = box.center();
+  // 1.4: room for the perspective (near points spread out) and the objects around the handles
+  camera_.distance = std::clamp(1.4f * 0.5f * box.diagonal().norm() / half_view, camera_.distance, 6.0f);
 }
 
 bool GuiApp::run(const std::vector<std::string>& words, std::string& error) {
@@ -280,7 +289,7 @@ void GuiApp::draw_and_swap() {
   draw_plots(session_, kPanelWidth, h - kStatusHeight - kPlotsHeight, w - kPanelWidth, kPlotsHeight);
   draw_status();
   // the log in the view's top right corner, under the rates
-  draw_log(session_, panel_, probe_, w - 560.0f, 34.0f, 550.0f, 210.0f);
+  draw_log(session_, panel_, probe_, w - 470.0f, 34.0f, 460.0f, 210.0f);
   draw_help();
 
   glViewport(0, 0, fb_w_, fb_h_);

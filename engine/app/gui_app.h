@@ -78,9 +78,9 @@ class GuiApp : public GuiWindow {
   void drag_handle(const ImVec2& mouse);
   bool mouse_ray(float mx, float my, Eigen::Vector3f& origin, Eigen::Vector3f& dir) const;
   void draw_status();
-  void draw_overlay();
-  void draw_help();
-  void draw_rates();
+  void draw_overlay() const;
+  void draw_help() const;
+  void draw_rates() const;
   void fit_camera();
   void measure_rates();
   bool write_probe(std::string& error) const;

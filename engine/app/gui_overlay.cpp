@@ -15,17 +15,16 @@
 namespace vsnet {
 namespace {
 
-const char* const kShortcuts =
-    "space        play / pause\n"
-    "right or .   step one tick   (shift: 100 ticks)\n"
-    "r            reset            p        replan\n"
-    "c            camera reset     l        message log\n"
-    "ctrl+z / y   undo / redo      ctrl+s   save\n"
-    "ctrl+q       quit             h or F1  this help\n"
-    "\n"
-    "left drag: orbit   right drag: pan   wheel: zoom\n"
-    "drag a blue handle: move the goal or an obstacle (shift: height)\n"
-    "click a number field and type; Enter or click away applies it";
+// The help overlay: (key, what it does) pairs.
+const char* const kShortcuts[][2] = {
+    {"space", "play / pause"},        {"right or .", "one tick (shift: 100)"},
+    {"r", "reset"},                   {"p", "replan"},
+    {"c", "camera reset"},            {"l", "message log"},
+    {"ctrl+z, ctrl+y", "undo, redo"}, {"ctrl+s", "save"},
+    {"ctrl+q", "quit"},               {"h or F1", "this help"},
+    {"left drag", "orbit"},           {"right drag", "pan"},
+    {"wheel", "zoom"},                {"drag a handle", "move goal / obstacle (shift: height)"},
+    {"number field", "click, type, Enter"}, {"Esc", "close help and log"}};
 
 std::string json_string(const std::string& s) {
   std::string out = "\"";
@@ -71,7 +70,7 @@ void GuiApp::draw_status() {
   ImGui::SameLine();
   // the last message; the whole text (and every earlier one) in the log
   const bool error = !session_.log().empty() && session_.log().back().error;
-  const float room = ImGui::GetContentRegionAvail().x - 60.0f;
+  const float room = ImGui::GetContentRegionAvail().x - 80.0f;
   ImGui::PushStyleColor(ImGuiCol_Text, error ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f) : ImVec4(0.6f, 0.62f, 0.66f, 1.0f));
   ImGui::PushClipRect(ImGui::GetCursorScreenPos(), ImVec2(ImGui::GetCursorScreenPos().x + room, h), true);
   ImGui::TextUnformatted(session_.message().c_str());
@@ -79,7 +78,7 @@ void GuiApp::draw_status() {
   ImGui::PopStyleColor();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n(click: message log)", session_.message().c_str());
   if (ImGui::IsItemClicked()) panel_.show_log = !panel_.show_log;
-  ImGui::SameLine(w - 58.0f);
+  ImGui::SameLine(w - 76.0f);
   if (ImGui::SmallButton(panel_.show_log ? "hide log" : "log")) panel_.show_log = !panel_.show_log;
   probe_.note("status.log");
   ImGui::End();
@@ -87,7 +86,7 @@ void GuiApp::draw_status() {
   ImGui::PopStyleColor();
 }
 
-void GuiApp::draw_rates() {
+void GuiApp::draw_rates() const {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   char text[128];
   if (playing_) std::snprintf(text, sizeof text, "sim t %.2f s   RTF %.2f   %.0f fps", session_.time(), rtf_, fps_);
@@ -99,7 +98,7 @@ void GuiApp::draw_rates() {
 }
 
 // Labels in the 3D view: the clearance of the closest pair, handle names, contacts, hints.
-void GuiApp::draw_overlay() {
+void GuiApp::draw_overlay() const {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const ImVec2 corner(static_cast<float>(viewport_.x) / scale_ + 10.0f, 10.0f);
   dl->AddText(corner, rgba(0.62f, 0.65f, 0.7f), "space: play/pause   r: reset   p: replan   h: all shortcuts");
@@ -133,12 +132,20 @@ void GuiApp::draw_overlay() {
   }
 }
 
-void GuiApp::draw_help() {
+void GuiApp::draw_help() const {
   if (!help_) return;
-  ImGui::SetNextWindowPos(ImVec2(kPanelWidth + 30.0f, 40.0f), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.9f);
-  ImGui::Begin("Shortcuts (h to close)", &help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
-  ImGui::TextUnformatted(kShortcuts);
+  ImGui::SetNextWindowPos(ImVec2(kPanelWidth + 20.0f, 36.0f), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  ImGui::Begin("Shortcuts (h to close)", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
+  if (ImGui::BeginTable("keys", 4, ImGuiTableFlags_SizingFixedFit)) {
+    for (const auto& [key, what] : kShortcuts) {
+      ImGui::TableNextColumn();
+      ImGui::TextColored(ImVec4(0.55f, 0.78f, 1.0f, 1.0f), "%s", key);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(what);
+    }
+    ImGui::EndTable();
+  }
   ImGui::End();
 }
 
