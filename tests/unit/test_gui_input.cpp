@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -84,7 +85,16 @@ class Gui {
  public:
   Gui(const Display& display, const fs::path& dir, const std::string& scenario)
       : display_(display.name()), dir_(dir), probe_(dir / "probe.json") {
-    pid_ = spawn({kVsnet, "gui", scenario, "--samples", "0", "--probe", probe_.string()}, display_, dir / "gui_stderr.txt");
+    // VSNET_GUI_TEST_VSNET: another build of vsnet to drive (a sanitizer
+    // build, see the README's GUI tests), VSNET_GUI_TEST_ARGS its extra arguments
+    const char* binary = std::getenv("VSNET_GUI_TEST_VSNET");
+    std::vector<std::string> argv = {binary && *binary ? binary : kVsnet, "gui", scenario, "--samples", "0",
+                                     "--probe", probe_.string()};
+    if (const char* extra = std::getenv("VSNET_GUI_TEST_ARGS")) {
+      std::istringstream words(extra);
+      for (std::string w; words >> w;) argv.push_back(w);
+    }
+    pid_ = spawn(argv, display_, dir / "gui_stderr.txt");
   }
   ~Gui() {
     if (alive()) ::kill(pid_, SIGKILL), ::waitpid(pid_, nullptr, 0);
