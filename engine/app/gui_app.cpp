@@ -367,21 +367,78 @@ bool GuiApp::mouse_ray(float mx, float my, Eigen::Vector3f& origin, Eigen::Vecto
   return true;
 }
 
-// Moves the dragged handle: on its horizontal plane, or (shift) vertically
-// on the plane through it that faces the camera.
-void GuiApp::drag_handle(const ImVec2& m) {
+// The handle (its name) or ring (NAME@ring) nearest the mouse within 16 px
+// (8 px from a ring's line); "" when none.
+std::string GuiApp::pick(const ImVec2& m) const {
+  std::string best_name;
+  float best = 16.0f;
+  const Eigen::Vector2f mouse(m.x, m.y);
+  for (const Handle& h : Renderer::handles(session_)) {
+    Eigen::Vector2f px;
+    if (renderer_.project(h.position, viewport_, fb_h_, px) && (px / scale_ - mouse).norm() < best)
+      best = (px / scale_ - mouse).norm(), best_name = h.name;
+  }
+  if (!best_name.empty()) return best_name;
+  best = 8.0f;
+  for (const Handle& h : Renderer::handles(session_)) {
+    Eigen::Vector2f a, b;
+    const std::vector<Eigen::Vector3f> ring = h.ring();
+    for (std::size_t i = 1; i < ring.size(); ++i) {
+      if (!renderer_.project(ring[i - 1], viewport_, fb_h_, a) || !renderer_.project(ring[i], viewport_, fb_h_, b)) continue;
+      a /= scale_, b /= scale_;
+      const float t = std::clamp((mouse - a).dot(b - a) / std::max(1e-6f, (b - a).squaredNorm()), 0.0f, 1.0f);
+      const float d = (a + t * (b - a) - mouse).norm();
+      if (d < best) best = d, best_name = h.name + "@ring";
+    }
+  }
+  return best_name;
+}
+
+// The mouse ray's point on the horizontal plane through `at`; false when parallel or behind.
+bool GuiApp::on_plane(const ImVec2& m, const Eigen::Vector3f& at, Eigen::Vector3f& point) const {
   Eigen::Vector3f o, d;
-  if (!mouse_ray(m.x, m.y, o, d)) return;
+  if (!mouse_ray(m.x, m.y, o, d) || std::abs(d.z()) < 1e-4f) return false;
+  const float t = (at.z() - o.z()) / d.z();
+  if (t <= 0) return false;
+  point = o + t * d;
+  return true;
+}
+
+// A click on a handle grabs it, on a ring turns it, elsewhere orbits.
+void GuiApp::grab(const ImVec2& m) {
+  const bool ring = hovered_.size() > 5 && hovered_.compare(hovered_.size() - 5, 5, "@ring") == 0;
+  const std::string name = ring ? hovered_.substr(0, hovered_.size() - 5) : hovered_;
+  if (!name.empty()) drag_ = Renderer::handle(session_, name);
+  Eigen::Vector3f p;
+  if (drag_ && ring && on_plane(m, drag_->position, p)) {
+    drag_->turning = true;
+    drag_->grab_angle = std::atan2(p.y() - drag_->position.y(), p.x() - drag_->position.x());
+    drag_->yaw_at_grab = drag_->rpy.z();
+  }
+  orbiting_ = !drag_;
+}
+
+// Moves the dragged handle: on its horizontal plane, or (shift) vertically
+// on the plane through it that faces the camera; or turns it by its ring.
+void GuiApp::drag_handle(const ImVec2& m) {
+  Eigen::Vector3f p;
+  if (drag_->turning) {
+    if (!on_plane(m, drag_->position, p)) return;
+    const float angle = std::atan2(p.y() - drag_->position.y(), p.x() - drag_->position.x());
+    drag_->rpy.z() = std::remainder(drag_->yaw_at_grab + angle - drag_->grab_angle, 2.0f * 3.14159265f);
+    return;
+  }
   if (ImGui::GetIO().KeyShift) {
+    Eigen::Vector3f o, d;
+    if (!mouse_ray(m.x, m.y, o, d)) return;
     Eigen::Vector3f n = camera_.eye() - drag_->position;
     n.z() = 0.0f;
     if (n.norm() < 1e-6f || std::abs(d.dot(n.normalized())) < 1e-4f) return;
     n.normalize();
     const float t = (drag_->position - o).dot(n) / d.dot(n);
     if (t > 0) drag_->position.z() = std::max(0.0f, (o + t * d).z());
-  } else if (std::abs(d.z()) > 1e-4f) {
-    const float t = (drag_->position.z() - o.z()) / d.z();
-    if (t > 0) drag_->position.head<2>() = (o + t * d).head<2>();
+  } else if (on_plane(m, drag_->position, p)) {
+    drag_->position.head<2>() = p.head<2>();
   }
 }
 
@@ -393,27 +450,17 @@ void GuiApp::handle_mouse() {
                       fx < static_cast<float>(viewport_.x + viewport_.width) &&
                       fy < static_cast<float>(viewport_.y + viewport_.height);
   const bool free = inside && !io.WantCaptureMouse;
-  // hover: the nearest handle within 16 px
-  hovered_.clear();
-  if (free && view_.handles && !drag_) {
-    float best = 16.0f;
-    for (const Handle& h : Renderer::handles(session_)) {
-      Eigen::Vector2f px;
-      if (!renderer_.project(h.position, viewport_, fb_h_, px)) continue;
-      const float d = (px / scale_ - Eigen::Vector2f(m.x, m.y)).norm();
-      if (d < best) best = d, hovered_ = h.name;
-    }
-  }
-  if (free && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    for (const Handle& h : Renderer::handles(session_))
-      if (h.name == hovered_) drag_ = h;
-    orbiting_ = !drag_;
-  }
+  if (!drag_) hovered_ = free && view_.handles ? pick(m) : std::string();
+  if (free && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) grab(m);
   // the release frame moves it too: its moves may have come with the release
   if (drag_) drag_handle(m);
   if (drag_ && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-    const Eigen::Vector3f p = drag_->position;
-    commands_.push({"move", drag_->name, format_double(p.x()), format_double(p.y()), format_double(p.z())});
+    const Eigen::Vector3f p = drag_->position, r = drag_->rpy;
+    if (drag_->turning)
+      commands_.push({"set", drag_->rpy_key, "[" + format_double(r.x()) + ", " + format_double(r.y()) + ", " +
+                                                 format_double(r.z()) + "]"});
+    else
+      commands_.push({"move", drag_->name, format_double(p.x()), format_double(p.y()), format_double(p.z())});
     drag_.reset();
   }
   if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) orbiting_ = false;

@@ -75,6 +75,9 @@ class GuiApp : public GuiWindow {
   void layout();
   void handle_keys();
   void handle_mouse();
+  std::string pick(const ImVec2& mouse) const;
+  void grab(const ImVec2& mouse);
+  bool on_plane(const ImVec2& mouse, const Eigen::Vector3f& at, Eigen::Vector3f& point) const;
   void drag_handle(const ImVec2& mouse);
   bool mouse_ray(float mx, float my, Eigen::Vector3f& origin, Eigen::Vector3f& dir) const;
   void draw_status();

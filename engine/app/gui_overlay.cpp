@@ -119,11 +119,14 @@ void GuiApp::draw_overlay() const {
     std::snprintf(text, sizeof text, "%.1f mm  %s / %s", cl.distance * 1000.0, cl.link.c_str(), cl.obstacle.c_str());
     label((0.5 * (cl.point_robot + cl.point_obstacle)).cast<float>(), 8.0f, -8.0f, rgba(0.95f, 0.95f, 0.95f), text, true);
   }
-  const std::string name = drag_ ? drag_->name : hovered_;
+  const bool ring = drag_ ? drag_->turning : hovered_.find("@ring") != std::string::npos;
+  const std::string name = drag_ ? drag_->name : hovered_.substr(0, hovered_.find("@ring"));
   for (const Handle& h : Renderer::handles(session_)) {
     if (name.empty() || h.name != name) continue;
-    const Eigen::Vector3f p = drag_ ? drag_->position : h.position;
-    std::snprintf(text, sizeof text, "%s  (%.3f, %.3f, %.3f)", name.c_str(), p.x(), p.y(), p.z());
+    const Handle& shown = drag_ ? *drag_ : h;
+    const Eigen::Vector3f& p = shown.position;
+    if (ring) std::snprintf(text, sizeof text, "%s  yaw %.1f deg", name.c_str(), shown.rpy.z() * 57.29578f);
+    else std::snprintf(text, sizeof text, "%s  (%.3f, %.3f, %.3f)", name.c_str(), p.x(), p.y(), p.z());
     label(p, 12.0f, 4.0f, rgba(1.0f, 0.9f, 0.4f), text, false);
   }
   for (const Contact& c : sim->contacts()) {
@@ -175,7 +178,9 @@ bool GuiApp::write_probe(std::string& error) const {
       << ", \"shot_path\": " << json_string(panel_.shot_path);
   if (sim) {
     const auto& g = session_.edited().tasks[session_.current_task()].goal.xyz;
+    const auto& r = session_.edited().tasks[session_.current_task()].goal.rpy;
     out << ", \"goal\": [" << format_double(g[0]) << ", " << format_double(g[1]) << ", " << format_double(g[2]) << "]";
+    out << ", \"goal_rpy\": [" << format_double(r[0]) << ", " << format_double(r[1]) << ", " << format_double(r[2]) << "]";
   }
   out << ", \"widgets\": {";
   bool first = true;
@@ -184,12 +189,19 @@ bool GuiApp::write_probe(std::string& error) const {
         << ", \"h\": " << r.h << "}";
     first = false;
   }
+  // each handle's centre and its ring's points at 0 and 90 degrees about z
   out << "}, \"handles\": {";
   first = true;
   for (const Handle& h : Renderer::handles(session_)) {
-    Eigen::Vector2f px;
-    if (!renderer_.project(h.position, viewport_, fb_h_, px)) continue;
-    out << (first ? "" : ", ") << json_string(h.name) << ": {\"x\": " << px.x() / scale_ << ", \"y\": " << px.y() / scale_ << "}";
+    Eigen::Vector2f c, r0, r90;
+    const Eigen::Vector3f x = h.position + kRingRadius * Eigen::Vector3f::UnitX();
+    const Eigen::Vector3f y = h.position + kRingRadius * Eigen::Vector3f::UnitY();
+    if (!renderer_.project(h.position, viewport_, fb_h_, c) || !renderer_.project(x, viewport_, fb_h_, r0) ||
+        !renderer_.project(y, viewport_, fb_h_, r90))
+      continue;
+    c /= scale_, r0 /= scale_, r90 /= scale_;
+    out << (first ? "" : ", ") << json_string(h.name) << ": {\"x\": " << c.x() << ", \"y\": " << c.y()
+        << ", \"ring0\": [" << r0.x() << ", " << r0.y() << "], \"ring90\": [" << r90.x() << ", " << r90.y() << "]}";
     first = false;
   }
   out << "}}\n";

@@ -353,14 +353,42 @@ bool Renderer::init(std::string& error) {
 std::vector<Handle> Renderer::handles(const GuiSession& session) {
   std::vector<Handle> out;
   if (!session.sim()) return out;
+  auto v3 = [](const Vec3& v) { return Vector3f(float(v[0]), float(v[1]), float(v[2])); };
   const Scenario& s = session.edited();
-  const auto& g = s.tasks[session.current_task()].goal.xyz;
-  out.push_back({"goal", Vector3f(float(g[0]), float(g[1]), float(g[2]))});
-  for (const auto& o : s.world.obstacles) {
+  const std::size_t task = session.current_task();
+  Handle goal;
+  goal.name = "goal";
+  goal.position = v3(s.tasks[task].goal.xyz);
+  goal.rpy = v3(s.tasks[task].goal.rpy);
+  goal.rpy_key = "tasks." + std::to_string(task) + ".goal.rpy";
+  out.push_back(goal);
+  for (std::size_t i = 0; i < s.world.obstacles.size(); ++i) {
+    const ObstacleConfig& o = s.world.obstacles[i];
     if (o.kind == ObstacleConfig::Kind::Octomap) continue;
-    out.push_back({o.name, Vector3f(float(o.pose.xyz[0]), float(o.pose.xyz[1]), float(o.pose.xyz[2]))});
+    Handle h;
+    h.name = o.name;
+    h.position = v3(o.pose.xyz);
+    h.rpy = v3(o.pose.rpy);
+    h.rpy_key = "world.obstacles." + std::to_string(i) + ".pose.rpy";
+    out.push_back(h);
   }
   return out;
+}
+
+std::optional<Handle> Renderer::handle(const GuiSession& session, const std::string& name) {
+  for (const Handle& h : handles(session))
+    if (h.name == name) return h;
+  return std::nullopt;
+}
+
+std::vector<Vector3f> Handle::ring() const {
+  constexpr int kPoints = 48;
+  std::vector<Vector3f> points;
+  for (int i = 0; i <= kPoints; ++i) {
+    const float a = 2.0f * 3.14159265f * static_cast<float>(i) / kPoints;
+    points.push_back(position + kRingRadius * Vector3f(std::cos(a), std::sin(a), 0.0f));
+  }
+  return points;
 }
 
 bool Renderer::project(const Vector3f& world, const Viewport& vp, int window_height, Eigen::Vector2f& pixel) const {
@@ -448,9 +476,12 @@ void Renderer::Impl::draw_obstacles(const GuiSession& session, const std::option
     if (obstacles[i].name != drag->name) continue;
     for (const auto& o : session.running().world.obstacles) {
       if (o.name != drag->name) continue;
-      const Vector3f from(float(o.pose.xyz[0]), float(o.pose.xyz[1]), float(o.pose.xyz[2]));
-      for (const Shape& s : obstacles[i].shapes)
-        shape(s, Eigen::Isometry3d::Identity(), Vector3f(0.95f, 0.75f, 0.45f), drag->position - from, 0.45f);
+      // where it will go: moved to the handle, turned about z by the change of yaw
+      const Eigen::Vector3d from(o.pose.xyz[0], o.pose.xyz[1], o.pose.xyz[2]);
+      const Eigen::Isometry3d ghost(Eigen::Translation3d(drag->position.cast<double>()) *
+                                    Eigen::AngleAxisd(drag->rpy.z() - o.pose.rpy[2], Eigen::Vector3d::UnitZ()) *
+                                    Eigen::Translation3d(-from));
+      for (const Shape& s : obstacles[i].shapes) shape(s, ghost, Vector3f(0.95f, 0.75f, 0.45f), Vector3f::Zero(), 0.45f);
     }
   }
 }
@@ -494,8 +525,11 @@ void Renderer::Impl::draw_frames(const GuiSession& session, const std::optional<
   for (std::size_t t = 0; t < tasks.size(); ++t) {
     const TaskConfig& task_config = tasks[t];
     const float alpha = t == sim.task_index() ? 1.0f : 0.45f;
-    Eigen::Isometry3d goal = to_isometry(task_config.goal);
-    if (drag && drag->name == "goal" && t == sim.task_index()) goal.translation() = drag->position.cast<double>();
+    Pose shown = task_config.goal;
+    if (drag && drag->name == "goal" && t == sim.task_index()) {
+      for (int i = 0; i < 3; ++i) shown.xyz[i] = drag->position[i], shown.rpy[i] = drag->rpy[i];
+    }
+    const Eigen::Isometry3d goal = to_isometry(shown);
     const Eigen::Vector3d dir = to_vector(task_config.approach.direction);
     Eigen::Isometry3d approach = goal;
     approach.translation() -= task_config.approach.distance * dir;
@@ -532,10 +566,19 @@ void Renderer::Impl::draw_handles(const GuiSession& session, const std::optional
   use_lit();
   glDisable(GL_DEPTH_TEST);  // a handle sits inside its obstacle: always show it
   for (const Handle& h : Renderer::handles(session)) {
-    const bool active = (drag && drag->name == h.name) || hovered == h.name;
-    const Vector3f p = drag && drag->name == h.name ? drag->position : h.position;
-    ball(p, active ? 0.026f : 0.02f, active ? Vector3f(1.0f, 0.9f, 0.3f) : Vector3f(0.35f, 0.65f, 1.0f), 0.9f);
+    const bool dragged = drag && drag->name == h.name;
+    const bool active = (dragged && !drag->turning) || hovered == h.name;
+    const Handle& shown = dragged ? *drag : h;
+    ball(shown.position, active ? 0.026f : 0.02f, active ? Vector3f(1.0f, 0.9f, 0.3f) : Vector3f(0.35f, 0.65f, 1.0f), 0.9f);
+    // the yaw ring, with a spoke at the current yaw
+    const bool turning = (dragged && drag->turning) || hovered == h.name + "@ring";
+    const Vector4f c = turning ? Vector4f(1.0f, 0.9f, 0.3f, 1.0f) : Vector4f(0.35f, 0.65f, 1.0f, 0.55f);
+    const std::vector<Vector3f> ring = shown.ring();
+    for (std::size_t i = 1; i < ring.size(); ++i) segment(ring[i - 1], ring[i], c);
+    const float yaw = shown.rpy.z();
+    segment(shown.position, shown.position + kRingRadius * Vector3f(std::cos(yaw), std::sin(yaw), 0.0f), c);
   }
+  flush_lines(2.0f);
   glEnable(GL_DEPTH_TEST);
 }
 

@@ -52,11 +52,22 @@ struct Viewport {
   int x = 0, y = 0, width = 1, height = 1;
 };
 
-/// A drag handle: something the mouse can move.
+/// A drag handle: something the mouse can move (the ball) or turn about the
+/// world z axis (its ring, like RViz's rotation rings, for the yaw).
 struct Handle {
-  std::string name;  // "goal" or an obstacle name
-  Eigen::Vector3f position;
+  std::string name;               // "goal" or an obstacle name
+  Eigen::Vector3f position;       // [m] world
+  Eigen::Vector3f rpy{0, 0, 0};   // [rad] of the goal or obstacle
+  std::string rpy_key;            // its --set path: "tasks.0.goal.rpy", "world.obstacles.1.pose.rpy"
+  bool turning = false;           // dragged by the ring: rpy.z() changes, not the position
+  float grab_angle = 0.0f;        // [rad] about z, where the ring was grabbed
+  float yaw_at_grab = 0.0f;       // [rad] rpy.z() then
+
+  /// The ring's points, world [m]: a circle of radius kRingRadius about z.
+  std::vector<Eigen::Vector3f> ring() const;
 };
+
+constexpr float kRingRadius = 0.08f;  // [m]
 
 class Renderer {
  public:
@@ -82,8 +93,10 @@ class Renderer {
   /// false when behind the camera.
   bool project(const Eigen::Vector3f& world, const Viewport& viewport, int window_height,
                Eigen::Vector2f& pixel) const;
-  /// The goal and every primitive obstacle, for picking.
+  /// The goal of the current task and every primitive obstacle, for picking.
   static std::vector<Handle> handles(const GuiSession& session);
+  /// The handle `name` (nullopt when there is none).
+  static std::optional<Handle> handle(const GuiSession& session, const std::string& name);
 
  private:
   struct Impl;

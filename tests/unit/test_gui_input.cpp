@@ -235,6 +235,14 @@ TEST(GuiInput, ButtonsKeysDragsFieldsFilesUnderRealInputDoNotCrash) {
   })) << gui.how_it_ended();
   gui.drag(gui.value("handles.side_box.x"), gui.value("handles.side_box.y"), -30, 20);
 
+  // the goal's ring turns it about z: grabbed at 0 degrees, let go at 90
+  const double yaw = gui.value("goal_rpy[2]");
+  const double x0 = gui.value("handles.goal.ring0[0]"), y0 = gui.value("handles.goal.ring0[1]");
+  gui.drag(x0, y0, gui.value("handles.goal.ring90[0]") - x0, gui.value("handles.goal.ring90[1]") - y0);
+  ASSERT_TRUE(gui.wait([&](const auto& p) {
+    return std::abs(std::remainder(number(p, "goal_rpy[2]") - yaw - M_PI / 2, 2 * M_PI)) < 0.35;
+  })) << "yaw " << yaw << " -> " << gui.value("goal_rpy[2]") << "\n" << gui.how_it_ended();
+
   // a number field takes one click, then typing
   gui.type_into("field.tasks.0.goal.xyz", "0.45", 1.0 / 6.0);
   ASSERT_TRUE(gui.wait([](const auto& p) { return std::abs(number(p, "goal[0]") - 0.45) < 1e-9; }))
