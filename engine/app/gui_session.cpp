@@ -254,7 +254,7 @@ bool GuiSession::replan() {
   if (!sim_) return fail("no scenario is open");
   std::optional<ReplanStart> next;
   try {
-    next = replan_start(*sim_, first_task_, edited_);
+    next = replan_start(*sim_, first_task_, edited_, AfterLastTask::RepeatLast);
   } catch (const std::exception& e) {
     return fail(e.what());
   }

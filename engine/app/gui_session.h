@@ -98,8 +98,9 @@ class GuiSession {
   // ---- running
   /// A new Simulation of the edited scenario continuing from the current
   /// joint positions (clamped into the limits, at rest) with the tasks not
-  /// yet reached, planned at once; refused (false, the old run stays) when
-  /// every task is reached or that start is in collision in the edited world.
+  /// yet reached (once all are, the last one again: its goal was just moved),
+  /// planned at once; refused (false, the old run stays) when that start is
+  /// in collision in the edited world.
   bool replan();
   /// A new Simulation of the edited scenario from its initial_q.
   bool reset();

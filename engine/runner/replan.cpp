@@ -8,8 +8,11 @@
 
 namespace vsnet {
 
-ReplanStart replan_start(const Simulation& running, std::size_t running_first_task, const Scenario& edited) {
-  const std::size_t first = running_first_task + running.task_index();
+ReplanStart replan_start(const Simulation& running, std::size_t running_first_task, const Scenario& edited,
+                         AfterLastTask after_last) {
+  std::size_t first = running_first_task + running.task_index();
+  if (first >= edited.tasks.size() && after_last == AfterLastTask::RepeatLast && !edited.tasks.empty())
+    first = edited.tasks.size() - 1;
   if (first >= edited.tasks.size())
     throw ReplanError("replan: every task is already reached (" + std::to_string(edited.tasks.size()) +
                       " of " + std::to_string(edited.tasks.size()) + ")");

@@ -37,11 +37,18 @@ struct ReplanStart {
   std::size_t first_task = 0;
 };
 
+/// What a replan does once every task is reached.
+enum class AfterLastTask {
+  Refuse,     // ReplanError (Python: nothing is left to run)
+  RepeatLast  // the last task again, to its goal as edited (the GUI: the goal was just moved)
+};
+
 /// The scenario of a replan of `running`. `running_first_task` is the index
 /// into `edited.tasks` of `running`'s task 0 (0 unless it is itself a
 /// replan); `edited` holds every task, as the first run had them. Throws
-/// ReplanError when every task is reached.
-ReplanStart replan_start(const Simulation& running, std::size_t running_first_task, const Scenario& edited);
+/// ReplanError when every task is reached and `after_last` is Refuse.
+ReplanStart replan_start(const Simulation& running, std::size_t running_first_task, const Scenario& edited,
+                         AfterLastTask after_last = AfterLastTask::Refuse);
 
 /// The reason a freshly built Simulation's start pose is in collision (exact
 /// clearance of the robot's shapes to the obstacles <= 0), or "" when free.

@@ -296,14 +296,18 @@ TEST(Gui, ReplanAfterAnEditKeepsTheRunsTimeAndRefusesAStartInCollision) {
   EXPECT_NE(refused.outcome.err.find("side_box"), std::string::npos) << refused.outcome.err;
 }
 
-TEST(Gui, EveryTaskReachedRefusesReplanAndUndoRedoRestoreEdits) {
+TEST(Gui, AfterTheLastTaskAReplanRunsItAgainToTheMovedGoalAndUndoRedoRestoreEdits) {
   bool skip = false;
   display_prefix(skip);
   if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
-  const CommandRun done = run_commands("gui_all_reached", "run\nreplan\n");
-  EXPECT_EQ(done.outcome.code, 2);
-  EXPECT_NE(done.outcome.err.find("commands.txt:2: replan: every task is already reached (1 of 1)"), std::string::npos)
-      << done.outcome.err;
+  // the goal moved after the run: the replan runs the last task to it, from where the robot is
+  const fs::path result = temp_dir("gui_after_last_result") / "result.json";
+  const CommandRun again = run_commands("gui_after_last", "run\nscreenshot /dev/null\nmove goal 0.45 -0.25 0.3\n"
+                                                          "replan\nrun\nresult " + result.string() + "\n");
+  ASSERT_EQ(again.outcome.code, 0) << again.outcome.err;
+  const vsnet::FlatJson r = vsnet::read_flat_json(result.string());
+  EXPECT_EQ(r.at("status").text, "reached");
+  EXPECT_NEAR(std::stod(r.at("final_position_error_m").text), 0.0, 1e-3);
   const CommandRun undo = run_commands("gui_undo", "move goal 0.45 -0.3 0.3\nmove goal 0.40 -0.3 0.3\nundo\n"
                                                    "screenshot /dev/null\nundo\nredo\nredo\nscreenshot /dev/null\nredo\n");
   EXPECT_EQ(undo.outcome.code, 2);  // the last redo has nothing to redo
