@@ -70,14 +70,10 @@ void GuiApp::save_recent() const {
 }
 
 bool GuiApp::open(const std::string& path, const std::string& variant) {
-  if (!session_.open(path, variant)) return false;
-  panel_.open_path = path;
-  panel_.save_path = std::filesystem::path(path).stem().string() + "_edited.yaml";
-  edits_pending_ = false;
-  set_playing(false);  // a new file starts paused
-  fit_camera();
-  save_recent();
-  return true;
+  std::vector<std::string> words{"open", path};
+  if (!variant.empty()) words.push_back(variant);
+  std::string error;
+  return run(words, error);
 }
 
 void GuiApp::set_playing(bool playing) {
@@ -110,8 +106,11 @@ bool GuiApp::run(const std::vector<std::string>& words, std::string& error) {
   const std::string& verb = words[0];
   const bool ok = run_command(session_, this, words, error);
   if (ok && (verb == "open" || verb == "variant")) {
-    // the file's own paths, paused, the camera on it
-    if (verb == "open") panel_.open_path = words[1], panel_.save_path = std::filesystem::path(words[1]).stem().string() + "_edited.yaml";
+    // the file's own paths, paused (a new file starts paused), the camera on it
+    if (verb == "open") {
+      panel_.open_path = words[1];
+      panel_.save_path = std::filesystem::path(words[1]).stem().string() + "_edited.yaml";
+    }
     set_playing(false);
     fit_camera();
     save_recent();

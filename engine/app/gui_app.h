@@ -5,9 +5,7 @@
 // by the last frame (the only place the Simulation can be replaced), step
 // the simulation, draw everything from const views, swap.
 
-#include <array>
 #include <chrono>
-#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
