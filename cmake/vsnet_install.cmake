@@ -10,9 +10,14 @@ target_include_directories(vsnet_engine PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTA
 set_target_properties(vsnet_engine PROPERTIES EXPORT_NAME engine)
 install(TARGETS vsnet_engine EXPORT vsnetTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/engine/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vsnet
-  FILES_MATCHING PATTERN "*.h"
-  PATTERN "app" EXCLUDE PATTERN "python" EXCLUDE)
+# The SDK's headers (kSdkHeaders in plugin_api.h; a plugin may include only
+# these) and, for tools that load plugins, the registry's.
+set(VSNET_SDK_HEADERS plugin/plugin_api.h plugin/plugin_kind.h model/robot_model.h geometry/shapes.h
+    geometry/rotation.h model/limit_shaping.h world/distance_field.h world/large_buffer.h qp/dense_qp.h)
+foreach(header ${VSNET_SDK_HEADERS} plugin/plugin_registry.h)
+  get_filename_component(header_dir ${header} DIRECTORY)
+  install(FILES ${CMAKE_SOURCE_DIR}/engine/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vsnet/${header_dir})
+endforeach()
 if(TARGET vsnet)
   set_target_properties(vsnet PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   install(TARGETS vsnet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

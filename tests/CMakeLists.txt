@@ -6,7 +6,7 @@ file(GLOB unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.c
 foreach(test_source ${unit_tests})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE vsnet_engine GTest::gtest_main)
+  target_link_libraries(${test_name} PRIVATE vsnet_engine_static GTest::gtest_main)
   target_compile_definitions(${test_name} PRIVATE
     VSNET_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VSNET_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${test_name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
@@ -24,7 +24,7 @@ file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cp
 foreach(bench_source ${benches})
   get_filename_component(bench_name ${bench_source} NAME_WE)
   add_executable(${bench_name} ${bench_source})
-  target_link_libraries(${bench_name} PRIVATE vsnet_engine benchmark::benchmark_main)
+  target_link_libraries(${bench_name} PRIVATE vsnet_engine_static benchmark::benchmark_main)
   target_compile_definitions(${bench_name} PRIVATE VSNET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(${bench_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()

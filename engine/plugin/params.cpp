@@ -1,4 +1,5 @@
-// Parameter validation: raw YAML text from a scenario -> typed Params.
+// Parameter validation: typed values from a scenario (or YAML text from a
+// tool) -> checked Params.
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -49,6 +50,14 @@ const char* to_string(PlanStatus status) {
   return "unknown";
 }
 
+const char* to_string(GuidanceStatus status) {
+  switch (status) {
+    case GuidanceStatus::Ok: return "ok";
+    case GuidanceStatus::Failed: return "failed";
+  }
+  return "unknown";
+}
+
 const char* to_string(ControlStatus status) {
   switch (status) {
     case ControlStatus::Ok: return "ok";
@@ -78,15 +87,6 @@ std::string format_bound(double v) {
   return format_number(v);
 }
 
-std::string describe(const YAML::Node& node, const std::string& raw) {
-  switch (node.Type()) {
-    case YAML::NodeType::Sequence: return "a list " + raw;
-    case YAML::NodeType::Map: return "a map " + raw;
-    case YAML::NodeType::Null: return "nothing";
-    default: return "\"" + node.Scalar() + "\"";
-  }
-}
-
 // Plain (unquoted) scalars only: "0.5" in quotes is a string in YAML.
 bool parse_double(const YAML::Node& node, double& out) {
   if (!node.IsScalar() || node.Tag() == "!") return false;
@@ -98,14 +98,33 @@ bool parse_double(const YAML::Node& node, double& out) {
   return result.ec == std::errc() && result.ptr == end && begin != end;
 }
 
-bool parse_int(const YAML::Node& node, long long& out) {
-  if (!node.IsScalar() || node.Tag() == "!") return false;
-  const std::string& s = node.Scalar();
-  const char* begin = s.data();
-  const char* end = s.data() + s.size();
-  if (begin != end && *begin == '+') ++begin;
-  auto result = std::from_chars(begin, end, out);
-  return result.ec == std::errc() && result.ptr == end && begin != end;
+std::string list_text(const std::vector<double>& numbers) {
+  std::string text = "[";
+  for (std::size_t i = 0; i < numbers.size(); ++i) text += (i ? ", " : "") + format_number(numbers[i]);
+  return text + "]";
+}
+
+// What was found, for messages: "a list [1, 2]", "\"abc\"".
+std::string describe(const ParamInput& v) {
+  switch (v.type) {
+    case ParamInput::Type::NumberList: return "a list " + list_text(v.numbers);
+    case ParamInput::Type::Number: return "\"" + format_number(v.number) + "\"";
+    case ParamInput::Type::Bool: return v.boolean ? "\"true\"" : "\"false\"";
+    case ParamInput::Type::String: break;
+  }
+  return "\"" + v.string + "\"";
+}
+
+// What a parameter of this type expects, as in "expected <this>, got ...".
+const char* expectation(ParamType type) {
+  switch (type) {
+    case ParamType::Number: return "a number";
+    case ParamType::Integer: return "an integer";
+    case ParamType::Bool: return "true or false";
+    case ParamType::String: return "a string";
+    case ParamType::Vector: return "a list of numbers";
+  }
+  return "a value";
 }
 
 std::string range_text(const ParamSpec& spec) {
@@ -124,116 +143,139 @@ std::vector<std::string> split_choices(const char* choices) {
   return out;
 }
 
-// Parses and checks one value; `raw` is the text as given, for messages.
-Params::Value parse_value(const ParamSpec& spec, const std::string& raw) {
-  const std::string key = spec.name;
+// `what` as in "expected <what> in [0, 1]", `finite` as in "expected <finite>".
+void check_range(const ParamSpec& spec, double v, const char* what, const char* finite) {
+  if (!std::isfinite(v)) {
+    throw ParamError(spec.name, std::string("expected ") + finite + ", got \"" + format_number(v) + "\"");
+  }
+  if (v < spec.min || v > spec.max) {
+    throw ParamError(spec.name, std::string("expected ") + what + " in " + range_text(spec) +
+                                    (spec.unit && *spec.unit ? std::string(" ") + spec.unit : "") +
+                                    ", got " + format_number(v));
+  }
+}
+
+[[noreturn]] void wrong_type(const ParamSpec& spec, const ParamInput& input) {
+  throw ParamError(spec.name, std::string("expected ") + expectation(spec.type) + ", got " + describe(input));
+}
+
+// Checks one typed value against its declaration; no text is parsed here.
+Params::Value check_value(const ParamSpec& spec, const ParamInput& input) {
+  using T = ParamInput::Type;
+  Params::Value value;
+  value.name = spec.name;
+  value.type = spec.type;
+  switch (spec.type) {
+    case ParamType::Number:
+      if (input.type != T::Number) wrong_type(spec, input);
+      check_range(spec, input.number, "a number", "a finite number");
+      value.number = input.number;
+      value.text = format_number(input.number);
+      break;
+    case ParamType::Integer: {
+      const double v = input.number;
+      if (input.type != T::Number || !std::isfinite(v) || v != std::floor(v) ||
+          v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+        wrong_type(spec, input);
+      }
+      check_range(spec, v, "an integer", "an integer");
+      value.integer = static_cast<int>(v);
+      value.number = v;
+      value.text = std::to_string(value.integer);
+      break;
+    }
+    case ParamType::Bool:
+      if (input.type != T::Bool) wrong_type(spec, input);
+      value.boolean = input.boolean;
+      value.text = value.boolean ? "true" : "false";
+      break;
+    case ParamType::String:
+      if (input.type != T::String) wrong_type(spec, input);
+      value.string = input.string;
+      if (spec.choices != nullptr) {
+        bool found = false;
+        for (const auto& choice : split_choices(spec.choices)) found |= choice == value.string;
+        if (!found) {
+          throw ParamError(spec.name, std::string("expected one of ") + spec.choices + ", got \"" +
+                                          value.string + "\"");
+        }
+      }
+      value.text = value.string;
+      break;
+    case ParamType::Vector:
+      if (input.type != T::NumberList) wrong_type(spec, input);
+      for (double v : input.numbers) check_range(spec, v, "numbers", "finite numbers");
+      value.vector = input.numbers;
+      value.text = list_text(input.numbers);
+      if (spec.size != 0 && value.vector.size() != spec.size) {
+        throw ParamError(spec.name, "expected a list of " + std::to_string(spec.size) +
+                                        " numbers, got " + std::to_string(value.vector.size()));
+      }
+      break;
+  }
+  return value;
+}
+
+const ParamSpec* find_spec(const PluginInfo& info, const std::string& key) {
+  for (std::size_t p = 0; p < info.param_count; ++p) {
+    if (key == info.params[p].name) return &info.params[p];
+  }
+  return nullptr;
+}
+
+// YAML text -> a typed value; with the parameter's declaration a map or an
+// empty value is refused in its terms ("expected a number, got nothing").
+ParamInput parse_text(const std::string& key, const std::string& raw, const ParamSpec* spec) {
   YAML::Node node;
   try {
     node = YAML::Load(raw);
   } catch (const YAML::Exception& e) {
     throw ParamError(key, "not valid YAML (" + e.msg + "): \"" + raw + "\"");
   }
-  Params::Value value;
-  value.name = spec.name;
-  value.type = spec.type;
-  // `what` as in "expected <what> in [0, 1]", `finite` as in "expected <finite>"
-  auto check_range = [&](double v, const char* what, const char* finite) {
-    if (!std::isfinite(v)) {
-      throw ParamError(key, std::string("expected ") + finite + ", got \"" + raw + "\"");
-    }
-    if (v < spec.min || v > spec.max) {
-      throw ParamError(key, std::string("expected ") + what + " in " + range_text(spec) +
-                                (spec.unit && *spec.unit ? std::string(" ") + spec.unit : "") +
-                                ", got " + format_number(v));
-    }
-  };
-  switch (spec.type) {
-    case ParamType::Number: {
-      double v;
-      if (!parse_double(node, v)) {
-        throw ParamError(key, "expected a number, got " + describe(node, raw));
-      }
-      check_range(v, "a number", "a finite number");
-      value.number = v;
-      value.text = format_number(v);
-      break;
-    }
-    case ParamType::Integer: {
-      long long v;
-      if (!parse_int(node, v) || v < std::numeric_limits<int>::min() ||
-          v > std::numeric_limits<int>::max()) {
-        throw ParamError(key, "expected an integer, got " + describe(node, raw));
-      }
-      check_range(static_cast<double>(v), "an integer", "an integer");
-      value.integer = static_cast<int>(v);
-      value.number = static_cast<double>(v);
-      value.text = std::to_string(v);
-      break;
-    }
-    case ParamType::Bool: {
-      const std::string s = node.IsScalar() && node.Tag() != "!" ? node.Scalar() : "";
-      if (s == "true" || s == "True" || s == "TRUE") {
-        value.boolean = true;
-      } else if (s == "false" || s == "False" || s == "FALSE") {
-        value.boolean = false;
-      } else {
-        throw ParamError(key, "expected true or false, got " + describe(node, raw));
-      }
-      value.text = value.boolean ? "true" : "false";
-      break;
-    }
-    case ParamType::String: {
-      if (!node.IsScalar() && !node.IsNull()) {
-        throw ParamError(key, "expected a string, got " + describe(node, raw));
-      }
-      value.string = node.IsNull() ? "" : node.Scalar();
-      if (spec.choices != nullptr) {
-        bool found = false;
-        for (const auto& choice : split_choices(spec.choices)) found |= choice == value.string;
-        if (!found) {
-          throw ParamError(key, std::string("expected one of ") + spec.choices + ", got \"" +
-                                    value.string + "\"");
-        }
-      }
-      value.text = value.string;
-      break;
-    }
-    case ParamType::Vector: {
-      if (!node.IsSequence()) {
-        throw ParamError(key, "expected a list of numbers, got " + describe(node, raw));
-      }
-      std::string text = "[";
-      for (std::size_t i = 0; i < node.size(); ++i) {
-        double v;
-        if (!parse_double(node[i], v)) {
-          throw ParamError(key, "expected a list of numbers, element " + std::to_string(i) +
-                                    " is " + describe(node[i], YAML::Dump(node[i])));
-        }
-        check_range(v, "numbers", "finite numbers");
-        value.vector.push_back(v);
-        text += (i ? ", " : "") + format_number(v);
-      }
-      value.text = text + "]";
-      if (spec.size != 0 && value.vector.size() != spec.size) {
-        throw ParamError(key, "expected a list of " + std::to_string(spec.size) +
-                                  " numbers, got " + std::to_string(value.vector.size()));
-      }
-      break;
-    }
+  ParamInput in;
+  const std::string expected = std::string("expected ") + (spec ? expectation(spec->type) : "a parameter value");
+  if (node.IsNull()) {
+    if (spec != nullptr && spec->type != ParamType::String) throw ParamError(key, expected + ", got nothing");
+    return in;  // an empty String
   }
-  return value;
+  if (node.IsMap()) throw ParamError(key, expected + ", got a map " + raw);
+  if (node.IsSequence()) {
+    in.type = ParamInput::Type::NumberList;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      double v;
+      if (!parse_double(node[i], v)) {
+        throw ParamError(key, "expected a list of numbers, element " + std::to_string(i) + " is \"" +
+                                  YAML::Dump(node[i]) + "\"");
+      }
+      in.numbers.push_back(v);
+    }
+    return in;
+  }
+  const std::string& s = node.Scalar();
+  const bool quoted = node.Tag() == "!";
+  if (!quoted && parse_double(node, in.number)) {
+    in.type = ParamInput::Type::Number;
+  } else if (!quoted && (s == "true" || s == "True" || s == "TRUE" || s == "false" || s == "False" ||
+                         s == "FALSE")) {
+    in.type = ParamInput::Type::Bool;
+    in.boolean = s[0] == 't' || s[0] == 'T';
+  } else {
+    in.string = s;
+  }
+  return in;
 }
 
 }  // namespace
 
-Params make_params(const PluginInfo& info,
-                   const std::vector<std::pair<std::string, std::string>>& raw) {
+ParamInput parse_param_text(const std::string& key, const std::string& raw) {
+  return parse_text(key, raw, nullptr);
+}
+
+Params make_params(const PluginInfo& info, const std::vector<std::pair<std::string, ParamInput>>& given) {
   // unknown and repeated keys first: a typo should not hide behind a type error
-  for (std::size_t i = 0; i < raw.size(); ++i) {
-    const std::string& key = raw[i].first;
-    bool declared = false;
-    for (std::size_t p = 0; p < info.param_count; ++p) declared |= key == info.params[p].name;
-    if (!declared) {
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    const std::string& key = given[i].first;
+    if (find_spec(info, key) == nullptr) {
       std::string names;
       for (std::size_t p = 0; p < info.param_count; ++p) {
         names += (p ? ", " : "") + std::string(info.params[p].name);
@@ -243,7 +285,7 @@ Params make_params(const PluginInfo& info,
                                 (info.param_count ? "declared: " + names : "it has none") + ")");
     }
     for (std::size_t j = 0; j < i; ++j) {
-      if (raw[j].first == key) throw ParamError(key, "given twice");
+      if (given[j].first == key) throw ParamError(key, "given twice");
     }
   }
   Params params;
@@ -251,22 +293,31 @@ Params make_params(const PluginInfo& info,
   params.plugin_ = info.name;
   for (std::size_t p = 0; p < info.param_count; ++p) {
     const ParamSpec& spec = info.params[p];
-    const std::string* given = nullptr;
-    for (const auto& [key, text] : raw) {
-      if (key == spec.name) given = &text;
+    const ParamInput* value = nullptr;
+    for (const auto& [key, v] : given) {
+      if (key == spec.name) value = &v;
     }
-    if (given != nullptr) {
-      params.values_.push_back(parse_value(spec, *given));
+    if (value != nullptr) {
+      params.values_.push_back(check_value(spec, *value));
       continue;
     }
     try {
-      params.values_.push_back(parse_value(spec, spec.default_value ? spec.default_value : ""));
+      // the schema's defaults are YAML text in the plugin's constant array
+      const std::string text = spec.default_value ? spec.default_value : "";
+      params.values_.push_back(check_value(spec, parse_text(spec.name, text, &spec)));
     } catch (const ParamError& e) {
       // a default that fails its own schema is the plugin author's bug
       throw ParamError(spec.name, "invalid default in the plugin's schema: " + e.message());
     }
   }
   return params;
+}
+
+Params make_params(const PluginInfo& info, const std::vector<std::pair<std::string, std::string>>& raw) {
+  std::vector<std::pair<std::string, ParamInput>> typed;
+  typed.reserve(raw.size());
+  for (const auto& [key, text] : raw) typed.emplace_back(key, parse_text(key, text, find_spec(info, key)));
+  return make_params(info, typed);
 }
 
 const Params::Value& Params::get(std::string_view name, ParamType type) const {

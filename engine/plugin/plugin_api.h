@@ -2,11 +2,35 @@
 // The boundary between the engine and its plugins: the four stage interfaces
 // of the pipeline (planner -> trajectory -> guidance -> controller), the data
 // they exchange, the parameter schema, and the one C entry point a plugin
-// exports. Everything a plugin needs is in this header; plugins include
-// nothing else of the engine except model/robot_model.h (Jacobian, limits).
+// exports.
+//
+// THE SDK. A plugin may include exactly these engine headers (and its own):
+//   vsnet/plugin/plugin_api.h      this header: stages, data, parameters, entry point
+//   vsnet/plugin/plugin_kind.h     PluginKind (the four stages), VSNET_API
+//   vsnet/model/robot_model.h      RobotModel (kinematics, Jacobians, limits), Frame, Poses
+//   vsnet/geometry/shapes.h        Shape (what robot_model.h's links are made of)
+//   vsnet/geometry/rotation.h      rotation_vector_error and friends (header only)
+//   vsnet/model/limit_shaping.h    joint_box, braking_speed, ramp_speed: the limit shaping
+//   vsnet/world/distance_field.h   DistanceField, VoxelGrid: read-only views of the workspace EDT
+//   vsnet/world/large_buffer.h     the field's storage (included by distance_field.h)
+//   vsnet/qp/dense_qp.h            DenseQp, QpSolver: the dense active-set QP solver
+// The list is kSdkHeaders below; tests/unit/test_plugin_sdk_boundary.cpp fails
+// when a plugin under plugins/ includes any other engine header, and the
+// layout of every type these headers pass across the boundary is in
+// plugin_layout_hash(). The engine library exports only these (hidden
+// visibility everywhere else); a plugin linking anything more fails to link.
+//
+// THE STAGE FORM (Ruckig's shape). Every stage is called as
+//   Status update(const XInput& in, XOutput& out)
+// where XInput holds const references the engine guarantees (sizes,
+// finiteness, non-null: checked once, before the call, see check_input()),
+// XOutput is a plain struct the stage fills, and every non-Ok status comes
+// with out.reason, one line for the user. Throwing is for bugs: the engine
+// catches, and the run ends as an internal fault.
 //
 // All quantities are SI: m, rad, s; world frame unless said otherwise.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -22,33 +46,35 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "vsnet/model/limit_shaping.h"
 #include "vsnet/model/robot_model.h"
+#include "vsnet/qp/dense_qp.h"
+#include "vsnet/world/distance_field.h"
 
-// Symbols the engine exports to plugins, which are compiled with hidden
-// visibility: keep the typeinfo of thrown types shared across the boundary.
-#define VSNET_API __attribute__((visibility("default")))
+// VSNET_API (plugin_kind.h) marks what the engine library exports; it is
+// built with hidden visibility, so everything else stays inside it.
+#include "vsnet/plugin/plugin_kind.h"
 
 namespace vsnet {
 
 /// Bumped whenever anything in this header changes incompatibly; the loader
 /// refuses plugins built against another version.
-inline constexpr int kPluginApiVersion = 4;  // 2: ControllerInput::proximity; 3: Controller::proximity_cutoff; 4: Path::reason
+inline constexpr int kPluginApiVersion = 5;  // 2: ControllerInput::proximity; 3: Controller::proximity_cutoff;
+                                             // 4: Path::reason; 5: one form per stage, WorldView, joint-space data
 
-enum class PluginKind { Planner, Trajectory, Guidance, Controller };
-inline constexpr PluginKind kAllPluginKinds[] = {PluginKind::Planner, PluginKind::Trajectory,
-                                                 PluginKind::Guidance, PluginKind::Controller};
+/// The engine headers a plugin may include (see the top of this header).
+inline constexpr const char* kSdkHeaders[] = {
+    "vsnet/plugin/plugin_api.h",    "vsnet/plugin/plugin_kind.h",   "vsnet/model/robot_model.h",    "vsnet/geometry/shapes.h",
+    "vsnet/geometry/rotation.h",    "vsnet/model/limit_shaping.h",  "vsnet/world/distance_field.h",
+    "vsnet/world/large_buffer.h",   "vsnet/qp/dense_qp.h"};
 
-/// "planner", "trajectory", "guidance", "controller".
-const char* to_string(PluginKind kind);
-/// Inverse of to_string; false when `text` names no kind.
-bool parse_plugin_kind(std::string_view text, PluginKind& kind);
 
 // ---------------------------------------------------------------------------
 // Parameters
 
 enum class ParamType { Number, Integer, Bool, String, Vector };  // Vector = list of numbers
 /// "number", "integer", "bool", "string", "vector".
-const char* to_string(ParamType type);
+VSNET_API const char* to_string(ParamType type);
 
 /// One declared parameter. Plain data so that a plugin can declare its schema
 /// as a constant array; use designated initializers, the rest defaults.
@@ -62,6 +88,42 @@ struct ParamSpec {
   const char* choices = nullptr;  // String only: "a|b|c", or nullptr for free text
   const char* doc = "";           // one line
   std::size_t size = 0;           // Vector only: required length, 0 = any
+};
+
+/// Parameters more than one plugin declares, declared once here so that
+/// their meaning, unit and range agree everywhere. Use them in a plugin's
+/// schema array: `constexpr ParamSpec kParams[] = {params::kMargin, ...};`.
+namespace params {
+/// Controllers: the fraction of the velocity, acceleration and jerk limits used.
+inline constexpr ParamSpec kMargin = {
+    .name = "margin", .type = ParamType::Number, .default_value = "0.95", .unit = "", .min = 0.01,
+    .max = 1.0, .doc = "fraction of the velocity, acceleration and jerk limits used"};
+/// Controllers: [rad] the distance kept from each joint position limit; the
+/// default differs by controller (the thesis's QP keeps none).
+constexpr ParamSpec position_margin(const char* default_value) {
+  return {.name = "position_margin", .type = ParamType::Number, .default_value = default_value,
+          .unit = "rad", .min = 0.0, .doc = "distance kept from each joint position limit"};
+}
+/// Trajectories: [m] the warm-started closest-point search stays this far
+/// either side of the hint.
+inline constexpr ParamSpec kWindow = {
+    .name = "window", .type = ParamType::Number, .default_value = "0.1", .unit = "m", .min = 0.0,
+    .doc = "the warm-started closest-point search stays this far either side of the hint"};
+/// Trajectories: [m] how much closer a point outside the window must be to jump there.
+inline constexpr ParamSpec kRelockDistance = {
+    .name = "relock_distance", .type = ParamType::Number, .default_value = "0.05", .unit = "m",
+    .min = 0.0, .doc = "jump to a point outside the window only when it is closer by this much"};
+}  // namespace params
+
+/// One parameter value as the scenario reader typed it (never re-parsed from
+/// text): a quoted "0.5" is a String and is refused where a number is declared.
+struct ParamInput {
+  enum class Type { Number, Bool, String, NumberList };
+  Type type = Type::String;
+  double number = 0.0;          // Number (also what an Integer parameter takes, if integral)
+  bool boolean = false;         // Bool
+  std::string string;           // String
+  std::vector<double> numbers;  // NumberList
 };
 
 /// A bad parameter: `key()` is the parameter name, `message()` says what was
@@ -114,8 +176,7 @@ class VSNET_API Params {
   bool empty() const { return plugin_.empty(); }
 
  private:
-  friend Params make_params(const PluginInfo&,
-                            const std::vector<std::pair<std::string, std::string>>&);
+  friend Params make_params(const PluginInfo&, const std::vector<std::pair<std::string, ParamInput>>&);
   const Value& get(std::string_view name, ParamType type) const;
 
   PluginKind kind_ = PluginKind::Planner;
@@ -123,19 +184,80 @@ class VSNET_API Params {
   std::vector<Value> values_;
 };
 
-/// Validates raw (key, YAML text) pairs against a plugin's schema and fills in
+/// Validates typed (key, value) pairs against a plugin's schema and fills in
 /// defaults. Throws ParamError naming the key: unknown keys (listing the
 /// declared ones), keys given twice, wrong types, out-of-range numbers, values
 /// outside the choices, vectors of the wrong length, non-finite numbers.
 VSNET_API Params make_params(const PluginInfo& info,
+                             const std::vector<std::pair<std::string, ParamInput>>& values);
+/// The same from YAML text ("0.5", "[0, 0, 1]", "\"text\""), for tools and
+/// tests: each text is parsed once into a ParamInput, plain scalars only
+/// being numbers or booleans.
+VSNET_API Params make_params(const PluginInfo& info,
                              const std::vector<std::pair<std::string, std::string>>& raw = {});
+/// One YAML text as make_params reads it; throws ParamError(key, ...) when it is not YAML.
+VSNET_API ParamInput parse_param_text(const std::string& key, const std::string& text);
+
+// ---------------------------------------------------------------------------
+// The world the stages see
+
+/// Whole-arm collision queries against the scenario's obstacles, for
+/// planners that search in joint space. The engine implements it exactly
+/// (the capsule-obstacle distances of the clearance monitor); not
+/// thread-safe: one query at a time per instance.
+class WorldQuery {
+ public:
+  virtual ~WorldQuery() = default;
+  /// [m] min signed distance of the robot's collision capsules to every
+  /// obstacle (the ground excluded, as in the clearance monitor) at q [rad];
+  /// +inf with no obstacles.
+  virtual double clearance(const Eigen::VectorXd& q) const = 0;
+  /// clearance(q) >= margin [m].
+  virtual bool config_free(const Eigen::VectorXd& q, double margin) const = 0;
+  /// Every q on the straight joint segment qa -> qb has clearance >= margin
+  /// [m]. SOUND, not sampled at a fixed resolution: from a configuration with
+  /// clearance c, a motion in which no capsule point moves more than
+  /// c - margin is free, and point motion is bounded by sum_i |dq_i| r_i, r_i
+  /// the largest distance from joint i's axis to the capsules downstream of
+  /// it. False when that cannot be certified (also at a contact).
+  virtual bool motion_free(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double margin) const = 0;
+  /// The nearest (link, obstacle) pair at q, "panda_link5 / shelf_top", for
+  /// failure reasons; "" with no obstacles.
+  virtual std::string closest_pair(const Eigen::VectorXd& q) const = 0;
+};
+
+/// A world without obstacles: everything is free. For tests and tools.
+class EmptyWorldQuery final : public WorldQuery {
+ public:
+  double clearance(const Eigen::VectorXd&) const override { return std::numeric_limits<double>::infinity(); }
+  bool config_free(const Eigen::VectorXd&, double) const override { return true; }
+  bool motion_free(const Eigen::VectorXd&, const Eigen::VectorXd&, double) const override { return true; }
+  std::string closest_pair(const Eigen::VectorXd&) const override { return ""; }
+};
+
+/// Where an obstacle is at the instant of a WorldView.
+struct ObstaclePose {
+  std::string name;  // as in the scenario's world.obstacles
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // world <- obstacle frame
+};
+
+/// What every stage sees of the world at one instant. Today's worlds are
+/// static (version 0 for the whole run); with moving obstacles the engine
+/// gives the poses at time t and bumps `version` whenever anything here
+/// changed (poses, field, query), so a stage can refresh what it derived
+/// from an earlier view only when the version differs.
+struct WorldView {
+  const WorldQuery& query;                     // whole-arm collision queries
+  const std::vector<ObstaclePose>& obstacles;  // in the scenario's world.obstacles order
+  /// Null unless some stage declared needs_distance_field; never null for a
+  /// stage that did (the engine builds the field only then).
+  const DistanceField* field = nullptr;
+  double t = 0.0;              // [s] the instant of this view
+  std::uint64_t version = 0;   // equal versions: equal worlds
+};
 
 // ---------------------------------------------------------------------------
 // Data exchanged between the stages
-
-/// The workspace distance field (squared EDT of the occupancy grid). Comes
-/// with a later issue; plugins receive `const DistanceField*`, possibly null.
-class DistanceField;
 
 struct TaskSpec {
   Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();  // tool pose, world
@@ -146,23 +268,42 @@ struct TaskSpec {
   double orientation_tolerance = 0.02; // [rad]
 };
 
-struct PlannerInput {
-  const DistanceField* field = nullptr;  // null when none is built
-  Eigen::Isometry3d start_tool = Eigen::Isometry3d::Identity();  // world
-  TaskSpec task;
-  Eigen::AlignedBox3d bounds;  // [m] the mapped workspace; empty when unknown
+/// The robot as the engine runs it: its model (root frame), where its root
+/// stands and which frame is the tool.
+struct RobotView {
+  const RobotModel& model;       // kinematics and limits, in the robot's root frame
+  const Eigen::Isometry3d& base; // world <- robot root
+  const Frame& tool;             // the tool frame on its link
 };
 
+/// Guaranteed: start_q has model.dof() finite entries within the position
+/// limits; start_tool is its forward kinematics; the task's numbers are finite.
+struct PlannerInput {
+  const Eigen::Isometry3d& start_tool;  // world
+  const Eigen::VectorXd& start_q;       // [rad] the configuration the task starts from
+  const RobotView& robot;
+  const TaskSpec& task;
+  const Eigen::AlignedBox3d& bounds;    // [m] the mapped workspace; empty when unknown
+  const WorldView& world;
+};
+
+/// The planner's output.
 struct Path {
-  std::vector<Eigen::Vector3d> waypoints;  // [m] world, first = tool start, last = goal
+  /// [m] world tool positions, first = tool start, last = goal. At least two,
+  /// unless joint_waypoints carries the path instead.
+  std::vector<Eigen::Vector3d> waypoints;
+  /// [rad] optional joint-space waypoints, first = start_q, each dof()
+  /// entries; a planner searching in joint space fills these (and may leave
+  /// `waypoints` empty). Empty for today's planners.
+  std::vector<Eigen::VectorXd> joint_waypoints;
   Eigen::Quaterniond goal_orientation = Eigen::Quaterniond::Identity();
-  /// Why plan() or build() did not return Ok, for the user ("goal (0.5, 0, 0.3)
-  /// is in an occupied voxel"); result.json's message carries it.
+  /// Why plan() did not return Ok, for the user ("goal (0.5, 0, 0.3) is in
+  /// an occupied voxel"); result.json's message carries it.
   std::string reason;
 };
 
 enum class PlanStatus { Ok, NoPath, InvalidInput };
-const char* to_string(PlanStatus status);
+VSNET_API const char* to_string(PlanStatus status);
 
 /// A curve parametrised by arc length s in [0, length()]; queries outside
 /// that range clamp to it.
@@ -179,6 +320,38 @@ class Curve {
   virtual double closest(const Eigen::Vector3d& p, double hint_s) const = 0;
 };
 
+/// A joint-space reference q(s) of a trajectory, besides its tool curve: s is
+/// either time since the task's start [s] or the tool curve's arc length [m].
+class JointReference {
+ public:
+  enum class Parameter { Time, ArcLength };
+  virtual ~JointReference() = default;
+  virtual Parameter parameter() const = 0;
+  /// s runs over [0, end()]; queries outside clamp to it.
+  virtual double end() const = 0;
+  /// q(s) [rad], dq/ds [rad per unit of s], d2q/ds2 [rad per unit of s^2];
+  /// each resized to dof().
+  virtual void evaluate(double s, Eigen::VectorXd& q, Eigen::VectorXd& dq_ds,
+                        Eigen::VectorXd& d2q_ds2) const = 0;
+};
+
+/// Guaranteed: path has >= 2 finite tool waypoints, or >= 2 joint waypoints
+/// of dof() finite entries; every joint waypoint has dof() finite entries.
+struct TrajectoryInput {
+  const Path& path;
+  const RobotView& robot;
+  const WorldView& world;
+};
+
+struct TrajectoryOutput {
+  /// The tool curve; set on Ok. Owned by the trajectory instance, valid until
+  /// its next build() or destruction.
+  const Curve* curve = nullptr;
+  /// Optional joint-space reference, same ownership; null for today's trajectories.
+  const JointReference* joint_reference = nullptr;
+  std::string reason;  // why build() did not return Ok
+};
+
 struct RobotState {
   double t = 0.0;         // [s] simulated time
   Eigen::VectorXd q;      // [rad] measured
@@ -190,13 +363,35 @@ struct RobotState {
   Eigen::Vector3d tool_angular_velocity = Eigen::Vector3d::Zero();  // [rad/s] world
 };
 
+/// The guidance's output: the motion it asks of the controller.
 struct Reference {
   Eigen::Vector3d v_ref = Eigen::Vector3d::Zero();  // [m/s] world
   Eigen::Vector3d w_ref = Eigen::Vector3d::Zero();  // [rad/s] world
   double s_star = 0.0;    // [m] arc length of the closest curve point
   double progress = 0.0;  // s_star / length in [0, 1]
   Eigen::Vector3d cross_track = Eigen::Vector3d::Zero();  // [m] from the tool to C(s_star)
+  /// Optional joint reference besides the tool twist: q_ref [rad] and dq_ref
+  /// [rad/s], dof() entries each, or both empty (today's guidances).
+  Eigen::VectorXd q_ref, dq_ref;
 };
+
+/// Guaranteed: state's vectors have dof() finite entries, the tool pose is
+/// finite; joint_reference is the trajectory's (or null).
+struct GuidanceInput {
+  const Curve& curve;
+  const JointReference* joint_reference;  // null when the trajectory gives none
+  const RobotState& state;
+  const Eigen::Quaterniond& goal_orientation;  // world
+  const WorldView& world;
+};
+
+struct GuidanceOutput {
+  Reference reference;  // the engine resets it to Reference() before each call
+  std::string reason;   // why update() did not return Ok
+};
+
+enum class GuidanceStatus { Ok, Failed };
+VSNET_API const char* to_string(GuidanceStatus status);
 
 /// A robot link close to an obstacle, for whole-arm avoidance: the engine
 /// reports, every tick, each (link, obstacle) pair closer than its proximity
@@ -211,19 +406,40 @@ struct ProximityPair {
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_point;          // 3 x n, world: d(point_robot)/dq, point fixed on the link
 };
 
+/// The proximity of a controller that asks for none.
+inline const std::vector<ProximityPair> kNoProximityPairs;
+
+/// Guaranteed (check_input): n = J.cols() > 0; state.q, dq, dq_cmd_prev and
+/// dq_cmd_prevprev have n entries; limits has n entries; dt > 0; every number
+/// of state, reference (v_ref, w_ref, s_star, progress, cross_track) and J is
+/// finite; q_ref / dq_ref are empty or n entries.
 struct ControllerInput {
-  const RobotState* state = nullptr;
-  const Reference* reference = nullptr;
-  const Jacobian* J = nullptr;  // 6 x n tool Jacobian, world frame, rows linear then angular
-  const std::vector<JointLimits>* limits = nullptr;  // n entries
+  const RobotState& state;
+  const Reference& reference;
+  const Jacobian& J;  // 6 x n tool Jacobian, world frame, rows linear then angular
+  const std::vector<JointLimits>& limits;  // n entries
   double dt = 0.001;  // [s] control period
   /// Link-obstacle pairs within the controller's proximity_cutoff(), nearest
-  /// first; null when it asks for none.
-  const std::vector<ProximityPair>* proximity = nullptr;
+  /// first; empty when it asks for none.
+  const std::vector<ProximityPair>& proximity = kNoProximityPairs;
+};
+
+struct ControllerOutput {
+  Eigen::VectorXd dq_cmd;  // [rad/s] the command; the engine sizes it to n before the call
+  std::string reason;      // why update() did not return Ok ("braking: joint 4 at its limit")
 };
 
 enum class ControlStatus { Ok, Degraded /* a safety clamp changed the command, e.g. braking */, Failed };
-const char* to_string(ControlStatus status);
+VSNET_API const char* to_string(ControlStatus status);
+
+/// "" when the input keeps the contract written above each input struct,
+/// else the first breach ("state.q has 6 entries, J has 7 columns"). The
+/// engine calls these before every stage call; tests call them to build
+/// valid inputs.
+VSNET_API std::string check_input(const PlannerInput& in);
+VSNET_API std::string check_input(const TrajectoryInput& in);
+VSNET_API std::string check_input(const GuidanceInput& in);
+VSNET_API std::string check_input(const ControllerInput& in);
 
 // ---------------------------------------------------------------------------
 // The stages: each plugin instance implements exactly one. The hot-path calls
@@ -232,15 +448,15 @@ const char* to_string(ControlStatus status);
 class Planner {
  public:
   virtual ~Planner() = default;
+  /// `out` comes cleared; on a non-Ok status out.reason says why.
   virtual PlanStatus plan(const PlannerInput& input, Path& out) = 0;
 };
 
 class Trajectory {
  public:
   virtual ~Trajectory() = default;
-  virtual PlanStatus build(const Path& path) = 0;
-  /// Owned by the instance; valid until the next build() or destruction.
-  virtual const Curve& curve() const = 0;
+  /// `out` comes cleared; on Ok out.curve is set.
+  virtual PlanStatus build(const TrajectoryInput& input, TrajectoryOutput& out) = 0;
 };
 
 class Guidance {
@@ -248,17 +464,15 @@ class Guidance {
   virtual ~Guidance() = default;
   /// Forget the state of the previous run (e.g. the warm-start s*).
   virtual void reset() = 0;
-  virtual Reference update(const Curve& curve, const RobotState& state,
-                           const Eigen::Quaterniond& goal_orientation,
-                           const DistanceField* field) = 0;
+  virtual GuidanceStatus update(const GuidanceInput& input, GuidanceOutput& out) = 0;
 };
 
 class Controller {
  public:
   virtual ~Controller() = default;
   virtual void reset() = 0;
-  /// dq_cmd [rad/s] is resized by the caller to n.
-  virtual ControlStatus update(const ControllerInput& input, Eigen::VectorXd& dq_cmd) = 0;
+  /// out.dq_cmd comes sized to n; out.reason cleared.
+  virtual ControlStatus update(const ControllerInput& input, ControllerOutput& out) = 0;
   /// [m] The engine fills ControllerInput::proximity with the link-obstacle
   /// pairs nearer than this (at most ProximityQuery's 0.5 m), and counts that
   /// time in controller_us; 0, the default, computes none. Asked once per run,
@@ -281,15 +495,25 @@ template <> struct StageKind<Controller> { static constexpr PluginKind value = P
 constexpr std::uint64_t plugin_layout_hash() {
   std::uint64_t h = 1469598103934665603ull;
   auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 1099511628211ull; };
-  mix(sizeof(ParamSpec)); mix(alignof(ParamSpec));
-  mix(sizeof(Params)); mix(sizeof(std::string)); mix(sizeof(std::vector<double>));
+  // parameters
+  mix(sizeof(ParamSpec)); mix(alignof(ParamSpec)); mix(sizeof(ParamInput));
+  mix(sizeof(Params)); mix(sizeof(Params::Value)); mix(sizeof(std::string)); mix(sizeof(std::vector<double>));
+  // the stage forms
+  mix(sizeof(WorldView)); mix(sizeof(ObstaclePose)); mix(alignof(ObstaclePose)); mix(sizeof(RobotView));
   mix(sizeof(TaskSpec)); mix(alignof(TaskSpec));
-  mix(sizeof(PlannerInput)); mix(alignof(PlannerInput));
-  mix(sizeof(Path)); mix(alignof(Path));
+  mix(sizeof(PlannerInput)); mix(sizeof(Path)); mix(alignof(Path));
+  mix(sizeof(TrajectoryInput)); mix(sizeof(TrajectoryOutput));
   mix(sizeof(RobotState)); mix(alignof(RobotState));
   mix(sizeof(Reference)); mix(alignof(Reference));
-  mix(sizeof(ControllerInput)); mix(sizeof(JointLimits)); mix(sizeof(ProximityPair));
-  mix(sizeof(Eigen::VectorXd)); mix(sizeof(Jacobian));
+  mix(sizeof(GuidanceInput)); mix(sizeof(GuidanceOutput));
+  mix(sizeof(ControllerInput)); mix(sizeof(ControllerOutput)); mix(sizeof(ProximityPair));
+  // the rest of the SDK: the model, the field, the limit shaping, the QP solver
+  mix(sizeof(RobotModel)); mix(sizeof(Link)); mix(alignof(Link)); mix(sizeof(Frame)); mix(alignof(Frame));
+  mix(sizeof(Shape)); mix(alignof(Shape)); mix(sizeof(JointLimits)); mix(sizeof(Inertial));
+  mix(sizeof(Poses)); mix(sizeof(Eigen::VectorXd)); mix(sizeof(Jacobian));
+  mix(sizeof(VoxelGrid)); mix(sizeof(DistanceField)); mix(alignof(DistanceField));
+  mix(sizeof(CommandInterval)); mix(sizeof(JointBox));
+  mix(sizeof(qp::DenseQp)); mix(sizeof(qp::QpSolver));
   return h;
 }
 
@@ -304,7 +528,9 @@ struct PluginInfo {
   const char* description = "";            // one line
   const ParamSpec* params = nullptr;
   std::size_t param_count = 0;
-  bool needs_distance_field = false;       // refuse to run without one
+  /// The engine builds the workspace distance field only when a stage of the
+  /// pipeline declares it needs one; WorldView::field is then never null.
+  bool needs_distance_field = false;
   /// Returns a new Stage* (the plugin's kind) cast to void*, or nullptr with a
   /// message written into `error` (NUL-terminated, at most error_capacity
   /// bytes). Must not throw.

@@ -12,7 +12,7 @@ endif()
 set(VSNET_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 file(GLOB vsnet_python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(vsnet_python ${vsnet_python_sources})
-target_link_libraries(vsnet_python PRIVATE vsnet_engine)
+target_link_libraries(vsnet_python PRIVATE vsnet_engine_static)
 target_compile_options(vsnet_python PRIVATE -Wall -Wextra)
 set_target_properties(vsnet_python PROPERTIES
   OUTPUT_NAME _vsnet

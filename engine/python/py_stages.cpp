@@ -124,11 +124,12 @@ void PyController::reset() {
   });
 }
 
-ControlStatus PyController::update(const ControllerInput& input, Eigen::VectorXd& dq_cmd) {
+ControlStatus PyController::update(const ControllerInput& input, ControllerOutput& output) {
+  Eigen::VectorXd& dq_cmd = output.dq_cmd;
   call_python([&] {
-    if (!limits_) limits_ = std::make_shared<const Limits>(make_limits(*input.limits));
-    StageState state{*input.state, *input.J, input.dt, limits_};
-    const py::object out = update_(py::cast(std::move(state)), py::cast(*input.reference));
+    if (!limits_) limits_ = std::make_shared<const Limits>(make_limits(input.limits));
+    StageState state{input.state, input.J, input.dt, limits_};
+    const py::object out = update_(py::cast(std::move(state)), py::cast(input.reference));
     if (out.is_none()) throw std::runtime_error("update() returned None, expected one joint velocity [rad/s] per joint");
     try {
       dq_cmd = out.cast<Eigen::VectorXd>();
@@ -160,11 +161,12 @@ void PyGuidance::reset() {
   });
 }
 
-Reference PyGuidance::update(const Curve&, const RobotState& state, const Eigen::Quaterniond& goal_orientation,
-                             const DistanceField* field) {
-  Reference reference;
+GuidanceStatus PyGuidance::update(const GuidanceInput& input, GuidanceOutput& output) {
+  const Eigen::Quaterniond& goal_orientation = input.goal_orientation;
+  const DistanceField* field = input.world.field;
+  Reference& reference = output.reference;
   call_python([&] {
-    StageState s{state, Jacobian(), 0.0, nullptr};
+    StageState s{input.state, Jacobian(), 0.0, nullptr};
     const Eigen::Vector4d goal(goal_orientation.w(), goal_orientation.x(), goal_orientation.y(),
                                goal_orientation.z());
     // weak views: the simulation owns this guidance, a strong one would be a cycle
@@ -172,7 +174,7 @@ Reference PyGuidance::update(const Curve&, const RobotState& state, const Eigen:
     const py::object out = update_(py::cast(CurveView{nullptr, sim_}), py::cast(std::move(s)), goal, field_view);
     reference = to_reference(out);
   });
-  return reference;
+  return GuidanceStatus::Ok;
 }
 
 Reference to_reference(const py::handle& value) {

@@ -72,7 +72,7 @@ class PyController final : public Controller {
   explicit PyController(py::object stage);
   ~PyController() override;
   void reset() override;
-  ControlStatus update(const ControllerInput& input, Eigen::VectorXd& dq_cmd) override;
+  ControlStatus update(const ControllerInput& input, ControllerOutput& output) override;
   /// A Python controller may use the pairs: it gets all the engine offers.
   double proximity_cutoff() const override { return ProximityQuery::kDefaultCutoff; }
 
@@ -91,8 +91,7 @@ class PyGuidance final : public Guidance {
   void attach(std::weak_ptr<const Simulation> sim) { sim_ = std::move(sim); }
   ~PyGuidance() override;
   void reset() override;
-  Reference update(const Curve& curve, const RobotState& state, const Eigen::Quaterniond& goal_orientation,
-                   const DistanceField* field) override;
+  GuidanceStatus update(const GuidanceInput& input, GuidanceOutput& output) override;
 
  private:
   py::object stage_, update_, reset_;

@@ -28,11 +28,7 @@ bool RunResult::success() const {
 
 int RunResult::exit_code() const {
   if (success()) return 0;
-  // a plugin fault (exception, NaN) is an internal fault; message says which
-  if ((status == RunStatus::ControllerFailed || status == RunStatus::PlanningFailed) &&
-      message.rfind("fault:", 0) == 0)
-    return 3;
-  return 1;
+  return fault ? 3 : 1;
 }
 
 std::string RunResult::summary() const {

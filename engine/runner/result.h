@@ -30,6 +30,10 @@ struct RunResult {
   std::string scenario, variant = "base";
   RunStatus status = RunStatus::Timeout;
   std::string message;  // why a run failed to plan or control; empty otherwise
+  /// A stage threw or broke its contract (exit 3), as opposed to a run that
+  /// failed honestly (exit 1). Decided with the status, in one place
+  /// (Simulation's end()); the message then starts with "fault: ".
+  bool fault = false;
   std::vector<ContactRecord> contacts;
   double min_clearance_m = std::numeric_limits<double>::infinity();
   std::string min_clearance_link, min_clearance_obstacle;
@@ -50,7 +54,7 @@ struct RunResult {
 
   bool collision_free() const { return contacts.empty(); }
   bool success() const;
-  /// Process exit code per the contract: 0 success, 1 failed run, 3 internal fault.
+  /// Process exit code per the contract: 0 success, 1 failed run, 3 internal fault (`fault`).
   int exit_code() const;
   /// One line for the terminal.
   std::string summary() const;

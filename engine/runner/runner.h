@@ -19,8 +19,9 @@ struct RunOptions {
 /// Runs one scenario to its end. Input faults found while setting up (a bad
 /// URDF, an unknown plugin, a bad plugin parameter, initial_q outside the
 /// limits) throw ScenarioError before anything is written. Plugin faults
-/// (exceptions, NaN) end the run with planning_failed / controller_failed and
-/// a message starting "fault:"; result.json and the trace so far are written.
+/// (exceptions, NaN) end the run with planning_failed / controller_failed,
+/// RunResult::fault set and a message starting "fault: "; result.json and the
+/// trace so far are written.
 RunResult run_scenario(const Scenario& scenario, const PluginRegistry& registry,
                        const RunOptions& options);
 

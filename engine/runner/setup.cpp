@@ -1,37 +1,27 @@
 #include "vsnet/runner/setup.h"
 
-#include "vsnet/runner/json_writer.h"
 
 namespace vsnet {
 namespace {
 
-// The YAML text make_params() parses, from the scenario's typed value.
-std::string param_text(const ParamValue& v) {
+// The scenario's typed value as make_params() takes it: kept typed, never
+// printed and re-parsed (a quoted "0.5" stays a string).
+ParamInput param_input(const ParamValue& v) {
+  ParamInput in;
   switch (v.type) {
-    case ParamValue::Type::Number: return format_double(v.number);
-    case ParamValue::Type::Bool: return v.boolean ? "true" : "false";
-    case ParamValue::Type::NumberList: {
-      std::string s = "[";
-      for (std::size_t i = 0; i < v.numbers.size(); ++i)
-        s += (i ? ", " : "") + format_double(v.numbers[i]);
-      return s + "]";
-    }
-    case ParamValue::Type::String: return v.text;
+    case ParamValue::Type::Number: in.type = ParamInput::Type::Number; break;
+    case ParamValue::Type::Bool: in.type = ParamInput::Type::Bool; break;
+    case ParamValue::Type::NumberList: in.type = ParamInput::Type::NumberList; break;
+    case ParamValue::Type::String: in.type = ParamInput::Type::String; break;
   }
-  return v.text;
+  in.number = v.number;
+  in.boolean = v.boolean;
+  in.numbers = v.numbers;
+  in.string = v.text;
+  return in;
 }
 
 }  // namespace
-
-PluginKind to_kind(Stage stage) {
-  switch (stage) {
-    case Stage::Planner: return PluginKind::Planner;
-    case Stage::Trajectory: return PluginKind::Trajectory;
-    case Stage::Guidance: return PluginKind::Guidance;
-    case Stage::Controller: return PluginKind::Controller;
-  }
-  return PluginKind::Planner;
-}
 
 RobotModel load_robot(const Scenario& scenario) {
   RobotModel model;
@@ -50,14 +40,14 @@ StageSetup setup_stage(const Scenario& scenario, const PluginRegistry& registry,
   const std::string base = std::string("pipeline.") + to_string(stage);
   StageSetup setup;
   try {
-    setup.info = &registry.find(to_kind(stage), config.plugin);
+    setup.info = &registry.find(stage, config.plugin);
   } catch (const std::exception& e) {
     throw error_at(scenario, scenario.mark(base + ".plugin"), base + ".plugin", e.what());
   }
-  std::vector<std::pair<std::string, std::string>> raw;
-  for (const auto& entry : config.params) raw.emplace_back(entry.key, param_text(entry.value));
+  std::vector<std::pair<std::string, ParamInput>> values;
+  for (const auto& entry : config.params) values.emplace_back(entry.key, param_input(entry.value));
   try {
-    setup.params = make_params(*setup.info, raw);
+    setup.params = make_params(*setup.info, values);
   } catch (const ParamError& e) {
     const ParamEntry* entry = config.find(e.key());
     bool declared = false;

@@ -17,7 +17,9 @@ struct StageSetup {
   Params params;
 };
 
-PluginKind to_kind(Stage stage);
+/// The scenario's Stage is PluginKind: this is the identity, kept for callers
+/// written when they were two enums.
+constexpr PluginKind to_kind(Stage stage) { return stage; }
 /// The URDF (and limits file) of the scenario, checked against initial_q and the tool.
 RobotModel load_robot(const Scenario& scenario);
 /// The plugin named for `stage` and its parameters checked against its schema.

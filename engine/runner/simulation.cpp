@@ -13,6 +13,7 @@
 #include "vsnet/runner/setup.h"
 #include "vsnet/runner/trace_writer.h"
 #include "vsnet/runner/world_setup.h"
+#include "vsnet/runner/world_query.h"
 #include "vsnet/sim/proximity.h"
 #include "vsnet/sim/sim_world.h"
 
@@ -39,6 +40,22 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 // Within tolerance for this long counts as reached.
 constexpr double kHoldTime = 0.1;  // [s]
 
+// Whether any stage the run uses declared it needs the distance field; a
+// caller's guidance (Python) cannot declare, and may read it: it gets one.
+bool pipeline_needs_field(const std::array<StageSetup, 4>& stages, const StageOverrides& overrides) {
+  const bool used[4] = {true, true, overrides.guidance == nullptr, overrides.controller == nullptr};
+  bool needs = overrides.guidance != nullptr;
+  for (int i = 0; i < 4; ++i) needs = needs || (used[i] && stages[i].info->needs_distance_field);
+  return needs;
+}
+
+std::vector<ObstaclePose> obstacle_poses(const std::vector<Obstacle>& obstacles) {
+  // today's obstacles are static, their shapes given in the world frame
+  std::vector<ObstaclePose> poses;
+  for (const Obstacle& o : obstacles) poses.push_back({o.name, Eigen::Isometry3d::Identity()});
+  return poses;
+}
+
 }  // namespace
 
 struct Simulation::Impl {
@@ -55,10 +72,38 @@ struct Simulation::Impl {
         contact_monitor(sim),
         clearance_monitor(model, base, obstacles),
         limit_monitor(model.limits(), s.sim.dt),
-        proximity(model, base, obstacles, s.world.ground) {
+        proximity(model, base, obstacles, s.world.ground),
+        world_query(model, base, obstacles),
+        poses_of_obstacles(obstacle_poses(obstacles)),
+        world{world_query, poses_of_obstacles},
+        robot{model, base, tool_frame} {
     result.scenario = s.name;
     result.variant = s.variant;
     for (int i = 0; i < 4; ++i) result.plugins[i] = {stages[i].info->name, stages[i].info->version};
+    create_stages(registry, overrides);
+    if (pipeline_needs_field(stages, overrides)) {
+      // the planner's and the guidance's view of the world (thesis 4.1)
+      const auto edt_start = Clock::now();
+      field_storage = build_distance_field(s, obstacles);
+      result.timing.edt_ms = 1e-3 * micros(edt_start, Clock::now());
+      world.field = &field_storage;
+    }
+    reset_state();
+    long long expected_ticks = 0;
+    for (const auto& task : s.tasks) expected_ticks += static_cast<long long>(task.timeout / dt) + 1;
+    controller_samples.reserve(static_cast<std::size_t>(expected_ticks));
+    step_samples.reserve(static_cast<std::size_t>(expected_ticks));
+    if (!options.out_dir.empty()) {
+      out_dir = options.out_dir;
+      std::filesystem::create_directories(out_dir);
+      write_text(out_dir / "effective_scenario.yaml", to_yaml(s));
+      if (options.write_trace) trace.open((out_dir / "trace.csv").string(), model.dof());
+    }
+    loop_start = Clock::now();
+  }
+
+  // The plugins of the four stages, or the caller's overrides in their place.
+  void create_stages(const PluginRegistry& registry, const StageOverrides& overrides) {
     try {
       planner = registry.create<Planner>(stages[0].info->name, stages[0].params);
       trajectory = registry.create<Trajectory>(stages[1].info->name, stages[1].params);
@@ -80,36 +125,22 @@ struct Simulation::Impl {
     if (wants_proximity) proximity.set_cutoff(cutoff);
     if (overrides.guidance != nullptr) result.plugins[2] = overrides.guidance_stamp;
     if (overrides.controller != nullptr) result.plugins[3] = overrides.controller_stamp;
-    // the planner's and the guidance's view of the world (thesis 4.1)
-    const auto edt_start = Clock::now();
-    field_storage = build_distance_field(s, obstacles);
-    result.timing.edt_ms = 1e-3 * micros(edt_start, Clock::now());
-    field = &field_storage;
+  }
 
+  // The robot at rest in initial_q.
+  void reset_state() {
     const int n = model.dof();
     Eigen::VectorXd q0(n);
-    for (int i = 0; i < n; ++i) q0[i] = s.robot.initial_q[i];
+    for (int i = 0; i < n; ++i) q0[i] = scenario.robot.initial_q[i];
     sim.reset(q0);
     state.q = q0;
     state.dq = Eigen::VectorXd::Zero(n);
     state.dq_cmd_prev = Eigen::VectorXd::Zero(n);
     state.dq_cmd_prevprev = Eigen::VectorXd::Zero(n);
-    command = Eigen::VectorXd::Zero(n);
+    command.output.dq_cmd = Eigen::VectorXd::Zero(n);
     update_kinematics();
     clearance_now = clearance_monitor.update(root_poses).distance;
     hold_ticks = static_cast<int>(std::lround(kHoldTime / dt));
-    long long expected_ticks = 0;
-    for (const auto& task : s.tasks) expected_ticks += static_cast<long long>(task.timeout / dt) + 1;
-    controller_samples.reserve(static_cast<std::size_t>(expected_ticks));
-    step_samples.reserve(static_cast<std::size_t>(expected_ticks));
-
-    if (!options.out_dir.empty()) {
-      out_dir = options.out_dir;
-      std::filesystem::create_directories(out_dir);
-      write_text(out_dir / "effective_scenario.yaml", to_yaml(s));
-      if (options.write_trace) trace.open((out_dir / "trace.csv").string(), n);
-    }
-    loop_start = Clock::now();
   }
 
   static SimOptions sim_options(const Scenario& s) {
@@ -134,77 +165,119 @@ struct Simulation::Impl {
     for (std::size_t i = 0; i < root_poses.size(); ++i) world_poses[i] = base * root_poses[i];
   }
 
-  void end(RunStatus status, std::string message) {
-    result.status = status;
-    result.message = std::move(message);
+  // How a run ends, as the step that ended it saw it.
+  struct RunEnd {
+    RunStatus status = RunStatus::Timeout;
+    std::string message;
+    bool fault = false;  // a stage threw or broke its contract: an internal fault (exit 3)
+  };
+
+  // The one place a run's status is decided: reaching the goal with contacts
+  // is a collision, with limit violations a limit violation; a fault is
+  // marked as such (RunResult::fault) and its message says so.
+  void end(RunEnd how) {
+    if (how.status == RunStatus::Reached && !result.contacts.empty()) {
+      how = {RunStatus::Collision, "reached, with contacts"};
+    }
+    if (how.status == RunStatus::Reached && limit_monitor.total() > 0) how.status = RunStatus::LimitViolation;
+    result.status = how.status;
+    result.fault = how.fault;
+    result.message = how.fault ? "fault: " + how.message : std::move(how.message);
     finished = true;
     finalize();
   }
 
-  // Fills what is derived from the whole run and writes result.json once.
+  // Fills what is derived from the whole run; once finished, writes
+  // result.json once. Cheap to call again: the percentiles are recomputed
+  // only when ticks were added since the last call.
   void finalize() {
     result.timing.sim_s = t;
     result.timing.wall_s = std::chrono::duration<double>(Clock::now() - loop_start).count() - 1e-6 * plan_wall_us;
     result.timing.real_time_factor = result.timing.wall_s > 0 ? t / result.timing.wall_s : 0.0;
-    std::vector<double> c = controller_samples, st = step_samples;
-    result.timing.controller_us = percentiles(c);
-    result.timing.step_us = percentiles(st);
+    if (finalized_ticks != ticks || finished) {
+      std::vector<double> c = controller_samples, st = step_samples;
+      result.timing.controller_us = percentiles(c);
+      result.timing.step_us = percentiles(st);
+      finalized_ticks = ticks;
+    }
     result.cross_track_rms_m = ticks > 0 ? std::sqrt(cross_track_sq_sum / static_cast<double>(ticks)) : 0.0;
     for (int k = 0; k < 4; ++k) result.limit_violations[k] = limit_monitor.counts()[k];
-    if (!finished) return;
-    if (result.status == RunStatus::Reached && limit_monitor.total() > 0) result.status = RunStatus::LimitViolation;
+    if (!finished || written) return;
     trace.close();
-    if (!out_dir.empty() && !written) {
-      write_text(out_dir / "result.json", to_json(result));
-      written = true;
-    }
+    if (!out_dir.empty()) write_text(out_dir / "result.json", to_json(result));
+    written = true;
   }
 
-  bool plan_task() {
-    const TaskConfig& task = scenario.tasks[task_index];
-    PlannerInput input;
-    input.field = field;
-    input.start_tool = state.tool;
-    input.task.goal = to_isometry(task.goal);
-    for (const auto& v : task.via) input.task.via.push_back(to_vector(v));
-    input.task.approach_direction = to_vector(task.approach.direction);
-    input.task.approach_distance = task.approach.distance;
-    input.task.position_tolerance = task.tolerance.position;
-    input.task.orientation_tolerance = task.tolerance.orientation;
-    input.bounds = Eigen::AlignedBox3d(to_vector(scenario.map.bounds.min), to_vector(scenario.map.bounds.max));
-    goal = input.task.goal;
+  // ---- planning: the planner's path, then the trajectory's curve
+
+  TaskSpec task_spec(const TaskConfig& task) const {
+    TaskSpec spec;
+    spec.goal = to_isometry(task.goal);
+    for (const auto& v : task.via) spec.via.push_back(to_vector(v));
+    spec.approach_direction = to_vector(task.approach.direction);
+    spec.approach_distance = task.approach.distance;
+    spec.position_tolerance = task.tolerance.position;
+    spec.orientation_tolerance = task.tolerance.orientation;
+    return spec;
+  }
+
+  bool run_planner() {
+    const std::string& name = stages[0].info->name;
+    const TaskSpec spec = task_spec(scenario.tasks[task_index]);
+    const Eigen::AlignedBox3d bounds(to_vector(scenario.map.bounds.min), to_vector(scenario.map.bounds.max));
+    const PlannerInput input{state.tool, state.q, robot, spec, bounds, world};
+    goal = spec.goal;
     path = Path();
-    const std::string planner_name = stages[0].info->name, trajectory_name = stages[1].info->name;
-    const auto plan_start = Clock::now();
+    if (std::string breach = check_input(input); !breach.empty()) {
+      end({RunStatus::PlanningFailed, "engine: planner input: " + breach, true});
+      return false;
+    }
     try {
       const PlanStatus status = planner->plan(input, path);
       if (status != PlanStatus::Ok) {
-        end(RunStatus::PlanningFailed, "planner " + planner_name + ": " + to_string(status) +
-                                           (path.reason.empty() ? "" : ": " + path.reason));
+        end({RunStatus::PlanningFailed,
+             "planner " + name + ": " + to_string(status) + (path.reason.empty() ? "" : ": " + path.reason)});
         return false;
       }
-      if (path.waypoints.size() < 2) {
-        end(RunStatus::PlanningFailed, "planner " + planner_name + ": fewer than 2 waypoints");
-        return false;
-      }
-      for (const auto& w : path.waypoints)
-        if (!w.allFinite()) throw std::runtime_error("returned a non-finite waypoint");
     } catch (const std::exception& e) {
-      end(RunStatus::PlanningFailed, "fault: planner " + planner_name + ": " + e.what());
+      end({RunStatus::PlanningFailed, "planner " + name + ": " + e.what(), true});
       return false;
     }
-    const auto traj_start = Clock::now();
+    // the planner's output is the trajectory's input: its contract is checked here
+    const TrajectoryInput next{path, robot, world};
+    if (std::string breach = check_input(next); !breach.empty()) {
+      const bool too_short = path.waypoints.size() < 2 && path.joint_waypoints.size() < 2;
+      end({RunStatus::PlanningFailed, "planner " + name + ": " + breach, !too_short});
+      return false;
+    }
+    return true;
+  }
+
+  bool run_trajectory() {
+    const std::string& name = stages[1].info->name;
+    TrajectoryOutput out;
     try {
-      const PlanStatus status = trajectory->build(path);
+      const PlanStatus status = trajectory->build({path, robot, world}, out);
       if (status != PlanStatus::Ok) {
-        end(RunStatus::PlanningFailed, "trajectory " + trajectory_name + ": " + to_string(status));
+        end({RunStatus::PlanningFailed,
+             "trajectory " + name + ": " + to_string(status) + (out.reason.empty() ? "" : ": " + out.reason)});
         return false;
       }
-      curve = &trajectory->curve();
+      if (out.curve == nullptr) throw std::runtime_error("returned Ok without a curve");
     } catch (const std::exception& e) {
-      end(RunStatus::PlanningFailed, "fault: trajectory " + trajectory_name + ": " + e.what());
+      end({RunStatus::PlanningFailed, "trajectory " + name + ": " + e.what(), true});
       return false;
     }
+    curve = out.curve;
+    joint_reference = out.joint_reference;
+    return true;
+  }
+
+  bool plan_task() {
+    const auto plan_start = Clock::now();
+    if (!run_planner()) return false;
+    const auto traj_start = Clock::now();
+    if (!run_trajectory()) return false;
     const auto traj_end = Clock::now();
     result.timing.plan_ms += 1e-3 * micros(plan_start, traj_start);
     result.timing.trajectory_ms += 1e-3 * micros(traj_start, traj_end);
@@ -215,7 +288,7 @@ struct Simulation::Impl {
     if (!out_dir.empty()) write_path_files();
     guidance_stage->reset();
     controller_stage->reset();
-    task_end = t + task.timeout;
+    task_end = t + scenario.tasks[task_index].timeout;
     held = 0;
     planned = true;
     return true;
@@ -246,98 +319,145 @@ struct Simulation::Impl {
     }
   }
 
-  // One control tick; the run may end in it.
+  // ---- the control tick, in its steps
+
+  // One control tick; the run may end in any step of it.
   void tick() {
-    const TaskConfig& task = scenario.tasks[task_index];
-    if (t >= task_end - 0.5 * dt) {
-      end(RunStatus::Timeout, "task " + std::to_string(task_index + 1) + " not reached within " +
-                                  format_double(task.timeout) + " s");
-      return;
-    }
+    if (task_timed_out()) return;
     const auto tick_start = Clock::now();
+    double controller_us = 0.0;
+    if (!run_stages(controller_us)) return;
+    record_row(controller_us);
+    const int new_violations = step_physics();
+    update_monitors();
+    controller_samples.push_back(controller_us);
+    step_samples.push_back(micros(tick_start, Clock::now()));
+    check_end(new_violations);
+  }
+
+  bool task_timed_out() {
+    const TaskConfig& task = scenario.tasks[task_index];
+    if (t < task_end - 0.5 * dt) return false;
+    end({RunStatus::Timeout,
+         "task " + std::to_string(task_index + 1) + " not reached within " + format_double(task.timeout) + " s"});
+    return true;
+  }
+
+  // The guidance's reference, then the controller's command; false when the run ended.
+  bool run_stages(double& controller_us) {
     state.t = t;
-    std::string fault;
-    const std::string &guidance_name = result.plugins[2].name, &controller_name = result.plugins[3].name;
-    try {
-      reference = guidance_stage->update(*curve, state, Eigen::Quaterniond(goal.linear()), field);
-      if (!reference.v_ref.allFinite() || !reference.w_ref.allFinite())
-        fault = "guidance " + guidance_name + " returned a non-finite reference";
-    } catch (const std::exception& e) {
-      fault = "guidance " + guidance_name + ": " + e.what();
-    }
+    world.t = t;
+    if (!run_guidance()) return false;
     const auto controller_start = Clock::now();
-    ControlStatus control_status = ControlStatus::Ok;
-    if (fault.empty()) {
-      ControllerInput in;
-      in.state = &state;
-      in.reference = &reference;
-      in.J = &J;
-      in.limits = &model.limits();
-      in.dt = dt;
-      if (wants_proximity && proximity.active()) {
-        proximity.update(root_poses, proximity_pairs);
-        in.proximity = &proximity_pairs;
-      }
-      try {
-        control_status = controller_stage->update(in, command);
-        if (command.size() != model.dof() || !command.allFinite())
-          fault = "controller " + controller_name + " returned a non-finite or wrong-sized command";
-      } catch (const std::exception& e) {
-        fault = "controller " + controller_name + ": " + e.what();
-      }
-    }
-    const auto controller_end = Clock::now();
-    if (!fault.empty()) {
-      end(RunStatus::ControllerFailed, "fault: " + fault);
-      return;
-    }
-    if (control_status == ControlStatus::Failed) {
-      end(RunStatus::ControllerFailed, "controller " + controller_name + " reported failure");
-      return;
-    }
-    const double controller_us = micros(controller_start, controller_end);
+    const bool ok = run_controller();
+    controller_us = micros(controller_start, Clock::now());
+    return ok;
+  }
 
-    // one trace row is one instant: the state the stages saw at t, their
-    // reference and command (the step's outcome is the next row)
-    {
-      row.t = t;
-      row.q = state.q;
-      row.dq = state.dq;
-      row.cmd_dq = command;
-      row.tool = state.tool;
-      row.s_star = reference.s_star;
-      row.cross_track_m = reference.cross_track.norm();
-      row.v_ref = reference.v_ref;
-      row.w_ref = reference.w_ref;
-      row.min_clearance_m = clearance_now;
-      row.controller_us = controller_us;
-      if (trace.is_open()) trace.write(row);
+  bool run_guidance() {
+    const std::string& name = result.plugins[2].name;
+    const Eigen::Quaterniond goal_orientation(goal.linear());
+    const GuidanceInput in{*curve, joint_reference, state, goal_orientation, world};
+    if (std::string breach = check_input(in); !breach.empty()) {
+      end({RunStatus::ControllerFailed, "engine: guidance input: " + breach, true});
+      return false;
     }
+    guided.reference = Reference();
+    guided.reason.clear();
+    GuidanceStatus status = GuidanceStatus::Ok;
+    try {
+      status = guidance_stage->update(in, guided);
+    } catch (const std::exception& e) {
+      end({RunStatus::ControllerFailed, "guidance " + name + ": " + e.what(), true});
+      return false;
+    }
+    const Reference& r = guided.reference;
+    if (!r.v_ref.allFinite() || !r.w_ref.allFinite()) {
+      end({RunStatus::ControllerFailed, "guidance " + name + " returned a non-finite reference", true});
+      return false;
+    }
+    if (status != GuidanceStatus::Ok) {
+      end({RunStatus::ControllerFailed,
+           "guidance " + name + " reported failure" + (guided.reason.empty() ? "" : ": " + guided.reason)});
+      return false;
+    }
+    return true;
+  }
 
+  bool run_controller() {
+    const std::string& name = result.plugins[3].name;
+    const std::vector<ProximityPair>* pairs = &kNoProximityPairs;
+    if (wants_proximity && proximity.active()) {
+      proximity.update(root_poses, proximity_pairs);
+      pairs = &proximity_pairs;
+    }
+    const ControllerInput in{state, guided.reference, J, model.limits(), dt, *pairs};
+    if (std::string breach = check_input(in); !breach.empty()) {
+      // the reference is the guidance's output: a breach there is the guidance's fault
+      end({RunStatus::ControllerFailed, "guidance " + result.plugins[2].name + ": " + breach, true});
+      return false;
+    }
+    ControllerOutput& out = command.output;
+    out.dq_cmd.resize(model.dof());
+    out.reason.clear();
+    try {
+      command.status = controller_stage->update(in, out);
+    } catch (const std::exception& e) {
+      end({RunStatus::ControllerFailed, "controller " + name + ": " + e.what(), true});
+      return false;
+    }
+    if (out.dq_cmd.size() != model.dof() || !out.dq_cmd.allFinite()) {
+      end({RunStatus::ControllerFailed, "controller " + name + " returned a non-finite or wrong-sized command", true});
+      return false;
+    }
+    if (command.status == ControlStatus::Failed) {
+      end({RunStatus::ControllerFailed,
+           "controller " + name + " reported failure" + (out.reason.empty() ? "" : ": " + out.reason)});
+      return false;
+    }
+    return true;
+  }
+
+  // One trace row is one instant: the state the stages saw at t, their
+  // reference and command (the step's outcome is the next row).
+  void record_row(double controller_us) {
+    const Reference& reference = guided.reference;
+    row.t = t;
+    row.q = state.q;
+    row.dq = state.dq;
+    row.cmd_dq = command.output.dq_cmd;
+    row.tool = state.tool;
+    row.s_star = reference.s_star;
+    row.cross_track_m = reference.cross_track.norm();
+    row.v_ref = reference.v_ref;
+    row.w_ref = reference.w_ref;
+    row.min_clearance_m = clearance_now;
+    row.controller_us = controller_us;
+    if (trace.is_open()) trace.write(row);
+  }
+
+  // The reflex, then Bullet's step; returns the reflex's new violations.
+  int step_physics() {
+    const Eigen::VectorXd& dq_cmd = command.output.dq_cmd;
     // the Panda's reflex judges the command before it is executed
-    const int new_violations = limit_monitor.update(t, state.q, command);
-    sim.step(command);
+    const int new_violations = limit_monitor.update(t, state.q, dq_cmd);
+    sim.step(dq_cmd);
     ++ticks;
     t = static_cast<double>(ticks) * dt;  // not a running sum: no drift over long runs
     state.dq_cmd_prevprev = state.dq_cmd_prev;
-    state.dq_cmd_prev = command;
+    state.dq_cmd_prev = dq_cmd;
     state.q = sim.q();
     state.dq = sim.dq();
     update_kinematics();
+    return new_violations;
+  }
 
+  // Contacts and clearance of the new state, and the run's running measures.
+  void update_monitors() {
     const Clearance& cl = clearance_monitor.update(root_poses);
     tick_contacts = contact_monitor.update(t);
     add_clearance_contacts(t, clearance_monitor, tick_contacts);
-    for (const auto& c : tick_contacts) {
-      bool known = false;
-      for (auto& rec : result.contacts) {
-        if (rec.link == c.link && rec.obstacle == c.obstacle) {
-          rec.depth_m = std::max(rec.depth_m, c.depth);
-          known = true;
-        }
-      }
-      if (!known && result.contacts.size() < 1000) result.contacts.push_back({t, c.link, c.obstacle, c.depth});
-    }
+    record_contacts();
     if (cl.distance < result.min_clearance_m) {
       result.min_clearance_m = cl.distance;
       result.min_clearance_link = cl.link;
@@ -348,39 +468,51 @@ struct Simulation::Impl {
       result.joint_limit_margin_min_rad =
           std::min({result.joint_limit_margin_min_rad, state.q[i] - lim.lower, lim.upper - state.q[i]});
     }
-    const double cross_track = reference.cross_track.norm();
+    const double cross_track = guided.reference.cross_track.norm();
     result.cross_track_max_m = std::max(result.cross_track_max_m, cross_track);
     cross_track_sq_sum += cross_track * cross_track;
-    const double pos_err = (state.tool.translation() - goal.translation()).norm();
-    const double rot_err = orientation_error(state.tool, goal);
-    result.final_position_error_m = pos_err;
-    result.final_orientation_error_rad = rot_err;
-
+    position_error = (state.tool.translation() - goal.translation()).norm();
+    orientation_error_rad = orientation_error(state.tool, goal);
+    result.final_position_error_m = position_error;
+    result.final_orientation_error_rad = orientation_error_rad;
     clearance_now = cl.distance;
-    controller_samples.push_back(controller_us);
-    step_samples.push_back(micros(tick_start, Clock::now()));
+  }
 
+  // Each (link, obstacle) pair once, with its deepest penetration.
+  void record_contacts() {
+    for (const auto& c : tick_contacts) {
+      bool known = false;
+      for (auto& rec : result.contacts) {
+        if (rec.link == c.link && rec.obstacle == c.obstacle) {
+          rec.depth_m = std::max(rec.depth_m, c.depth);
+          known = true;
+        }
+      }
+      if (!known && result.contacts.size() < 1000) result.contacts.push_back({t, c.link, c.obstacle, c.depth});
+    }
+  }
+
+  // Contact, limit abort, or the task reached (held within tolerance for kHoldTime).
+  void check_end(int new_violations) {
     if (!tick_contacts.empty() && scenario.sim.stop_on_contact) {
-      end(RunStatus::Collision, "contact " + tick_contacts.front().link + " / " + tick_contacts.front().obstacle);
+      end({RunStatus::Collision, "contact " + tick_contacts.front().link + " / " + tick_contacts.front().obstacle});
       return;
     }
     if (new_violations > 0 && scenario.sim.abort_on_limit_violation) {
-      end(RunStatus::LimitViolation, limit_monitor.first_violation_text());
+      end({RunStatus::LimitViolation, limit_monitor.first_violation_text()});
       return;
     }
-    // reached: within tolerance, held for kHoldTime
-    if (pos_err <= task.tolerance.position && rot_err <= task.tolerance.orientation) {
-      if (held == 0) reached_at = t;
-      if (++held >= hold_ticks) {
-        planned = false;
-        if (++task_index == scenario.tasks.size()) {
-          result.time_to_goal_s = reached_at;
-          end(result.contacts.empty() ? RunStatus::Reached : RunStatus::Collision,
-              result.contacts.empty() ? "" : "reached, with contacts");
-        }
-      }
-    } else {
+    const TaskConfig& task = scenario.tasks[task_index];
+    if (position_error > task.tolerance.position || orientation_error_rad > task.tolerance.orientation) {
       held = 0;
+      return;
+    }
+    if (held == 0) reached_at = t;
+    if (++held < hold_ticks) return;
+    planned = false;
+    if (++task_index == scenario.tasks.size()) {
+      result.time_to_goal_s = reached_at;
+      end({RunStatus::Reached, ""});
     }
   }
 
@@ -398,11 +530,14 @@ struct Simulation::Impl {
   ClearanceMonitor clearance_monitor;
   LimitMonitor limit_monitor;
   ProximityQuery proximity;
+  ClearanceWorldQuery world_query;
+  const std::vector<ObstaclePose> poses_of_obstacles;
+  WorldView world;  // what the stages see; field set when the pipeline needs one
+  const RobotView robot;
   std::vector<ProximityPair> proximity_pairs;
   std::vector<Contact> tick_contacts;  // Bullet's and the exact clearance's, this tick
   bool wants_proximity = false;
   DistanceField field_storage;
-  const DistanceField* field = nullptr;
   PluginInstance<Planner> planner;
   PluginInstance<Trajectory> trajectory;
   PluginInstance<Guidance> guidance;
@@ -417,15 +552,20 @@ struct Simulation::Impl {
   TraceRow row;
   RunResult result;
   bool finished = false, written = false;
+  long long finalized_ticks = -1;  // ticks when the percentiles were last computed
 
   // ---- state of the run
   RobotState state;
-  Reference reference;
-  Eigen::VectorXd command;
+  GuidanceOutput guided;  // the reference of the last tick
+  struct Command {
+    ControllerOutput output;  // dq_cmd [rad/s] of the last tick
+    ControlStatus status = ControlStatus::Ok;
+  } command;
   Poses root_poses, world_poses;
   Jacobian J;
   Path path;
   const Curve* curve = nullptr;
+  const JointReference* joint_reference = nullptr;
   Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
   std::size_t task_index = 0;
   bool planned = false;
@@ -434,6 +574,7 @@ struct Simulation::Impl {
   int held = 0, hold_ticks = 100;
   double cross_track_sq_sum = 0.0, plan_wall_us = 0.0;
   double clearance_now = 0.0;  // [m] of the current configuration
+  double position_error = 0.0, orientation_error_rad = 0.0;  // [m], [rad] of the tool to the goal
   std::vector<double> controller_samples, step_samples;
   Clock::time_point loop_start;
 };
@@ -471,17 +612,19 @@ const RunResult& Simulation::result() const {
 const Scenario& Simulation::scenario() const { return impl_->scenario; }
 const RobotModel& Simulation::model() const { return impl_->model; }
 const std::vector<Obstacle>& Simulation::obstacles() const { return impl_->obstacles; }
-const DistanceField* Simulation::field() const { return impl_->field; }
+const DistanceField* Simulation::field() const { return impl_->world.field; }
 double Simulation::time() const { return impl_->t; }
 std::size_t Simulation::task_index() const { return impl_->task_index; }
 const RobotState& Simulation::state() const { return impl_->state; }
-const Reference& Simulation::reference() const { return impl_->reference; }
-const Eigen::VectorXd& Simulation::command() const { return impl_->command; }
+const Reference& Simulation::reference() const { return impl_->guided.reference; }
+const Eigen::VectorXd& Simulation::command() const { return impl_->command.output.dq_cmd; }
 const Path& Simulation::path() const { return impl_->path; }
 const Curve* Simulation::curve() const { return impl_->curve; }
 const Poses& Simulation::link_poses() const { return impl_->world_poses; }
 long long Simulation::ticks() const { return impl_->ticks; }
 const TraceRow& Simulation::last_row() const { return impl_->row; }
+const WorldQuery& Simulation::world_query() const { return impl_->world_query; }
+const WorldView& Simulation::world() const { return impl_->world; }
 const Clearance& Simulation::clearance() const { return impl_->clearance_monitor.minimum(); }
 const std::vector<Contact>& Simulation::contacts() const { return impl_->tick_contacts; }
 

@@ -26,7 +26,7 @@ class DistanceField;
 /// replace the scenario's plugins for those stages. They must outlive the
 /// Simulation. The engine treats them like plugins: it still applies the
 /// limit monitor and the reflex to every command, and a throwing or
-/// non-finite stage ends the run with a "fault:" message.
+/// non-finite stage ends the run as a fault (RunResult::fault).
 struct StageOverrides {
   Guidance* guidance = nullptr;      // null: the scenario's guidance plugin
   Controller* controller = nullptr;  // null: the scenario's controller plugin
@@ -57,13 +57,21 @@ class Simulation {
   /// result is final and, with an out_dir, result.json is written.
   bool done() const;
   /// The result so far (final once done()).
+  /// Cheap: the timing percentiles are recomputed only after new ticks, so a
+  /// GUI may call it every frame without a cache of its own.
   const RunResult& result() const;
 
   // ---- views of the current state, for GUIs, scripts and tests
   const Scenario& scenario() const;
   const RobotModel& model() const;
   const std::vector<Obstacle>& obstacles() const;
-  const DistanceField* field() const;  // null when no map is built
+  /// Null unless a stage of the pipeline declared needs_distance_field (or a
+  /// caller's guidance is in use): the field is built only then.
+  const DistanceField* field() const;
+  /// The whole-arm collision queries the planner gets, and the world view
+  /// every stage gets (WorldView, plugin_api.h).
+  const WorldQuery& world_query() const;
+  const WorldView& world() const;
   double time() const;                 // [s]
   std::size_t task_index() const;
   const RobotState& state() const;

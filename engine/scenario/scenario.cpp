@@ -17,16 +17,6 @@ using namespace scenario_detail;
 
 std::string bundled_urdf_path() { return VSNET_ASSET_DIR "/robots/panda.urdf"; }
 
-const char* to_string(Stage stage) {
-  switch (stage) {
-    case Stage::Planner: return "planner";
-    case Stage::Trajectory: return "trajectory";
-    case Stage::Guidance: return "guidance";
-    case Stage::Controller: return "controller";
-  }
-  return "?";
-}
-
 // The thesis's pipeline: the one place the default plugin names live.
 // The contract's default: the thesis's pipeline (A* on the distance field,
 // relaxed B-spline, line-of-sight guidance, the soft QP controller).

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "vsnet/plugin/plugin_kind.h"
+
 namespace vsnet {
 
 class RobotModel;
@@ -107,11 +109,10 @@ struct SimConfig {
   bool stop_on_contact = true;           // end the run at the first robot-obstacle contact
 };
 
-enum class Stage { Planner, Trajectory, Guidance, Controller };
+/// The pipeline's stages are the plugin kinds; to_string gives the pipeline keys.
+using Stage = PluginKind;
 inline constexpr std::array<Stage, 4> kStages{Stage::Planner, Stage::Trajectory,
                                               Stage::Guidance, Stage::Controller};
-/// "planner", "trajectory", "guidance", "controller": the pipeline keys.
-const char* to_string(Stage stage);
 /// The plugin a stage uses when the scenario names none (the one table of them).
 const char* default_plugin(Stage stage);
 

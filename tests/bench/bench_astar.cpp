@@ -5,6 +5,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "../unit/stage_harness.h"
+
 #include "../../plugins/planner/edt_astar/edt_astar.cpp"  // the plugin's class, without dlopen
 #include "vsnet/model/robot_model.h"
 #include "vsnet/runner/map_setup.h"
@@ -31,14 +33,14 @@ void run(benchmark::State& state, const Eigen::Vector3d& start, const Eigen::Vec
   static const std::string cs[] = {"6.6666666666666667", "10", "20"};
   static const std::string hs[] = {"octile", "euclidean"};
   plugins::EdtAstar planner(params(plugins::kInfo, cs[state.range(0)], hs[state.range(1)]));
-  PlannerInput input;
+  test::PlannerCase input;
   input.field = &field;
   input.start_tool.translation() = start;
   input.task.goal = make_pose(goal, {3.14159, 0, 0});
   input.task.approach_distance = 0.1;
   Path path;
   for (auto _ : state) {
-    if (planner.plan(input, path) != PlanStatus::Ok) state.SkipWithError(planner.reason().c_str());
+    if (test::plan(planner, input, path) != PlanStatus::Ok) state.SkipWithError(planner.reason().c_str());
   }
   state.counters["expanded"] = double(planner.expanded());
   state.counters["cost_s"] = planner.cost();

@@ -13,6 +13,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "../unit/stage_harness.h"
+
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/sim/proximity.h"
 
@@ -105,7 +107,7 @@ void tick(benchmark::State& st, int target, bool dampers, bool query_only, bool 
       else query.update(poses, pairs);
     }
     if (!query_only) {
-      qp->update({&state, &ref, &J, &model.limits(), 0.001, dampers ? &pairs : nullptr}, dq);
+      test::control(*qp, state, ref, J, model.limits(), 0.001, dq, dampers ? &pairs : nullptr);
       state.dq_cmd_prevprev = state.dq_cmd_prev;
       state.dq_cmd_prev = dq;
     }

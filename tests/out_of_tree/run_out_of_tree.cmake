@@ -16,7 +16,7 @@ run("configure" ${CMAKE_COMMAND} -S ${PROJECT_SOURCE} -B ${WORK_DIR}/build
 run("build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2)
 # the checker gets only the project's plugin folder; the installed baseline
 # plugins must come from the installed engine's own default path
-run("check" ${WORK_DIR}/build/check_plugin ${WORK_DIR}/build/plugins ${prefix})
+run("check" ${WORK_DIR}/build/check_plugin ${WORK_DIR}/build/plugins ${prefix} ${WORK_DIR}/build/legacy)
 if(RUN_SCENARIO)
   run("run scenario" ${prefix}/bin/vsnet run ${SCENARIO}
       --plugin-path ${WORK_DIR}/build/plugins --out ${WORK_DIR}/run --no-trace)

@@ -6,7 +6,7 @@ namespace {
 struct Nothing : vsnet::Controller {
   explicit Nothing(const vsnet::Params&) {}
   void reset() override {}
-  vsnet::ControlStatus update(const vsnet::ControllerInput&, Eigen::VectorXd&) override {
+  vsnet::ControlStatus update(const vsnet::ControllerInput&, vsnet::ControllerOutput&) override {
     return vsnet::ControlStatus::Failed;
   }
 };

@@ -13,7 +13,8 @@ namespace {
 struct NanController : vsnet::Controller {
   explicit NanController(const vsnet::Params& params) : after_(params.integer("after_ticks")) {}
   void reset() override { ticks_ = 0; }
-  vsnet::ControlStatus update(const vsnet::ControllerInput&, Eigen::VectorXd& dq_cmd) override {
+  vsnet::ControlStatus update(const vsnet::ControllerInput&, vsnet::ControllerOutput& out) override {
+    Eigen::VectorXd& dq_cmd = out.dq_cmd;
     dq_cmd.setZero();
     if (++ticks_ > after_) dq_cmd[0] = std::numeric_limits<double>::quiet_NaN();
     return vsnet::ControlStatus::Ok;
@@ -31,7 +32,7 @@ constexpr vsnet::PluginInfo kInfo = vsnet::make_plugin_info<NanController>(
 struct Misbehaving : vsnet::Controller {
   explicit Misbehaving(const vsnet::Params&) {}
   void reset() override {}
-  vsnet::ControlStatus update(const vsnet::ControllerInput&, Eigen::VectorXd&) override {
+  vsnet::ControlStatus update(const vsnet::ControllerInput&, vsnet::ControllerOutput&) override {
 #if defined(FAULTY_CRASHING_CONTROLLER)
     std::raise(SIGSEGV);
 #else

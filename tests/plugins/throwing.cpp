@@ -13,7 +13,7 @@ struct Throwing : vsnet::Controller {
     throw std::runtime_error("cannot configure: the flux capacitor is missing");
   }
   void reset() override {}
-  vsnet::ControlStatus update(const vsnet::ControllerInput&, Eigen::VectorXd&) override {
+  vsnet::ControlStatus update(const vsnet::ControllerInput&, vsnet::ControllerOutput&) override {
     return vsnet::ControlStatus::Failed;
   }
 };

@@ -7,9 +7,8 @@ namespace {
 struct Still : vsnet::Guidance {
   explicit Still(const vsnet::Params&) {}
   void reset() override {}
-  vsnet::Reference update(const vsnet::Curve&, const vsnet::RobotState&, const Eigen::Quaterniond&,
-                          const vsnet::DistanceField*) override {
-    return {};
+  vsnet::GuidanceStatus update(const vsnet::GuidanceInput&, vsnet::GuidanceOutput&) override {
+    return vsnet::GuidanceStatus::Ok;
   }
 };
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stage_harness.h"
+
 #include <random>
 
 #include "vsnet/model/robot_model.h"
@@ -24,10 +26,10 @@ class EdtAstarTest : public ::testing::Test {
  protected:
   PluginRegistry registry_{{VSNET_BINARY_DIR "/plugins"}};
 
-  PlanStatus plan(const PlannerInput& input, Path& path,
+  PlanStatus plan(const test::PlannerCase& input, Path& path,
                   std::vector<std::pair<std::string, std::string>> params = {}) {
     auto planner = registry_.create_planner("edt_astar", registry_.make_params(PluginKind::Planner, "edt_astar", params));
-    return planner->plan(input, path);
+    return test::plan(*planner, input, path);
   }
 };
 
@@ -40,9 +42,9 @@ DistanceField field_of(const std::vector<Shape>& shapes, bool ground = true) {
   return DistanceField(build_occupancy(spec, {Obstacle{"o", shapes}}));
 }
 
-PlannerInput problem(const DistanceField& field, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+test::PlannerCase problem(const DistanceField& field, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                      double approach = 0.1) {
-  PlannerInput input;
+  test::PlannerCase input;
   input.field = &field;
   input.start_tool.translation() = start;
   input.task.goal = make_pose(goal, {3.14159, 0, 0});
@@ -106,7 +108,7 @@ TEST_F(EdtAstarTest, GoesAroundAWallKeepingClearance) {
 
 TEST_F(EdtAstarTest, ViaPointsInOrder) {
   const DistanceField f = field_of({});
-  PlannerInput input = problem(f, {0.3, 0.3, 0.5}, {0.5, -0.4, 0.3});
+  test::PlannerCase input = problem(f, {0.3, 0.3, 0.5}, {0.5, -0.4, 0.3});
   input.task.via = {Eigen::Vector3d(-0.3, 0.4, 0.6), Eigen::Vector3d(-0.2, -0.5, 0.5)};
   Path path;
   ASSERT_EQ(plan(input, path), PlanStatus::Ok);
@@ -130,7 +132,7 @@ TEST_F(EdtAstarTest, FailureStatuses) {
   EXPECT_EQ(plan(problem(f, {0.3, -0.3, 0.5}, {0.5, 0.5, 0.45}), path), PlanStatus::InvalidInput);
   EXPECT_EQ(plan(problem(f, {0.3, -0.3, 0.5}, {0.5, 0.5, 0.6}, 0.05), path), PlanStatus::InvalidInput);
   // no field
-  PlannerInput none = problem(f, {0.3, -0.3, 0.5}, {0.5, -0.4, 0.3});
+  test::PlannerCase none = problem(f, {0.3, -0.3, 0.5}, {0.5, -0.4, 0.3});
   none.field = nullptr;
   EXPECT_EQ(plan(none, path), PlanStatus::InvalidInput);
   // goal walled in: no path
@@ -160,7 +162,7 @@ TEST_F(EdtAstarTest, RandomClutterNeverCrashesAndKeepsClearance) {
     const DistanceField f = field_of(shapes);
     for (int q = 0; q < 6; ++q) {
       Path path;
-      const PlannerInput input = problem(f, {x(rng), x(rng), z(rng)}, {x(rng), x(rng), z(rng)}, q % 2 ? 0.1 : 0.0);
+      const test::PlannerCase input = problem(f, {x(rng), x(rng), z(rng)}, {x(rng), x(rng), z(rng)}, q % 2 ? 0.1 : 0.0);
       const PlanStatus s = plan(input, path, {{"c", q % 3 == 0 ? "20" : "6.6666666666666667"}});
       if (s != PlanStatus::Ok) continue;
       ++ok;
@@ -181,7 +183,7 @@ TEST_F(EdtAstarTest, Thesis51Pair) {
   const DistanceField f1 = build_distance_field(s1, build_obstacles(s1));
   const DistanceField f2 = build_distance_field(s2, build_obstacles(s2));
   auto input = [](const Scenario& s, const DistanceField& f) {
-    PlannerInput in;
+    test::PlannerCase in;
     in.field = &f;
     in.start_tool.translation() = Eigen::Vector3d(0.3069, 0.0, 0.4869);  // the ready pose's tool
     const TaskConfig& t = s.tasks.front();

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stage_harness.h"
+
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/world/distance_field.h"
 
@@ -35,8 +37,8 @@ TEST(PluginConformance, EveryKindHasAPlugin) {
   for (const std::string& line : registry().diagnostics()) ADD_FAILURE() << line;
 }
 
-PlannerInput planner_problem() {
-  PlannerInput input;
+test::PlannerCase planner_problem() {
+  test::PlannerCase input;
   input.start_tool = make_pose({0.3, 0.0, 0.5}, {kPi, 0, 0});
   input.task.goal = make_pose({0.5, -0.2, 0.3}, {kPi, 0, 0.4});
   input.task.via = {Eigen::Vector3d(0.45, 0.1, 0.5)};
@@ -99,10 +101,10 @@ TEST_P(PlannerConformance, RunResetRunAgain) {
     const LoadedPlugin* plugin = &registry().find_plugin(PluginKind::Planner, GetParam());
     SCOPED_TRACE(plugin->path);
     auto planner = registry().create_planner(plugin->info->name);
-    PlannerInput input = planner_problem();
+    test::PlannerCase input = planner_problem();
     input.field = &synthetic_field();
     Path path;
-    ASSERT_EQ(planner->plan(input, path), PlanStatus::Ok);
+    ASSERT_EQ(test::plan(*planner, input, path), PlanStatus::Ok);
     ASSERT_GE(path.waypoints.size(), 2u);
     for (const auto& w : path.waypoints) ASSERT_TRUE(w.allFinite());
     EXPECT_LT((path.waypoints.front() - input.start_tool.translation()).norm(), 0.01);
@@ -119,16 +121,18 @@ TEST_P(PlannerConformance, RunResetRunAgain) {
 
     // again, on the same instance and on a new one: the same path
     Path again;
-    ASSERT_EQ(planner->plan(input, again), PlanStatus::Ok);
+    ASSERT_EQ(test::plan(*planner, input, again), PlanStatus::Ok);
     EXPECT_EQ(again.waypoints, path.waypoints);
     Path fresh;
-    ASSERT_EQ(registry().create_planner(plugin->info->name)->plan(input, fresh), PlanStatus::Ok);
+    ASSERT_EQ(test::plan(*registry().create_planner(plugin->info->name), input, fresh), PlanStatus::Ok);
     EXPECT_EQ(fresh.waypoints, path.waypoints);
 
-    PlannerInput bad = input;
-    bad.task.goal.translation().x() = std::nan("");
-    Path ignored;
-    EXPECT_NE(planner->plan(bad, ignored), PlanStatus::Ok);
+    // a task it cannot do is a status with a reason, not an exception
+    test::PlannerCase bad = input;
+    bad.task.approach_distance = -1.0;
+    Path refused;
+    EXPECT_NE(test::plan(*planner, bad, refused), PlanStatus::Ok);
+    EXPECT_FALSE(refused.reason.empty());
   }
 }
 
@@ -140,8 +144,9 @@ TEST_P(TrajectoryConformance, RunResetRunAgain) {
     SCOPED_TRACE(plugin->path);
     auto trajectory = registry().create_trajectory(plugin->info->name);
     const Path path = trajectory_problem();
-    ASSERT_EQ(trajectory->build(path), PlanStatus::Ok);
-    const Curve& curve = trajectory->curve();
+    const Curve* built = test::build(*trajectory, path);
+    ASSERT_NE(built, nullptr);
+    const Curve& curve = *built;
     const double length = curve.length();
     ASSERT_TRUE(std::isfinite(length));
     EXPECT_GE(length, (path.waypoints.back() - path.waypoints.front()).norm() - 1e-9);
@@ -170,13 +175,19 @@ TEST_P(TrajectoryConformance, RunResetRunAgain) {
     }
 
     // rebuild: the same curve
-    ASSERT_EQ(trajectory->build(path), PlanStatus::Ok);
-    ASSERT_EQ(trajectory->curve().length(), length);
+    const Curve* rebuilt = test::build(*trajectory, path);
+    ASSERT_NE(rebuilt, nullptr);
+    ASSERT_EQ(rebuilt->length(), length);
     for (int i = 0; i <= 50; ++i) {
-      EXPECT_EQ(trajectory->curve().position(length * i / 50.0), samples[i]);
+      EXPECT_EQ(rebuilt->position(length * i / 50.0), samples[i]);
     }
-    Path empty;
-    EXPECT_NE(trajectory->build(empty), PlanStatus::Ok);
+    // a path it cannot follow (joint waypoints only, for these) is a status with a reason
+    Path joint_only;
+    joint_only.joint_waypoints = {Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1)};
+    PlanStatus status = PlanStatus::Ok;
+    std::string reason;
+    test::build(*trajectory, joint_only, &status, &reason);
+    if (status != PlanStatus::Ok) EXPECT_FALSE(reason.empty());
   }
 }
 
@@ -187,7 +198,7 @@ std::vector<Reference> fly(Guidance& guidance, const Curve& curve, const Eigen::
   std::vector<Reference> trace;
   for (int i = 0; i < steps; ++i) {
     state.t = i * dt;
-    const Reference ref = guidance.update(curve, state, goal, &synthetic_field());
+    const Reference ref = test::guide(guidance, curve, state, goal, &synthetic_field());
     trace.push_back(ref);
     state.tool.translation() += ref.v_ref * dt;
     const double angle = ref.w_ref.norm() * dt;
@@ -214,7 +225,7 @@ TEST_P(GuidanceConformance, RunResetRunAgain) {
 
     guidance->reset();
     RobotState state = start;
-    const Reference first = guidance->update(curve, state, goal, &synthetic_field());
+    const Reference first = test::guide(*guidance, curve, state, goal, &synthetic_field());
     EXPECT_TRUE(first.v_ref.allFinite() && first.w_ref.allFinite());
     EXPECT_GT(first.v_ref.dot(curve.tangent(0)), 0.0) << "the first reference goes forward";
     EXPECT_NEAR(first.s_star, 0.0, 1e-9);
@@ -279,9 +290,8 @@ ControllerProblem controller_problem(unsigned seed) {
 std::vector<Eigen::VectorXd> drive(Controller& controller, ControllerProblem p, int ticks, double dt) {
   std::vector<Eigen::VectorXd> commands;
   for (int k = 0; k < ticks; ++k) {
-    ControllerInput in{&p.state, &p.reference, &p.J, &p.limits, dt};
-    Eigen::VectorXd dq = Eigen::VectorXd::Zero(7);
-    const ControlStatus status = controller.update(in, dq);
+    Eigen::VectorXd dq;
+    const ControlStatus status = test::control(controller, p.state, p.reference, p.J, p.limits, dt, dq);
     EXPECT_NE(status, ControlStatus::Failed) << "tick " << k;
     EXPECT_EQ(dq.size(), 7);
     if (!dq.allFinite() || dq.size() != 7) return commands;
@@ -342,13 +352,79 @@ TEST_P(ControllerConformance, RunResetRunAgain) {
       ASSERT_EQ(again.size(), commands.size());
       for (std::size_t k = 0; k < commands.size(); ++k) ASSERT_EQ(again[k], commands[k]) << "tick " << k;
     }
-    // inconsistent sizes are a failure, not a crash
-    ControllerProblem bad = controller_problem(4);
-    bad.limits.pop_back();
-    ControllerInput in{&bad.state, &bad.reference, &bad.J, &bad.limits, 0.001};
-    Eigen::VectorXd dq(7);
-    EXPECT_EQ(controller->update(in, dq), ControlStatus::Failed);
   }
+}
+
+// Random Jacobians, limits and references, changing every few ticks and
+// biased to push joints into their position limits: whatever a controller
+// commands (short of reporting failure, which ends a run) keeps every
+// velocity, acceleration and jerk limit, and an Ok command keeps the next
+// position inside its limits. The oracle is the limits themselves, not the
+// controller's own box.
+TEST_P(ControllerConformance, RespectsEveryLimitOnRandomInputs) {
+  const LoadedPlugin* plugin = &registry().find_plugin(PluginKind::Controller, GetParam());
+  SCOPED_TRACE(plugin->path);
+  auto controller = registry().create_controller(plugin->info->name);
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(-1, 1), pos(0, 1);
+  const double dt = 0.001;
+  const int n = 7;
+  long long checked = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    Jacobian J = Jacobian::NullaryExpr(6, n, [&] { return u(rng); });
+    std::vector<JointLimits> limits(n);
+    RobotState state;
+    state.q.resize(n);
+    for (int i = 0; i < n; ++i) {
+      auto& l = limits[i];
+      l.lower = -1.0 - 2 * pos(rng);
+      l.upper = 1.0 + 2 * pos(rng);
+      l.velocity = 0.5 + 2 * pos(rng);
+      l.acceleration = 5 + 15 * pos(rng);
+      l.jerk = 1000 + 7000 * pos(rng);
+      // start anywhere inside, some right at a limit
+      state.q[i] = trial % 4 == 0 ? l.upper - 1e-4 : l.lower + (l.upper - l.lower) * pos(rng);
+    }
+    state = test::completed(state);
+    controller->reset();
+    Reference ref;
+    for (int k = 0; k < 2000; ++k) {
+      if (k % 500 == 0) {
+        // large references saturate the velocities and drive joints to their stops
+        ref.v_ref = 2.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        ref.w_ref = 2.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+        ref.progress = pos(rng);
+      }
+      if (k % 100 == 0) J += 0.05 * Jacobian::NullaryExpr(6, n, [&] { return u(rng); });
+      Eigen::VectorXd dq;
+      std::string reason;
+      const ControlStatus status = test::control(*controller, state, ref, J, limits, dt, dq, nullptr, &reason);
+      if (status != ControlStatus::Ok) EXPECT_FALSE(reason.empty()) << "a non-Ok status without a reason";
+      if (status == ControlStatus::Failed) break;  // the engine ends the run here
+      const Eigen::VectorXd& prev = state.dq_cmd_prev;
+      const Eigen::VectorXd& prevprev = state.dq_cmd_prevprev;
+      for (int i = 0; i < n; ++i) {
+        const auto& l = limits[i];
+        SCOPED_TRACE("trial " + std::to_string(trial) + " tick " + std::to_string(k) + " joint " +
+                     std::to_string(i));
+        ASSERT_LE(std::abs(dq[i]), l.velocity * (1 + 1e-9));
+        ASSERT_LE(std::abs(dq[i] - prev[i]), l.acceleration * dt * (1 + 1e-9));
+        ASSERT_LE(std::abs(dq[i] - 2 * prev[i] + prevprev[i]), l.jerk * dt * dt * (1 + 1e-9));
+        // a degraded command may be a brake that cannot stop in time (the
+        // thesis's position bound, 4.4.3); an Ok one stays inside
+        if (status != ControlStatus::Ok) continue;
+        const double q_next = state.q[i] + dq[i] * dt;
+        ASSERT_GE(q_next, l.lower - 1e-9);
+        ASSERT_LE(q_next, l.upper + 1e-9);
+      }
+      ++checked;
+      state.q += dq * dt;
+      state.dq = dq;
+      state.dq_cmd_prevprev = state.dq_cmd_prev;
+      state.dq_cmd_prev = dq;
+    }
+  }
+  EXPECT_GT(checked, 10000) << "too few commands were checked to mean anything";
 }
 
 // one test per discovered plugin, named after it

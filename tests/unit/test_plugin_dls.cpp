@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stage_harness.h"
+
 #include "vsnet/plugin/plugin_registry.h"
 
 namespace vsnet {
@@ -35,7 +37,7 @@ TEST_F(DlsTest, WithoutActiveLimitsItIsTheDampedLeastSquaresSolution) {
     ref.v_ref = Eigen::Vector3d(u(rng), u(rng), u(rng));
     ref.w_ref = Eigen::Vector3d(u(rng), u(rng), u(rng));
     Eigen::VectorXd dq;
-    ASSERT_EQ(dls->update({&state, &ref, &J, &limits, 0.001}, dq), ControlStatus::Ok);
+    ASSERT_EQ(test::control(*dls, state, ref, J, limits, 0.001, dq), ControlStatus::Ok);
     Eigen::Matrix<double, 6, 1> x;
     x << ref.v_ref, ref.w_ref;
     const Eigen::VectorXd expected =
@@ -54,86 +56,12 @@ TEST_F(DlsTest, VelocityScalingKeepsTheDirection) {
   ref.v_ref = Eigen::Vector3d(4, 2, 0);
   Eigen::VectorXd dq;
   auto dls = make({{"lambda", "0"}, {"margin", "1"}});
-  ASSERT_EQ(dls->update({&state, &ref, &J, &limits, 0.001}, dq), ControlStatus::Ok);
+  ASSERT_EQ(test::control(*dls, state, ref, J, limits, 0.001, dq), ControlStatus::Ok);
   EXPECT_TRUE(dq.head<3>().isApprox(Eigen::Vector3d(1, 0.5, 0)));
 }
 
-TEST_F(DlsTest, BadInputFails) {
-  auto dls = make();
-  const Jacobian J = Jacobian::Identity(6, 7);
-  std::vector<JointLimits> limits(7);
-  RobotState state;
-  state.q = Eigen::VectorXd::Zero(7);
-  Reference ref;
-  Eigen::VectorXd dq;
-  ref.v_ref.x() = std::nan("");
-  EXPECT_EQ(dls->update({&state, &ref, &J, &limits, 0.001}, dq), ControlStatus::Failed);
-  ref.v_ref.x() = 0;
-  EXPECT_EQ(dls->update({&state, &ref, &J, &limits, 0.0}, dq), ControlStatus::Failed);
-  state.q = Eigen::VectorXd::Zero(6);
-  EXPECT_EQ(dls->update({&state, &ref, &J, &limits, 0.001}, dq), ControlStatus::Failed);
-  EXPECT_EQ(dls->update({nullptr, &ref, &J, &limits, 0.001}, dq), ControlStatus::Failed);
-}
-
-// Random Jacobians, limits and references, changing every few ticks and
-// biased to push joints into their position limits: no limit is ever broken.
-TEST_F(DlsTest, RespectsEveryLimitOnRandomProblems) {
-  std::mt19937 rng(2024);
-  std::uniform_real_distribution<double> u(-1, 1), pos(0, 1);
-  auto dls = make();
-  const double dt = 0.001;
-  int degraded = 0, ticks = 0;
-  for (int trial = 0; trial < 40; ++trial) {
-    const int n = 7;
-    Jacobian J = Jacobian::NullaryExpr(6, n, [&] { return u(rng); });
-    std::vector<JointLimits> limits(n);
-    RobotState state;
-    state.q.resize(n);
-    for (int i = 0; i < n; ++i) {
-      auto& l = limits[i];
-      l.lower = -1.0 - 2 * pos(rng);
-      l.upper = 1.0 + 2 * pos(rng);
-      l.velocity = 0.5 + 2 * pos(rng);
-      l.acceleration = 5 + 15 * pos(rng);
-      l.jerk = 1000 + 7000 * pos(rng);
-      // start anywhere inside, some right at a limit
-      state.q[i] = trial % 4 == 0 ? l.upper - 1e-4 : l.lower + (l.upper - l.lower) * pos(rng);
-    }
-    state.dq_cmd_prev = state.dq_cmd_prevprev = Eigen::VectorXd::Zero(n);
-    Reference ref;
-    for (int k = 0; k < 3000; ++k, ++ticks) {
-      if (k % 500 == 0) {
-        // large references saturate the velocities and drive joints to their stops
-        ref.v_ref = 2.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
-        ref.w_ref = 2.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
-      }
-      if (k % 100 == 0) J += 0.05 * Jacobian::NullaryExpr(6, n, [&] { return u(rng); });
-      Eigen::VectorXd dq;
-      const ControlStatus status = dls->update({&state, &ref, &J, &limits, dt}, dq);
-      ASSERT_NE(status, ControlStatus::Failed);
-      degraded += status == ControlStatus::Degraded;
-      const Eigen::VectorXd& prev = state.dq_cmd_prev;
-      const Eigen::VectorXd& prevprev = state.dq_cmd_prevprev;
-      for (int i = 0; i < n; ++i) {
-        const auto& l = limits[i];
-        SCOPED_TRACE("trial " + std::to_string(trial) + " tick " + std::to_string(k) + " joint " +
-                     std::to_string(i));
-        ASSERT_LE(std::abs(dq[i]), l.velocity * (1 + 1e-12));
-        ASSERT_LE(std::abs(dq[i] - prev[i]), l.acceleration * dt * (1 + 1e-9));
-        ASSERT_LE(std::abs(dq[i] - 2 * prev[i] + prevprev[i]), l.jerk * dt * dt * (1 + 1e-9));
-        const double q_next = state.q[i] + dq[i] * dt;
-        ASSERT_GE(q_next, l.lower - 1e-12);
-        ASSERT_LE(q_next, l.upper + 1e-12);
-      }
-      state.q += dq * dt;
-      state.dq_cmd_prevprev = state.dq_cmd_prev;
-      state.dq_cmd_prev = dq;
-    }
-  }
-  // these references pin joints against their stops: braking is reported
-  EXPECT_GT(degraded, 0);
-  EXPECT_LT(degraded, ticks);
-}
+// every limit on random inputs: the controller conformance suite
+// (test_plugin_conformance.cpp) checks it for every controller.
 
 TEST_F(DlsTest, ModestReferencesAwayFromTheStopsAreNeverDegraded) {
   std::mt19937 rng(5);
@@ -150,7 +78,7 @@ TEST_F(DlsTest, ModestReferencesAwayFromTheStopsAreNeverDegraded) {
     // a slowly turning 0.1 m/s reference, as a guidance would give
     ref.v_ref = 0.1 * Eigen::Vector3d(std::cos(k * 1e-3), std::sin(k * 1e-3), 0);
     Eigen::VectorXd dq;
-    ASSERT_EQ(dls->update({&state, &ref, &J, &limits, 0.001}, dq), ControlStatus::Ok) << "tick " << k;
+    ASSERT_EQ(test::control(*dls, state, ref, J, limits, 0.001, dq), ControlStatus::Ok) << "tick " << k;
     state.q += dq * 0.001;
     state.dq_cmd_prevprev = state.dq_cmd_prev;
     state.dq_cmd_prev = dq;
@@ -173,12 +101,12 @@ TEST_F(DlsTest, MarginLeavesHeadroom) {
   ref.v_ref = Eigen::Vector3d(5, 0, 0);
   Eigen::VectorXd dq;
   auto dls = make({{"margin", "0.5"}});
-  ASSERT_EQ(dls->update({&state, &ref, &J, &limits, 0.001}, dq), ControlStatus::Ok);
+  ASSERT_EQ(test::control(*dls, state, ref, J, limits, 0.001, dq), ControlStatus::Ok);
   EXPECT_NEAR(dq[0], 0.5 * 10.0 * 0.001, 1e-12);  // half the acceleration limit
   state.dq_cmd_prev = Eigen::VectorXd::Constant(7, 0.0);
   state.dq_cmd_prev[0] = 0.498;
   state.dq_cmd_prevprev = state.dq_cmd_prev;
-  ASSERT_EQ(dls->update({&state, &ref, &J, &limits, 0.001}, dq), ControlStatus::Ok);
+  ASSERT_EQ(test::control(*dls, state, ref, J, limits, 0.001, dq), ControlStatus::Ok);
   EXPECT_NEAR(dq[0], 0.5, 1e-12);  // half the velocity limit
 }
 

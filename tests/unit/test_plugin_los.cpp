@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stage_harness.h"
+
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/world/distance_field.h"
 
@@ -39,11 +41,11 @@ class LosTest : public ::testing::Test {
   PluginInstance<Guidance> los(const Raw& params = {}) {
     return registry_.create_guidance("los", registry_.make_params(PluginKind::Guidance, "los", params));
   }
-  PluginInstance<Trajectory> spline(const std::vector<V3>& waypoints) {
-    auto t = registry_.create_trajectory("relaxed_bspline");
+  test::BuiltTrajectory spline(const std::vector<V3>& waypoints) {
+    test::BuiltTrajectory t{registry_.create_trajectory("relaxed_bspline")};
     Path path;
     path.waypoints = waypoints;
-    EXPECT_EQ(t->build(path), PlanStatus::Ok);
+    EXPECT_EQ(t.build(path), PlanStatus::Ok);
     return t;
   }
   Reference at(const Curve& curve, const V3& p, const Raw& params = {},
@@ -52,7 +54,7 @@ class LosTest : public ::testing::Test {
     auto g = los(params);
     RobotState state;
     state.tool.translation() = p;
-    return g->update(curve, state, goal, field);
+    return test::guide(*g, curve, state, goal, field);
   }
 };
 
@@ -106,7 +108,7 @@ TEST_F(LosTest, SpeedFromTheDistanceField) {
   auto g = los({{"speed_profile", "exponential"}});
   RobotState state;
   state.tool.translation() = V3(0.005, 0.105, 0.105);  // inside the wall
-  EXPECT_NEAR(g->update(curve, state, Eigen::Quaterniond::Identity(), &field).v_ref.norm(), 0.04, 1e-12);
+  EXPECT_NEAR(test::guide(*g, curve, state, Eigen::Quaterniond::Identity(), &field).v_ref.norm(), 0.04, 1e-12);
 }
 
 TEST_F(LosTest, SlowsDownOnTheFinalApproachAndStopsAtTheEnd) {
@@ -167,7 +169,7 @@ TEST_F(LosTest, OrientationGainIsSqrtProgressOrConstant) {
   state.tool.linear() = Eigen::AngleAxisd(0.2, V3::UnitY()).toRotationMatrix();
   const Eigen::Quaterniond goal2(Eigen::AngleAxisd(0.2, V3::UnitY()) * Eigen::AngleAxisd(0.1, V3::UnitZ()));
   const V3 expected = 0.1 * (Eigen::AngleAxisd(0.2, V3::UnitY()) * V3::UnitZ());
-  EXPECT_TRUE(g->update(curve, state, goal2, nullptr).w_ref.isApprox(expected, 1e-9));
+  EXPECT_TRUE(test::guide(*g, curve, state, goal2, nullptr).w_ref.isApprox(expected, 1e-9));
 }
 
 TEST_F(LosTest, EulerErrorJumpsByTwoPiAtTheRollWrapTheQuaternionErrorDoesNot) {
@@ -182,7 +184,7 @@ TEST_F(LosTest, EulerErrorJumpsByTwoPiAtTheRollWrapTheQuaternionErrorDoesNot) {
       RobotState state;
       state.tool.translation() = V3(1.0, 0, 0);
       state.tool.linear() = rpy(kPi - 0.1 + 0.2 * k / 200.0, 0.0, 0.0).toRotationMatrix();
-      wx.push_back(g->update(curve, state, goal, nullptr).w_ref.x());
+      wx.push_back(test::guide(*g, curve, state, goal, nullptr).w_ref.x());
     }
     return wx;
   };
@@ -214,7 +216,7 @@ Flight fly(Guidance& g, const Curve& curve, RobotState state, const Eigen::Quate
   g.reset();
   for (int i = 0; i * dt < seconds; ++i) {
     state.t = i * dt;
-    const Reference r = g.update(curve, state, goal, nullptr);
+    const Reference r = test::guide(g, curve, state, goal, nullptr);
     f.refs.push_back(r);
     if (state.t > settle && r.progress < 0.999)
       f.max_cross_track_after = std::max(f.max_cross_track_after, r.cross_track.norm());
@@ -317,7 +319,7 @@ TEST_F(LosTest, BruteForceSStarAgreesWithTheSearch) {
   for (const Reference& r : f.refs) {
     RobotState s;
     s.tool.translation() = c.position(r.s_star) - r.cross_track;
-    const Reference b = brute->update(c, s, Eigen::Quaterniond::Identity(), nullptr);
+    const Reference b = test::guide(*brute, c, s, Eigen::Quaterniond::Identity(), nullptr);
     max_gap = std::max(max_gap, std::abs(b.s_star - r.s_star));
   }
   EXPECT_LT(max_gap, 0.0002) << "within the brute force's own resolution";

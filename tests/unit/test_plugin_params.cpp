@@ -14,7 +14,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct Dummy : Controller {
   explicit Dummy(const Params&) {}
   void reset() override {}
-  ControlStatus update(const ControllerInput&, Eigen::VectorXd&) override { return ControlStatus::Ok; }
+  ControlStatus update(const ControllerInput&, ControllerOutput&) override { return ControlStatus::Ok; }
 };
 
 constexpr ParamSpec kParams[] = {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stage_harness.h"
+
 #include "vsnet/plugin/plugin_registry.h"
 
 namespace vsnet {
@@ -14,14 +16,14 @@ class PolylineTest : public ::testing::Test {
  protected:
   PluginRegistry registry_{{VSNET_BINARY_DIR "/plugins"}};
 
-  PluginInstance<Trajectory> build(const std::vector<Eigen::Vector3d>& points,
-                                   std::vector<std::pair<std::string, std::string>> params = {}) {
-    auto trajectory = registry_.create_trajectory(
-        "polyline", registry_.make_params(PluginKind::Trajectory, "polyline", params));
+  test::BuiltTrajectory build(const std::vector<Eigen::Vector3d>& points,
+                              std::vector<std::pair<std::string, std::string>> params = {}) {
+    test::BuiltTrajectory built{registry_.create_trajectory(
+        "polyline", registry_.make_params(PluginKind::Trajectory, "polyline", params))};
     Path path;
     path.waypoints = points;
-    EXPECT_EQ(trajectory->build(path), PlanStatus::Ok);
-    return trajectory;
+    EXPECT_EQ(built.build(path), PlanStatus::Ok);
+    return built;
   }
 };
 
@@ -56,11 +58,10 @@ TEST_F(PolylineTest, SinglePointAndEmptyPaths) {
   EXPECT_EQ(t->curve().length(), 0.0);
   EXPECT_EQ(t->curve().position(0.5), Eigen::Vector3d(1, 2, 3));
   EXPECT_EQ(t->curve().closest(Eigen::Vector3d(0, 0, 0), 0.0), 0.0);
+  // fewer than 2 waypoints never reach a trajectory (TrajectoryInput's
+  // guarantee); a path of coincident points is a curve of length 0, above
   Path empty;
   EXPECT_EQ(t->build(empty), PlanStatus::InvalidInput);
-  Path bad;
-  bad.waypoints = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(std::nan(""), 0, 0)};
-  EXPECT_EQ(t->build(bad), PlanStatus::InvalidInput);
 }
 
 TEST_F(PolylineTest, GlobalClosestPointMatchesBruteForce) {

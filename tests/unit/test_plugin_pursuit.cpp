@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stage_harness.h"
+
 #include "vsnet/plugin/plugin_registry.h"
 
 namespace vsnet {
@@ -29,7 +31,7 @@ class PursuitTest : public ::testing::Test {
         "pursuit", registry_.make_params(PluginKind::Guidance, "pursuit", params));
     RobotState state;
     state.tool.translation() = p;
-    return guidance->update(curve_, state, goal, nullptr);
+    return test::guide(*guidance, curve_, state, goal, nullptr);
   }
 };
 
@@ -75,7 +77,7 @@ TEST_F(PursuitTest, RotatesTowardsTheGoalOrientationCapped) {
                                  Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()));
   const Eigen::Vector3d expected =
       0.1 * (Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) * Eigen::Vector3d::UnitZ());
-  EXPECT_TRUE(guidance->update(curve_, state, goal2, nullptr).w_ref.isApprox(expected, 1e-9));
+  EXPECT_TRUE(test::guide(*guidance, curve_, state, goal2, nullptr).w_ref.isApprox(expected, 1e-9));
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stage_harness.h"
+
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/sim/monitors.h"
@@ -74,7 +76,7 @@ TEST_F(QpSoftTest, CommandSolvesTheThesisQp) {
     ref.progress = progress;
     const Jacobian J = jacobian(state.q);
     Eigen::VectorXd dq;
-    ASSERT_EQ(qp->update({&state, &ref, &J, &model_->limits(), dt}, dq), ControlStatus::Ok);
+    ASSERT_EQ(test::control(*qp, state, ref, J, model_->limits(), dt, dq), ControlStatus::Ok);
 
     const Eigen::VectorXd grad =
         2 * gamma * J.topRows<3>().transpose() * (J.topRows<3>() * dq - ref.v_ref) +
@@ -147,7 +149,7 @@ TEST_F(QpSoftTest, RespectsEveryLimitOnRandomInputs) {
         ref.progress = std::min(1.0, k / 2500.0);
         const Jacobian J = jacobian(state.q);
         Eigen::VectorXd dq;
-        const ControlStatus status = qp->update({&state, &ref, &J, &model_->limits(), dt}, dq);
+        const ControlStatus status = test::control(*qp, state, ref, J, model_->limits(), dt, dq);
         degraded += status != ControlStatus::Ok;
         ASSERT_TRUE(dq.allFinite());
         monitor.update(k * dt, state.q, dq);
@@ -194,10 +196,10 @@ TEST_F(QpSoftTest, JointTermPushesAwayFromALimit) {
       Eigen::VectorXd dq_with, dq_without;
       RobotState s_with = state, s_without = state;
       for (int k = 0; k < 200; ++k) {
-        ASSERT_NE(with->update({&s_with, &ref, &J, &model_->limits(), dt}, dq_with), ControlStatus::Failed)
+        ASSERT_NE(test::control(*with, s_with, ref, J, model_->limits(), dt, dq_with), ControlStatus::Failed)
             << "joint " << joint << " side " << side << " tick " << k << " q " << s_with.q.transpose()
             << " prev " << s_with.dq_cmd_prev.transpose();
-        ASSERT_NE(without->update({&s_without, &ref, &J, &model_->limits(), dt}, dq_without),
+        ASSERT_NE(test::control(*without, s_without, ref, J, model_->limits(), dt, dq_without),
                   ControlStatus::Failed);
         for (RobotState* s : {&s_with, &s_without}) {
           const Eigen::VectorXd& dq = s == &s_with ? dq_with : dq_without;
@@ -227,11 +229,11 @@ TEST_F(QpSoftTest, ChiFadesOutAtTheEndOfThePath) {
   auto without = make({{"joint_term", "none"}});
   Eigen::VectorXd a, b;
   ref.progress = 1.0;
-  ASSERT_EQ(with->update({&state, &ref, &J, &model_->limits(), 1e-3}, a), ControlStatus::Ok);
-  ASSERT_EQ(without->update({&state, &ref, &J, &model_->limits(), 1e-3}, b), ControlStatus::Ok);
+  ASSERT_EQ(test::control(*with, state, ref, J, model_->limits(), 1e-3, a), ControlStatus::Ok);
+  ASSERT_EQ(test::control(*without, state, ref, J, model_->limits(), 1e-3, b), ControlStatus::Ok);
   EXPECT_LE((a - b).lpNorm<Eigen::Infinity>(), 1e-12);
   ref.progress = 0.5;
-  ASSERT_EQ(with->update({&state, &ref, &J, &model_->limits(), 1e-3}, a), ControlStatus::Ok);
+  ASSERT_EQ(test::control(*with, state, ref, J, model_->limits(), 1e-3, a), ControlStatus::Ok);
   EXPECT_GT((a - b).lpNorm<Eigen::Infinity>(), 1e-4);
 }
 
@@ -249,33 +251,32 @@ TEST_F(QpSoftTest, EmptyBoxBrakesThenFails) {
   auto qp = make({{"joint_term", "none"}, {"failure_ticks", "5"}});
   Eigen::VectorXd dq;
   for (int k = 1; k <= 5; ++k) {
-    ASSERT_EQ(qp->update({&state, &ref, &J, &model_->limits(), dt}, dq), ControlStatus::Degraded);
+    ASSERT_EQ(test::control(*qp, state, ref, J, model_->limits(), dt, dq), ControlStatus::Degraded);
     // braking at once, within the acceleration and jerk limits
     EXPECT_LT(dq[0], 1.0);
     EXPECT_GE(dq[0], 1.0 - l.jerk * dt * dt * (1 + 1e-12));
     for (int i = 1; i < 7; ++i) EXPECT_EQ(dq[i], 0.0);
   }
-  EXPECT_EQ(qp->update({&state, &ref, &J, &model_->limits(), dt}, dq), ControlStatus::Failed);
+  EXPECT_EQ(test::control(*qp, state, ref, J, model_->limits(), dt, dq), ControlStatus::Failed);
   // a feasible tick resets the count
   qp->reset();
   state.q[0] = 0.0;
-  EXPECT_EQ(qp->update({&state, &ref, &J, &model_->limits(), dt}, dq), ControlStatus::Ok);
+  EXPECT_EQ(test::control(*qp, state, ref, J, model_->limits(), dt, dq), ControlStatus::Ok);
 }
 
-TEST_F(QpSoftTest, BadInputFails) {
-  auto qp = make();
+// Sizes and finiteness are the engine's guarantee (test_plugin_stage_checks);
+// what only this controller can judge fails with a reason.
+TEST_F(QpSoftTest, PerJointWeightsOfTheWrongLengthFailWithAReason) {
   RobotState state;
   state.q = Eigen::VectorXd::Zero(7);
   const Jacobian J = jacobian(state.q);
   Reference ref;
   Eigen::VectorXd dq;
-  ref.v_ref.x() = std::nan("");
-  EXPECT_EQ(qp->update({&state, &ref, &J, &model_->limits(), 1e-3}, dq), ControlStatus::Failed);
-  ref.v_ref.x() = 0;
-  EXPECT_EQ(qp->update({&state, &ref, &J, &model_->limits(), 0.0}, dq), ControlStatus::Failed);
-  EXPECT_EQ(qp->update({nullptr, &ref, &J, &model_->limits(), 1e-3}, dq), ControlStatus::Failed);
+  std::string reason;
   auto wrong_mu = make({{"mu_joints", "[0.1, 0.2]"}});
-  EXPECT_EQ(wrong_mu->update({&state, &ref, &J, &model_->limits(), 1e-3}, dq), ControlStatus::Failed);
+  EXPECT_EQ(test::control(*wrong_mu, state, ref, J, model_->limits(), 1e-3, dq, nullptr, &reason),
+            ControlStatus::Failed);
+  EXPECT_EQ(reason, "mu_joints has 2 entries for 7 joints");
   EXPECT_THROW(make({{"joint_term", "cubic"}}), std::exception);
 }
 
@@ -291,7 +292,7 @@ TEST_F(QpSoftTest, TracksAModestReferenceWithoutDegrading) {
     ref.v_ref = 0.1 * Eigen::Vector3d(std::cos(k * 1e-3), std::sin(k * 1e-3), 0);
     const Jacobian J = jacobian(state.q);
     Eigen::VectorXd dq;
-    ASSERT_EQ(qp->update({&state, &ref, &J, &model_->limits(), 1e-3}, dq), ControlStatus::Ok) << k;
+    ASSERT_EQ(test::control(*qp, state, ref, J, model_->limits(), 1e-3, dq), ControlStatus::Ok) << k;
     // mu |qdot|^2 trades a little tracking for small joint speeds: a bias, not a lag
     if (k > 300) EXPECT_LT((J.topRows<3>() * dq - ref.v_ref).norm(), 0.3 * ref.v_ref.norm()) << "tick " << k;
     state.q += dq * 1e-3;

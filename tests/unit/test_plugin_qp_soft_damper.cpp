@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stage_harness.h"
+
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/sim/monitors.h"
@@ -110,9 +112,8 @@ TEST_F(QpSoftDamperTest, EveryDamperRowHoldsOnRandomInputs) {
     // distances just above d_s make the rows bind within one tick's box
     const std::vector<ProximityPair> pairs =
         random_pairs(rng, poses, 1 + trial % 30, kDs + 1e-5, kDs + 2e-3);
-    ControllerInput in{&state, &ref, &J, &model_->limits(), dt, &pairs};
     Eigen::VectorXd dq(7);
-    ASSERT_EQ(qp->update(in, dq), ControlStatus::Ok);
+    ASSERT_EQ(test::control(*qp, state, ref, J, model_->limits(), dt, dq, &pairs), ControlStatus::Ok);
     for (const ProximityPair& p : pairs) {
       const double approach = -p.normal.dot(p.J_point * dq);
       const double rhs = kXi * (p.distance - kDs) / (kDi - kDs);
@@ -141,11 +142,11 @@ TEST_F(QpSoftDamperTest, FarPairsAndNoneModeChangeNothing) {
     const auto far = random_pairs(rng, poses, 10, kDi + 1e-6, 0.5);
     Eigen::VectorXd plain(7), with_far(7), none_near(7);
     auto a = make({{"collision_avoidance", "none"}});
-    ASSERT_EQ(a->update({&state, &ref, &J, &model_->limits(), 0.001, nullptr}, plain), ControlStatus::Ok);
+    ASSERT_EQ(test::control(*a, state, ref, J, model_->limits(), 0.001, plain, nullptr), ControlStatus::Ok);
     auto b = make();
-    ASSERT_EQ(b->update({&state, &ref, &J, &model_->limits(), 0.001, &far}, with_far), ControlStatus::Ok);
+    ASSERT_EQ(test::control(*b, state, ref, J, model_->limits(), 0.001, with_far, &far), ControlStatus::Ok);
     auto c = make({{"collision_avoidance", "none"}});
-    ASSERT_EQ(c->update({&state, &ref, &J, &model_->limits(), 0.001, &near}, none_near), ControlStatus::Ok);
+    ASSERT_EQ(test::control(*c, state, ref, J, model_->limits(), 0.001, none_near, &near), ControlStatus::Ok);
     EXPECT_LT((plain - with_far).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_EQ(plain, none_near);
   }
@@ -177,7 +178,7 @@ TEST_F(QpSoftDamperTest, SlackKeepsTheQpFeasibleInsideTheStoppingDistance) {
       const Jacobian J = tool_jacobian(poses);
       std::mt19937 pair_rng(1000 + trial);  // the same pairs each tick
       const auto pairs = random_pairs(pair_rng, poses, 1 + trial % 3, -0.01, kDs - 0.01);
-      ASSERT_EQ(qp->update({&state, &ref, &J, &model_->limits(), dt, &pairs}, dq), ControlStatus::Ok)
+      ASSERT_EQ(test::control(*qp, state, ref, J, model_->limits(), dt, dq, &pairs), ControlStatus::Ok)
           << "trial " << trial << " tick " << tick;
       EXPECT_EQ(monitor.update(tick * dt, state.q, dq), 0);
       if (tick == 19) {

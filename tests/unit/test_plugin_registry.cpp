@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stage_harness.h"
+
 #include "vsnet/plugin/plugin_registry.h"
 
 namespace vsnet {
@@ -155,8 +157,9 @@ TEST(PluginRegistry, InstancesKeepTheirLibraryAlive) {
   ASSERT_TRUE(trajectory);
   Path path;
   path.waypoints = {Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 0, 0)};
-  EXPECT_EQ(trajectory->build(path), PlanStatus::Ok);
-  EXPECT_DOUBLE_EQ(trajectory->curve().length(), 1.0);
+  const Curve* curve = test::build(*trajectory, path);
+  ASSERT_NE(curve, nullptr);
+  EXPECT_DOUBLE_EQ(curve->length(), 1.0);
   EXPECT_STREQ(trajectory.info().name, "polyline");
   PluginInstance<Trajectory> moved = std::move(trajectory);
   EXPECT_FALSE(trajectory);

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stage_harness.h"
+
 #include "vsnet/plugin/plugin_registry.h"
 
 #include "../../plugins/trajectory/relaxed_bspline/relaxed_bspline_curve.cpp"
@@ -504,14 +506,17 @@ TEST(RelaxedBSplinePlugin, BuildsThroughTheRegistry) {
       registry.make_params(PluginKind::Trajectory, "relaxed_bspline", {{"window", "0.2"}}));
   Path path;
   path.waypoints = kPolygon;
-  ASSERT_EQ(trajectory->build(path), PlanStatus::Ok);
-  const Curve& curve = trajectory->curve();
+  const Curve* built = test::build(*trajectory, path);
+  ASSERT_NE(built, nullptr);
+  const Curve& curve = *built;
   const auto direct = make(kPolygon);
   EXPECT_DOUBLE_EQ(curve.length(), direct.length());
   EXPECT_EQ(curve.position(0.1), direct.position(0.1));
   EXPECT_EQ(curve.closest(V3(0.45, 0.0, 0.45), kNaN), direct.closest(V3(0.45, 0.0, 0.45), kNaN));
   Path empty;
-  EXPECT_EQ(trajectory->build(empty), PlanStatus::InvalidInput);
+  PlanStatus status = PlanStatus::Ok;
+  test::build(*trajectory, empty, &status);
+  EXPECT_EQ(status, PlanStatus::InvalidInput);
   EXPECT_THROW(registry.make_params(PluginKind::Trajectory, "relaxed_bspline", {{"subdivisions", "0"}}),
                ParamError);
 }

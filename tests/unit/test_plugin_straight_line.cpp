@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stage_harness.h"
+
 #include "vsnet/plugin/plugin_registry.h"
 
 namespace vsnet {
@@ -12,18 +14,18 @@ class StraightLineTest : public ::testing::Test {
  protected:
   PluginRegistry registry_{{VSNET_BINARY_DIR "/plugins"}};
 
-  Path plan(const PlannerInput& input, PlanStatus expected = PlanStatus::Ok,
+  Path plan(const test::PlannerCase& input, PlanStatus expected = PlanStatus::Ok,
             std::vector<std::pair<std::string, std::string>> params = {}) {
     auto planner = registry_.create_planner(
         "straight_line", registry_.make_params(PluginKind::Planner, "straight_line", params));
     Path path;
-    EXPECT_EQ(planner->plan(input, path), expected);
+    EXPECT_EQ(test::plan(*planner, input, path), expected);
     return path;
   }
 };
 
-PlannerInput problem() {
-  PlannerInput input;
+test::PlannerCase problem() {
+  test::PlannerCase input;
   input.start_tool.translation() = Eigen::Vector3d(0.3, 0.0, 0.5);
   input.task.goal = make_pose({0.5, -0.3, 0.25}, {3.14159, 0, 0});
   input.task.via = {Eigen::Vector3d(0.3, 0.35, 0.55)};
@@ -39,7 +41,7 @@ double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, cons
 }
 
 TEST_F(StraightLineTest, VisitsStartViaApproachPointAndGoalInOrder) {
-  const PlannerInput input = problem();
+  const test::PlannerCase input = problem();
   const Path path = plan(input);
   const Eigen::Vector3d start = input.start_tool.translation();
   const Eigen::Vector3d via = input.task.via[0];
@@ -77,14 +79,14 @@ TEST_F(StraightLineTest, WaypointsAreEvenlySpacedWithinTheSpacing) {
     }
   }
   // a 10 cm approach leg at 2 cm: exactly 5 pieces
-  PlannerInput input;
+  test::PlannerCase input;
   input.task.goal.translation() = Eigen::Vector3d(0, 0, 0);
   input.start_tool.translation() = Eigen::Vector3d(0, 0, 0.1);
   EXPECT_EQ(plan(input).waypoints.size(), 6u);
 }
 
 TEST_F(StraightLineTest, DegenerateTasks) {
-  PlannerInput input;
+  test::PlannerCase input;
   input.start_tool.translation() = Eigen::Vector3d(0.4, 0.1, 0.3);
   input.task.goal.translation() = Eigen::Vector3d(0.4, 0.1, 0.3);
   // start = goal: still two waypoints, both the goal
@@ -99,18 +101,14 @@ TEST_F(StraightLineTest, DegenerateTasks) {
 }
 
 TEST_F(StraightLineTest, InvalidInput) {
-  PlannerInput input = problem();
+  test::PlannerCase input = problem();
   input.task.approach_direction = Eigen::Vector3d::Zero();
-  plan(input, PlanStatus::InvalidInput);
-  input = problem();
-  input.task.via[0].y() = std::nan("");
   plan(input, PlanStatus::InvalidInput);
   input = problem();
   input.task.approach_distance = -0.1;
   plan(input, PlanStatus::InvalidInput);
-  input = problem();
-  input.start_tool.translation().z() = std::numeric_limits<double>::infinity();
-  plan(input, PlanStatus::InvalidInput);
+  // non-finite inputs never reach a planner: PlannerInput's guarantee
+  // (test_plugin_stage_checks.cpp)
 }
 
 }  // namespace

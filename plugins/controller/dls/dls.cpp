@@ -14,10 +14,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr ParamSpec kParams[] = {
     {.name = "lambda", .type = ParamType::Number, .default_value = "0.05", .unit = "",
      .min = 0.0, .max = kInf, .doc = "damping of the least-squares inverse"},
-    {.name = "margin", .type = ParamType::Number, .default_value = "0.95", .unit = "",
-     .min = 0.01, .max = 1.0, .doc = "fraction of the velocity, acceleration and jerk limits used"},
-    {.name = "position_margin", .type = ParamType::Number, .default_value = "0.005", .unit = "rad",
-     .min = 0.0, .max = kInf, .doc = "distance kept from each joint position limit"},
+    params::kMargin,
+    params::position_margin("0.005"),
 };
 
 }  // namespace
@@ -27,36 +25,25 @@ Dls::Dls(const Params& params)
       margin_(params.number("margin")),
       position_margin_(params.number("position_margin")) {}
 
-ControlStatus Dls::update(const ControllerInput& in, Eigen::VectorXd& dq_cmd) {
-  if (in.state == nullptr || in.reference == nullptr || in.J == nullptr || in.limits == nullptr) {
-    return ControlStatus::Failed;
-  }
-  const RobotState& state = *in.state;
-  const Jacobian& J = *in.J;
-  const std::vector<JointLimits>& limits = *in.limits;
+ControlStatus Dls::update(const ControllerInput& in, ControllerOutput& out) {
+  // sizes and finiteness are the engine's guarantee (ControllerInput)
+  const RobotState& state = in.state;
+  const Jacobian& J = in.J;
+  const std::vector<JointLimits>& limits = in.limits;
   const Eigen::Index n = J.cols();
   const double dt = in.dt;
-  if (n == 0 || state.q.size() != n || static_cast<Eigen::Index>(limits.size()) != n ||
-      !(dt > 0.0) || !std::isfinite(dt)) {
-    return ControlStatus::Failed;
-  }
-  // before the first command the previous ones are zero, given or not
-  auto previous = [n](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-    return v.size() == n ? v : Eigen::VectorXd::Zero(n);
-  };
-  const Eigen::VectorXd prev = previous(state.dq_cmd_prev);
-  const Eigen::VectorXd prevprev = previous(state.dq_cmd_prevprev);
+  const Eigen::VectorXd& prev = state.dq_cmd_prev;
+  const Eigen::VectorXd& prevprev = state.dq_cmd_prevprev;
 
   Eigen::Matrix<double, 6, 1> twist;
-  twist << in.reference->v_ref, in.reference->w_ref;
-  if (!twist.allFinite() || !J.allFinite() || !state.q.allFinite() || !prev.allFinite() ||
-      !prevprev.allFinite()) {
-    return ControlStatus::Failed;
-  }
+  twist << in.reference.v_ref, in.reference.w_ref;
   const Eigen::Matrix<double, 6, 6> A =
       J * J.transpose() + lambda_ * lambda_ * Eigen::Matrix<double, 6, 6>::Identity();
   Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(twist);
-  if (!dq.allFinite()) return ControlStatus::Failed;
+  if (!dq.allFinite()) {
+    out.reason = "the damped least-squares solve is not finite";
+    return ControlStatus::Failed;
+  }
 
   // velocity: scale the whole vector, so the tool keeps its direction
   double scale = 1.0;
@@ -78,18 +65,22 @@ ControlStatus Dls::update(const ControllerInput& in, Eigen::VectorXd& dq_cmd) {
   // then per joint: the jerk bound, and the hard safety box (velocity and
   // position, each with the distance needed to stop accelerating or moving)
   ControlStatus status = ControlStatus::Ok;
-  dq_cmd.resize(n);
+  Eigen::VectorXd& dq_cmd = out.dq_cmd;
   for (Eigen::Index i = 0; i < n; ++i) {
     const JointLimits& lim = limits[i];
     const JointBox b = joint_box(lim, lim.upper - position_margin_ - state.q[i],
                                  state.q[i] - (lim.lower + position_margin_), prev[i], prevprev[i],
                                  dt, margin_);
-    if (b.reserve_used || b.jerk_conflict) status = ControlStatus::Degraded;
+    if (b.reserve_used || b.jerk_conflict) {
+      status = ControlStatus::Degraded;
+      out.reason = "the limits' reserve was used to stay safe";
+    }
     const double clamped = b.box.clamp(dq[i]);
     // braking for a position limit is a departure from the reference
     if ((dq[i] > b.safe.hi && b.braking_up && clamped < dq[i]) ||
         (dq[i] < b.safe.lo && b.braking_down && clamped > dq[i])) {
       status = ControlStatus::Degraded;
+      out.reason = "braking for a position limit";
     }
     dq_cmd[i] = clamped;
   }

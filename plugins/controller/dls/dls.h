@@ -11,7 +11,7 @@ class Dls : public Controller {
  public:
   explicit Dls(const Params& params);
   void reset() override {}  // stateless: the previous commands come in RobotState
-  ControlStatus update(const ControllerInput& input, Eigen::VectorXd& dq_cmd) override;
+  ControlStatus update(const ControllerInput& input, ControllerOutput& out) override;
 
  private:
   // damping, in the units of J's singular values: trades tracking for

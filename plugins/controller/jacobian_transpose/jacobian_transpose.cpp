@@ -16,10 +16,8 @@ constexpr ParamSpec kParams[] = {
      .min = 0.0, .max = kInf, .doc = "K on the linear rows: dq = K J^T v_ref"},
     {.name = "gain_angular", .type = ParamType::Number, .default_value = "1", .unit = "1/rad",
      .min = 0.0, .max = kInf, .doc = "K on the angular rows: dq += K J^T w_ref"},
-    {.name = "margin", .type = ParamType::Number, .default_value = "0.95", .unit = "",
-     .min = 0.01, .max = 1.0, .doc = "fraction of the velocity, acceleration and jerk limits used"},
-    {.name = "position_margin", .type = ParamType::Number, .default_value = "0.005", .unit = "rad",
-     .min = 0.0, .max = kInf, .doc = "distance kept from each joint position limit"},
+    params::kMargin,
+    params::position_margin("0.005"),
 };
 
 }  // namespace
@@ -30,23 +28,20 @@ JacobianTranspose::JacobianTranspose(const Params& params)
       margin_(params.number("margin")),
       position_margin_(params.number("position_margin")) {}
 
-ControlStatus JacobianTranspose::update(const ControllerInput& in, Eigen::VectorXd& dq_cmd) {
-  if (in.state == nullptr || in.reference == nullptr || in.J == nullptr || in.limits == nullptr) {
-    return ControlStatus::Failed;
-  }
-  const RobotState& state = *in.state;
-  const Jacobian& J = *in.J;
-  const std::vector<JointLimits>& limits = *in.limits;
+ControlStatus JacobianTranspose::update(const ControllerInput& in, ControllerOutput& out) {
+  // sizes and finiteness are the engine's guarantee (ControllerInput)
+  const RobotState& state = in.state;
+  const Jacobian& J = in.J;
+  const std::vector<JointLimits>& limits = in.limits;
   const Eigen::Index n = J.cols();
   const double dt = in.dt;
-  if (n == 0 || state.q.size() != n || static_cast<Eigen::Index>(limits.size()) != n ||
-      !(dt > 0.0) || !std::isfinite(dt)) {
+  Eigen::Matrix<double, 6, 1> twist;
+  twist << gain_linear_ * in.reference.v_ref, gain_angular_ * in.reference.w_ref;
+  if (!twist.allFinite()) {
+    out.reason = "the gains overflow the reference";
     return ControlStatus::Failed;
   }
-  Eigen::Matrix<double, 6, 1> twist;
-  twist << gain_linear_ * in.reference->v_ref, gain_angular_ * in.reference->w_ref;
-  if (!twist.allFinite() || !J.allFinite() || !state.q.allFinite()) return ControlStatus::Failed;
-  dq_cmd.resize(n);
+  Eigen::VectorXd& dq_cmd = out.dq_cmd;
   dq_cmd.noalias() = J.transpose() * twist;
 
   // per joint: smoothness at a fraction of the limits, the rest kept as a
@@ -55,12 +50,15 @@ ControlStatus JacobianTranspose::update(const ControllerInput& in, Eigen::Vector
   ControlStatus status = ControlStatus::Ok;
   for (Eigen::Index i = 0; i < n; ++i) {
     const JointLimits& lim = limits[i];
-    const double prev = state.dq_cmd_prev.size() == n ? state.dq_cmd_prev[i] : 0.0;
-    const double prevprev = state.dq_cmd_prevprev.size() == n ? state.dq_cmd_prevprev[i] : 0.0;
+    const double prev = state.dq_cmd_prev[i];
+    const double prevprev = state.dq_cmd_prevprev[i];
     const JointBox b = joint_box(lim, lim.upper - position_margin_ - state.q[i],
                                  state.q[i] - lim.lower - position_margin_, prev, prevprev, dt,
                                  margin_);
-    if (b.reserve_used) status = ControlStatus::Degraded;
+    if (b.reserve_used) {
+      status = ControlStatus::Degraded;
+      out.reason = "the limits' reserve was used to stay safe";
+    }
     dq_cmd[i] = std::clamp(dq_cmd[i], b.box.lo, b.box.hi);
   }
   return status;

@@ -12,7 +12,7 @@ class JacobianTranspose : public Controller {
  public:
   explicit JacobianTranspose(const Params& params);
   void reset() override {}  // stateless: the previous commands come in RobotState
-  ControlStatus update(const ControllerInput& input, Eigen::VectorXd& dq_cmd) override;
+  ControlStatus update(const ControllerInput& input, ControllerOutput& out) override;
 
  private:
   double gain_linear_;      // K on the linear rows [rad/m^2: (rad/s) per (m/s) per m of J]

@@ -44,8 +44,7 @@ constexpr ParamSpec kParams[] = {
     {.name = "position_bound", .type = ParamType::String, .default_value = "thesis",
      .choices = "thesis|braking",
      .doc = "thesis: (q_max - q) / dt (eq. 4.23); braking: also slow enough to stop before the limit"},
-    {.name = "position_margin", .type = ParamType::Number, .default_value = "0", .unit = "rad",
-     .min = 0.0, .max = kInf, .doc = "distance kept from each joint position limit"},
+    params::position_margin("0"),
     {.name = "failure_ticks", .type = ParamType::Integer, .default_value = "200", .unit = "",
      .min = 1, .max = 1e9, .doc = "consecutive braking ticks after which the controller reports failure"},
     {.name = "collision_avoidance", .type = ParamType::String, .default_value = "velocity_damper",
@@ -128,11 +127,11 @@ void QpSoft::resize(int n) {
   solver_.clear_warm_start();
 }
 
-void QpSoft::fill_dampers(const std::vector<ProximityPair>* pairs) {
+void QpSoft::fill_dampers(const std::vector<ProximityPair>& pairs) {
   const int n = n_;
   int k = 0;
-  if (pairs != nullptr) {
-    for (const ProximityPair& p : *pairs) {
+  {
+    for (const ProximityPair& p : pairs) {
       if (k == max_pairs_) break;
       // nearest first; a malformed pair (wrong size, NaN) is skipped, not trusted
       if (!(p.distance < d_i_)) continue;
@@ -199,31 +198,23 @@ double QpSoft::brake(const JointLimits& lim, double prev, double prevprev, doubl
   return both.clamp(0.0);
 }
 
-ControlStatus QpSoft::update(const ControllerInput& in, Eigen::VectorXd& dq_cmd) {
-  if (in.state == nullptr || in.reference == nullptr || in.J == nullptr || in.limits == nullptr) {
-    return ControlStatus::Failed;
-  }
-  const RobotState& state = *in.state;
-  const Reference& ref = *in.reference;
-  const Jacobian& J = *in.J;
-  const std::vector<JointLimits>& limits = *in.limits;
+ControlStatus QpSoft::update(const ControllerInput& in, ControllerOutput& out) {
+  // sizes and finiteness are the engine's guarantee (ControllerInput)
+  const RobotState& state = in.state;
+  const Reference& ref = in.reference;
+  const Jacobian& J = in.J;
+  const std::vector<JointLimits>& limits = in.limits;
   const int n = static_cast<int>(J.cols());
   const double dt = in.dt;
-  if (n == 0 || state.q.size() != n || static_cast<int>(limits.size()) != n || !(dt > 0.0) ||
-      !std::isfinite(dt) || (!mu_joints_.empty() && static_cast<int>(mu_joints_.size()) != n)) {
+  if (!mu_joints_.empty() && static_cast<int>(mu_joints_.size()) != n) {
+    out.reason = "mu_joints has " + std::to_string(mu_joints_.size()) + " entries for " +
+                 std::to_string(n) + " joints";
     return ControlStatus::Failed;
   }
-  if (!J.allFinite() || !state.q.allFinite() || !ref.v_ref.allFinite() || !ref.w_ref.allFinite() ||
-      !std::isfinite(ref.progress)) {
-    return ControlStatus::Failed;
-  }
-  // before the first command the previous ones are zero, given or not
-  const bool has_prev = state.dq_cmd_prev.size() == n;
-  const bool has_prevprev = state.dq_cmd_prevprev.size() == n;
-  auto prev = [&](int i) { return has_prev ? state.dq_cmd_prev[i] : 0.0; };
-  auto prevprev = [&](int i) { return has_prevprev ? state.dq_cmd_prevprev[i] : 0.0; };
+  auto prev = [&](int i) { return state.dq_cmd_prev[i]; };
+  auto prevprev = [&](int i) { return state.dq_cmd_prevprev[i]; };
   if (n != n_) resize(n);
-  dq_cmd.resize(n);
+  Eigen::VectorXd& dq_cmd = out.dq_cmd;
 
   // cost: the solver minimises 1/2 z'Hz + f'z, the thesis z'Qz + q0'z: H = 2Q
   const double progress = std::clamp(ref.progress, 0.0, 1.0);
@@ -284,7 +275,12 @@ ControlStatus QpSoft::update(const ControllerInput& in, Eigen::VectorXd& dq_cmd)
   // trap 3: the intervals do not intersect (or the solve failed): brake
   for (int i = 0; i < n; ++i) dq_cmd[i] = brake(limits[i], prev(i), prevprev(i), dt);
   solver_.clear_warm_start();
-  return ++brake_ticks_ > failure_ticks_ ? ControlStatus::Failed : ControlStatus::Degraded;
+  if (++brake_ticks_ > failure_ticks_) {
+    out.reason = "braking for more than failure_ticks (" + std::to_string(failure_ticks_) + ") ticks";
+    return ControlStatus::Failed;
+  }
+  out.reason = box_empty ? "braking: a joint's limits leave no command" : "braking: the QP has no solution";
+  return ControlStatus::Degraded;
 }
 
 static constexpr PluginInfo kInfo = make_plugin_info<QpSoft>(

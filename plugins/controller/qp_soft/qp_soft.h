@@ -41,7 +41,7 @@ class QpSoft : public Controller {
 
   explicit QpSoft(const Params& params);
   void reset() override;
-  ControlStatus update(const ControllerInput& input, Eigen::VectorXd& dq_cmd) override;
+  ControlStatus update(const ControllerInput& input, ControllerOutput& out) override;
   /// d_i with the dampers (pairs farther away get no row), 0 with `none`.
   double proximity_cutoff() const override {
     return collision_avoidance_ == CollisionAvoidance::VelocityDamper ? d_i_ : 0.0;
@@ -56,7 +56,7 @@ class QpSoft : public Controller {
   double brake(const JointLimits& lim, double prev, double prevprev, double dt) const;
   void resize(int n);
   // Fills the damper rows from the pairs nearer than d_i; the rest stay 0 <= 1.
-  void fill_dampers(const std::vector<ProximityPair>* pairs);
+  void fill_dampers(const std::vector<ProximityPair>& pairs);
 
   double gamma_, kappa_, kappa_min_, mu_;
   std::vector<double> mu_joints_;  // per joint, overrides mu_ when given

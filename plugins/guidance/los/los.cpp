@@ -131,9 +131,11 @@ double Los::brute_force_closest(const Curve& curve, const Eigen::Vector3d& p) co
   return best_s;
 }
 
-Reference Los::update(const Curve& curve, const RobotState& state,
-                      const Eigen::Quaterniond& goal_orientation, const DistanceField* field) {
-  Reference ref;
+GuidanceStatus Los::update(const GuidanceInput& in, GuidanceOutput& out) {
+  const Curve& curve = in.curve;
+  const RobotState& state = in.state;
+  const DistanceField* field = in.world.field;  // declared in kInfo: the engine always builds one
+  Reference& ref = out.reference;
   const Eigen::Vector3d p = state.tool.translation();
   const double length = curve.length();
 
@@ -190,17 +192,17 @@ Reference Los::update(const Curve& curve, const RobotState& state,
   // rotation (eq. 4.12-4.13): kappa(s) times the orientation error
   const double gain =
       k_w_ * (orientation_gain_ == OrientationGain::SqrtProgress ? std::sqrt(ref.progress) : 1.0);
-  Eigen::Vector3d w = gain * orientation_error(Eigen::Quaterniond(state.tool.rotation()), goal_orientation);
+  Eigen::Vector3d w = gain * orientation_error(Eigen::Quaterniond(state.tool.rotation()), in.goal_orientation);
   const double w_norm = w.norm();
   if (w_norm > w_max_) w *= w_max_ / w_norm;
   ref.w_ref = w;
-  return ref;
+  return GuidanceStatus::Ok;
 }
 
 static constexpr PluginInfo kInfo = make_plugin_info<Los>(
     "los", "1.0.0",
     "line-of-sight guidance onto the curve (thesis 4.3): field-scaled speed, kappa(s) orientation",
-    kParams);
+    kParams, /*needs_distance_field=*/true);
 
 }  // namespace vsnet::plugins
 

@@ -18,8 +18,7 @@ class Los : public Guidance {
 
   explicit Los(const Params& params);
   void reset() override { has_s_star_ = false; }
-  Reference update(const Curve& curve, const RobotState& state,
-                   const Eigen::Quaterniond& goal_orientation, const DistanceField* field) override;
+  GuidanceStatus update(const GuidanceInput& input, GuidanceOutput& out) override;
 
   /// [m/s] the speed the obstacle distance d [m] allows (4.3.1.3).
   double obstacle_speed(double d) const;

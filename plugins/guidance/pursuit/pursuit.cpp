@@ -34,9 +34,10 @@ Pursuit::Pursuit(const Params& params)
       k_w_(params.number("k_w")),
       w_max_(params.number("w_max")) {}
 
-Reference Pursuit::update(const Curve& curve, const RobotState& state,
-                          const Eigen::Quaterniond& goal_orientation, const DistanceField*) {
-  Reference ref;
+GuidanceStatus Pursuit::update(const GuidanceInput& in, GuidanceOutput& out) {
+  const Curve& curve = in.curve;
+  const RobotState& state = in.state;
+  Reference& ref = out.reference;
   const Eigen::Vector3d p = state.tool.translation();
   const double length = curve.length();
 
@@ -61,11 +62,11 @@ Reference Pursuit::update(const Curve& curve, const RobotState& state,
   if (aim_norm > 1e-12) ref.v_ref = speed * aim / aim_norm;
 
   // rotation error in the world frame: R_goal R_tool^T as a rotation vector
-  Eigen::Vector3d w = k_w_ * rotation_vector_error(goal_orientation, Eigen::Quaterniond(state.tool.rotation()));
+  Eigen::Vector3d w = k_w_ * rotation_vector_error(in.goal_orientation, Eigen::Quaterniond(state.tool.rotation()));
   const double w_norm = w.norm();
   if (w_norm > w_max_) w *= w_max_ / w_norm;
   ref.w_ref = w;
-  return ref;
+  return GuidanceStatus::Ok;
 }
 
 static constexpr PluginInfo kInfo = make_plugin_info<Pursuit>(

@@ -11,8 +11,7 @@ class Pursuit : public Guidance {
  public:
   explicit Pursuit(const Params& params);
   void reset() override { has_s_star_ = false; }
-  Reference update(const Curve& curve, const RobotState& state,
-                   const Eigen::Quaterniond& goal_orientation, const DistanceField* field) override;
+  GuidanceStatus update(const GuidanceInput& input, GuidanceOutput& out) override;
 
  private:
   double lookahead_;        // [m] along the curve, ahead of s*

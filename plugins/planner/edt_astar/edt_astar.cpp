@@ -233,16 +233,16 @@ PlanStatus EdtAstar::plan_impl(const PlannerInput& input, Path& out) {
   const TaskSpec& task = input.task;
   const Eigen::Vector3d start = input.start_tool.translation();
   const Eigen::Vector3d goal = task.goal.translation();
-  if (input.field == nullptr || input.field->empty()) {
+  if (input.world.field == nullptr || input.world.field->empty()) {
     reason_ = "no distance field";
     return PlanStatus::InvalidInput;
   }
-  if (!start.allFinite() || !task.goal.matrix().allFinite() || !std::isfinite(task.approach_distance) ||
-      task.approach_distance < 0.0) {
-    reason_ = "non-finite start or goal, or a negative approach distance";
+  // finiteness is the engine's guarantee (PlannerInput)
+  if (task.approach_distance < 0.0) {
+    reason_ = "a negative approach distance";
     return PlanStatus::InvalidInput;
   }
-  const DistanceField& field = *input.field;
+  const DistanceField& field = *input.world.field;
   if (field.grid().size() >= (std::int64_t(1) << 31)) {
     reason_ = "map too large for 32-bit node indices";
     return PlanStatus::InvalidInput;

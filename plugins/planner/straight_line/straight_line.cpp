@@ -13,8 +13,6 @@ constexpr ParamSpec kParams[] = {
      .min = 1e-4, .max = kInf, .doc = "largest distance between consecutive waypoints on a leg"},
 };
 
-bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
-
 }  // namespace
 
 StraightLine::StraightLine(const Params& params) : spacing_(params.number("spacing")) {}
@@ -24,20 +22,21 @@ PlanStatus StraightLine::plan(const PlannerInput& input, Path& out) {
   const TaskSpec& task = input.task;
   const Eigen::Vector3d start = input.start_tool.translation();
   const Eigen::Vector3d goal = task.goal.translation();
-  if (!finite(start) || !finite(goal) || !input.task.goal.matrix().allFinite() ||
-      !std::isfinite(task.approach_distance) || task.approach_distance < 0.0) {
+  // finiteness is the engine's guarantee (PlannerInput)
+  if (task.approach_distance < 0.0) {
+    out.reason = "a negative approach distance";
     return PlanStatus::InvalidInput;
   }
 
   // the corners of the polyline, in order
   std::vector<Eigen::Vector3d> corners{start};
-  for (const Eigen::Vector3d& via : task.via) {
-    if (!finite(via)) return PlanStatus::InvalidInput;
-    corners.push_back(via);
-  }
+  for (const Eigen::Vector3d& via : task.via) corners.push_back(via);
   if (task.approach_distance > 0.0) {
     const double norm = task.approach_direction.norm();
-    if (!std::isfinite(norm) || norm < 1e-9) return PlanStatus::InvalidInput;
+    if (!std::isfinite(norm) || norm < 1e-9) {
+      out.reason = "zero approach direction with a positive approach distance";
+      return PlanStatus::InvalidInput;
+    }
     // A lies back along the approach direction: the last leg is the approach
     corners.push_back(goal - task.approach_distance * task.approach_direction / norm);
   }

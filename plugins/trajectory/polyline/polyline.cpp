@@ -10,12 +10,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 constexpr ParamSpec kParams[] = {
-    {.name = "window", .type = ParamType::Number, .default_value = "0.1", .unit = "m",
-     .min = 0.0, .max = kInf,
-     .doc = "closest-point search looks this far either side of the hint first"},
-    {.name = "relock_distance", .type = ParamType::Number, .default_value = "0.05", .unit = "m",
-     .min = 0.0, .max = kInf,
-     .doc = "jump outside the window only when the point there is closer by this much"},
+    params::kWindow,
+    params::kRelockDistance,
 };
 
 }  // namespace
@@ -98,8 +94,13 @@ double PolylineCurve::closest(const Eigen::Vector3d& p, double hint_s) const {
 Polyline::Polyline(const Params& params)
     : curve_(params.number("window"), params.number("relock_distance")) {}
 
-PlanStatus Polyline::build(const Path& path) {
-  return curve_.assign(path.waypoints) ? PlanStatus::Ok : PlanStatus::InvalidInput;
+PlanStatus Polyline::build(const TrajectoryInput& input, TrajectoryOutput& out) {
+  if (!curve_.assign(input.path.waypoints)) {
+    out.reason = "the tool waypoints define no curve (this trajectory reads no joint waypoints)";
+    return PlanStatus::InvalidInput;
+  }
+  out.curve = &curve_;
+  return PlanStatus::Ok;
 }
 
 static constexpr PluginInfo kInfo = make_plugin_info<Polyline>(

@@ -37,8 +37,8 @@ class PolylineCurve : public Curve {
 class Polyline : public Trajectory {
  public:
   explicit Polyline(const Params& params);
-  PlanStatus build(const Path& path) override;
-  const Curve& curve() const override { return curve_; }
+  PlanStatus build(const TrajectoryInput& input, TrajectoryOutput& out) override;
+  const Curve& curve() const { return curve_; }
 
  private:
   PolylineCurve curve_;

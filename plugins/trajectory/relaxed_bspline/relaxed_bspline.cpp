@@ -4,15 +4,9 @@ namespace vsnet::plugins {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 constexpr ParamSpec kParams[] = {
-    {.name = "window", .type = ParamType::Number, .default_value = "0.1", .unit = "m",
-     .min = 0.0, .max = kInf,
-     .doc = "the warm-started closest-point search stays this far either side of the hint"},
-    {.name = "relock_distance", .type = ParamType::Number, .default_value = "0.05", .unit = "m",
-     .min = 0.0, .max = kInf,
-     .doc = "jump to a point outside the window only when it is closer by this much"},
+    params::kWindow,
+    params::kRelockDistance,
     {.name = "subdivisions", .type = ParamType::Integer, .default_value = "4", .unit = "",
      .min = 1, .max = 64, .doc = "arc-length table knots per segment"},
 };
@@ -29,8 +23,13 @@ RelaxedBSplineCurve::Options options_from(const Params& params) {
 
 RelaxedBSpline::RelaxedBSpline(const Params& params) : curve_(options_from(params)) {}
 
-PlanStatus RelaxedBSpline::build(const Path& path) {
-  return curve_.assign(path.waypoints) ? PlanStatus::Ok : PlanStatus::InvalidInput;
+PlanStatus RelaxedBSpline::build(const TrajectoryInput& input, TrajectoryOutput& out) {
+  if (!curve_.assign(input.path.waypoints)) {
+    out.reason = "the tool waypoints define no curve (this trajectory reads no joint waypoints)";
+    return PlanStatus::InvalidInput;
+  }
+  out.curve = &curve_;
+  return PlanStatus::Ok;
 }
 
 static constexpr PluginInfo kInfo = make_plugin_info<RelaxedBSpline>(

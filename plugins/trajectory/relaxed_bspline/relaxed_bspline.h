@@ -11,8 +11,8 @@ namespace vsnet::plugins {
 class RelaxedBSpline : public Trajectory {
  public:
   explicit RelaxedBSpline(const Params& params);
-  PlanStatus build(const Path& path) override;
-  const Curve& curve() const override { return curve_; }
+  PlanStatus build(const TrajectoryInput& input, TrajectoryOutput& out) override;
+  const Curve& curve() const { return curve_; }
 
  private:
   RelaxedBSplineCurve curve_;

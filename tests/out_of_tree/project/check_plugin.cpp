@@ -1,6 +1,7 @@
-// check_plugin PLUGIN_DIR PREFIX: the installed engine finds the out-of-tree
-// plugin in PLUGIN_DIR and its own baseline plugins under PREFIX, without
-// diagnostics, and both create and run.
+// check_plugin PLUGIN_DIR PREFIX LEGACY_DIR: the installed engine finds the
+// out-of-tree plugin in PLUGIN_DIR and its own baseline plugins under PREFIX,
+// without diagnostics, and both create and run; the plugin in LEGACY_DIR,
+// built against plugin API 4, is refused with a clear message.
 #include <cstdio>
 #include <string>
 
@@ -16,7 +17,7 @@ int fail(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) return fail("usage: check_plugin PLUGIN_DIR PREFIX");
+  if (argc != 4) return fail("usage: check_plugin PLUGIN_DIR PREFIX LEGACY_DIR");
   const std::string prefix = argv[2];
   try {
     vsnet::PluginRegistry registry(vsnet::PluginRegistry::default_search_path({argv[1]}));
@@ -33,7 +34,21 @@ int main(int argc, char** argv) {
     auto trajectory = registry.create<vsnet::Trajectory>("polyline");
     vsnet::Path path;
     path.waypoints = {Eigen::Vector3d(0.3, 0, 0.5), Eigen::Vector3d(0.5, 0, 0.5)};
-    if (trajectory->build(path) != vsnet::PlanStatus::Ok) return fail("polyline build failed");
+    // a robot and a world for the stage inputs: one prismatic joint, no obstacles
+    const vsnet::RobotModel model = vsnet::RobotModel::parse_urdf(
+        "<robot name='r'><link name='a'/><link name='b'/>"
+        "<joint name='j' type='prismatic'><parent link='a'/><child link='b'/>"
+        "<limit lower='-1' upper='1' velocity='1' effort='1'/></joint></robot>",
+        "check_plugin");
+    const Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    const vsnet::Frame tool{1, Eigen::Isometry3d::Identity()};
+    const vsnet::RobotView robot{model, base, tool};
+    const vsnet::EmptyWorldQuery query;
+    const std::vector<vsnet::ObstaclePose> no_obstacles;
+    const vsnet::WorldView world{query, no_obstacles};
+    vsnet::TrajectoryOutput built;
+    if (trajectory->build({path, robot, world}, built) != vsnet::PlanStatus::Ok || built.curve == nullptr)
+      return fail("polyline build failed: " + built.reason);
 
     const vsnet::Params params =
         registry.make_params(vsnet::PluginKind::Guidance, "goal_seek", {{"v_max", "0.2"}});
@@ -41,11 +56,25 @@ int main(int argc, char** argv) {
     guidance->reset();
     vsnet::RobotState state;
     state.tool.translation() = Eigen::Vector3d(0.3, 0, 0.5);
-    const vsnet::Reference ref =
-        guidance->update(trajectory->curve(), state, Eigen::Quaterniond::Identity(), nullptr);
+    const Eigen::Quaterniond goal = Eigen::Quaterniond::Identity();
+    const vsnet::GuidanceInput in{*built.curve, nullptr, state, goal, world};
+    if (const std::string breach = vsnet::check_input(in); !breach.empty()) return fail("input: " + breach);
+    vsnet::GuidanceOutput out;
+    if (guidance->update(in, out) != vsnet::GuidanceStatus::Ok) return fail("goal_seek failed: " + out.reason);
+    const vsnet::Reference& ref = out.reference;
     if (!(std::abs(ref.v_ref.x() - 0.2) < 1e-12 && ref.v_ref.tail<2>().norm() < 1e-12)) {
       return fail("unexpected v_ref");
     }
+    // a plugin built against API 4 is refused, and says why
+    const vsnet::PluginRegistry legacy({argv[3]});
+    const std::string expected = "built for plugin API version 4, this engine implements version " +
+                                 std::to_string(vsnet::kPluginApiVersion) +
+                                 "; rebuild the plugin against this engine";
+    if (legacy.diagnostics().size() != 1 || legacy.diagnostics()[0].find(expected) == std::string::npos) {
+      return fail("the API 4 plugin was not refused with \"" + expected + "\"");
+    }
+    if (!legacy.plugins().empty()) return fail("the API 4 plugin was loaded");
+    std::printf("refused as expected: %s\n", legacy.diagnostics()[0].c_str());
   } catch (const std::exception& e) {
     return fail(e.what());
   }

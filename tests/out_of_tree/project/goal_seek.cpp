@@ -24,9 +24,11 @@ class GoalSeek : public vsnet::Guidance {
   explicit GoalSeek(const vsnet::Params& params)
       : v_max_(params.number("v_max")), radius_(params.number("radius")), k_w_(params.number("k_w")) {}
   void reset() override { s_star_ = 0.0; }
-  vsnet::Reference update(const vsnet::Curve& curve, const vsnet::RobotState& state,
-                          const Eigen::Quaterniond& goal, const vsnet::DistanceField*) override {
-    vsnet::Reference ref;
+  vsnet::GuidanceStatus update(const vsnet::GuidanceInput& in, vsnet::GuidanceOutput& out) override {
+    const vsnet::Curve& curve = in.curve;
+    const vsnet::RobotState& state = in.state;
+    const Eigen::Quaterniond& goal = in.goal_orientation;
+    vsnet::Reference& ref = out.reference;
     const Eigen::Vector3d p = state.tool.translation();
     s_star_ = curve.closest(p, s_star_);
     ref.s_star = s_star_;
@@ -39,7 +41,7 @@ class GoalSeek : public vsnet::Guidance {
     if (err.w() < 0) err.coeffs() = -err.coeffs();
     const Eigen::AngleAxisd aa(err);
     ref.w_ref = k_w_ * aa.angle() * aa.axis();
-    return ref;
+    return vsnet::GuidanceStatus::Ok;
   }
 
  private:
