@@ -130,26 +130,24 @@ void QpSoft::resize(int n) {
 void QpSoft::fill_dampers(const std::vector<ProximityPair>& pairs) {
   const int n = n_;
   int k = 0;
-  {
-    for (const ProximityPair& p : pairs) {
-      if (k == max_pairs_) break;
-      // nearest first; a malformed pair (wrong size, NaN) is skipped, not trusted
-      if (!(p.distance < d_i_)) continue;
-      if (p.J_point.cols() != n || !p.J_point.allFinite() || !p.normal.allFinite() ||
-          !std::isfinite(p.distance)) {
-        continue;
-      }
-      // d' = n' J_p qdot; the damper bounds the approach speed -d'
-      row_.noalias() = -(p.normal.transpose() * p.J_point);
-      // no command moves this point along n (the base, link 1 against a
-      // horizontal normal): the row is a constant, and one that cannot hold
-      // would only take the shared slack from every other row
-      if (row_.lpNorm<Eigen::Infinity>() < kStaticRow) continue;
-      qp_.A_in.block(k, 6, 1, n) = row_;
-      qp_.A_in(k, 6 + n) = -1.0;
-      qp_.b_in[k] = xi_ * (p.distance - d_s_) / (d_i_ - d_s_);
-      ++k;
+  for (const ProximityPair& p : pairs) {
+    if (k == max_pairs_) break;
+    // nearest first; a malformed pair (wrong size, NaN) is skipped, not trusted
+    if (!(p.distance < d_i_)) continue;
+    if (p.J_point.cols() != n || !p.J_point.allFinite() || !p.normal.allFinite() ||
+        !std::isfinite(p.distance)) {
+      continue;
     }
+    // d' = n' J_p qdot; the damper bounds the approach speed -d'
+    row_.noalias() = -(p.normal.transpose() * p.J_point);
+    // no command moves this point along n (the base, link 1 against a
+    // horizontal normal): the row is a constant, and one that cannot hold
+    // would only take the shared slack from every other row
+    if (row_.lpNorm<Eigen::Infinity>() < kStaticRow) continue;
+    qp_.A_in.block(k, 6, 1, n) = row_;
+    qp_.A_in(k, 6 + n) = -1.0;
+    qp_.b_in[k] = xi_ * (p.distance - d_s_) / (d_i_ - d_s_);
+    ++k;
   }
   // rows that were used last tick and are not now go back to 0 <= 1
   for (int r = k; r < active_pairs_; ++r) {
