@@ -287,9 +287,8 @@ std::string vec_text(const Eigen::VectorXd& v) {
   return s + "]";
 }
 
-}  // namespace
-
-void bind(py::module_& m) {
+// The module's attributes and its exceptions.
+void bind_errors(py::module_& m) {
   m.attr("__version__") = VSNET_VERSION;
   m.attr("PLUGIN_API_VERSION") = kPluginApiVersion;
 
@@ -301,7 +300,10 @@ void bind(py::module_& m) {
   py::register_local_exception<ModelError>(m, "ModelError", PyExc_ValueError);
   py::register_local_exception<TraceError>(m, "TraceError", PyExc_ValueError);
 
-  // ------------------------------------------------------------- scenario
+}
+
+// The scenario: load, parse, variants, the effective YAML.
+void bind_scenario(py::module_& m) {
   py::class_<Scenario>(m, "Scenario", "A scenario file as loaded and validated by `vsnet run`.")
       .def_static(
           "load",
@@ -348,7 +350,10 @@ void bind(py::module_& m) {
         return "<vsnet.Scenario " + s.name + " [" + s.variant + "] from " + s.source_path + ">";
       });
 
-  // -------------------------------------------------------------- plugins
+}
+
+// The plugin registry.
+void bind_plugins(py::module_& m) {
   py::class_<PluginRegistry, std::shared_ptr<PluginRegistry>>(m, "Registry",
                                                               "The plugins found on the search path.")
       .def(py::init([](const std::vector<std::string>& plugin_path) {
@@ -361,7 +366,10 @@ void bind(py::module_& m) {
       .def_property_readonly("search_dirs", &PluginRegistry::search_dirs)
       .def_property_readonly("diagnostics", &PluginRegistry::diagnostics);
 
-  // --------------------------------------------------------- stage data
+}
+
+// What the stages exchange, as a Python stage sees it.
+void bind_stage_data(py::module_& m) {
   py::class_<Limits, std::shared_ptr<Limits>>(m, "Limits", "Joint limits, one entry per joint.")
       .def_readonly("lower", &Limits::lower, "[rad]")
       .def_readonly("upper", &Limits::upper, "[rad]")
@@ -382,6 +390,8 @@ void bind(py::module_& m) {
       .def_readwrite("s_star", &Reference::s_star, "[m] arc length of the closest curve point")
       .def_readwrite("progress", &Reference::progress, "s_star / length")
       .def_readwrite("cross_track", &Reference::cross_track, "[m] from the tool to C(s_star)")
+      .def_readwrite("q_ref", &Reference::q_ref, "[rad] optional joint reference, n entries or empty")
+      .def_readwrite("dq_ref", &Reference::dq_ref, "[rad/s] optional joint velocity reference, n entries or empty")
       .def("__repr__", [](const Reference& r) {
         return "<vsnet.Reference v_ref=" + vec_text(r.v_ref) + " w_ref=" + vec_text(r.w_ref) +
                " s_star=" + std::to_string(r.s_star) + ">";
@@ -405,6 +415,10 @@ void bind(py::module_& m) {
       .def_property_readonly("dt", [](const StageState& s) { return s.dt; }, "[s] control period")
       .def_property_readonly("limits", [](const StageState& s) { return s.limits; });
 
+}
+
+// The monitors' findings and the state snapshot.
+void bind_monitors(py::module_& m) {
   py::class_<Contact>(m, "Contact")
       .def_readonly("t", &Contact::t)
       .def_readonly("link", &Contact::link)
@@ -454,7 +468,10 @@ void bind(py::module_& m) {
                std::to_string(s.clearance.distance) + " m, " + std::to_string(s.contacts.size()) + " contacts>";
       });
 
-  // ---------------------------------------------------------------- views
+}
+
+// Live views of a simulation: curve, field, model.
+void bind_views(py::module_& m) {
   py::class_<CurveView>(m, "Curve", "The current trajectory curve, by arc length s [m].")
       .def_property_readonly("length", [](const CurveView& c) { return c.get().length(); }, "[m]")
       .def("position", [](const CurveView& c, const Array& s) {
@@ -505,7 +522,10 @@ void bind(py::module_& m) {
       .def("jacobian", &ModelView::jacobian, "q"_a, "tool Jacobian: q (n,) -> (6, n), (N, n) -> (N, 6, n)")
       .def("link_poses", &ModelView::link_poses, "q"_a, "every link's pose, (L, 4, 4), order of link_names");
 
-  // ------------------------------------------------------------ simulation
+}
+
+// The steppable simulation.
+void bind_simulation(py::module_& m) {
   py::class_<ScriptSimulation>(m, "_Simulation")
       .def(py::init([](const Scenario& scenario, std::shared_ptr<PluginRegistry> registry, py::object controller,
                        py::object guidance, const std::string& out_dir, bool write_trace, bool record) {
@@ -556,6 +576,18 @@ void bind(py::module_& m) {
         s.set_obstacles(std::move(obstacles));
       })
       .def_property_readonly("world_changed", &ScriptSimulation::world_changed);
+}
+
+}  // namespace
+
+void bind(py::module_& m) {
+  bind_errors(m);
+  bind_scenario(m);
+  bind_plugins(m);
+  bind_stage_data(m);
+  bind_monitors(m);
+  bind_views(m);
+  bind_simulation(m);
 }
 
 }  // namespace vsnet::python

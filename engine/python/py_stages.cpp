@@ -191,6 +191,9 @@ Reference to_reference(const py::handle& value) {
   if (d.contains("s_star")) r.s_star = d["s_star"].cast<double>();
   if (d.contains("progress")) r.progress = d["progress"].cast<double>();
   if (d.contains("cross_track")) r.cross_track = d["cross_track"].cast<Eigen::Vector3d>();
+  // the optional joint reference (API 5): n entries each, checked by the engine
+  if (d.contains("q_ref")) r.q_ref = d["q_ref"].cast<Eigen::VectorXd>();
+  if (d.contains("dq_ref")) r.dq_ref = d["dq_ref"].cast<Eigen::VectorXd>();
   return r;
 }
 

@@ -85,7 +85,7 @@ class PyGuidance final : public Guidance {
  public:
   /// `stage`: an object with update(curve, state, goal, field) -> Reference
   /// (or a dict with v_ref, w_ref and optionally s_star, progress,
-  /// cross_track), and optionally reset(); or such a callable.
+  /// cross_track, q_ref, dq_ref), and optionally reset(); or such a callable.
   explicit PyGuidance(py::object stage);
   /// The simulation calling it, for the curve and field views it hands out.
   void attach(std::weak_ptr<const Simulation> sim) { sim_ = std::move(sim); }
