@@ -53,14 +53,16 @@ std::string RunResult::summary() const {
 Percentiles percentiles(std::vector<double>& samples) {
   Percentiles p;
   if (samples.empty()) return p;
-  std::sort(samples.begin(), samples.end());
+  // three order statistics, each in linear time: the values a full sort
+  // would give at those ranks, at a fraction of its cost for a live result
   auto at = [&](double f) {
     const auto i = static_cast<std::size_t>(std::floor(f * static_cast<double>(samples.size() - 1)));
+    std::nth_element(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(i), samples.end());
     return samples[i];
   };
   p.median = at(0.5);
   p.p99 = at(0.99);
-  p.max = samples.back();
+  p.max = *std::max_element(samples.begin(), samples.end());
   return p;
 }
 

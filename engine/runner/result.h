@@ -62,7 +62,7 @@ struct RunResult {
 
 std::string to_json(const RunResult& result);
 
-/// Median, 99th percentile and maximum of a sample (sorted in place).
+/// Median, 99th percentile and maximum of a sample (reordered in place).
 Percentiles percentiles(std::vector<double>& samples);
 
 }  // namespace vsnet

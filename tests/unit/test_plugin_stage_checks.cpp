@@ -3,7 +3,9 @@
 // is a string), the distance field built only for a stage that declares it
 // needs one, and a fault decided as a field of the result, not read back
 // from its message.
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -171,6 +173,23 @@ TEST(StageChecks, TheEngineOffersAWorldQueryToEveryStage) {
   EXPECT_TRUE(std::isinf(sim.world_query().clearance(sim.state().q)));
   EXPECT_EQ(&sim.world().query, &sim.world_query());
   EXPECT_EQ(sim.world().version, 0u);
+}
+
+// result() recomputes its timing percentiles after new ticks with three
+// linear-time selections; they are the ranks a full sort gives.
+TEST(StageChecks, LiveResultPercentilesAreTheSortedRanks) {
+  std::mt19937 rng(3);
+  std::lognormal_distribution<double> us(3.0, 0.7);
+  for (std::size_t n : {1u, 2u, 7u, 100u, 12345u}) {
+    std::vector<double> samples(n);
+    for (double& v : samples) v = us(rng);
+    std::vector<double> sorted = samples;
+    std::sort(sorted.begin(), sorted.end());
+    const Percentiles p = percentiles(samples);
+    EXPECT_EQ(p.median, sorted[static_cast<std::size_t>(std::floor(0.5 * (n - 1)))]);
+    EXPECT_EQ(p.p99, sorted[static_cast<std::size_t>(std::floor(0.99 * (n - 1)))]);
+    EXPECT_EQ(p.max, sorted.back());
+  }
 }
 
 }  // namespace
