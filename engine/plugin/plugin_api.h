@@ -375,13 +375,14 @@ struct Reference {
   Eigen::VectorXd q_ref, dq_ref;
 };
 
-/// Guaranteed: state's vectors have dof() finite entries, the tool pose is
-/// finite; joint_reference is the trajectory's (or null).
+/// Guaranteed: state's vectors have robot.model.dof() finite entries, the
+/// tool pose is finite; joint_reference is the trajectory's (or null).
 struct GuidanceInput {
   const Curve& curve;
   const JointReference* joint_reference;  // null when the trajectory gives none
   const RobotState& state;
   const Eigen::Quaterniond& goal_orientation;  // world
+  const RobotView& robot;  // for a guidance that gives a joint reference
   const WorldView& world;
 };
 

@@ -64,7 +64,7 @@ std::string check_input(const TrajectoryInput& in) {
 }
 
 std::string check_input(const GuidanceInput& in) {
-  return check_state(in.state, in.state.q.size());
+  return check_state(in.state, in.robot.model.dof());
 }
 
 std::string check_input(const ControllerInput& in) {

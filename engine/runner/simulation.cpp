@@ -357,7 +357,7 @@ struct Simulation::Impl {
   bool run_guidance() {
     const std::string& name = result.plugins[2].name;
     const Eigen::Quaterniond goal_orientation(goal.linear());
-    const GuidanceInput in{*curve, joint_reference, state, goal_orientation, world};
+    const GuidanceInput in{*curve, joint_reference, state, goal_orientation, robot, world};
     if (std::string breach = check_input(in); !breach.empty()) {
       end({RunStatus::ControllerFailed, "engine: guidance input: " + breach, true});
       return false;

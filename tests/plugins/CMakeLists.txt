@@ -11,6 +11,10 @@ vsnet_add_plugin(wrong_size KIND planner SOURCES wrong_size.cpp
   OUTPUT_DIRECTORY ${VSNET_TEST_PLUGIN_DIR} NO_INSTALL)
 vsnet_add_plugin(no_entry KIND planner SOURCES no_entry.cpp
   OUTPUT_DIRECTORY ${VSNET_TEST_PLUGIN_DIR} NO_INSTALL)
+# what a build against plugin API 4 exports (the out-of-tree test builds the same file)
+add_library(vsnet_guidance_legacy_api4 MODULE ${CMAKE_CURRENT_SOURCE_DIR}/../out_of_tree/project/legacy_api4.cpp)
+set_target_properties(vsnet_guidance_legacy_api4 PROPERTIES PREFIX "libvsnet_guidance_"
+  OUTPUT_NAME legacy_api4 LIBRARY_OUTPUT_DIRECTORY ${VSNET_TEST_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
 # a default that fails its own schema
 vsnet_add_plugin(bad_default KIND controller SOURCES bad_default.cpp
   OUTPUT_DIRECTORY ${VSNET_TEST_PLUGIN_DIR} NO_INSTALL)
@@ -29,7 +33,7 @@ file(WRITE ${VSNET_TEST_PLUGIN_DIR}/libvsnet_planner_garbage.so "this is not an 
 
 add_custom_target(vsnet_test_plugins)
 add_dependencies(vsnet_test_plugins
-  vsnet_planner_wrong_api vsnet_planner_wrong_size vsnet_planner_no_entry
+  vsnet_planner_wrong_api vsnet_planner_wrong_size vsnet_planner_no_entry vsnet_guidance_legacy_api4
   vsnet_controller_bad_default vsnet_guidance_twin_a vsnet_guidance_twin_b
   vsnet_controller_throwing)
 

@@ -96,12 +96,16 @@ inline RobotState completed(RobotState state) {
   return state;
 }
 
+/// One guidance tick on the dummy robot: a state given as a tool pose only
+/// (the guidance tests') gets the dummy's joint vectors, at zero.
 inline Reference guide(Guidance& guidance, const Curve& curve, const RobotState& state,
                        const Eigen::Quaterniond& goal, const DistanceField* field,
                        GuidanceStatus* status = nullptr) {
-  const RobotState s = completed(state);
+  RobotState joints = state;
+  if (joints.q.size() == 0) joints.q = Eigen::VectorXd::Zero(dummy_robot().model.dof());
+  const RobotState s = completed(joints);
   const WorldView world = world_with(field);
-  const GuidanceInput in{curve, nullptr, s, goal, world};
+  const GuidanceInput in{curve, nullptr, s, goal, dummy_robot(), world};
   require_contract(check_input(in));
   GuidanceOutput out;
   const GuidanceStatus st = guidance.update(in, out);

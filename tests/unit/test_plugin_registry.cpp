@@ -46,6 +46,16 @@ TEST(PluginRegistry, RefusesWrongApiVersionWithBothNumbers) {
   EXPECT_EQ(registry.lookup(PluginKind::Planner, "wrong_api"), nullptr);
 }
 
+// A plugin built against API 4 (the previous version) is refused before
+// anything but its version is read, with both numbers and what to do.
+TEST(PluginRegistry, RefusesAPluginBuiltAgainstApi4) {
+  PluginRegistry registry({kRefusedDir});
+  EXPECT_EQ(diagnostic_for(registry, "libvsnet_guidance_legacy_api4.so"),
+            "refused " + kRefusedDir +
+                "/libvsnet_guidance_legacy_api4.so: built for plugin API version 4, this engine implements "
+                "version 5; rebuild the plugin against this engine");
+}
+
 TEST(PluginRegistry, RefusesWrongInfoSize) {
   PluginRegistry registry({kRefusedDir});
   EXPECT_EQ(diagnostic_for(registry, "libvsnet_planner_wrong_size.so"),

@@ -55,9 +55,10 @@ int main(int argc, char** argv) {
     auto guidance = registry.create<vsnet::Guidance>("goal_seek", params);
     guidance->reset();
     vsnet::RobotState state;
+    state.q = state.dq = state.dq_cmd_prev = state.dq_cmd_prevprev = Eigen::VectorXd::Zero(1);
     state.tool.translation() = Eigen::Vector3d(0.3, 0, 0.5);
     const Eigen::Quaterniond goal = Eigen::Quaterniond::Identity();
-    const vsnet::GuidanceInput in{*built.curve, nullptr, state, goal, world};
+    const vsnet::GuidanceInput in{*built.curve, nullptr, state, goal, robot, world};
     if (const std::string breach = vsnet::check_input(in); !breach.empty()) return fail("input: " + breach);
     vsnet::GuidanceOutput out;
     if (guidance->update(in, out) != vsnet::GuidanceStatus::Ok) return fail("goal_seek failed: " + out.reason);
