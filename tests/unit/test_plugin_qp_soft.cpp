@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "qp_soft_fixture.h"
 #include "stage_harness.h"
 
 #include "vsnet/model/robot_model.h"
@@ -17,22 +18,10 @@
 namespace vsnet {
 namespace {
 
-using Params_ = std::vector<std::pair<std::string, std::string>>;
+using test::Params_;
 
-class QpSoftTest : public ::testing::Test {
+class QpSoftTest : public test::QpSoftFixture {
  protected:
-  static void SetUpTestSuite() {
-    model_ = new RobotModel(RobotModel::load_urdf(VSNET_SOURCE_DIR "/assets/robots/panda.urdf"));
-  }
-  static void TearDownTestSuite() { delete model_; }
-  static RobotModel* model_;
-
-  PluginRegistry registry_{{VSNET_BINARY_DIR "/plugins"}};
-
-  PluginInstance<Controller> make(const Params_& params = {}) {
-    return registry_.create_controller(
-        "qp_soft", registry_.make_params(PluginKind::Controller, "qp_soft", params));
-  }
   Jacobian jacobian(const Eigen::VectorXd& q) const {
     return model_->jacobian(model_->forward_kinematics(q),
                             Frame{model_->link_index("panda_hand_tcp"), Eigen::Isometry3d::Identity()});
@@ -47,7 +36,6 @@ class QpSoftTest : public ::testing::Test {
     return q;
   }
 };
-RobotModel* QpSoftTest::model_ = nullptr;
 
 // With zero previous acceleration and modest speeds the box is, per joint,
 // the intersection of the documented intervals at epsilon-scaled limits; the

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "qp_soft_fixture.h"
 #include "stage_harness.h"
 
 #include "vsnet/model/robot_model.h"
@@ -18,24 +19,12 @@
 namespace vsnet {
 namespace {
 
-using Params_ = std::vector<std::pair<std::string, std::string>>;
+using test::Params_;
 
 constexpr double kDi = 0.3, kDs = 0.05, kXi = 1.0;  // the defaults [m], [m], [-]
 
-class QpSoftDamperTest : public ::testing::Test {
+class QpSoftDamperTest : public test::QpSoftFixture {
  protected:
-  static void SetUpTestSuite() {
-    model_ = new RobotModel(RobotModel::load_urdf(VSNET_SOURCE_DIR "/assets/robots/panda.urdf"));
-  }
-  static void TearDownTestSuite() { delete model_; }
-  static RobotModel* model_;
-
-  PluginRegistry registry_{{VSNET_BINARY_DIR "/plugins"}};
-
-  PluginInstance<Controller> make(const Params_& params = {}) {
-    return registry_.create_controller(
-        "qp_soft", registry_.make_params(PluginKind::Controller, "qp_soft", params));
-  }
   Eigen::VectorXd random_q(std::mt19937& rng) const {
     std::uniform_real_distribution<double> u(0.1, 0.9);
     Eigen::VectorXd q(7);
@@ -77,7 +66,6 @@ class QpSoftDamperTest : public ::testing::Test {
     return J;
   }
 };
-RobotModel* QpSoftDamperTest::model_ = nullptr;
 
 TEST_F(QpSoftDamperTest, AsksForPairsWithinItsInfluenceDistanceOnlyWithDampers) {
   const auto damper = registry_.create_controller(
