@@ -347,11 +347,7 @@ struct Simulation::Impl {
   bool run_stages(double& controller_us) {
     state.t = t;
     world.t = t;
-    if (!run_guidance()) return false;
-    const auto controller_start = Clock::now();
-    const bool ok = run_controller();
-    controller_us = micros(controller_start, Clock::now());
-    return ok;
+    return run_guidance() && run_controller(controller_us);
   }
 
   bool run_guidance() {
@@ -384,14 +380,14 @@ struct Simulation::Impl {
     return true;
   }
 
-  bool run_controller() {
+  // controller_us [us]: the proximity query and the controller's call (the
+  // engine's input check is not the controller's time).
+  bool run_controller(double& controller_us) {
     const std::string& name = result.plugins[3].name;
-    const std::vector<ProximityPair>* pairs = &kNoProximityPairs;
-    if (wants_proximity && proximity.active()) {
-      proximity.update(root_poses, proximity_pairs);
-      pairs = &proximity_pairs;
-    }
-    const ControllerInput in{state, guided.reference, J, model.limits(), dt, *pairs};
+    const bool with_pairs = wants_proximity && proximity.active();
+    // the check reads no pairs: they are filled after it, inside the timed part
+    const ControllerInput in{state, guided.reference, J, model.limits(), dt,
+                             with_pairs ? proximity_pairs : kNoProximityPairs};
     if (std::string breach = check_input(in); !breach.empty()) {
       // the reference is the guidance's output: a breach there is the guidance's fault
       end({RunStatus::ControllerFailed, "guidance " + result.plugins[2].name + ": " + breach, true});
@@ -400,12 +396,15 @@ struct Simulation::Impl {
     ControllerOutput& out = command.output;
     out.dq_cmd.resize(model.dof());
     out.reason.clear();
+    const auto controller_start = Clock::now();
+    if (with_pairs) proximity.update(root_poses, proximity_pairs);
     try {
       command.status = controller_stage->update(in, out);
     } catch (const std::exception& e) {
       end({RunStatus::ControllerFailed, "controller " + name + ": " + e.what(), true});
       return false;
     }
+    controller_us = micros(controller_start, Clock::now());
     if (out.dq_cmd.size() != model.dof() || !out.dq_cmd.allFinite()) {
       end({RunStatus::ControllerFailed, "controller " + name + " returned a non-finite or wrong-sized command", true});
       return false;
@@ -620,6 +619,7 @@ const Reference& Simulation::reference() const { return impl_->guided.reference;
 const Eigen::VectorXd& Simulation::command() const { return impl_->command.output.dq_cmd; }
 const Path& Simulation::path() const { return impl_->path; }
 const Curve* Simulation::curve() const { return impl_->curve; }
+const JointReference* Simulation::joint_reference() const { return impl_->joint_reference; }
 const Poses& Simulation::link_poses() const { return impl_->world_poses; }
 long long Simulation::ticks() const { return impl_->ticks; }
 const TraceRow& Simulation::last_row() const { return impl_->row; }

@@ -79,6 +79,8 @@ class Simulation {
   const Eigen::VectorXd& command() const;  // [rad/s] of the last tick
   const Path& path() const;            // of the current task; empty before planning
   const Curve* curve() const;          // null before planning
+  /// The trajectory's joint-space reference, when it gives one (null today).
+  const JointReference* joint_reference() const;
   /// Every link's pose in the world frame (kinematics of the measured q).
   const Poses& link_poses() const;
   const Clearance& clearance() const;            // of the last tick
