@@ -276,11 +276,12 @@ struct RobotView {
   const Frame& tool;             // the tool frame on its link
 };
 
-/// Guaranteed: start_q has model.dof() finite entries within the position
-/// limits; start_tool is its forward kinematics; the task's numbers are finite.
+/// Guaranteed: start_q has model.dof() finite entries (the measured q: inside
+/// the position limits unless the run goes on after a limit violation);
+/// start_tool is its forward kinematics; the task's numbers are finite.
 struct PlannerInput {
   const Eigen::Isometry3d& start_tool;  // world
-  const Eigen::VectorXd& start_q;       // [rad] the configuration the task starts from
+  const Eigen::VectorXd& start_q;       // [rad] the measured configuration the task starts from
   const RobotView& robot;
   const TaskSpec& task;
   const Eigen::AlignedBox3d& bounds;    // [m] the mapped workspace; empty when unknown

@@ -42,8 +42,9 @@ std::string check_state(const RobotState& s, Eigen::Index n) {
 
 std::string check_input(const PlannerInput& in) {
   const Eigen::Index n = in.robot.model.dof();
+  // not "within the limits": a run that goes on after a limit violation
+  // (abort_on_limit_violation: false) may start its next task just past one
   if (std::string e = check_vector("start_q", in.start_q, n); !e.empty()) return e;
-  if (!in.robot.model.within_position_limits(in.start_q)) return "start_q is outside the position limits";
   if (!in.start_tool.matrix().allFinite() || !in.task.goal.matrix().allFinite()) return "a pose is not finite";
   for (const Eigen::Vector3d& v : in.task.via)
     if (!v.allFinite()) return "a via point is not finite";

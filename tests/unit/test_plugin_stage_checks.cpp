@@ -75,8 +75,8 @@ TEST(StageChecks, PlannerAndTrajectoryInputs) {
   TaskSpec task;
   Eigen::VectorXd q = Eigen::VectorXd::Zero(1);
   EXPECT_EQ(check_input(PlannerInput{tool, q, robot, task, bounds, world}), "");
-  q[0] = 4.0;  // the dummy joint's limits are [-3, 3]
-  EXPECT_EQ(check_input(PlannerInput{tool, q, robot, task, bounds, world}), "start_q is outside the position limits");
+  q[0] = std::nan("");
+  EXPECT_EQ(check_input(PlannerInput{tool, q, robot, task, bounds, world}), "start_q is not finite");
   q[0] = 0.0;
   task.via.push_back(Eigen::Vector3d(0, std::nan(""), 0));
   EXPECT_EQ(check_input(PlannerInput{tool, q, robot, task, bounds, world}), "a via point is not finite");
