@@ -59,6 +59,10 @@ target_compile_definitions(vsnet_controller_crashing_controller PRIVATE FAULTY_C
 vsnet_add_plugin(hanging_controller KIND controller SOURCES faulty.cpp
   OUTPUT_DIRECTORY ${VSNET_FAULTY_PLUGIN_DIR} NO_INSTALL)
 target_compile_definitions(vsnet_controller_hanging_controller PRIVATE FAULTY_HANGING_CONTROLLER)
+# plans in joint space only (Path::joint_waypoints)
+vsnet_add_plugin(joint_planner KIND planner SOURCES joint_planner.cpp
+  OUTPUT_DIRECTORY ${VSNET_FAULTY_PLUGIN_DIR} NO_INSTALL)
+add_dependencies(vsnet_test_plugins vsnet_planner_joint_planner)
 add_dependencies(vsnet_test_plugins vsnet_controller_nan_controller vsnet_planner_throwing_planner
   vsnet_controller_crashing_controller vsnet_controller_hanging_controller)
 # the CLI tests run the vsnet executable

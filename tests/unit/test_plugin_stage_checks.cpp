@@ -167,6 +167,24 @@ TEST(StageChecks, AFaultIsAFieldOfTheResultDecidedWithTheStatus) {
   EXPECT_EQ(honest.exit_code(), 1);
 }
 
+// The joint-space path of a whole-arm planner reaches the trajectory; one
+// that reads tool waypoints only refuses it, and its reason is the message.
+TEST(StageChecks, AJointSpacePathReachesTheTrajectoryWhichSaysWhyItRefuses) {
+  std::string yaml = with_margin("0.9");
+  yaml.replace(yaml.find("{plugin: straight_line}"), 23, "{plugin: joint_planner}");
+  Simulation sim(parse_scenario(yaml, VSNET_SOURCE_DIR "/tests/inline.yaml"), registry());
+  EXPECT_FALSE(sim.plan());
+  EXPECT_EQ(sim.path().joint_waypoints.size(), 2u);
+  EXPECT_TRUE(sim.path().waypoints.empty());
+  const RunResult& r = sim.result();
+  EXPECT_EQ(r.status, RunStatus::PlanningFailed);
+  EXPECT_FALSE(r.fault);
+  EXPECT_EQ(r.exit_code(), 1);
+  EXPECT_EQ(r.message,
+            "trajectory polyline: invalid_input: the tool waypoints define no curve (this trajectory reads no "
+            "joint waypoints)");
+}
+
 TEST(StageChecks, TheEngineOffersAWorldQueryToEveryStage) {
   Simulation sim(parse_scenario(with_margin("0.9"), VSNET_SOURCE_DIR "/tests/inline.yaml"), registry());
   // no obstacles in this scenario: everything is free
