@@ -17,11 +17,12 @@
 // The list is kSdkHeaders below; tests/unit/test_plugin_sdk_boundary.cpp fails
 // when a plugin under plugins/ includes any other engine header, and the
 // layout of every type these headers pass across the boundary is in
-// plugin_layout_hash(). The engine library exports only these (hidden
-// visibility everywhere else); a plugin linking anything more fails to link.
+// plugin_layout_hash(). libvsnet_engine.so exports only these and what is
+// marked VSNET_API (the plugin registry, for tools), hidden visibility
+// everywhere else: a plugin using anything more fails to link.
 //
 // THE STAGE FORM (Ruckig's shape). Every stage is called as
-//   Status update(const XInput& in, XOutput& out)
+//   Status plan|build|update(const XInput& in, XOutput& out)
 // where XInput holds const references the engine guarantees (sizes,
 // finiteness, non-null: checked once, before the call, see check_input()),
 // XOutput is a plain struct the stage fills, and every non-Ok status comes
@@ -64,10 +65,9 @@ inline constexpr int kPluginApiVersion = 5;  // 2: ControllerInput::proximity; 3
 
 /// The engine headers a plugin may include (see the top of this header).
 inline constexpr const char* kSdkHeaders[] = {
-    "vsnet/plugin/plugin_api.h",    "vsnet/plugin/plugin_kind.h",   "vsnet/model/robot_model.h",    "vsnet/geometry/shapes.h",
-    "vsnet/geometry/rotation.h",    "vsnet/model/limit_shaping.h",  "vsnet/world/distance_field.h",
-    "vsnet/world/large_buffer.h",   "vsnet/qp/dense_qp.h"};
-
+    "vsnet/plugin/plugin_api.h",   "vsnet/plugin/plugin_kind.h",   "vsnet/model/robot_model.h",
+    "vsnet/geometry/shapes.h",     "vsnet/geometry/rotation.h",    "vsnet/model/limit_shaping.h",
+    "vsnet/world/distance_field.h", "vsnet/world/large_buffer.h",  "vsnet/qp/dense_qp.h"};
 
 // ---------------------------------------------------------------------------
 // Parameters
@@ -238,7 +238,9 @@ class EmptyWorldQuery final : public WorldQuery {
 /// Where an obstacle is at the instant of a WorldView.
 struct ObstaclePose {
   std::string name;  // as in the scenario's world.obstacles
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // world <- obstacle frame
+  /// world <- the obstacle's frame as it was loaded: identity for today's
+  /// static obstacles, whose shapes are given in the world frame.
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
 };
 
 /// What every stage sees of the world at one instant. Today's worlds are
