@@ -463,6 +463,19 @@ class Trajectory {
   virtual PlanStatus build(const TrajectoryInput& input, TrajectoryOutput& out) = 0;
 };
 
+/// The build() of a trajectory whose curve is fitted to the tool waypoints
+/// alone: `curve.assign(waypoints)` (false when they define no curve) and
+/// the output that points at it.
+template <class FittedCurve>
+PlanStatus build_from_tool_waypoints(FittedCurve& curve, const TrajectoryInput& in, TrajectoryOutput& out) {
+  if (!curve.assign(in.path.waypoints)) {
+    out.reason = "the tool waypoints define no curve (this trajectory reads no joint waypoints)";
+    return PlanStatus::InvalidInput;
+  }
+  out.curve = &curve;
+  return PlanStatus::Ok;
+}
+
 class Guidance {
  public:
   virtual ~Guidance() = default;

@@ -95,12 +95,7 @@ Polyline::Polyline(const Params& params)
     : curve_(params.number("window"), params.number("relock_distance")) {}
 
 PlanStatus Polyline::build(const TrajectoryInput& input, TrajectoryOutput& out) {
-  if (!curve_.assign(input.path.waypoints)) {
-    out.reason = "the tool waypoints define no curve (this trajectory reads no joint waypoints)";
-    return PlanStatus::InvalidInput;
-  }
-  out.curve = &curve_;
-  return PlanStatus::Ok;
+  return build_from_tool_waypoints(curve_, input, out);
 }
 
 static constexpr PluginInfo kInfo = make_plugin_info<Polyline>(

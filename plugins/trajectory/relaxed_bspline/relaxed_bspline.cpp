@@ -24,12 +24,7 @@ RelaxedBSplineCurve::Options options_from(const Params& params) {
 RelaxedBSpline::RelaxedBSpline(const Params& params) : curve_(options_from(params)) {}
 
 PlanStatus RelaxedBSpline::build(const TrajectoryInput& input, TrajectoryOutput& out) {
-  if (!curve_.assign(input.path.waypoints)) {
-    out.reason = "the tool waypoints define no curve (this trajectory reads no joint waypoints)";
-    return PlanStatus::InvalidInput;
-  }
-  out.curve = &curve_;
-  return PlanStatus::Ok;
+  return build_from_tool_waypoints(curve_, input, out);
 }
 
 static constexpr PluginInfo kInfo = make_plugin_info<RelaxedBSpline>(
