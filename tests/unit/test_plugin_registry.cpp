@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "stage_harness.h"
+
 #include "vsnet/plugin/plugin_registry.h"
 
 namespace vsnet {
@@ -42,6 +44,16 @@ TEST(PluginRegistry, RefusesWrongApiVersionWithBothNumbers) {
                 std::to_string(kPluginApiVersion + 1) + ", this engine implements version " +
                 std::to_string(kPluginApiVersion) + "; rebuild the plugin against this engine");
   EXPECT_EQ(registry.lookup(PluginKind::Planner, "wrong_api"), nullptr);
+}
+
+// A plugin built against API 4 (the previous version) is refused before
+// anything but its version is read, with both numbers and what to do.
+TEST(PluginRegistry, RefusesAPluginBuiltAgainstApi4) {
+  PluginRegistry registry({kRefusedDir});
+  EXPECT_EQ(diagnostic_for(registry, "libvsnet_guidance_legacy_api4.so"),
+            "refused " + kRefusedDir +
+                "/libvsnet_guidance_legacy_api4.so: built for plugin API version 4, this engine implements "
+                "version 5; rebuild the plugin against this engine");
 }
 
 TEST(PluginRegistry, RefusesWrongInfoSize) {
@@ -155,8 +167,9 @@ TEST(PluginRegistry, InstancesKeepTheirLibraryAlive) {
   ASSERT_TRUE(trajectory);
   Path path;
   path.waypoints = {Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 0, 0)};
-  EXPECT_EQ(trajectory->build(path), PlanStatus::Ok);
-  EXPECT_DOUBLE_EQ(trajectory->curve().length(), 1.0);
+  const Curve* curve = test::build(*trajectory, path);
+  ASSERT_NE(curve, nullptr);
+  EXPECT_DOUBLE_EQ(curve->length(), 1.0);
   EXPECT_STREQ(trajectory.info().name, "polyline");
   PluginInstance<Trajectory> moved = std::move(trajectory);
   EXPECT_FALSE(trajectory);
