@@ -5,6 +5,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <memory>
+
 #include "../unit/stage_harness.h"
 
 #include "../../plugins/planner/edt_astar/edt_astar.cpp"  // the plugin's class, without dlopen
@@ -28,11 +30,15 @@ Params params(const PluginInfo& info, const std::string& c, const std::string& h
   return make_params(info, {{"c", c}, {"heuristic", heuristic}});
 }
 
-void run(benchmark::State& state, const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
+// fresh_planner: a new planner for every plan, as `vsnet run` creates one per
+// run (its scratch starts empty); otherwise one planner reused across plans
+void run(benchmark::State& state, const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+         bool fresh_planner = false) {
   const DistanceField& field = thesis_field();
   static const std::string cs[] = {"6.6666666666666667", "10", "20"};
   static const std::string hs[] = {"octile", "euclidean"};
-  plugins::EdtAstar planner(params(plugins::kInfo, cs[state.range(0)], hs[state.range(1)]));
+  const Params p = params(plugins::kInfo, cs[state.range(0)], hs[state.range(1)]);
+  auto planner = std::make_unique<plugins::EdtAstar>(p);
   test::PlannerCase input;
   input.field = &field;
   input.start_tool.translation() = start;
@@ -40,10 +46,11 @@ void run(benchmark::State& state, const Eigen::Vector3d& start, const Eigen::Vec
   input.task.approach_distance = 0.1;
   Path path;
   for (auto _ : state) {
-    if (test::plan(planner, input, path) != PlanStatus::Ok) state.SkipWithError(planner.reason().c_str());
+    if (fresh_planner) planner = std::make_unique<plugins::EdtAstar>(p);
+    if (test::plan(*planner, input, path) != PlanStatus::Ok) state.SkipWithError(planner->reason().c_str());
   }
-  state.counters["expanded"] = double(planner.expanded());
-  state.counters["cost_s"] = planner.cost();
+  state.counters["expanded"] = double(planner->expanded());
+  state.counters["cost_s"] = planner->cost();
   state.counters["waypoints"] = double(path.waypoints.size());
 }
 
@@ -67,6 +74,17 @@ void BM_AstarThesis512(benchmark::State& state) {
   run(state, Eigen::Vector3d(0.3069, 0.0, 0.4869), Eigen::Vector3d(0.45, -0.40, 0.30));
 }
 BENCHMARK(BM_AstarThesis512)->Args({0, 0})->Args({0, 1})->Unit(benchmark::kMillisecond);
+
+// the first plan of a new planner, as in `vsnet run` (one planner per run)
+void BM_AstarFirstPlanThesis512(benchmark::State& state) {
+  run(state, Eigen::Vector3d(0.3069, 0.0, 0.4869), Eigen::Vector3d(0.45, -0.40, 0.30), true);
+}
+BENCHMARK(BM_AstarFirstPlanThesis512)->Args({0, 0})->Unit(benchmark::kMillisecond);
+
+void BM_AstarFirstPlanCrossHard(benchmark::State& state) {
+  run(state, Eigen::Vector3d(-0.85, -0.85, 0.12), Eigen::Vector3d(0.66, -0.26, 0.33), true);
+}
+BENCHMARK(BM_AstarFirstPlanCrossHard)->Args({0, 0})->Unit(benchmark::kMillisecond);
 
 void BM_MapAndEdtThesisCell(benchmark::State& state) {
   const Scenario s = load_scenario(VSNET_SOURCE_DIR "/assets/scenarios/thesis/5_1_2_obstacles.yaml");

@@ -1,12 +1,16 @@
 // Planner edt_astar: paths keep min_clearance, via points in order, the
 // approach segment, straight paths in free space, failure statuses, random
-// cluttered worlds, and the thesis 5.1 pair.
+// cluttered worlds, the thesis 5.1 pair, and the sparse A* scratch (one
+// planner reused across worlds of other sizes plans what a new one plans).
 
 #include <gtest/gtest.h>
 
 #include "stage_harness.h"
 
 #include <random>
+#include <set>
+
+#include "../../plugins/planner/edt_astar/search_nodes.h"
 
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
@@ -33,9 +37,10 @@ class EdtAstarTest : public ::testing::Test {
   }
 };
 
-DistanceField field_of(const std::vector<Shape>& shapes, bool ground = true) {
+DistanceField field_of(const std::vector<Shape>& shapes, bool ground = true,
+                       const Eigen::Vector3d& lo = {-1, -1, 0}, const Eigen::Vector3d& hi = {1, 1, 1.3}) {
   OccupancySpec spec;
-  spec.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1.3));
+  spec.bounds = Eigen::AlignedBox3d(lo, hi);
   spec.voxel_size = 0.02;
   spec.ground = ground;
   spec.robot_base = Eigen::Isometry3d::Identity();
@@ -199,6 +204,74 @@ TEST_F(EdtAstarTest, Thesis51Pair) {
   EXPECT_LT(path_clearance(f2, p1, app), 0.09);  // the hand would touch the new obstacles
   EXPECT_GE(path_clearance(f2, p2, app), kClearance - kEdgeDip);
   EXPECT_GE(path_clearance(f1, p1, app), kClearance - kEdgeDip);
+}
+
+// Every voxel of an odd-sized grid has its own record; records are fresh
+// after begin() whatever the previous search wrote; begin() on other dims
+// remaps; the pool only grows with the blocks a search touches.
+TEST(SearchNodes, OneRecordPerVoxelFreshEverySearch) {
+  plugins::SearchNodes nodes;
+  for (const Eigen::Vector3i dims : {Eigen::Vector3i(13, 9, 17), Eigen::Vector3i(8, 8, 8), Eigen::Vector3i(21, 3, 5)}) {
+    for (int search = 0; search < 3; ++search) {
+      nodes.begin(dims);
+      std::set<const plugins::SearchNodes::Node*> seen;
+      for (int z = 0; z < dims.z(); ++z)
+        for (int y = 0; y < dims.y(); ++y)
+          for (int x = 0; x < dims.x(); ++x) {
+            plugins::SearchNodes::Node& n = nodes.at({x, y, z});
+            ASSERT_TRUE(nodes.fresh(n)) << x << " " << y << " " << z << " search " << search;
+            ASSERT_TRUE(seen.insert(&n).second);
+            nodes.open(n, x + 100.0 * y + 1e4 * z, x);
+            if ((x + y + z) % 2) plugins::SearchNodes::close(n);
+          }
+      for (int z = 0; z < dims.z(); ++z)
+        for (int y = 0; y < dims.y(); ++y)
+          for (int x = 0; x < dims.x(); ++x) {
+            const plugins::SearchNodes::Node& n = nodes.at({x, y, z});
+            ASSERT_FALSE(nodes.fresh(n));
+            ASSERT_EQ(n.g, x + 100.0 * y + 1e4 * z);
+            ASSERT_EQ(plugins::SearchNodes::closed(n), (x + y + z) % 2 == 1);
+          }
+      const int e = plugins::SearchNodes::kEdge;
+      EXPECT_EQ(nodes.blocks_used(), std::size_t((dims.x() + e - 1) / e) * ((dims.y() + e - 1) / e) *
+                                         ((dims.z() + e - 1) / e));
+    }
+  }
+  nodes.begin({100, 100, 65});
+  nodes.at({50, 50, 30});
+  EXPECT_EQ(nodes.blocks_used(), 1u);  // a search pays for what it touches
+}
+
+// One planner reused across worlds of other sizes and obstacles (its scratch
+// kept) plans the same waypoints as a new planner for each world.
+TEST_F(EdtAstarTest, ReusedPlannerPlansWhatANewOnePlans) {
+  auto reused = registry_.create_planner("edt_astar", registry_.make_params(PluginKind::Planner, "edt_astar", {}));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int ok = 0;
+  for (int world = 0; world < 8; ++world) {
+    const Eigen::Vector3d lo(-1.0 + 0.3 * u(rng), -1.0 + 0.3 * u(rng), 0.0);
+    const Eigen::Vector3d hi(0.7 + 0.3 * u(rng), 0.7 + 0.3 * u(rng), 1.0 + 0.3 * u(rng));
+    auto inside = [&](double margin, double z0, double z_span) {
+      return Eigen::Vector3d(lo.x() + margin + (hi.x() - lo.x() - 2 * margin) * u(rng),
+                             lo.y() + margin + (hi.y() - lo.y() - 2 * margin) * u(rng), z0 + z_span * u(rng));
+    };
+    std::vector<Shape> shapes;
+    for (int k = 0; k < 6; ++k)
+      shapes.push_back(Shape::box(Eigen::Vector3d(0.1 + 0.3 * u(rng), 0.1 + 0.3 * u(rng), 0.1 + 0.5 * u(rng)),
+                                  make_pose(inside(0.0, 0.3, 0.6), {0, 0, 3 * u(rng)})));
+    const DistanceField f = field_of(shapes, true, lo, hi);
+    for (int q = 0; q < 4; ++q) {
+      const Eigen::Vector3d start = inside(0.15, 0.15, 0.8), goal = inside(0.15, 0.15, 0.8);
+      const test::PlannerCase input = problem(f, start, goal, q % 2 ? 0.1 : 0.0);
+      Path fresh_path, reused_path;
+      const PlanStatus fresh_status = plan(input, fresh_path);
+      ASSERT_EQ(test::plan(*reused, input, reused_path), fresh_status) << world << "/" << q;
+      ASSERT_EQ(reused_path.waypoints, fresh_path.waypoints) << world << "/" << q;
+      ok += fresh_status == PlanStatus::Ok;
+    }
+  }
+  EXPECT_GT(ok, 8);
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
 
 namespace vsnet::plugins {
 
@@ -38,12 +37,6 @@ constexpr ParamSpec kParams[] = {
 // bound is the same 1e-7, far below anything measurable
 constexpr double kTieBreak = 1.0 + 1e-7;
 
-struct OpenEntry {
-  double f;
-  std::int64_t node;
-  bool operator<(const OpenEntry& o) const { return f > o.f; }  // min-heap
-};
-
 std::string fmt(const Eigen::Vector3d& p) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "(%.4g, %.4g, %.4g)", p.x(), p.y(), p.z());
@@ -78,14 +71,6 @@ void EdtAstar::prepare(const DistanceField& field) {
   step_cost_.resize(std::min<std::size_t>(n, 1u << 24));
   for (std::size_t sq = 0; sq < step_cost_.size(); ++sq)
     step_cost_[sq] = K_ / std::min(v_max_, v_min_ + vs * std::sqrt(double(sq)));
-  const auto size = static_cast<std::size_t>(field.grid().size());
-  if (stamp_of_.size() != size) {
-    stamp_of_.assign(size, 0);
-    g_.resize(size);
-    parent_.resize(size);
-    closed_.resize(size);
-    stamp_ = 0;
-  }
 }
 
 PlanStatus EdtAstar::check_point(const DistanceField& field, const Eigen::Vector3d& p,
@@ -110,6 +95,16 @@ PlanStatus EdtAstar::check_point(const DistanceField& field, const Eigen::Vector
   return PlanStatus::Ok;
 }
 
+double EdtAstar::grid_distance(const Eigen::Vector3i& v, const Eigen::Vector3i& goal) const {
+  int a = std::abs(v.x() - goal.x()), b = std::abs(v.y() - goal.y()), e = std::abs(v.z() - goal.z());
+  if (heuristic_ == Heuristic::Euclidean) return std::sqrt(double(a * a + b * b + e * e));
+  // sort descending: a >= b >= e; octile-3D: sqrt3 e + sqrt2 (b - e) + (a - b)
+  if (a < b) std::swap(a, b);
+  if (b < e) std::swap(b, e);
+  if (a < b) std::swap(a, b);
+  return std::sqrt(3.0) * e + std::sqrt(2.0) * (b - e) + (a - b);
+}
+
 PlanStatus EdtAstar::search(const DistanceField& field, std::int64_t from, std::int64_t to,
                             std::vector<std::int64_t>& cells) {
   const VoxelGrid& grid = field.grid();
@@ -117,44 +112,36 @@ PlanStatus EdtAstar::search(const DistanceField& field, std::int64_t from, std::
   const std::int64_t nx = d.x(), nxy = std::int64_t(d.x()) * d.y();
   const double vs = grid.voxel_size();
   const std::int32_t* sq = field.squared_data().data();
-  if (++stamp_ == 0) {  // wrapped: every node must look fresh again
-    std::fill(stamp_of_.begin(), stamp_of_.end(), 0);
-    stamp_ = 1;
-  }
-  const std::uint32_t stamp = stamp_;
+  nodes_.begin(d);
   auto coords = [&](std::int64_t n) {
     return Eigen::Vector3i(int(n % nx), int((n / nx) % d.y()), int(n / nxy));
   };
   const Eigen::Vector3i goal = coords(to);
   // heuristic in metres of grid path, times c
   const double hw = c_ * vs * kTieBreak;
-  auto h = [&](const Eigen::Vector3i& v) {
-    int a = std::abs(v.x() - goal.x()), b = std::abs(v.y() - goal.y()), e = std::abs(v.z() - goal.z());
-    if (heuristic_ == Heuristic::Euclidean) return hw * std::sqrt(double(a * a + b * b + e * e));
-    // sort descending: a >= b >= e; octile-3D: sqrt3 e + sqrt2 (b - e) + (a - b)
-    if (a < b) std::swap(a, b);
-    if (b < e) std::swap(b, e);
-    if (a < b) std::swap(a, b);
-    return hw * (std::sqrt(3.0) * e + std::sqrt(2.0) * (b - e) + (a - b));
-  };
+  auto h = [&](const Eigen::Vector3i& v) { return hw * grid_distance(v, goal); };
   static constexpr double kLen[4] = {0.0, 1.0, 1.4142135623730951, 1.7320508075688772};
 
-  std::priority_queue<OpenEntry> open;
-  stamp_of_[from] = stamp;
-  g_[from] = 0.0;
-  parent_[from] = -1;
-  closed_[from] = 0;
-  open.push({h(coords(from)), from});
+  // a binary heap on open_ (std::priority_queue's own algorithm, on storage kept across searches)
+  open_.clear();
+  auto push = [&](double f, std::int64_t node) {
+    open_.push_back({f, node});
+    std::push_heap(open_.begin(), open_.end());
+  };
+  nodes_.open(nodes_.at(coords(from)), 0.0, -1);
+  push(h(coords(from)), from);
   const double* lut = step_cost_.data();
   const std::int32_t lut_n = static_cast<std::int32_t>(step_cost_.size());
   std::int64_t expanded = 0;
   bool found = false;
-  while (!open.empty()) {
-    const OpenEntry top = open.top();
-    open.pop();
-    const std::int64_t n = top.node;
-    if (closed_[n]) continue;  // a stale duplicate
-    closed_[n] = 1;
+  while (!open_.empty()) {
+    std::pop_heap(open_.begin(), open_.end());
+    const std::int64_t n = open_.back().node;
+    open_.pop_back();
+    const Eigen::Vector3i v = coords(n);
+    SearchNodes::Node& current = nodes_.at(v);
+    if (SearchNodes::closed(current)) continue;  // a stale duplicate
+    SearchNodes::close(current);
     if (n == to) {
       found = true;
       break;
@@ -164,8 +151,7 @@ PlanStatus EdtAstar::search(const DistanceField& field, std::int64_t from, std::
       reason_ = "time limit reached after " + std::to_string(expanded_) + " expansions";
       return PlanStatus::NoPath;
     }
-    const Eigen::Vector3i v = coords(n);
-    const double gn = g_[n];
+    const double gn = current.g;
     // neighbour ranges clipped at the grid's faces
     const int x0 = v.x() > 0 ? -1 : 0, x1 = v.x() + 1 < d.x() ? 1 : 0;
     const int y0 = v.y() > 0 ? -1 : 0, y1 = v.y() + 1 < d.y() ? 1 : 0;
@@ -178,20 +164,16 @@ PlanStatus EdtAstar::search(const DistanceField& field, std::int64_t from, std::
           const std::int64_t m = n + dx + dy * nx + dz * nxy;
           const std::int32_t s = sq[m];
           if (s < clear_sq_) continue;  // within min_clearance (or occupied)
-          const bool fresh = stamp_of_[m] != stamp;
-          if (!fresh && closed_[m]) continue;
+          const Eigen::Vector3i w(v.x() + dx, v.y() + dy, v.z() + dz);
+          SearchNodes::Node& next = nodes_.at(w);
+          const bool fresh = nodes_.fresh(next);
+          if (!fresh && SearchNodes::closed(next)) continue;
           // eq. 4.1-4.2: the edge's length times the time cost of the node entered
           const double per_m = s < lut_n ? lut[s] : free_cost_;
           const double gm = gn + kLen[axes] * vs * per_m;
-          if (fresh) {
-            stamp_of_[m] = stamp;
-            closed_[m] = 0;
-          } else if (gm >= g_[m]) {
-            continue;
-          }
-          g_[m] = gm;
-          parent_[m] = static_cast<std::int32_t>(n);
-          open.push({gm + h(Eigen::Vector3i(v.x() + dx, v.y() + dy, v.z() + dz)), m});
+          if (!fresh && gm >= next.g) continue;
+          nodes_.open(next, gm, static_cast<std::int32_t>(n));
+          push(gm + h(w), m);
         }
   }
   expanded_ += expanded;
@@ -200,9 +182,9 @@ PlanStatus EdtAstar::search(const DistanceField& field, std::int64_t from, std::
               " m) does not contain the start";
     return PlanStatus::NoPath;
   }
-  cost_ += g_[to];
+  cost_ += nodes_.at(coords(to)).g;
   const std::size_t first = cells.size();
-  for (std::int64_t n = to; n != -1; n = parent_[n]) cells.push_back(n);
+  for (std::int64_t n = to; n != -1; n = nodes_.at(coords(n)).parent) cells.push_back(n);
   std::reverse(cells.begin() + static_cast<std::ptrdiff_t>(first), cells.end());
   return PlanStatus::Ok;
 }

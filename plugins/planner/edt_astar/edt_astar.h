@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "search_nodes.h"
 #include "vsnet/plugin/plugin_api.h"
 #include "vsnet/world/distance_field.h"
 
@@ -29,11 +30,18 @@ class EdtAstar : public Planner {
 
  private:
   enum class Heuristic { Octile, Euclidean };
+  struct OpenEntry {
+    double f;
+    std::int64_t node;
+    bool operator<(const OpenEntry& o) const { return f > o.f; }  // min-heap
+  };
 
   // One A* leg between two voxels; appends the voxel path (both ends
   // included) to `cells`. NoPath with reason_ when unreachable or late.
   PlanStatus search(const DistanceField& field, std::int64_t from, std::int64_t to,
                     std::vector<std::int64_t>& cells);
+  // [voxel edges] the heuristic's grid distance from v to goal (octile or Euclidean)
+  double grid_distance(const Eigen::Vector3i& v, const Eigen::Vector3i& goal) const;
   // Whether the straight segment a-b keeps min_clearance in the field.
   bool clear(const DistanceField& field, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   // Checks a leg end point; InvalidInput with reason_ when it is unusable.
@@ -61,12 +69,9 @@ class EdtAstar : public Planner {
   std::vector<double> step_cost_;         // [s/voxel edge] K / min(v_max, v_min + d), by squared distance
   double free_cost_ = 0.0;                // [s/m] the cost per metre far from everything
 
-  // A* scratch, reused across plans; a node is fresh unless stamp == stamp_
-  std::vector<std::uint32_t> stamp_of_;
-  std::vector<double> g_;
-  std::vector<std::int32_t> parent_;      // linear index of the predecessor (fits: grids < 2^31)
-  std::vector<std::uint8_t> closed_;
-  std::uint32_t stamp_ = 0;
+  // A* scratch, reused across searches and plans, sized by the explored region
+  SearchNodes nodes_;
+  std::vector<OpenEntry> open_;           // the open list's storage (a binary heap)
 };
 
 }  // namespace vsnet::plugins
