@@ -18,6 +18,9 @@ foreach(edt_kernel scalar avx2)
     DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT VSNET_EDT_KERNEL=${edt_kernel})
 endforeach()
 
+# test_input_bounds sets console_bridge's log level (urdfdom's logger) itself.
+target_link_libraries(test_input_bounds PRIVATE urdfdom::urdfdom_model)
+
 # Benchmarks: built, never run by ctest (performance is measured, not asserted).
 find_package(benchmark REQUIRED)
 file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)

@@ -1,9 +1,11 @@
 #include "vsnet/model/robot_model.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include <console_bridge/console.h>
@@ -13,23 +15,95 @@
 namespace vsnet {
 namespace {
 
-// urdfdom reports parse errors through console_bridge only; collect them so the
-// ModelError can say which element was wrong instead of printing to stderr.
+// urdfdom reports parse errors through console_bridge only, and on some of
+// them (an <inertial> it cannot read, a bad <limit>) it still returns a model
+// with that element's link half read: its collision shapes silently gone.
+// So every error it logs is an error here, whether or not a model came back.
 class CollectingHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
-      if (!messages.empty()) messages += "; ";
-      messages += text;
-    }
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    if (!errors.empty()) errors += "; ";
+    errors += text;
   }
-  std::string messages;
+  std::string errors;
 };
 
-// console_bridge's handler is process-global: serialise parses.
+// console_bridge's handler and level are process-global: serialise parses.
 std::mutex& console_mutex() {
   static std::mutex m;
   return m;
+}
+
+// urdf::parseURDF with console_bridge's errors collected (and nothing printed);
+// the log level is forced to ERROR for the call so that a caller's
+// setLogLevel(NONE) cannot hide them.
+urdf::ModelInterfaceSharedPtr parse_collecting_errors(const std::string& xml, std::string& errors) {
+  std::lock_guard lock(console_mutex());
+  CollectingHandler handler;
+  const console_bridge::LogLevel level = console_bridge::getLogLevel();
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    handler.errors += (handler.errors.empty() ? "" : "; ") + std::string(e.what());
+  }
+  console_bridge::restorePreviousOutputHandler();
+  console_bridge::setLogLevel(level);
+  errors = handler.errors;
+  return model;
+}
+
+// TinyXML parses recursively: bound the element nesting before handing it the
+// text, so that a file of 100 000 nested elements is an error, not a stack
+// overflow. Counts start tags minus end tags, skipping comments, processing
+// instructions, CDATA, declarations and quoted attribute values.
+void check_xml_nesting(const std::string& xml, const std::string& source) {
+  int depth = 0;
+  std::size_t i = 0;
+  auto skip_past = [&](std::string_view end) {
+    const std::size_t at = xml.find(end, i);
+    i = at == std::string::npos ? xml.size() : at + end.size();
+  };
+  while ((i = xml.find('<', i)) != std::string::npos) {
+    if (xml.compare(i, 4, "<!--") == 0) { skip_past("-->"); continue; }
+    if (xml.compare(i, 9, "<![CDATA[") == 0) { skip_past("]]>"); continue; }
+    if (xml.compare(i, 2, "<?") == 0) { skip_past("?>"); continue; }
+    if (xml.compare(i, 2, "<!") == 0) { skip_past(">"); continue; }
+    const bool closing = xml.compare(i, 2, "</") == 0;
+    // the tag runs to the first '>' outside quotes
+    char quote = 0;
+    std::size_t j = i + 1;
+    for (; j < xml.size(); ++j) {
+      const char c = xml[j];
+      if (quote) { if (c == quote) quote = 0; }
+      else if (c == '"' || c == '\'') quote = c;
+      else if (c == '>') break;
+    }
+    const bool self_closing = j < xml.size() && xml[j - 1] == '/';
+    if (closing) --depth;
+    else if (!self_closing && ++depth > kMaxUrdfNesting)
+      throw ModelError(source + ": expected XML nested at most " + std::to_string(kMaxUrdfNesting) +
+                       " elements deep, got deeper (a URDF needs 5)");
+    i = j;
+  }
+}
+
+std::string format_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+bool finite(const urdf::Vector3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+bool finite(const urdf::Pose& p) {
+  return finite(p.position) && std::isfinite(p.rotation.x) && std::isfinite(p.rotation.y) &&
+         std::isfinite(p.rotation.z) && std::isfinite(p.rotation.w);
 }
 
 Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
@@ -103,11 +177,15 @@ std::vector<Shape> to_shapes(const std::vector<std::pair<Eigen::Isometry3d, urdf
     if (!item.used) shapes.push_back(item.shape);
   }
   for (const auto& s : shapes) {
-    const bool bad = (s.type == Shape::Type::Box) ? (s.size.minCoeff() <= 0.0)
-                                                   : (s.radius <= 0.0 || s.length < 0.0);
-    if (bad) {
+    // written as "not good" so that a NaN size is bad too: a NaN shape is
+    // one every distance query would skip
+    const bool good = (s.type == Shape::Type::Box)
+                          ? (s.size.allFinite() && s.size.minCoeff() > 0.0 && s.size.maxCoeff() <= kMaxLinkShapeSize)
+                          : (s.radius > 0.0 && s.radius <= kMaxLinkShapeSize && s.length >= 0.0 &&
+                             s.length <= kMaxLinkShapeSize);
+    if (!good) {
       throw ModelError(source + ": link '" + link + "' <" + element + ">: " + to_string(s.type) +
-                       " has a non-positive size");
+                       " size must be in (0, " + format_number(kMaxLinkShapeSize) + "] m");
     }
   }
   return shapes;
@@ -130,7 +208,13 @@ Eigen::Isometry3d make_pose(const Eigen::Vector3d& xyz, const Eigen::Vector3d& r
 }
 
 RobotModel RobotModel::load_urdf(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw ModelError(path + ": cannot open URDF file");
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (ec || bytes > kMaxUrdfBytes)
+    throw ModelError(path + ": expected a URDF file of at most " + std::to_string(kMaxUrdfBytes) +
+                     " bytes, got " + (ec ? std::string("an unreadable size") : std::to_string(bytes)));
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ModelError(path + ": cannot open URDF file");
   std::stringstream text;
   text << in.rdbuf();
@@ -141,126 +225,205 @@ RobotModel RobotModel::load_urdf(const std::string& path) {
   return model;
 }
 
-RobotModel RobotModel::parse_urdf(const std::string& xml, const std::string& source) {
-  urdf::ModelInterfaceSharedPtr urdf_model;
-  {
-    std::lock_guard lock(console_mutex());
-    CollectingHandler handler;
-    console_bridge::useOutputHandler(&handler);
-    urdf_model = urdf::parseURDF(xml);
-    console_bridge::restorePreviousOutputHandler();
-    if (!urdf_model) {
-      throw ModelError(source + ": not a valid URDF" +
-                       (handler.messages.empty() ? std::string() : ": " + handler.messages));
+namespace {
+
+// A joint's limits as vsnet uses them. URDF has no "unlimited": urdfdom reads
+// a missing velocity or effort as 0, and 0 must not mean infinite (the
+// monitors would never flag that joint), so both must be positive and finite.
+JointLimits read_joint_limits(const urdf::Joint& joint, const std::string& where) {
+  JointLimits lim;
+  if (!joint.limits) {
+    if (joint.type == urdf::Joint::CONTINUOUS) return lim;
+    throw ModelError(where + ": <limit> is required for revolute and prismatic joints");
+  }
+  const urdf::JointLimits& u = *joint.limits;
+  if (joint.type != urdf::Joint::CONTINUOUS) {
+    lim.lower = u.lower;
+    lim.upper = u.upper;
+    if (!std::isfinite(lim.lower) || !std::isfinite(lim.upper))
+      throw ModelError(where + " <limit>: lower and upper must be finite");
+    if (!(lim.lower <= lim.upper)) throw ModelError(where + " <limit>: lower must not exceed upper");
+  }
+  if (!(u.velocity > 0.0) || !std::isfinite(u.velocity))
+    throw ModelError(where + " <limit>: velocity must be a positive finite number [rad/s or m/s], got " +
+                     format_number(u.velocity));
+  if (!(u.effort > 0.0) || !std::isfinite(u.effort))
+    throw ModelError(where + " <limit>: effort must be a positive finite number [Nm or N], got " +
+                     format_number(u.effort));
+  lim.velocity = u.velocity;
+  lim.effort = u.effort;
+  return lim;
+}
+
+// The unit joint axis; the components must be finite and their norm too
+// (an axis of 1e200 would normalise to NaN).
+Eigen::Vector3d read_joint_axis(const urdf::Joint& joint, const std::string& where) {
+  const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+  const double norm = axis.norm();
+  if (!axis.allFinite() || !std::isfinite(norm))
+    throw ModelError(where + " <axis>: axis must be finite with a finite length");
+  if (!(norm > 1e-9)) throw ModelError(where + " <axis>: axis must be non-zero");
+  return axis / norm;
+}
+
+Inertial read_inertial(const urdf::Inertial& in, const std::string& where) {
+  const double entries[] = {in.mass, in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz};
+  for (double x : entries)
+    if (!std::isfinite(x)) throw ModelError(where + ": mass and inertia must be finite");
+  if (!finite(in.origin)) throw ModelError(where + " <origin>: must be finite");
+  if (!(in.mass >= 0.0)) throw ModelError(where + ": mass must be >= 0");
+  Inertial out;
+  const Eigen::Isometry3d T = to_isometry(in.origin);
+  Eigen::Matrix3d I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  out.mass = in.mass;
+  out.com = T.translation();
+  out.inertia = T.linear() * I * T.linear().transpose();
+  return out;
+}
+
+template <class Element>
+std::vector<std::pair<Eigen::Isometry3d, urdf::GeometrySharedPtr>> placed_geometry(
+    const std::vector<std::shared_ptr<Element>>& elements, const std::string& where) {
+  std::vector<std::pair<Eigen::Isometry3d, urdf::GeometrySharedPtr>> out;
+  for (const auto& e : elements) {
+    if (!finite(e->origin)) throw ModelError(where + " <origin>: must be finite");
+    out.emplace_back(to_isometry(e->origin), e->geometry);
+  }
+  return out;
+}
+
+}  // namespace
+
+// Everything of one URDF link but its place in the tree.
+void RobotModel::add_link(const urdf::Link& ulink, int parent, const std::string& source) {
+  Link link;
+  link.name = ulink.name;
+  link.parent = parent;
+  if (const auto& joint = ulink.parent_joint) {
+    link.joint_name = joint->name;
+    const std::string where = source + ": joint '" + joint->name + "'";
+    if (!finite(joint->parent_to_joint_origin_transform))
+      throw ModelError(where + " <origin>: must be finite");
+    link.origin = to_isometry(joint->parent_to_joint_origin_transform);
+    switch (joint->type) {
+      case urdf::Joint::FIXED: break;
+      case urdf::Joint::REVOLUTE:
+      case urdf::Joint::CONTINUOUS:
+      case urdf::Joint::PRISMATIC:
+        link.prismatic = joint->type == urdf::Joint::PRISMATIC;
+        link.axis = read_joint_axis(*joint, where);
+        link.joint = static_cast<int>(joint_links_.size());
+        limits_.push_back(read_joint_limits(*joint, where));
+        joint_links_.push_back(static_cast<int>(links_.size()));
+        joint_names_.push_back(joint->name);
+        break;
+      default:
+        throw ModelError(where + ": joint type is not supported (only fixed, revolute, "
+                                 "continuous and prismatic)");
     }
   }
+  const std::string where = source + ": link '" + link.name + "'";
+  if (ulink.inertial) {
+    link.has_inertial = true;
+    link.inertial = read_inertial(*ulink.inertial, where + " <inertial>");
+  }
+  link.collision = to_shapes(placed_geometry(ulink.collision_array, where + " <collision>"), source,
+                             link.name, "collision", true);
+  link.visual = to_shapes(placed_geometry(ulink.visual_array, where + " <visual>"), source,
+                          link.name, "visual", false);
+  links_.push_back(std::move(link));
+}
+
+RobotModel RobotModel::parse_urdf(const std::string& xml, const std::string& source) {
+  check_xml_nesting(xml, source);
+  std::string errors;
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse_collecting_errors(xml, errors);
+  if (!urdf_model || !errors.empty())
+    throw ModelError(source + ": not a valid URDF" + (errors.empty() ? std::string() : ": " + errors));
   if (!urdf_model->getRoot()) throw ModelError(source + ": URDF has no root link");
 
   RobotModel model;
   model.name_ = urdf_model->getName();
-  // depth-first from the root, so parents precede children and joints get tree order
+  // depth-first from the root, so parents precede children and joints get
+  // tree order. Each link once: a link with two parents or a joint cycle
+  // would otherwise be walked forever.
+  std::set<const urdf::Link*> visited;
   std::vector<std::pair<urdf::LinkConstSharedPtr, int>> stack = {{urdf_model->getRoot(), -1}};
   while (!stack.empty()) {
     auto [ulink, parent] = stack.back();
     stack.pop_back();
-    Link link;
-    link.name = ulink->name;
-    link.parent = parent;
-    if (const auto& joint = ulink->parent_joint) {
-      link.joint_name = joint->name;
-      link.origin = to_isometry(joint->parent_to_joint_origin_transform);
-      const std::string where = source + ": joint '" + joint->name + "'";
-      switch (joint->type) {
-        case urdf::Joint::FIXED: break;
-        case urdf::Joint::REVOLUTE:
-        case urdf::Joint::CONTINUOUS:
-        case urdf::Joint::PRISMATIC: {
-          link.prismatic = joint->type == urdf::Joint::PRISMATIC;
-          Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
-          if (!(axis.norm() > 1e-9)) throw ModelError(where + " <axis>: axis must be non-zero");
-          link.axis = axis.normalized();
-          link.joint = static_cast<int>(model.joint_links_.size());
-          model.joint_links_.push_back(static_cast<int>(model.links_.size()));
-          model.joint_names_.push_back(joint->name);
-          JointLimits lim;
-          if (joint->limits) {
-            if (joint->type != urdf::Joint::CONTINUOUS) {
-              lim.lower = joint->limits->lower;
-              lim.upper = joint->limits->upper;
-              if (!(lim.lower <= lim.upper))
-                throw ModelError(where + " <limit>: lower must not exceed upper");
-            }
-            if (joint->limits->velocity > 0) lim.velocity = joint->limits->velocity;
-            if (joint->limits->effort > 0) lim.effort = joint->limits->effort;
-          } else if (joint->type != urdf::Joint::CONTINUOUS) {
-            throw ModelError(where + ": <limit> is required for revolute and prismatic joints");
-          }
-          model.limits_.push_back(lim);
-          break;
-        }
-        default:
-          throw ModelError(where + ": joint type is not supported (only fixed, revolute, "
-                                   "continuous and prismatic)");
-      }
-    }
-    if (const auto& in = ulink->inertial) {
-      link.has_inertial = true;
-      const Eigen::Isometry3d T = to_isometry(in->origin);
-      Eigen::Matrix3d I;
-      I << in->ixx, in->ixy, in->ixz, in->ixy, in->iyy, in->iyz, in->ixz, in->iyz, in->izz;
-      link.inertial.mass = in->mass;
-      link.inertial.com = T.translation();
-      link.inertial.inertia = T.linear() * I * T.linear().transpose();
-      if (!(in->mass >= 0.0))
-        throw ModelError(source + ": link '" + link.name + "' <inertial>: mass must be >= 0");
-    }
-    std::vector<std::pair<Eigen::Isometry3d, urdf::GeometrySharedPtr>> collisions, visuals;
-    for (const auto& c : ulink->collision_array) collisions.emplace_back(to_isometry(c->origin), c->geometry);
-    for (const auto& v : ulink->visual_array) visuals.emplace_back(to_isometry(v->origin), v->geometry);
-    link.collision = to_shapes(collisions, source, link.name, "collision", true);
-    link.visual = to_shapes(visuals, source, link.name, "visual", false);
-
+    if (!visited.insert(ulink.get()).second)
+      throw ModelError(source + ": link '" + ulink->name +
+                       "' is reached twice from the root (two parents, or a joint cycle)");
     const int index = static_cast<int>(model.links_.size());
-    model.links_.push_back(std::move(link));
+    model.add_link(*ulink, parent, source);
     // push children reversed so the first child is visited first
     for (auto it = ulink->child_links.rbegin(); it != ulink->child_links.rend(); ++it)
       stack.emplace_back(*it, index);
   }
+  // a link the walk did not reach would silently have no collision shapes
+  for (const auto& [name, ulink] : urdf_model->links_)
+    if (!visited.count(ulink.get()))
+      throw ModelError(source + ": link '" + name + "' is not connected to the root link '" +
+                       urdf_model->getRoot()->name + "' (a joint cycle, or a second tree)");
   return model;
 }
 
-void RobotModel::load_limits_yaml(const std::string& path) {
-  YAML::Node root;
+namespace {
+
+// "PATH:LINE: " for a node of the limits file (a line is what an editor needs).
+std::string at_line(const std::string& path, const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  return path + (m.is_null() ? std::string() : ":" + std::to_string(m.line + 1)) + ": ";
+}
+
+YAML::Node load_limits_file(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxLimitsBytes)
+    throw ModelError(path + ": expected a limits file of at most " + std::to_string(kMaxLimitsBytes) +
+                     " bytes, got " + std::to_string(bytes));
   try {
-    root = YAML::LoadFile(path);
+    return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
     throw ModelError(path + ": " + e.what());
   }
+}
+
+}  // namespace
+
+void RobotModel::load_limits_yaml(const std::string& path) {
+  const YAML::Node root = load_limits_file(path);
+  // yaml-cpp throws on operator[] of a scalar: check each level's type first
+  if (!root.IsMap()) throw ModelError(at_line(path, root) + "expected a mapping with key 'joints'");
   const YAML::Node joints = root["joints"];
-  if (!joints || !joints.IsMap()) throw ModelError(path + ": expected a mapping 'joints'");
+  if (!joints || !joints.IsMap())
+    throw ModelError(at_line(path, joints ? joints : root) + "joints: expected a mapping of joint name -> limits");
   for (const auto& entry : joints) {
-    const std::string name = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) throw ModelError(at_line(path, entry.first) + "joints: expected joint names");
+    const std::string name = entry.first.Scalar();
     int j = -1;
     for (int i = 0; i < dof(); ++i)
       if (joint_names_[i] == name) j = i;
-    if (j < 0) throw ModelError(path + ": joints." + name + ": no such actuated joint in the URDF");
+    if (j < 0) throw ModelError(at_line(path, entry.first) + "joints." + name + ": no such actuated joint in the URDF");
+    if (!entry.second.IsMap())
+      throw ModelError(at_line(path, entry.second) + "joints." + name +
+                       ": expected a mapping {acceleration, jerk, velocity}");
     for (const auto& field : entry.second) {
-      const std::string key = field.first.as<std::string>();
+      const std::string key = field.first.IsScalar() ? field.first.Scalar() : "?";
+      const std::string where = at_line(path, field.second) + "joints." + name + "." + key;
       double value = 0.0;
       try {
         value = field.second.as<double>();
       } catch (const YAML::Exception&) {
-        throw ModelError(path + ":" + std::to_string(field.second.Mark().line + 1) + ": joints." +
-                         name + "." + key + ": expected a number");
+        throw ModelError(where + ": expected a number");
       }
-      if (!(value > 0.0) || !std::isfinite(value))
-        throw ModelError(path + ": joints." + name + "." + key + ": expected a positive number");
+      if (!(value > 0.0) || !std::isfinite(value)) throw ModelError(where + ": expected a positive number");
       if (key == "acceleration") limits_[j].acceleration = value;
       else if (key == "jerk") limits_[j].jerk = value;
       else if (key == "velocity") limits_[j].velocity = value;
-      else
-        throw ModelError(path + ": joints." + name + "." + key +
-                         ": unknown key (expected acceleration, jerk or velocity)");
+      else throw ModelError(where + ": unknown key (expected acceleration, jerk or velocity)");
     }
   }
 }

@@ -2,6 +2,7 @@
 // A robot's kinematic tree loaded from URDF: forward kinematics of every link
 // frame and geometric Jacobians of any point, with Eigen.
 
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -13,7 +14,20 @@
 
 #include "vsnet/geometry/shapes.h"
 
+namespace urdf {
+class Link;
+}
+
 namespace vsnet {
+
+/// Bounds on a URDF file: its size, and how deep its XML elements nest
+/// (TinyXML recurses once per level; a URDF needs 5).
+inline constexpr std::uintmax_t kMaxUrdfBytes = 16u << 20;  // [bytes]
+inline constexpr int kMaxUrdfNesting = 64;
+/// [m] the largest collision or visual shape dimension a link may have
+/// (beyond it, bounding boxes overflow long before a shape means anything).
+inline constexpr double kMaxLinkShapeSize = 100.0;
+inline constexpr std::uintmax_t kMaxLimitsBytes = 1u << 20;  // [bytes] a limits YAML
 
 /// Thrown while loading a model; the message names the file and the element.
 class ModelError : public std::runtime_error {
@@ -63,6 +77,9 @@ class RobotModel {
  public:
   /// Loads a URDF file. A `<stem>_limits.yaml` beside it, when present, adds
   /// acceleration and jerk limits (URDF has no fields for them).
+  /// Every error urdfdom logs is a ModelError (urdfdom returns a half-read
+  /// model on some), and so is anything vsnet would misread: non-finite or
+  /// non-positive sizes, limits, masses; a link reached twice or not at all.
   static RobotModel load_urdf(const std::string& path);
   /// Parses URDF text; `source` names it in error messages.
   static RobotModel parse_urdf(const std::string& xml, const std::string& source);
@@ -96,6 +113,8 @@ class RobotModel {
   bool within_position_limits(const Eigen::VectorXd& q, double tol = 0.0) const;
 
  private:
+  void add_link(const urdf::Link& link, int parent, const std::string& source);
+
   std::string name_;
   std::vector<Link> links_;            // parents before children
   std::vector<int> joint_links_;

@@ -24,8 +24,9 @@ struct RunOptions {
 RunResult run_scenario(const Scenario& scenario, const PluginRegistry& registry,
                        const RunOptions& options);
 
-/// The checks of a run's set-up without running it (`vsnet validate`): robot,
-/// plugins and their parameters. Throws ScenarioError.
+/// The checks of a run's set-up without running it (`vsnet validate`): the
+/// robot (URDF and limits), every OctoMap obstacle file, the plugins and their
+/// parameters: what a run reads, read the same way. Throws ScenarioError.
 void validate_setup(const Scenario& scenario, const PluginRegistry& registry);
 
 }  // namespace vsnet

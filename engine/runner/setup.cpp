@@ -37,9 +37,13 @@ RobotModel load_robot(const Scenario& scenario) {
   RobotModel model;
   try {
     model = RobotModel::load_urdf(scenario.robot.urdf);
-    if (!scenario.robot.limits.empty()) model.load_limits_yaml(scenario.robot.limits);
   } catch (const ModelError& e) {
     throw error_at(scenario, scenario.mark("robot.urdf"), "robot.urdf", e.what());
+  }
+  try {
+    if (!scenario.robot.limits.empty()) model.load_limits_yaml(scenario.robot.limits);
+  } catch (const ModelError& e) {
+    throw error_at(scenario, scenario.mark("robot.limits"), "robot.limits", e.what());
   }
   check_against_robot(scenario, model);
   return model;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "vsnet/model/robot_model.h"
+#include "vsnet/runner/setup.h"
 #include "vsnet/runner/trace_writer.h"
 #include "vsnet/runner/world_setup.h"
 #include "vsnet/sim/monitors.h"
@@ -30,12 +31,8 @@ std::string CheckReport::text() const {
 }
 
 CheckReport check_trace(const Scenario& scenario, const std::string& trace_path, int substeps) {
-  RobotModel model;
-  try {
-    model = RobotModel::load_urdf(scenario.robot.urdf);
-  } catch (const ModelError& e) {
-    throw error_at(scenario, scenario.mark("robot.urdf"), "robot.urdf", e.what());
-  }
+  // the robot as a run loads it (URDF, limits file, checks against the scenario)
+  const RobotModel model = load_robot(scenario);
   const TraceTable table = read_trace(trace_path);
   const int n = model.dof();
   const int t_col = table.column("t");

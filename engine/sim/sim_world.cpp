@@ -335,6 +335,10 @@ void SimWorld::build_multibody() {
     // the motor can push no harder than the joint's effort limit
     const double max_impulse = std::isfinite(lim.effort) ? lim.effort * options_.dt : 1e9;
     auto motor = std::make_unique<btMultiBodyJointMotor>(body_, j, 0.0, max_impulse);
+    // Bullet sizes a constraint's impulse storage on its first solve; one the
+    // solver skips (a link without colliders can leave its island out) would
+    // have none when step() reads getAppliedImpulse(0). Size it now.
+    motor->finalizeMultiDof();
     motors_.push_back(motor.get());
     world_->addMultiBodyConstraint(motor.get());
     bt_->constraints.push_back(std::move(motor));

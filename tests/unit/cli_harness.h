@@ -41,10 +41,10 @@ inline fs::path temp_dir(const std::string& name) {
   return dir;
 }
 
-/// Runs `vsnet ARGS` through the shell.
-inline Outcome run_vsnet(const std::string& args) {
+/// Runs `PREFIX vsnet ARGS` through the shell.
+inline Outcome run_vsnet_prefixed(const std::string& prefix, const std::string& args) {
   const fs::path err_file = fs::temp_directory_path() / ("vsnet_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = kVsnet + " " + args + " 2>" + err_file.string();
+  const std::string cmd = prefix + kVsnet + " " + args + " 2>" + err_file.string();
   Outcome o;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   char buf[4096];
@@ -54,6 +54,15 @@ inline Outcome run_vsnet(const std::string& args) {
   o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   o.err = slurp(err_file);
   return o;
+}
+
+/// Runs `vsnet ARGS` through the shell.
+inline Outcome run_vsnet(const std::string& args) { return run_vsnet_prefixed("", args); }
+
+/// The same, killed after `seconds` (exit code 137): a hang fails the test
+/// instead of stalling the suite.
+inline Outcome run_vsnet_timed(const std::string& args, int seconds) {
+  return run_vsnet_prefixed("timeout --signal=KILL " + std::to_string(seconds) + " ", args);
 }
 
 /// A scalar of a result.json read with vsnet::read_flat_json ("" when absent).

@@ -1,0 +1,184 @@
+// The readers of user files that vsnet hands to libraries (URDF to urdfdom /
+// TinyXML, .bt to OctoMap, the limits YAML to yaml-cpp) on inputs those
+// libraries crash on, hang on or silently misread (issue 17). The OctoMap
+// check is verified against OctoMap itself on random valid trees.
+
+#include <gtest/gtest.h>
+
+#include <console_bridge/console.h>
+#include <octomap/OcTree.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "vsnet/model/robot_model.h"
+#include "vsnet/world/obstacle.h"
+
+namespace vsnet {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string model_error(const std::string& xml) {
+  try {
+    RobotModel::parse_urdf(xml, "r.urdf");
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string tiny_urdf(const std::string& limit, const std::string& mass = "1") {
+  return "<robot name='r'><link name='a'/><link name='b'><inertial><mass value='" + mass +
+         "'/><inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/></inertial>"
+         "<collision><geometry><sphere radius='0.1'/></geometry></collision></link>"
+         "<joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/>" +
+         limit + "</joint></robot>";
+}
+
+TEST(UrdfBounds, DeepNestingIsAnErrorNotAStackOverflow) {
+  std::string xml = "<robot name='r'><link name='a'/>";
+  for (int i = 0; i < 100000; ++i) xml += "<x>";
+  for (int i = 0; i < 100000; ++i) xml += "</x>";
+  xml += "</robot>";
+  EXPECT_EQ(model_error(xml), "r.urdf: expected XML nested at most 64 elements deep, got deeper (a URDF needs 5)");
+  // comments, declarations and '>' inside attribute values do not count as nesting
+  EXPECT_EQ(model_error("<?xml version='1.0'?><!-- <a><b> --><robot name='r'><link name='a x>'/></robot>"),
+            "(no error)");
+}
+
+TEST(UrdfBounds, UrdfdomErrorsAreErrorsWhateverTheLogLevel) {
+  // urdfdom logs the unreadable mass and returns a model whose link lost its shapes
+  const console_bridge::LogLevel level = console_bridge::getLogLevel();
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  const std::string error = model_error(tiny_urdf("<limit lower='-1' upper='1' effort='1' velocity='1'/>", "3kg"));
+  EXPECT_EQ(console_bridge::getLogLevel(), console_bridge::CONSOLE_BRIDGE_LOG_NONE);  // restored
+  console_bridge::setLogLevel(level);
+  EXPECT_EQ(error, "r.urdf: not a valid URDF: Inertial: mass [3kg] is not a float; "
+                   "Could not parse inertial element for Link [b]");
+  EXPECT_EQ(model_error(tiny_urdf("<limit lower='-1' upper='1' effort='1' velocity='1'/>")), "(no error)");
+}
+
+TEST(UrdfBounds, ZeroVelocityOrEffortIsNotUnlimited) {
+  EXPECT_EQ(model_error(tiny_urdf("<limit lower='-1' upper='1' effort='1' velocity='0'/>")),
+            "r.urdf: joint 'j' <limit>: velocity must be a positive finite number [rad/s or m/s], got 0");
+  EXPECT_EQ(model_error(tiny_urdf("<limit lower='-1' upper='1' effort='0' velocity='1'/>")),
+            "r.urdf: joint 'j' <limit>: effort must be a positive finite number [Nm or N], got 0");
+  // a missing one is urdfdom's error (and so ours)
+  EXPECT_EQ(model_error(tiny_urdf("<limit lower='-1' upper='1' velocity='1'/>")),
+            "r.urdf: not a valid URDF: joint limit: no effort; Could not parse limit element for joint [j]; "
+            "joint xml is not initialized correctly");
+  const RobotModel m = RobotModel::parse_urdf(tiny_urdf("<limit lower='-1' upper='1' effort='3' velocity='2'/>"), "r.urdf");
+  EXPECT_EQ(m.limits()[0].velocity, 2.0);
+  EXPECT_EQ(m.limits()[0].effort, 3.0);
+}
+
+TEST(UrdfBounds, LimitsFileOfTheWrongShapeNamesFileAndLine) {
+  const fs::path dir = fs::temp_directory_path() / ("vsnet_limits_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  RobotModel m = RobotModel::parse_urdf(tiny_urdf("<limit lower='-1' upper='1' effort='1' velocity='1'/>"), "r.urdf");
+  auto error_of = [&](const std::string& text) {
+    const std::string path = (dir / "l.yaml").string();
+    std::ofstream(path) << text;
+    try {
+      m.load_limits_yaml(path);
+    } catch (const ModelError& e) {
+      return std::string(e.what()).substr(path.size());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error_of("just a scalar\n"), ":1: expected a mapping with key 'joints'");
+  EXPECT_EQ(error_of("joints: 5\n"), ":1: joints: expected a mapping of joint name -> limits");
+  EXPECT_EQ(error_of("joints:\n  j: 7\n"), ":2: joints.j: expected a mapping {acceleration, jerk, velocity}");
+  EXPECT_EQ(error_of("joints:\n  j: {jerk: [1]}\n"), ":2: joints.j.jerk: expected a number");
+  EXPECT_EQ(error_of("joints:\n  j: {jerk: 100}\n"), "(no error)");
+  fs::remove_all(dir);
+}
+
+// --- OctoMap files ----------------------------------------------------------
+
+std::string bytes_of(octomap::OcTree& tree) {  // writeBinary prunes: not const
+  std::ostringstream out;
+  tree.writeBinary(out);
+  return out.str();
+}
+
+std::size_t occupied_leaves(const octomap::OcTree& tree) {
+  std::size_t n = 0;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) n += tree.isNodeOccupied(*it);
+  return n;
+}
+
+TEST(OctomapBounds, CheckAgreesWithOctomapOnRandomTrees) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> coord(-1.0f, 1.0f);
+  for (int trial = 0; trial < 30; ++trial) {
+    octomap::OcTree tree(0.05);
+    const int points = 1 + trial * 20;
+    for (int i = 0; i < points; ++i)
+      tree.updateNode(octomap::point3d(coord(rng), coord(rng), coord(rng)), i % 3 != 0);
+    tree.updateNode(octomap::point3d(0.0f, 0.0f, 0.0f), true);  // at least one occupied
+    if (trial % 2) tree.prune();
+    const std::string bytes = bytes_of(tree);
+    const OctomapSummary s = check_octomap_bytes(bytes, "t.bt");
+    EXPECT_EQ(s.nodes, tree.size()) << trial;
+    EXPECT_EQ(s.occupied_leaves, occupied_leaves(tree)) << trial;
+    EXPECT_DOUBLE_EQ(s.resolution, 0.05);
+  }
+}
+
+TEST(OctomapBounds, EveryTruncationIsRefused) {
+  octomap::OcTree tree(0.02);
+  for (int i = 0; i < 40; ++i) tree.updateNode(octomap::point3d(0.01f * i, 0.3f, 0.02f * (i % 7)), true);
+  const std::string bytes = bytes_of(tree);
+  ASSERT_NO_THROW(check_octomap_bytes(bytes, "t.bt"));
+  for (std::size_t n = 0; n < bytes.size(); ++n)
+    EXPECT_THROW(check_octomap_bytes(bytes.substr(0, n), "t.bt"), std::runtime_error) << n;
+}
+
+TEST(OctomapBounds, DeepChainIsRefusedWithoutRecursion) {
+  // 150 000 levels of one inner child each: OctoMap's reader recurses per level
+  const int depth = 150000;
+  std::string bytes = "# Octomap OcTree binary file\nid OcTree\nsize " + std::to_string(depth + 1) +
+                      "\nres 0.1\ndata\n";
+  for (int i = 0; i < depth - 1; ++i) bytes += std::string("\x03\x00", 2);
+  bytes += std::string("\x02\x00", 2);
+  try {
+    check_octomap_bytes(bytes, "deep.bt");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "deep.bt: not a valid binary OctoMap (.bt) file: the tree is deeper than 16 levels");
+  }
+  // the same chain 16 levels deep is a valid tree with one voxel
+  std::string ok = "# Octomap OcTree binary file\nid OcTree\nsize 17\nres 0.1\ndata\n";
+  for (int i = 0; i < 15; ++i) ok += std::string("\x03\x00", 2);
+  ok += std::string("\x02\x00", 2);
+  EXPECT_EQ(check_octomap_bytes(ok, "ok.bt").occupied_leaves, 1u);
+}
+
+TEST(OctomapBounds, HeaderFieldsAreChecked) {
+  auto error_of = [](const std::string& header) {
+    try {
+      check_octomap_bytes("# Octomap OcTree binary file\n" + header + "data\n" + std::string("\x02\x00", 2), "h.bt");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what()).substr(std::string("h.bt: not a valid binary OctoMap (.bt) file: ").size());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error_of("id OcTree\nsize 2\nres 0.1\n"), "(no error)");
+  EXPECT_EQ(error_of("id ColorOcTree\nsize 2\nres 0.1\n"), "id 'ColorOcTree' is not OcTree (the only tree vsnet reads)");
+  EXPECT_EQ(error_of("id OcTree\nsize 2\nres 1e-300\n"), "res 1e-300 m is outside [0.0001, 10] m");
+  EXPECT_EQ(error_of("id OcTree\nsize 2\nres nan\n"), "header line 4: res 'nan' is not a number");
+  EXPECT_EQ(error_of("id OcTree\nsize -2\nres 0.1\n"), "header line 3: size '-2' is not a count");
+  EXPECT_EQ(error_of("id OcTree\nsize 3\nres 0.1\n"), "the tree has 2 nodes, its header says size 3");
+  EXPECT_EQ(error_of("id OcTree\nres 0.1\n"), "the header lacks id, size or res");
+  EXPECT_EQ(error_of("id OcTree\nsize 2\nres 0.1\nsize 2 2\n"), "header line 5: expected 'size VALUE'");
+}
+
+}  // namespace
+}  // namespace vsnet
