@@ -1,6 +1,7 @@
 #include "vsnet/runner/json_reader.h"
 
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -51,7 +52,9 @@ class Parser {
           case 'b': out += '\b'; break;
           case 'f': out += '\f'; break;
           case 'u': {
-            if (i_ + 4 > s_.size()) fail("bad \\u escape");
+            if (i_ + 4 > s_.size() ||
+                s_.substr(i_, 4).find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+              fail("bad \\u escape");
             const unsigned code = std::stoul(s_.substr(i_, 4), nullptr, 16);
             i_ += 4;
             // result files only escape control characters; keep others as '?'
@@ -68,9 +71,11 @@ class Parser {
     ++i_;
     return out;
   }
-  void value(const std::string& path) {
+  void value(const std::string& path, std::size_t depth = 0) {
     skip();
     if (i_ >= s_.size()) fail("unexpected end");
+    // the reader recurses per level: bound it (a result.json nests 3 deep)
+    if (depth > kMaxJsonDepth) fail("nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     const char c = s_[i_];
     if (c == '{') {
       ++i_;
@@ -79,7 +84,7 @@ class Parser {
         skip();
         const std::string key = string();
         expect(':');
-        value(path.empty() ? key : path + "." + key);
+        value(path.empty() ? key : path + "." + key, depth + 1);
       } while (eat(','));
       expect('}');
     } else if (c == '[') {
@@ -87,7 +92,7 @@ class Parser {
       if (eat(']')) return;
       int index = 0;
       do {
-        value(path + "[" + std::to_string(index++) + "]");
+        value(path + "[" + std::to_string(index++) + "]", depth + 1);
       } while (eat(','));
       expect(']');
     } else if (c == '"') {
@@ -119,6 +124,11 @@ class Parser {
 FlatJson parse_flat_json(const std::string& text) { return Parser(text).parse(); }
 
 FlatJson read_flat_json(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxJsonBytes)
+    throw std::runtime_error(path + ": expected at most " + std::to_string(kMaxJsonBytes) +
+                             " bytes of JSON, got " + std::to_string(bytes));
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::stringstream ss;

@@ -3,6 +3,7 @@
 // "contacts[0].link") to scalar text, enough for tools that consume
 // result.json (compare, merge) without a JSON library.
 
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,10 @@ struct JsonScalar {
 };
 
 using FlatJson = std::map<std::string, JsonScalar>;
+
+/// Bounds on what is read: nesting depth and (read_flat_json) file size.
+inline constexpr std::size_t kMaxJsonDepth = 64;
+inline constexpr std::uintmax_t kMaxJsonBytes = 64u << 20;
 
 /// Throws std::runtime_error("offset N: ...") on malformed input.
 FlatJson parse_flat_json(const std::string& text);

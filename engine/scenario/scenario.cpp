@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "vsnet/scenario/scenario_limits.h"
 #include "vsnet/scenario/yaml_reader.h"
 
 namespace vsnet {
@@ -412,7 +413,7 @@ void apply_set(YamlNode& root, const std::string& arg, const ReadContext& ctx) {
       next = &e->value;
     } else if (at->kind == YamlNode::Kind::Sequence &&
                seg.find_first_not_of("0123456789") == std::string::npos) {
-      const std::size_t i = std::stoul(seg);
+      const std::size_t i = seg.size() > 9 ? at->items.size() : std::stoul(seg);  // no stoul overflow
       if (i >= at->items.size())
         ctx.fail(mark, walked,
                  "expected an index below " + std::to_string(at->items.size()) + ", got " + seg);
@@ -476,6 +477,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
   s.tasks = read_tasks(m);
   s.sim = read_sim(m);
   s.pipeline = read_pipeline(m);
+  check_scenario_limits(s);  // engine/scenario/scenario_limits.h: what a run may cost
   return s;
 }
 

@@ -59,11 +59,45 @@ SourceMark mark_of(const YAML::Mark& m, const std::string& set_arg) {
   return {m.line + 1, m.column + 1, ""};
 }
 
+// yaml-cpp keeps an alias as a second reference to its anchor's node: the
+// tree it returns is a graph, which may share a node many times over (a
+// 600-byte "alias bomb" expands to billions) or contain itself (an alias
+// inside its own anchor). Converting it to our tree expands every alias, so
+// the conversion is bounded: nesting depth, node count, and no node inside
+// itself.
+struct ConvertBudget {
+  std::size_t nodes = 0;
+  std::vector<YAML::Node> ancestors;  // the nodes being converted, outermost first
+};
+
+YamlNode convert(const YAML::Node& in, const std::string& file, const std::string& set_arg,
+                 const std::string& path, ConvertBudget& budget);
+
+// Converts a child of the node on top of budget.ancestors.
+YamlNode convert_child(const YAML::Node& child, const std::string& file, const std::string& set_arg,
+                       const std::string& path, ConvertBudget& budget) {
+  const SourceMark mark = mark_of(child.Mark(), set_arg);
+  for (const YAML::Node& a : budget.ancestors)
+    if (a.is(child))
+      throw ScenarioError(format_message(file, mark, path,
+                                         "expected an alias to a node outside itself, got an alias cycle"));
+  if (budget.ancestors.size() >= kMaxYamlDepth)
+    throw ScenarioError(format_message(file, mark, path,
+                                       "expected YAML nested at most " + std::to_string(kMaxYamlDepth) +
+                                           " levels deep, got deeper"));
+  return convert(child, file, set_arg, path, budget);
+}
+
 // `path` is the key path of `in`, for the duplicate-key message.
 YamlNode convert(const YAML::Node& in, const std::string& file, const std::string& set_arg,
-                 const std::string& path) {
+                 const std::string& path, ConvertBudget& budget) {
   YamlNode out;
   out.mark = mark_of(in.Mark(), set_arg);
+  if (++budget.nodes > kMaxYamlNodes)
+    throw ScenarioError(format_message(file, out.mark, path,
+                                       "expected at most " + std::to_string(kMaxYamlNodes) +
+                                           " values with every alias expanded, got more"));
+  budget.ancestors.push_back(in);
   switch (in.Type()) {
     case YAML::NodeType::Scalar:
       out.kind = YamlNode::Kind::Scalar;
@@ -74,7 +108,7 @@ YamlNode convert(const YAML::Node& in, const std::string& file, const std::strin
     case YAML::NodeType::Sequence:
       out.kind = YamlNode::Kind::Sequence;
       for (const YAML::Node& item : in)
-        out.items.push_back(convert(item, file, set_arg, index_path(path, out.items.size())));
+        out.items.push_back(convert_child(item, file, set_arg, index_path(path, out.items.size()), budget));
       break;
     case YAML::NodeType::Map:
       out.kind = YamlNode::Kind::Map;
@@ -90,12 +124,14 @@ YamlNode convert(const YAML::Node& in, const std::string& file, const std::strin
               file, key_mark, join_path(path, key),
               "expected each key once, got it again (first at line " +
                   std::to_string(first->key_mark.line) + ")"));
-        out.entries.push_back({key, key_mark, convert(kv.second, file, set_arg, join_path(path, key))});
+        out.entries.push_back(
+            {key, key_mark, convert_child(kv.second, file, set_arg, join_path(path, key), budget)});
       }
       break;
     default:  // Null, Undefined
       break;
   }
+  budget.ancestors.pop_back();
   return out;
 }
 
@@ -130,6 +166,10 @@ NumberParse parse_number(const YamlNode& node, double& out) {
 
 YamlNode parse_yaml(const std::string& text, const std::string& file,
                     const std::string& set_arg) {
+  if (text.size() > kMaxYamlBytes)
+    throw ScenarioError(format_message(file, mark_of(YAML::Mark::null_mark(), set_arg), "",
+                                       "expected at most " + std::to_string(kMaxYamlBytes) +
+                                           " bytes of YAML, got " + std::to_string(text.size())));
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -137,7 +177,8 @@ YamlNode parse_yaml(const std::string& text, const std::string& file,
     throw ScenarioError(format_message(file, mark_of(e.mark, set_arg), "",
                                        "expected valid YAML, got a syntax error: " + e.msg));
   }
-  return convert(root, file, set_arg, "");
+  ConvertBudget budget;
+  return convert(root, file, set_arg, "", budget);
 }
 
 void deep_merge(YamlNode& base, const YamlNode& over) {

@@ -35,8 +35,15 @@ struct YamlEntry {
   YamlNode value;
 };
 
+/// Bounds on a scenario's YAML: its size, how deep it nests, and how many
+/// values it holds once every alias is expanded (aliases may not form cycles).
+inline constexpr std::size_t kMaxYamlBytes = 8u << 20;
+inline constexpr std::size_t kMaxYamlDepth = 64;
+inline constexpr std::size_t kMaxYamlNodes = 500'000;
+
 /// Parses YAML text. With `set_arg`, every node is marked as coming from that
-/// --set argument. Throws ScenarioError on a syntax error or a duplicate key.
+/// --set argument. Throws ScenarioError on a syntax error, a duplicate key or
+/// a bound above exceeded.
 YamlNode parse_yaml(const std::string& text, const std::string& file,
                     const std::string& set_arg = "");
 

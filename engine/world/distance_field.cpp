@@ -87,14 +87,17 @@ constexpr int kLanes = 16;
 // 64-bit records: 1 group 69 ms, 8 groups 71 ms, the registers spill)
 constexpr int kTiles = 4;
 
+// The largest squared distance across a grid; the floor layer sits one voxel
+// below k = 0: distances up to nz along z.
+std::int64_t worst_squared(const Eigen::Vector3i& d, bool floor) {
+  const std::int64_t dz = floor ? d.z() : d.z() - 1;
+  return std::int64_t(d.x() - 1) * (d.x() - 1) + std::int64_t(d.y() - 1) * (d.y() - 1) + dz * dz;
+}
+
 void check_dims(const VoxelGrid& grid) {
   const Eigen::Vector3i& d = grid.dims();
-  // the floor layer sits one voxel below k = 0: distances up to nz along z
-  const std::int64_t dz = grid.floor_occupied() ? d.z() : d.z() - 1;
-  const std::int64_t worst = std::int64_t(d.x() - 1) * (d.x() - 1) +
-                             std::int64_t(d.y() - 1) * (d.y() - 1) + dz * dz;
   // also leaves room for u * u + f in the envelope scans and kNone + o^2
-  if (worst >= (std::int64_t(1) << 30))
+  if (worst_squared(d, grid.floor_occupied()) >= (std::int64_t(1) << 30))
     throw std::invalid_argument("DistanceField: grid of " + std::to_string(d.x()) + " x " +
                                 std::to_string(d.y()) + " x " + std::to_string(d.z()) +
                                 " voxels is too long for 32-bit squared distances");
@@ -593,6 +596,11 @@ void split(int count, int threads, Body body) {
 }  // namespace
 
 DistanceField::DistanceField(VoxelGrid grid) : DistanceField(std::move(grid), 1) {}
+
+bool DistanceField::supports(const Eigen::Vector3i& dims) {
+  if ((dims.array() < 1).any() || (dims.array() > (1 << 20)).any()) return false;
+  return worst_squared(dims, /*floor=*/true) < (std::int64_t(1) << 30);
+}
 
 DistanceField::DistanceField(VoxelGrid grid, int threads) : grid_(std::move(grid)) {
   if (threads < 1) throw std::invalid_argument("DistanceField: threads must be >= 1");

@@ -28,7 +28,10 @@ class VoxelGrid {
   const Eigen::Vector3d& origin() const { return origin_; }  // [m] min corner
   double voxel_size() const { return voxel_size_; }          // [m]
   const Eigen::Vector3i& dims() const { return dims_; }
-  std::int64_t size() const { return static_cast<std::int64_t>(dims_.prod()); }
+  /// Voxel count, in 64 bits (dims_.prod() is an int and overflows past 2^31).
+  std::int64_t size() const {
+    return static_cast<std::int64_t>(dims_.x()) * dims_.y() * dims_.z();
+  }
   std::int64_t index(int i, int j, int k) const {
     return i + static_cast<std::int64_t>(dims_.x()) * (j + static_cast<std::int64_t>(dims_.y()) * k);
   }
@@ -71,6 +74,11 @@ class DistanceField {
   explicit DistanceField(VoxelGrid grid);
   /// The same, computed on `threads` threads (>= 1; the result is identical).
   DistanceField(VoxelGrid grid, int threads);
+
+  /// Whether a grid of `dims` voxels can be transformed: every squared
+  /// distance across it (the floor layer included) must fit in 30 bits, so
+  /// an axis of more than about 26 000 voxels cannot.
+  static bool supports(const Eigen::Vector3i& dims);
 
   const VoxelGrid& grid() const { return grid_; }
   /// Squared distance from voxel centre (i, j, k) to the nearest occupied

@@ -16,6 +16,8 @@
 #include <string>
 
 #include "vsnet/model/robot_model.h"
+#include "vsnet/runner/json_reader.h"
+#include "vsnet/world/distance_field.h"
 #include "vsnet/world/obstacle.h"
 
 namespace vsnet {
@@ -178,6 +180,36 @@ TEST(OctomapBounds, HeaderFieldsAreChecked) {
   EXPECT_EQ(error_of("id OcTree\nsize 3\nres 0.1\n"), "the tree has 2 nodes, its header says size 3");
   EXPECT_EQ(error_of("id OcTree\nres 0.1\n"), "the header lacks id, size or res");
   EXPECT_EQ(error_of("id OcTree\nsize 2\nres 0.1\nsize 2 2\n"), "header line 5: expected 'size VALUE'");
+}
+
+// --- result.json, the voxel grid ----------------------------------------------
+
+TEST(JsonBounds, DeepNestingIsAnErrorNotAStackOverflow) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_THROW(parse_flat_json(deep), std::runtime_error);
+  const std::string ok = std::string(64, '[') + "1" + std::string(64, ']');
+  EXPECT_EQ(parse_flat_json(ok).size(), 1u);
+  // a bad \u escape is a parse error too (it was std::invalid_argument from stoul)
+  EXPECT_THROW(parse_flat_json("{\"a\": \"\\uZZZZ\"}"), std::runtime_error);
+}
+
+TEST(GridBounds, SupportsMatchesWhatTheTransformAccepts) {
+  // along z with the floor layer: squared distances up to nz^2 must stay below 2^30
+  for (const int nz : {32767, 32768}) {
+    VoxelGrid grid(Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 1, nz), 1.0);
+    grid.set_floor_occupied(true);
+    const bool supported = DistanceField::supports(grid.dims());
+    bool built = true;
+    try {
+      DistanceField field(std::move(grid));
+    } catch (const std::invalid_argument&) {
+      built = false;
+    }
+    EXPECT_EQ(supported, built) << nz;
+    EXPECT_EQ(supported, nz == 32767);
+  }
+  EXPECT_FALSE(DistanceField::supports(Eigen::Vector3i(65536, 65537, 1)));
+  EXPECT_TRUE(DistanceField::supports(Eigen::Vector3i(100, 100, 65)));
 }
 
 }  // namespace

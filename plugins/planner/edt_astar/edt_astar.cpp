@@ -30,7 +30,7 @@ constexpr ParamSpec kParams[] = {
     {.name = "simplify", .type = ParamType::Bool, .default_value = "true",
      .doc = "pull the voxel staircase straight by line-of-sight checks keeping min_clearance"},
     {.name = "time_limit", .type = ParamType::Number, .default_value = "2.0", .unit = "s", .min = 1e-3,
-     .max = kInf, .doc = "wall time for the whole plan; beyond it the plan fails (NoPath)"},
+     .max = 1e6, .doc = "wall time for the whole plan; beyond it the plan fails (NoPath)"},
 };
 
 // h inflated by this relative amount breaks ties between the many equal-cost

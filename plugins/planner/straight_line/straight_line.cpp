@@ -19,6 +19,10 @@ bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
 StraightLine::StraightLine(const Params& params) : spacing_(params.number("spacing")) {}
 
+// A leg cut into more pieces than this is not a path anyone meant (and would
+// overflow the int count).
+constexpr double kMaxPiecesPerLeg = 1e6;
+
 PlanStatus StraightLine::plan(const PlannerInput& input, Path& out) {
   out.waypoints.clear();
   const TaskSpec& task = input.task;
@@ -49,7 +53,9 @@ PlanStatus StraightLine::plan(const PlannerInput& input, Path& out) {
     const Eigen::Vector3d& b = corners[i];
     const double length = (b - a).norm();
     if (length < 1e-9) continue;  // coincident corners add nothing
-    const int pieces = std::max(1, static_cast<int>(std::ceil(length / spacing_ - 1e-9)));
+    const double n = std::ceil(length / spacing_ - 1e-9);
+    if (!(n <= kMaxPiecesPerLeg)) return PlanStatus::InvalidInput;  // no int overflow below
+    const int pieces = std::max(1, static_cast<int>(n));
     const Eigen::Vector3d from = a;  // a is invalidated by push_back
     for (int k = 1; k <= pieces; ++k) {
       out.waypoints.push_back(k == pieces ? b : Eigen::Vector3d(from + (b - from) * (double(k) / pieces)));
