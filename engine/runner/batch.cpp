@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "vsnet/runner/json_reader.h"
+#include "vsnet/runner/results_check.h"
 #include "vsnet/scenario/scenario.h"
 
 namespace vsnet {
@@ -186,28 +187,22 @@ std::vector<CaseRow> read_results_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty file");
+  if (!std::getline(in, line)) throw ResultsFileError(path + ":1: empty file");
   const std::vector<std::string> header = parse_csv_line(line);
-  if (header != results_csv_header()) throw std::runtime_error(path + ":1: not a vsnet results.csv header");
+  if (header != results_csv_header()) throw ResultsFileError(path + ":1: not a vsnet results.csv header");
   std::vector<CaseRow> rows;
   int line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
     const auto f = parse_csv_line(line);
-    if (f.size() != header.size())
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": expected " +
-                               std::to_string(header.size()) + " fields, got " + std::to_string(f.size()));
+    check_results_row(header, f, path, line_no);  // exit 2 with file:line:column (results_check.h)
     CaseRow r;
     r.scenario = f[0];
     r.variant = f[1];
     r.status = f[2];
     r.success = f[3] == "true";
-    try {
-      r.exit_code = std::stoi(f[4]);
-    } catch (const std::exception&) {
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": exit_code: expected an integer");
-    }
+    r.exit_code = std::stoi(f[4]);
     r.time_to_goal_s = f[5];
     r.cross_track_max_m = f[6];
     r.cross_track_rms_m = f[7];

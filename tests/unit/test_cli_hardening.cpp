@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli_harness.h"
+#include "vsnet/runner/batch.h"
 
 using namespace cli_harness;
 
@@ -61,6 +62,28 @@ TEST(CliHardening, RunRefusesEverySetupFixtureBeforeSimulating) {
     EXPECT_EQ(o.code, 2) << file.filename() << ": " << o.out << o.err;
     EXPECT_EQ(o.err, "error: " + expected_message(file) + "\n") << file.filename();
   }
+}
+
+TEST(CliHardening, CorruptResultsCsvInMergeIsExitTwoWithFileAndLine) {
+  const fs::path dir = temp_dir("hardening_merge");
+  std::string header;
+  for (const std::string& h : vsnet::results_csv_header()) header += (header.empty() ? "" : ",") + h;
+  auto merge_error = [&](const std::string& row) {
+    std::ofstream(dir / "results.csv") << header << "\n" << row << "\n";
+    const Outcome o = run_vsnet("merge " + dir.string() + " --out " + (dir / "merged").string());
+    EXPECT_EQ(o.code, 2) << row << ": " << o.err;
+    return o.err;
+  };
+  const std::string file = (dir / "results.csv").string();
+  // 18 fields; the 6th (time_to_goal_s) was read with std::stod when printing: exit 3
+  EXPECT_EQ(merge_error("s,base,reached,true,0,abc,,,,,,0,0,,,,msg,"),
+            "error: " + file + ":2: time_to_goal_s: expected a number or nothing, got \"abc\"\n");
+  EXPECT_EQ(merge_error("s,base,reached,true,zero,1.5,,,,,,0,0,,,,msg,"),
+            "error: " + file + ":2: exit_code: expected an integer, got \"zero\"\n");
+  EXPECT_EQ(merge_error("s,base,reached"), "error: " + file + ":2: expected 18 fields, got 3\n");
+  // a good row merges
+  std::ofstream(dir / "results.csv") << header << "\ns,base,reached,true,0,1.5,,,,,,0,0,,,,msg,\n";
+  EXPECT_EQ(run_vsnet("merge " + dir.string() + " --out " + (dir / "merged").string()).code, 0);
 }
 
 }  // namespace
