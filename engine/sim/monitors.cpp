@@ -219,8 +219,14 @@ int LimitMonitor::update(double t, const Eigen::VectorXd& q, const Eigen::Vector
     acc_[jj] = a;
     jerk_[jj] = jerk;
     const double pos_tol = tolerance_ * std::max(1.0, std::max(std::abs(lim.lower), std::abs(lim.upper)));
-    if (q[jj] > lim.upper + pos_tol) flag(jj, LimitKind::Position, q[jj], lim.upper);
-    else if (q[jj] < lim.lower - pos_tol) flag(jj, LimitKind::Position, q[jj], lim.lower);
+    // Past a limit counts when the last command drove the joint outward, or
+    // by more than kPositionDrift whatever the command: a start exactly on a
+    // limit, commanded inward, may still drift a few micro-radians past it in
+    // Bullet's soft limit constraint, and that is not the controller's doing.
+    const double drift_tol = std::max(pos_tol, kPositionDrift);
+    const double last = prev_cmd_[jj];
+    if (q[jj] > lim.upper + (last > 0.0 ? pos_tol : drift_tol)) flag(jj, LimitKind::Position, q[jj], lim.upper);
+    else if (q[jj] < lim.lower - (last < 0.0 ? pos_tol : drift_tol)) flag(jj, LimitKind::Position, q[jj], lim.lower);
     if (std::abs(v) > lim.velocity * slack) flag(jj, LimitKind::Velocity, v, lim.velocity);
     if (std::abs(a) > lim.acceleration * slack) flag(jj, LimitKind::Acceleration, a, lim.acceleration);
     if (std::abs(jerk) > lim.jerk * slack) flag(jj, LimitKind::Jerk, jerk, lim.jerk);

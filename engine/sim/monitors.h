@@ -136,6 +136,9 @@ struct LimitViolation {
 /// The Panda's reflex: the commanded joint velocities, their finite
 /// difference acceleration and jerk over dt, and the measured positions,
 /// against the joint limits. The history starts at rest (earlier commands 0).
+/// A measured position past a limit counts when the previous command moved
+/// that joint outward, or when it is past by more than kPositionDrift.
+inline constexpr double kPositionDrift = 1e-4;  // [rad] constraint softness forgiven
 class LimitMonitor {
  public:
   /// `relative_tolerance` forgives rounding in the finite differences: a

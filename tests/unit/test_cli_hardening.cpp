@@ -86,4 +86,17 @@ TEST(CliHardening, CorruptResultsCsvInMergeIsExitTwoWithFileAndLine) {
   EXPECT_EQ(run_vsnet("merge " + dir.string() + " --out " + (dir / "merged").string()).code, 0);
 }
 
+TEST(CliHardening, AStartExactlyOnJointLimitsDoesNotTripTheReflex) {
+  // joints 2, 4 and 6 exactly on a limit (upper, upper, upper); qp_soft
+  // commands joint 6 inward, Bullet's soft limit still lets it drift 6e-6 rad
+  // past in the first millisecond: that was "limit violation at t=0.001 s"
+  const fs::path out = temp_dir("hardening_on_limit");
+  const Outcome o = run_vsnet("run " + kSource + "/assets/scenarios/default.yaml --no-trace --out " +
+                              out.string() +
+                              " --set 'robot.initial_q=[0, 1.7628, 0, -0.0698, 0, 3.7525, 0.785]'"
+                              " --set 'task.goal.xyz=[0.6, 0, 0.5]'");
+  EXPECT_EQ(o.code, 0) << o.out << o.err;
+  EXPECT_NE(o.out.find("reached (success)"), std::string::npos) << o.out;
+}
+
 }  // namespace

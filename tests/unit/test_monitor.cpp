@@ -312,6 +312,26 @@ TEST(LimitMonitor, JerkJustOutside) {
   EXPECT_FALSE(LimitMonitor(model.limits(), 0.001).first_violation().has_value());
 }
 
+TEST(LimitMonitor, DriftPastALimitIsForgivenOnlyWhenNotCommandedOutward) {
+  const RobotModel model = panda();
+  const double upper = model.limits()[0].upper;
+  VectorXd q = ready(), inward = VectorXd::Zero(7), outward = VectorXd::Zero(7);
+  inward[0] = -1e-3;
+  outward[0] = 1e-3;
+  auto flags = [&](const VectorXd& previous_command, double past_by) {
+    LimitMonitor monitor(model.limits(), 0.001);  // 1 mrad/s steps: within every other limit
+    monitor.update(0.0, q, previous_command);
+    q[0] = upper + past_by;
+    const long long before = monitor.counts()[0];
+    monitor.update(0.001, q, VectorXd::Zero(7));
+    q[0] = ready()[0];
+    return monitor.counts()[0] - before;
+  };
+  EXPECT_EQ(flags(inward, 0.5 * kPositionDrift), 0);   // the soft constraint's drift
+  EXPECT_EQ(flags(inward, 2.0 * kPositionDrift), 1);   // more than drift: always
+  EXPECT_EQ(flags(outward, 0.5 * kPositionDrift), 1);  // driven there: always
+}
+
 TEST(LimitMonitor, StartsFromRest) {
   const RobotModel model = panda();
   LimitMonitor monitor(model.limits(), 0.001);
