@@ -10,6 +10,7 @@ VSNET_PACKAGES=(
   libalglib-dev libdynamicedt3d-dev
   libglfw3-dev libimgui-dev libgl-dev xvfb xauth libgl1-mesa-dri
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-yaml python3-pytest python3-scipy libstb-dev
+  clang libclang-rt-14-dev
 )
 
 vsnet_install_deps() {

@@ -1,5 +1,6 @@
 #include "vsnet/world/obstacle.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -60,6 +61,11 @@ BtHeader read_header(const std::string& bytes, const std::string& path) {
     std::string line = bytes.substr(at, end - at);
     at = end + 1;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    // OctoMap reads the header with operator>>, which a NUL or another
+    // control byte inside a value stops short: refuse those outright
+    for (unsigned char c : line)
+      if (c < 0x20 && c != '\t')
+        corrupt(path, "header line " + std::to_string(line_no) + " has a control character");
     if (line_no == 1) {
       if (line.rfind(kBinaryHeader, 0) != 0)
         corrupt(path, "the first line is not \"" + std::string(kBinaryHeader) + "\"");
@@ -85,9 +91,9 @@ BtHeader read_header(const std::string& bytes, const std::string& path) {
       h.size = std::stoull(value);
       h.has_size = true;
     } else if (token == "res") {
-      char* parsed_end = nullptr;
-      h.resolution = std::strtod(value.c_str(), &parsed_end);
-      if (*parsed_end != '\0' || !std::isfinite(h.resolution))
+      // from_chars, not strtod: no hex floats, no locale, as operator>> reads it
+      const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), h.resolution);
+      if (ec != std::errc() || end != value.data() + value.size() || !std::isfinite(h.resolution))
         corrupt(path, "header line " + std::to_string(line_no) + ": res '" + printable(value) + "' is not a number");
       h.has_resolution = true;
     } else {

@@ -180,6 +180,11 @@ TEST(OctomapBounds, HeaderFieldsAreChecked) {
   EXPECT_EQ(error_of("id OcTree\nsize 3\nres 0.1\n"), "the tree has 2 nodes, its header says size 3");
   EXPECT_EQ(error_of("id OcTree\nres 0.1\n"), "the header lacks id, size or res");
   EXPECT_EQ(error_of("id OcTree\nsize 2\nres 0.1\nsize 2 2\n"), "header line 5: expected 'size VALUE'");
+  // found by fuzz_octomap: strtod read "res \0\0\0T" as res 0 and accepted it,
+  // OctoMap's operator>> stops at the NUL and refuses the header
+  EXPECT_EQ(error_of("id OcTree\nsize 2\nres " + std::string(3, '\0') + "T\nres 0.1\n"),
+            "header line 4 has a control character");
+  EXPECT_EQ(error_of("id OcTree\nsize 2\nres 0x1p-3\n"), "header line 4: res '0x1p-3' is not a number");
 }
 
 // --- result.json, the voxel grid ----------------------------------------------
