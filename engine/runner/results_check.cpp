@@ -44,7 +44,8 @@ void check_results_row(const std::vector<std::string>& header, const std::vector
   for (std::size_t i = 0; i < header.size(); ++i) {
     const std::string& value = fields[i];
     const bool count = listed(kCountColumns, header[i]);
-    if (count && !is_count(value))
+    // an error row has no contacts or violations: only exit_code is always there
+    if (count && !is_count(value) && (header[i] == "exit_code" || !value.empty()))
       throw ResultsFileError(at + header[i] + ": expected an integer, got \"" + value + "\"");
     if (!count && listed(kNumberColumns, header[i]) && !value.empty() && !is_finite_number(value))
       throw ResultsFileError(at + header[i] + ": expected a number or nothing, got \"" + value + "\"");

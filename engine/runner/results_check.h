@@ -17,8 +17,8 @@ class ResultsFileError : public TraceError {
 };
 
 /// Checks one data row of a results.csv against its header: the field count,
-/// exit_code an integer, every numeric column empty or a finite number, the
-/// counts whole numbers. Throws ResultsFileError "PATH:LINE: COLUMN: ...".
+/// exit_code an integer, contacts and limit_violations empty (an error row)
+/// or integers, every other numeric column empty or a finite number. Throws ResultsFileError "PATH:LINE: COLUMN: ...".
 void check_results_row(const std::vector<std::string>& header, const std::vector<std::string>& fields,
                        const std::string& path, int line_no);
 

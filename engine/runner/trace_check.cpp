@@ -34,6 +34,8 @@ CheckReport check_trace(const Scenario& scenario, const std::string& trace_path,
   // the robot as a run loads it (URDF, limits file, checks against the scenario)
   const RobotModel model = load_robot(scenario);
   const TraceTable table = read_trace(trace_path);
+  // a header alone checks nothing: it must not read as "collision-free"
+  if (table.rows.empty()) throw TraceError(trace_path + ": expected at least one row of joint positions, got none");
   const int n = model.dof();
   const int t_col = table.column("t");
   std::vector<int> q_cols;

@@ -101,12 +101,14 @@ TraceTable read_trace(const std::string& path) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const char* b = cells[i].data();
       while (*b == ' ') ++b;
-      auto [end, ec] = std::from_chars(b, cells[i].data() + cells[i].size(), row[i]);
-      if (ec != std::errc() || !std::isfinite(row[i]))
+      const char* const stop = cells[i].data() + cells[i].size();
+      auto [end, ec] = std::from_chars(b, stop, row[i]);
+      while (end < stop && *end == ' ') ++end;
+      // the whole cell: "0.5abc" is not 0.5, nor "0x10" 0
+      if (ec != std::errc() || end != stop || !std::isfinite(row[i]))
         throw TraceError(path + ":" + std::to_string(line_no) + ": column " +
                                  table.columns[i] + ": expected a finite number, got \"" +
                                  cells[i] + "\"");
-      (void)end;
     }
     table.rows.push_back(std::move(row));
   }

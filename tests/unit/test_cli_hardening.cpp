@@ -81,9 +81,35 @@ TEST(CliHardening, CorruptResultsCsvInMergeIsExitTwoWithFileAndLine) {
   EXPECT_EQ(merge_error("s,base,reached,true,zero,1.5,,,,,,0,0,,,,msg,"),
             "error: " + file + ":2: exit_code: expected an integer, got \"zero\"\n");
   EXPECT_EQ(merge_error("s,base,reached"), "error: " + file + ":2: expected 18 fields, got 3\n");
-  // a good row merges
-  std::ofstream(dir / "results.csv") << header << "\ns,base,reached,true,0,1.5,,,,,,0,0,,,,msg,\n";
+  EXPECT_EQ(merge_error("s,base,reached,true,0,1.5,,,,,,x,0,,,,msg,"),
+            "error: " + file + ":2: contacts: expected an integer, got \"x\"\n");
+  // a good row merges, and an error row (no contacts, no violations) too
+  std::ofstream(dir / "results.csv") << header << "\ns,base,reached,true,0,1.5,,,,,,0,0,,,,msg,\n"
+                                    << "s,v,error,false,3,,,,,,,,,,,,crashed,\n";
   EXPECT_EQ(run_vsnet("merge " + dir.string() + " --out " + (dir / "merged").string()).code, 0);
+}
+
+TEST(CliHardening, CheckRefusesPartlyNumericCellsAndAHeaderOnlyTrace) {
+  const fs::path dir = temp_dir("hardening_check");
+  const std::string scenario = kSource + "/assets/scenarios/default.yaml";
+  auto check = [&](const std::string& text) {
+    std::ofstream(dir / "t.csv") << text;
+    return run_vsnet("check " + scenario + " --trace " + (dir / "t.csv").string());
+  };
+  const std::string header = "t,q1,q2,q3,q4,q5,q6,q7\n";
+  const std::string file = (dir / "t.csv").string();
+  // a header alone was "collision-free", exit 0
+  Outcome o = check(header);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "error: " + file + ": expected at least one row of joint positions, got none\n");
+  // "0.5abc" was read as 0.5 and "0x10" as 0
+  o = check(header + "0,0.5abc,-0.785,0,-2.356,0,1.571,0.785\n");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err, "error: " + file + ":2: column q1: expected a finite number, got \"0.5abc\"\n");
+  o = check(header + "0,0x10,-0.785,0,-2.356,0,1.571,0.785\n");
+  EXPECT_EQ(o.code, 2) << o.err;
+  // spaces around numbers stay fine
+  EXPECT_EQ(check(header + "0, 0 ,-0.785,0,-2.356,0,1.571,0.785\n").code, 0);
 }
 
 TEST(CliHardening, AStartExactlyOnJointLimitsDoesNotTripTheReflex) {

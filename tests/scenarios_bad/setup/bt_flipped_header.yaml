@@ -1,4 +1,4 @@
-# expect: {file}:7:29: world.obstacles[0].octomap: {dir}/maps/flipped_header.bt: not a valid binary OctoMap (.bt) file: header line 5: unknown field 'si\x12e'
+# expect: {file}:7:29: world.obstacles[0].octomap: {dir}/maps/flipped_header.bt: not a valid binary OctoMap (.bt) file: header line 5 has a control character
 name: bad
 robot:
   initial_q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
