@@ -17,6 +17,7 @@
 
 #include "vsnet/model/robot_model.h"
 #include "vsnet/runner/json_reader.h"
+#include "vsnet/sim/sim_world.h"
 #include "vsnet/world/distance_field.h"
 #include "vsnet/world/obstacle.h"
 
@@ -99,6 +100,24 @@ TEST(UrdfBounds, LimitsFileOfTheWrongShapeNamesFileAndLine) {
   EXPECT_EQ(error_of("joints:\n  j: {jerk: [1]}\n"), ":2: joints.j.jerk: expected a number");
   EXPECT_EQ(error_of("joints:\n  j: {jerk: 100}\n"), "(no error)");
   fs::remove_all(dir);
+}
+
+TEST(SimBounds, ALinkWithoutInertialOrCollisionStepsWithoutCrashing) {
+  // what a URDF whose <inertial> urdfdom could not read used to become: a
+  // moving link with no mass and no shape; step() reads every motor's impulse
+  const RobotModel model = RobotModel::parse_urdf(
+      "<robot name='r'><link name='a'/><link name='b'/><link name='c'>"
+      "<inertial><mass value='1'/><inertia ixx='0.01' ixy='0' ixz='0' iyy='0.01' iyz='0' izz='0.01'/></inertial>"
+      "<collision><geometry><sphere radius='0.05'/></geometry></collision></link>"
+      "<joint name='j1' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/>"
+      "<limit lower='-1' upper='1' effort='10' velocity='1'/></joint>"
+      "<joint name='j2' type='revolute'><parent link='b'/><child link='c'/><origin xyz='0.3 0 0.5'/><axis xyz='0 1 0'/>"
+      "<limit lower='-1' upper='1' effort='10' velocity='1'/></joint></robot>",
+      "r.urdf");
+  SimWorld sim(model, Eigen::Isometry3d::Identity(), {});
+  sim.reset(Eigen::VectorXd::Zero(2));
+  for (int k = 0; k < 10; ++k) sim.step(Eigen::VectorXd::Constant(2, 0.1));
+  EXPECT_TRUE(sim.q().allFinite());
 }
 
 // --- OctoMap files ----------------------------------------------------------
