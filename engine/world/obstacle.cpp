@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -181,8 +182,16 @@ std::vector<Shape> load_octomap_boxes(const std::string& bt_path) {
   // readBinary wants to know the resolution first; it is replaced by the header's
   auto tree = std::make_unique<octomap::OcTree>(summary.resolution);
   std::istringstream in(bytes);
-  if (!tree->readBinary(in))
-    throw std::runtime_error(bt_path + ": not a valid binary OctoMap (.bt) file");
+  bool tree_read = false;
+  {
+    // OctoMap narrates its reads on std::cerr ("Reading binary octree type
+    // OcTree"); the bytes are checked already, so its chatter is noise
+    std::ostringstream chatter;
+    std::streambuf* const cerr_buffer = std::cerr.rdbuf(chatter.rdbuf());
+    tree_read = tree->readBinary(in);
+    std::cerr.rdbuf(cerr_buffer);
+  }
+  if (!tree_read) throw std::runtime_error(bt_path + ": not a valid binary OctoMap (.bt) file");
   std::vector<Shape> boxes;
   boxes.reserve(summary.occupied_leaves);
   for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it) {

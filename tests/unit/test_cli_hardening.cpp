@@ -89,6 +89,18 @@ TEST(CliHardening, CorruptResultsCsvInMergeIsExitTwoWithFileAndLine) {
   EXPECT_EQ(run_vsnet("merge " + dir.string() + " --out " + (dir / "merged").string()).code, 0);
 }
 
+TEST(CliHardening, AGoodOctomapLoadsSilently) {
+  // OctoMap printed "Reading binary octree type OcTree" on stderr for every file
+  const fs::path dir = temp_dir("hardening_bt");
+  std::ofstream(dir / "s.yaml") << "name: bt\nrobot: {initial_q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}\n"
+                                   "world: {obstacles: [{name: scan, octomap: "
+                                << kSource << "/tests/scenarios_good/maps/shelf.bt}]}\n"
+                                   "task: {goal: {xyz: [0.5, 0, 0.4], rpy: [3.14159, 0, 0]}}\n";
+  const Outcome o = run_vsnet("validate " + (dir / "s.yaml").string());
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(o.err, "");
+}
+
 TEST(CliHardening, CheckRefusesPartlyNumericCellsAndAHeaderOnlyTrace) {
   const fs::path dir = temp_dir("hardening_check");
   const std::string scenario = kSource + "/assets/scenarios/default.yaml";
