@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "vsnet/common/format_double.h"
 #include "vsnet/scenario/scenario.h"
 #include "vsnet/scenario/yaml_reader.h"
 #include "vsnet/world/distance_field.h"
@@ -12,7 +13,6 @@
 namespace vsnet {
 namespace {
 
-using scenario_detail::format_double;
 using scenario_detail::index_path;
 using scenario_detail::join_path;
 

@@ -21,7 +21,7 @@ file(CREATE_LINK ${VSNET_SOURCE_DIR}/engine ${CMAKE_BINARY_DIR}/include/vsnet SY
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 set(engine ${VSNET_SOURCE_DIR}/engine)
 add_library(vsnet_readers STATIC
-  ${engine}/scenario/scenario.cpp ${engine}/scenario/scenario_writer.cpp
+  ${engine}/scenario/scenario.cpp ${engine}/scenario/scenario_writer.cpp ${engine}/scenario/scenario_reader.cpp
   ${engine}/scenario/yaml_reader.cpp ${engine}/scenario/scenario_limits.cpp
   ${engine}/world/distance_field.cpp ${engine}/world/obstacle.cpp ${engine}/geometry/shapes.cpp
   ${engine}/model/robot_model.cpp

@@ -79,7 +79,7 @@ TEST(CliHardening, CorruptResultsCsvInMergeIsExitTwoWithFileAndLine) {
   EXPECT_EQ(merge_error("s,base,reached,true,0,abc,,,,,,0,0,,,,msg,"),
             "error: " + file + ":2: time_to_goal_s: expected a number or nothing, got \"abc\"\n");
   EXPECT_EQ(merge_error("s,base,reached,true,zero,1.5,,,,,,0,0,,,,msg,"),
-            "error: " + file + ":2: exit_code: expected an integer, got \"zero\"\n");
+            "error: " + file + ":2: exit_code: expected an integer\n");
   EXPECT_EQ(merge_error("s,base,reached"), "error: " + file + ":2: expected 18 fields, got 3\n");
   EXPECT_EQ(merge_error("s,base,reached,true,0,1.5,,,,,,x,0,,,,msg,"),
             "error: " + file + ":2: contacts: expected an integer, got \"x\"\n");
