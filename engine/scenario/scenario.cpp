@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "vsnet/common/format_double.h"
+#include "vsnet/scenario/scenario_limits.h"
 #include "vsnet/scenario/scenario_reader.h"
 #include "vsnet/scenario/yaml_reader.h"
 
@@ -155,7 +156,7 @@ void apply_set(YamlNode& root, const std::string& arg, const ReadContext& ctx) {
       next = &e->value;
     } else if (at->kind == YamlNode::Kind::Sequence &&
                seg.find_first_not_of("0123456789") == std::string::npos) {
-      const std::size_t i = std::stoul(seg);
+      const std::size_t i = seg.size() > 9 ? at->items.size() : std::stoul(seg);  // no stoul overflow
       if (i >= at->items.size())
         ctx.fail(mark, walked,
                  "expected an index below " + std::to_string(at->items.size()) + ", got " + seg);
@@ -221,6 +222,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
              "expected variants only at the top level of the file, got them inside an override");
 
   BlockReader::read(&root, "", ctx, root.mark, false, s);
+  check_scenario_limits(s);  // engine/scenario/scenario_limits.h: what a run may cost
   return s;
 }
 
