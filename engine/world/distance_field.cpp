@@ -616,11 +616,20 @@ DistanceField::DistanceField(VoxelGrid grid, int threads) : grid_(std::move(grid
   split(ny * nz, threads, [&](int begin, int end) {
     for (int r = begin; r < end; ++r) row_pass(occ + std::ptrdiff_t(r) * nx, g + std::ptrdiff_t(r) * nx, nx);
   });
-  // y: z-slabs (each slab stays in cache)
+  // y: z-slabs (each slab stays in cache). A slab without an occupied voxel
+  // is kNone throughout after the x pass (a row with one is finite from its
+  // first voxel on) and its envelope leaves it so: skipped (a third of the
+  // slabs of a table-top cell, above the obstacles)
   if (ny > 1) {
+    auto empty_slab = [&](int k) {
+      for (int j = 0; j < ny; ++j)
+        if (g[k * plane + std::ptrdiff_t(j) * nx] < kNone) return false;
+      return true;
+    };
     split(nz, threads, [&](int begin, int end) {
       EnvelopeScratch scratch(ny);
-      for (int k = begin; k < end; ++k) envelope_columns(g + k * plane, nx, nx, ny, {false, false}, kernel, scratch);
+      for (int k = begin; k < end; ++k)
+        if (!empty_slab(k)) envelope_columns(g + k * plane, nx, nx, ny, {false, false}, kernel, scratch);
     });
   }
   // z: y-rows of columns, with the floor

@@ -58,6 +58,18 @@ double cylinder_sdf(const Vector3d& p_local, double radius, double half_length) 
   return outside + std::min(std::max(radial, axial), 0.0);
 }
 
+// Outside a solid cylinder along local z (cylinder_sdf(p_local) > 0): the
+// unit direction from the cylinder's closest point to p_local (local frame).
+Vector3d cylinder_outward_normal(const Vector3d& p_local, double radius, double half_length) {
+  const double rho = std::hypot(p_local.x(), p_local.y());
+  const double radial = rho - radius, axial = std::abs(p_local.z()) - half_length;
+  const Vector3d along(0, 0, p_local.z() >= 0.0 ? 1.0 : -1.0);
+  if (radial <= 0.0) return along;  // beyond an end cap, within the radius
+  const Vector3d across(p_local.x() / rho, p_local.y() / rho, 0.0);  // rho > radius > 0
+  if (axial <= 0.0) return across;  // beside the mantle
+  return (radial * across + axial * along).normalized();  // beyond the rim
+}
+
 bool cylinder_intersects(const Eigen::AlignedBox3d& voxel, const Shape& s) {
   const Vector3d centre = voxel.center();
   const Vector3d half = 0.5 * voxel.sizes();
@@ -83,6 +95,17 @@ bool cylinder_intersects(const Eigen::AlignedBox3d& voxel, const Shape& s) {
   const double sdf = cylinder_sdf(local, s.radius, hl);
   if (sdf <= 0.0) return true;
   if (sdf >= half.norm()) return false;
+  // in the band, two exact tests decide most cubes before GJK (which costs
+  // ~1.3 us a cube and was most of a map's time with a tilted pole): the
+  // plane through the closest point, normal n, separates the cube when the
+  // cube reaches less than sdf along n; a point of the cube inside the
+  // cylinder proves contact. Calls closer than kDecided still go to GJK.
+  constexpr double kDecided = 1e-6;  // [m]
+  const Vector3d n = s.pose.linear() * cylinder_outward_normal(local, s.radius, hl);
+  if (sdf > n.cwiseAbs().dot(half) + kDecided) return false;
+  const Vector3d axis_point = s.pose * Vector3d(0, 0, std::clamp(local.z(), -hl, hl));
+  const Vector3d witness = axis_point.cwiseMax(centre - half).cwiseMin(centre + half);
+  if (cylinder_sdf(s.pose.inverse() * witness, s.radius, hl) < -kDecided) return true;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = centre;
   return gjk_distance(Shape::box(2.0 * half, pose), s).distance < 0.0;

@@ -50,6 +50,50 @@ TEST(Occupancy, ShapesAgainstGjk) {
   expect_conservative_and_tight(Shape::capsule(0.08, 0.4, tilted));
 }
 
+// A tilted cylinder's voxels decided by the band's two exact tests (a
+// separating plane, a witness point) are the voxels GJK decides for every
+// band cube (the rule before them): the same grid, voxel for voxel, over
+// random poles like scripts/random_clutter's, at 2 cm.
+TEST(Occupancy, TiltedCylinderSameAsGjkOnEveryBandVoxel) {
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto sdf = [](const Eigen::Vector3d& p, double r, double hl) {
+    const double radial = std::hypot(p.x(), p.y()) - r, axial = std::abs(p.z()) - hl;
+    return std::hypot(std::max(radial, 0.0), std::max(axial, 0.0)) + std::min(std::max(radial, axial), 0.0);
+  };
+  std::int64_t band = 0, occupied = 0;
+  for (int pole = 0; pole < 24; ++pole) {
+    const double r = 0.02 + 0.06 * u(rng), length = 0.1 + 0.9 * u(rng);
+    const Eigen::Isometry3d pose =
+        make_pose({0.5 * u(rng) - 0.25, 0.5 * u(rng) - 0.25, 0.4 + 0.2 * u(rng)},
+                  {pole % 3 == 0 ? 1.5707963267948966 : 3.0 * u(rng), 3.0 * u(rng), 6.0 * u(rng)});
+    const Shape s = Shape::cylinder(r, length, pose);
+    VoxelGrid g(Eigen::Vector3d(-0.8, -0.8, 0.0), Eigen::Vector3d(0.8, 0.8, 1.0), 0.02);
+    rasterise(s, g);
+    const Eigen::Vector3i d = g.dims();
+    for (int k = 0; k < d.z(); ++k)
+      for (int j = 0; j < d.y(); ++j)
+        for (int i = 0; i < d.x(); ++i) {
+          // the cube shrunk by 1e-9 m as voxel_intersects() does (touching is not intersecting)
+          const Eigen::AlignedBox3d v = voxel_box(g, i, j, k);
+          const Eigen::AlignedBox3d b(v.min().array() + 1e-9, v.max().array() - 1e-9);
+          const Eigen::Vector3d half = 0.5 * b.sizes();
+          const double centre_sdf = sdf(pose.inverse() * b.center(), r, 0.5 * length);
+          bool expected = centre_sdf <= 0.0;
+          if (centre_sdf > 0.0 && centre_sdf < half.norm()) {
+            ++band;
+            Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+            at.translation() = b.center();
+            expected = gjk_distance(Shape::box(2.0 * half, at), s).distance < 0.0;
+          }
+          occupied += expected;
+          ASSERT_EQ(g.occupied(i, j, k), expected) << "pole " << pole << " voxel " << i << "," << j << "," << k;
+        }
+  }
+  EXPECT_GT(band, 10000);
+  EXPECT_GT(occupied, 10000);
+}
+
 TEST(Occupancy, BoxOnTheLatticeMapsOneToOne) {
   VoxelGrid g(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1), 0.02);
   // [0.1, 0.3] x [-0.2, 0] x [0, 0.144]: faces on voxel faces except the top
