@@ -32,6 +32,21 @@ foreach(bench_source ${benches})
   set_target_properties(${bench_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
 
+# MuJoCo beside vsnet's tick (tests/bench/peer_mujoco.cpp), when Debian's
+# libmujoco-dev is installed; built, never run by ctest. Its CMake package
+# names a missing qhull include directory, so header and library are found
+# directly.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  add_executable(peer_mujoco bench/peer_mujoco.cpp)
+  target_include_directories(peer_mujoco PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(peer_mujoco PRIVATE vsnet_engine_static ${MUJOCO_LIBRARY})
+  target_compile_definitions(peer_mujoco PRIVATE
+    VSNET_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VSNET_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  set_target_properties(peer_mujoco PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endif()
+
 # ALGLIB (minqp) is the QP solver's test oracle, linked only into its test and bench.
 foreach(qp_target test_qp bench_qp)
   if(TARGET ${qp_target})
