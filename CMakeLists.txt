@@ -31,6 +31,7 @@ add_subdirectory(engine)
 add_subdirectory(plugins)
 # `vsnet` is useless without its plugins: building it builds them.
 add_dependencies(vsnet vsnet_plugins)
+include(cmake/vsnet_assets.cmake)
 include(cmake/vsnet_install.cmake)
 
 if(VSNET_BUILD_TESTS)

@@ -15,8 +15,7 @@ target_link_libraries(vsnet_engine
   PRIVATE urdfdom::urdfdom_model yaml-cpp dl)
 target_compile_definitions(vsnet_engine PUBLIC
   VSNET_VERSION="${PROJECT_VERSION}"
-  PRIVATE VSNET_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets"
-          VSNET_PLUGIN_BUILD_DIR="${VSNET_PLUGIN_BUILD_DIR}")
+  PRIVATE VSNET_PLUGIN_BUILD_DIR="${VSNET_PLUGIN_BUILD_DIR}")
 target_compile_options(vsnet_engine PRIVATE -Wall -Wextra)
 
 file(GLOB VSNET_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)

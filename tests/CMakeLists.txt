@@ -46,9 +46,11 @@ if(dynamicEDT3D_FOUND AND TARGET bench_edt)
 endif()
 
 
-# Test-only plugins (refused ones in their own folder) and the out-of-tree plugin test.
+# Test-only plugins (refused ones in their own folder), the out-of-tree plugin test and
+# the installed vsnet.
 add_subdirectory(plugins)
 add_subdirectory(out_of_tree)
+add_subdirectory(install)
 
 # The plotting scripts on a real run (Debian's python3 with matplotlib, numpy, yaml).
 add_test(NAME plot_scripts

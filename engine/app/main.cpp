@@ -176,6 +176,13 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   if (command == "--version" || command == "version") {
     std::printf("vsnet %s (plugin API %d)\n", VSNET_VERSION, kPluginApiVersion);
+    // where this copy finds what it bundles: an installed vsnet names its prefix
+    std::printf("assets: %s\n", bundled_asset_dir().c_str());
+    std::string plugin_dirs;
+    for (const std::string& dir : PluginRegistry::default_search_path())
+      plugin_dirs.append(plugin_dirs.empty() ? "" : ":")
+          .append(std::filesystem::path(dir).lexically_normal().string());
+    std::printf("plugins: %s\n", plugin_dirs.c_str());
     return kExitOk;
   }
   if (command == "--help" || command == "-h" || command == "help") {

@@ -6,6 +6,7 @@
 // so that any of them (and a plugin) can use it without linking anything.
 
 #include <charconv>
+#include <cmath>
 #include <string>
 
 namespace vsnet {
@@ -24,6 +25,14 @@ inline std::string format_double(double x) {
   std::string out;
   append_double(out, x);
   return out;
+}
+
+/// A plugin parameter's number as a scenario writes it: a whole number as an
+/// integer ("100000", not the shorter "1e+05"), so that an Integer parameter
+/// can read it; anything else as format_double() writes it.
+inline std::string format_param_number(double x) {
+  const bool whole = std::trunc(x) == x && std::abs(x) < 9e15 && !(x == 0 && std::signbit(x));
+  return whole ? std::to_string(static_cast<long long>(x)) : format_double(x);
 }
 
 }  // namespace vsnet

@@ -2,22 +2,16 @@
 
 #include <cmath>
 
+#include "vsnet/common/format_double.h"
 #include "vsnet/runner/json_writer.h"
 
 namespace vsnet {
 namespace {
 
-// A whole number as an integer ("100000", not the shorter "1e+05"), so that
-// an Integer parameter can read it; anything else in its shortest form.
-std::string number_text(double x) {
-  const bool whole = std::trunc(x) == x && std::abs(x) < 9e15 && !(x == 0 && std::signbit(x));
-  return whole ? std::to_string(static_cast<long long>(x)) : format_double(x);
-}
-
 // The YAML text make_params() parses, from the scenario's typed value.
 std::string param_text(const ParamValue& v) {
   switch (v.type) {
-    case ParamValue::Type::Number: return number_text(v.number);
+    case ParamValue::Type::Number: return format_param_number(v.number);
     case ParamValue::Type::Bool: return v.boolean ? "true" : "false";
     case ParamValue::Type::NumberList: {
       std::string s = "[";
@@ -28,6 +22,34 @@ std::string param_text(const ParamValue& v) {
     case ParamValue::Type::String: return v.text;
   }
   return v.text;
+}
+
+// A validated value as the scenario holds one (the inverse of param_text()).
+ParamValue scenario_value(const Params::Value& v) {
+  ParamValue out;
+  switch (v.type) {
+    case ParamType::Number:
+    case ParamType::Integer:
+      out.type = ParamValue::Type::Number;
+      out.number = v.number;  // an Integer's number holds it too
+      out.text = format_double(v.number);
+      break;
+    case ParamType::Bool:
+      out.type = ParamValue::Type::Bool;
+      out.boolean = v.boolean;
+      out.text = v.boolean ? "true" : "false";
+      break;
+    case ParamType::String:
+      out.type = ParamValue::Type::String;
+      out.text = v.string;
+      break;
+    case ParamType::Vector:
+      out.type = ParamValue::Type::NumberList;
+      out.numbers = v.vector;
+      out.text = v.text;
+      break;
+  }
+  return out;
 }
 
 }  // namespace
@@ -84,6 +106,24 @@ std::array<StageSetup, 4> setup_stages(const Scenario& scenario, const PluginReg
   std::array<StageSetup, 4> stages;
   for (Stage stage : kStages) stages[static_cast<int>(stage)] = setup_stage(scenario, registry, stage);
   return stages;
+}
+
+Scenario with_plugin_defaults(const Scenario& scenario, const std::array<StageSetup, 4>& stages) {
+  Scenario filled = scenario;
+  for (Stage stage : kStages) {
+    PluginConfig& config = filled.pipeline[stage];
+    const std::string base = std::string("pipeline.") + to_string(stage) + ".params";
+    std::vector<ParamEntry> params;
+    for (const Params::Value& v : stages[static_cast<int>(stage)].params.values()) {
+      // where it was written, for messages about the filled scenario
+      const ParamEntry* given = config.find(v.name);
+      const SourceMark mark = given ? given->mark : scenario.mark(base);
+      params.push_back({v.name, scenario_value(v), base + "." + v.name,
+                        given ? given->key_mark : mark, mark});
+    }
+    config.params = std::move(params);
+  }
+  return filled;
 }
 
 Eigen::Isometry3d to_isometry(const Pose& p) {

@@ -23,6 +23,10 @@ RobotModel load_robot(const Scenario& scenario);
 /// The plugin named for `stage` and its parameters checked against its schema.
 StageSetup setup_stage(const Scenario& scenario, const PluginRegistry& registry, Stage stage);
 std::array<StageSetup, 4> setup_stages(const Scenario& scenario, const PluginRegistry& registry);
+/// The scenario as `stages` run it: each stage's params replaced by every
+/// parameter its plugin declares, with the value it uses (defaults filled
+/// in), in the plugin's schema order; for effective_scenario.yaml.
+Scenario with_plugin_defaults(const Scenario& scenario, const std::array<StageSetup, 4>& stages);
 
 Eigen::Isometry3d to_isometry(const Pose& pose);
 Eigen::Vector3d to_vector(const Vec3& v);

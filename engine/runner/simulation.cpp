@@ -106,7 +106,7 @@ struct Simulation::Impl {
     if (!options.out_dir.empty()) {
       out_dir = options.out_dir;
       std::filesystem::create_directories(out_dir);
-      write_text(out_dir / "effective_scenario.yaml", to_yaml(s));
+      write_text(out_dir / "effective_scenario.yaml", to_yaml(with_plugin_defaults(s, stages)));
       if (options.write_trace) trace.open((out_dir / "trace.csv").string(), n);
     }
     loop_start = Clock::now();

@@ -36,8 +36,9 @@ enum class Text {
   Any,
   Name,          // [a-z0-9_-]+ (a scenario's name: folders are named after it)
   PluginName,    // a plugin name, never a path: plugins are found on the plugin path
-  File,          // an existing file, relative to the scenario's folder; read as absolute
-  OptionalFile,  // as File, but "" means none
+  File,          // an existing file, relative to the scenario's folder (or `bundled:REL`,
+                 // a bundled asset); read as absolute, written as portable_path() gives it
+  OptionalFile,  // as File, but "" means none (and is not written)
 };
 
 /// How one field is read and checked. Messages quote `what`, `non_empty` and

@@ -4,6 +4,8 @@
 
 #include "vsnet/scenario/scenario.h"
 
+#include <dlfcn.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,7 +19,45 @@ namespace vsnet {
 namespace fs = std::filesystem;
 using namespace scenario_detail;
 
-std::string bundled_urdf_path() { return VSNET_ASSET_DIR "/robots/panda.urdf"; }
+namespace {
+// An address inside the engine library, for dladdr().
+void asset_anchor() {}
+}  // namespace
+
+std::string bundled_asset_dir() {
+  // computed once: the library does not move while it is loaded
+  static const std::string dir = [] {
+    Dl_info self{};
+    fs::path lib_dir;
+    if (dladdr(reinterpret_cast<void*>(&asset_anchor), &self) != 0 && self.dli_fname != nullptr)
+      lib_dir = fs::absolute(fs::path(self.dli_fname)).parent_path();
+    return (lib_dir / VSNET_ASSETS_FROM_LIBDIR).lexically_normal().string();
+  }();
+  return dir;
+}
+
+std::string bundled_urdf_path() { return bundled_asset_dir() + "/robots/panda.urdf"; }
+
+std::string portable_path(const std::string& path) {
+  if (path.empty()) return path;
+  // the asset folder of a build tree is a link into the source tree: compare
+  // where both really are
+  std::error_code ec;
+  const fs::path assets = fs::weakly_canonical(bundled_asset_dir(), ec);
+  if (ec) return path;
+  const fs::path file = fs::weakly_canonical(path, ec);
+  if (ec) return path;
+  const fs::path rest = file.lexically_relative(assets);
+  if (rest.empty() || *rest.begin() == "..") return path;
+  return std::string(kBundledPrefix) + rest.generic_string();
+}
+
+std::string default_limits_path(const std::string& urdf) {
+  const fs::path p(urdf);
+  const fs::path limits = p.parent_path() / (p.stem().string() + "_limits.yaml");
+  std::error_code ec;
+  return fs::is_regular_file(limits, ec) ? limits.string() : "";
+}
 
 const char* to_string(Stage stage) {
   switch (stage) {
@@ -231,6 +271,9 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
              "expected variants only at the top level of the file, got them inside an override");
 
   BlockReader::read(&root, "", ctx, root.mark, false, s);
+  // the limits the robot model reads anyway, named, so that the effective
+  // scenario says which file it used
+  if (s.robot.limits.empty()) s.robot.limits = default_limits_path(s.robot.urdf);
   return s;
 }
 

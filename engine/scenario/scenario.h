@@ -80,8 +80,22 @@ struct ToolConfig {
   }
 };
 
+/// The folder of the assets bundled with vsnet (robots/, scenarios/), found
+/// relative to the engine library: `<libdir>/../share/vsnet/assets` once
+/// installed, the same layout in the build tree. Absolute.
+std::string bundled_asset_dir();
+/// A file path may name a bundled asset as `bundled:robots/panda.urdf`, so
+/// that a scenario (and every effective_scenario.yaml) reads the same from
+/// any folder, in the build tree and in an installed copy alike.
+inline constexpr std::string_view kBundledPrefix = "bundled:";
 /// The bundled Panda URDF (absolute), the default of robot.urdf.
 std::string bundled_urdf_path();
+/// `path` as a scenario file writes it: `bundled:REL` for a file under
+/// bundled_asset_dir(), otherwise unchanged (absolute).
+std::string portable_path(const std::string& path);
+/// The `<stem>_limits.yaml` beside `urdf` when it exists (the robot model
+/// loads it with the URDF), else "".
+std::string default_limits_path(const std::string& urdf);
 
 struct RobotConfig {
   std::string urdf = bundled_urdf_path();
@@ -94,8 +108,8 @@ struct RobotConfig {
   void visit(Archive& a) {
     // the URDF, read as an absolute path
     a("urdf", urdf, field::text(Text::File));
-    // an acceleration / jerk YAML, read as an absolute path;
-    // empty = `<stem>_limits.yaml` beside the URDF
+    // an acceleration / jerk YAML, read as an absolute path; not given:
+    // `<stem>_limits.yaml` beside the URDF when there is one, else none ("")
     a("limits", limits, field::text(Text::OptionalFile));
     // the robot base in the world frame
     a("base", base);
@@ -359,8 +373,10 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
                         const std::string& variant = "",
                         const std::vector<std::string>& sets = {});
 
-/// The effective scenario: every default filled in, absolute paths, no
-/// variants. Loading it gives the same Scenario; doubles round-trip exactly.
+/// The effective scenario: every default filled in, no variants; files as
+/// portable_path() writes them (bundled assets as `bundled:...`, others
+/// absolute), so that it reads the same from any folder. Loading it gives
+/// the same Scenario; doubles round-trip exactly.
 std::string to_yaml(const Scenario& scenario);
 
 /// An error in the standard format, for checks made after loading (plugin

@@ -271,7 +271,10 @@ std::string BlockReader::file_path(const YamlNode* node, const std::string& path
   const SourceMark& at = node ? node->mark : mark_;
   if (given.empty()) fail(at, path, "expected a file path, got an empty string");
   fs::path resolved(given);
-  if (resolved.is_relative()) resolved = fs::path(ctx_.dir) / resolved;
+  if (given.starts_with(kBundledPrefix))
+    resolved = fs::path(bundled_asset_dir()) / given.substr(kBundledPrefix.size());
+  else if (resolved.is_relative())
+    resolved = fs::path(ctx_.dir) / resolved;
   resolved = resolved.lexically_normal();
   std::error_code ec;
   if (!fs::is_regular_file(resolved, ec))

@@ -58,7 +58,7 @@ std::string text(const std::vector<Vec3>& vs) {
 }
 std::string text(const ParamValue& v) {
   switch (v.type) {
-    case ParamValue::Type::Number: return text(v.number);
+    case ParamValue::Type::Number: return format_param_number(v.number);
     case ParamValue::Type::Bool: return text(v.boolean);
     case ParamValue::Type::NumberList: return text(v.numbers);
     case ParamValue::Type::String: break;
@@ -75,12 +75,35 @@ std::string text(const std::vector<ParamEntry>& params) {
 template <class T>
 concept Plain = requires(const T& value) { text(value); };
 
+bool is_file(const Field& field) {
+  return field.text == Text::File || field.text == Text::OptionalFile;
+}
+// An optional file that is not given is left out: `limits: ""` would read
+// as "a file named nothing".
+template <class T>
+bool omitted(const T& value, const Field& field) {
+  if constexpr (std::is_same_v<T, std::string>)
+    return field.text == Text::OptionalFile && value.empty();
+  return false;
+}
+// The flow text of a plain field: files as portable_path() writes them.
+template <class T>
+std::string field_text(const T& value, const Field& field) {
+  if constexpr (std::is_same_v<T, std::string>)
+    if (is_file(field)) return text(portable_path(value));
+  return text(value);
+}
+
 // A block in flow style: {key: value, ...}.
 class FlowWriter {
  public:
   template <class T>
-  void operator()(std::string_view key, const T& value, const Field& = {}) {
-    add(key, flow(value));
+  void operator()(std::string_view key, const T& value, const Field& field = {}) {
+    if (omitted(value, field)) return;
+    if constexpr (Plain<T>)
+      add(key, field_text(value, field));
+    else
+      add(key, flow(value));
   }
   template <class Fields>
   void block(std::string_view key, Fields&& fields) {
@@ -125,9 +148,10 @@ class BlockWriter {
       : out_(out), depth_(depth), indent_(std::move(indent)), prefix_(std::move(first_prefix)) {}
 
   template <class T>
-  void operator()(std::string_view key, const T& value, const Field& = {}) {
+  void operator()(std::string_view key, const T& value, const Field& field = {}) {
+    if (omitted(value, field)) return;
     if constexpr (Plain<T>) {
-      line(std::string(key) + ": " + text(value));
+      line(std::string(key) + ": " + field_text(value, field));
     } else if constexpr (requires { value.begin(); }) {
       list(key, value);
     } else if (depth_ == 0) {

@@ -43,10 +43,11 @@ inline fs::path temp_dir(const std::string& name) {
   return dir;
 }
 
-/// Runs `vsnet ARGS` through the shell.
-inline Outcome run_vsnet(const std::string& args) {
+/// Runs `vsnet ARGS` through the shell, from the folder `cwd` ("": this one).
+inline Outcome run_vsnet(const std::string& args, const fs::path& cwd = {}) {
   const fs::path err_file = fs::temp_directory_path() / ("vsnet_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = kVsnet + " " + args + " 2>" + err_file.string();
+  const std::string cd = cwd.empty() ? "" : "cd '" + cwd.string() + "' && ";
+  const std::string cmd = cd + kVsnet + " " + args + " 2>" + err_file.string();
   Outcome o;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   char buf[4096];

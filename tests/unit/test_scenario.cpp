@@ -132,7 +132,8 @@ TEST(Scenario, FullFileLoadsEveryValue) {
 TEST(Scenario, MinimalFileGetsEveryDefault) {
   const Scenario s = load_scenario(kGood + "minimal.yaml");
   EXPECT_EQ(s.robot.urdf, bundled_urdf_path());
-  EXPECT_TRUE(s.robot.limits.empty());
+  // the limits file the robot model reads beside the URDF, named
+  EXPECT_EQ(s.robot.limits, bundled_asset_dir() + "/robots/panda_limits.yaml");
   EXPECT_EQ(s.robot.base.xyz, (Vec3{0, 0, 0}));
   EXPECT_EQ(s.robot.tool.parent, "panda_link8");
   EXPECT_EQ(s.robot.tool.xyz, (Vec3{0, 0, 0.1034}));
@@ -304,6 +305,49 @@ TEST(Scenario, ToYamlRoundTripsExactly) {
       kMinimal + "", "s.yaml", "", {"task.approach.direction=[1, 2, 3]"});
   const std::string text = to_yaml(odd);
   EXPECT_EQ(to_yaml(parse_scenario(text, "s.yaml")), text);
+}
+
+TEST(Scenario, BundledAssetsAreFoundBesideTheEngineNotInTheSourceTree) {
+  // the build tree mirrors the installed layout: <build>/share/vsnet/assets
+  EXPECT_EQ(bundled_asset_dir(), fs::path(VSNET_BINARY_DIR "/share/vsnet/assets").lexically_normal().string());
+  EXPECT_TRUE(fs::is_regular_file(bundled_urdf_path()));
+  const Scenario s = parse_scenario(
+      "name: s\n"
+      "robot: {urdf: bundled:robots/panda.urdf, limits: 'bundled:robots/panda_limits.yaml',\n"
+      "        initial_q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}\n"
+      "task: {goal: {xyz: [0.5, 0, 0.4], rpy: [3.14159, 0, 0]}}\n",
+      "/nowhere/s.yaml");
+  EXPECT_EQ(s.robot.urdf, bundled_urdf_path());
+  EXPECT_EQ(s.robot.limits, bundled_asset_dir() + "/robots/panda_limits.yaml");
+  EXPECT_EQ(parse_error("name: s\nrobot: {urdf: bundled:robots/nosuch.urdf, initial_q: [0]}\n"
+                        "task: {goal: {xyz: [0, 0, 0], rpy: [0, 0, 0]}}\n"),
+            "s.yaml:2:15: robot.urdf: expected an existing file, got \"bundled:robots/nosuch.urdf\" "
+            "(no such file: " + bundled_asset_dir() + "/robots/nosuch.urdf)");
+}
+
+TEST(Scenario, EffectiveScenarioNamesFilesPortably) {
+  // the bundled files as bundled:..., reached through any path; others absolute
+  EXPECT_EQ(portable_path(bundled_urdf_path()), "bundled:robots/panda.urdf");
+  EXPECT_EQ(portable_path(VSNET_SOURCE_DIR "/assets/robots/../robots/panda.urdf"),
+            "bundled:robots/panda.urdf");
+  const std::string map = kGood + "maps/shelf.bt";
+  EXPECT_EQ(portable_path(map), map);
+  const std::string text = to_yaml(load_scenario(kGood + "full.yaml"));
+  EXPECT_NE(text.find("  urdf: \"bundled:robots/panda.urdf\"\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  limits: \"bundled:robots/panda_limits.yaml\"\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("octomap: \"" + fs::path(map).lexically_normal().string() + "\""),
+            std::string::npos) << text;
+  EXPECT_EQ(text.find(VSNET_SOURCE_DIR "/assets"), std::string::npos) << text;
+  // read from a folder where no relative path would resolve: the same scenario
+  EXPECT_EQ(to_yaml(parse_scenario(text, "/nowhere/e.yaml")), text);
+  // a URDF without a limits file beside it: no limits, and no `limits: ""`
+  const fs::path dir = fs::path(VSNET_BINARY_DIR) / "test_tmp" / "bare_urdf";
+  fs::create_directories(dir);
+  fs::copy_file(bundled_urdf_path(), dir / "arm.urdf", fs::copy_options::overwrite_existing);
+  const Scenario bare = parse_scenario(kMinimal, (dir / "s.yaml").string(), "",
+                                       {"robot.urdf=arm.urdf"});
+  EXPECT_EQ(bare.robot.limits, "");
+  EXPECT_EQ(to_yaml(bare).find("  limits:"), std::string::npos) << to_yaml(bare);
 }
 
 TEST(Scenario, ErrorAtFormatsLaterChecks) {
