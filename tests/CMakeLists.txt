@@ -59,3 +59,9 @@ add_test(NAME plot_scripts
     ${CMAKE_SOURCE_DIR}/scripts/plot_run $out/run; test -s $out/run/plots/path3d.png; test -s $out/run/plots/joints.png; \
     ${CMAKE_BINARY_DIR}/vsnet compare ${CMAKE_SOURCE_DIR}/tests/scenarios_cli/batch.yaml --variants base,fast --out $out/cmp >/dev/null; \
     ${CMAKE_SOURCE_DIR}/scripts/plot_compare $out/cmp; test -s $out/cmp/compare.png")
+
+# Every snippet of README.md, run as written (tests/readme/run_snippets.py).
+add_test(NAME readme_snippets
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_snippets.py
+    --source ${CMAKE_SOURCE_DIR} --build ${CMAKE_BINARY_DIR})
+set_tests_properties(readme_snippets PROPERTIES TIMEOUT 600)
