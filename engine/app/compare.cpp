@@ -75,6 +75,41 @@ void progress(std::size_t done, std::size_t total, int failures, Clock::time_poi
   std::fflush(stderr);
 }
 
+// The rows of an earlier results.csv in the output folder (none without one).
+std::vector<CaseRow> earlier_rows(const std::string& results_path) {
+  if (!fs::exists(results_path)) return {};
+  try {
+    return read_results_csv(results_path);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--resume: ") + e.what());
+  }
+}
+
+bool same_case(const CaseRow& row, const BatchCase& c) {
+  return row.scenario == c.scenario && row.variant == c.variant;
+}
+
+std::vector<CaseRow> rows_of_other_cases(const std::vector<CaseRow>& earlier,
+                                         const std::vector<BatchCase>& cases) {
+  std::vector<CaseRow> kept;
+  for (const CaseRow& row : earlier) {
+    bool ours = false;
+    for (const BatchCase& c : cases) ours = ours || same_case(row, c);
+    if (!ours) kept.push_back(row);
+  }
+  return kept;
+}
+
+// A case skipped on resume: its earlier row (exit code and all) when the
+// folder has one that is not an error, else the row read from its result.json.
+CaseRow finished_row(const std::vector<CaseRow>& earlier, const BatchCase& c) {
+  for (const CaseRow& row : earlier)
+    if (same_case(row, c) && row.status != "error") return row;
+  CaseRow row = row_from_result(c, 0, "");
+  row.exit_code = row.success ? 0 : 1;
+  return row;
+}
+
 }  // namespace
 
 int compare_command(int argc, char** argv) {
@@ -97,13 +132,14 @@ int compare_command(int argc, char** argv) {
   const std::string exe = self_executable();
   const std::vector<std::string> plugin_paths = args.all("plugin-path");
 
-  std::vector<CaseRow> rows;
+  // resumed: the folder's rows of other cases (other files, variants or
+  // shards) stay, and a finished case keeps its row
+  const std::vector<CaseRow> earlier = args.has("resume") ? earlier_rows(results_path) : std::vector<CaseRow>{};
+  std::vector<CaseRow> rows = rows_of_other_cases(earlier, cases);
   std::vector<std::size_t> queue;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     if (args.has("resume") && fs::exists(fs::path(cases[i].out_dir) / "result.json")) {
-      CaseRow row = row_from_result(cases[i], 0, "");
-      row.exit_code = row.success ? 0 : 1;
-      rows.push_back(row);
+      rows.push_back(finished_row(earlier, cases[i]));
     } else {
       queue.push_back(i);
     }
@@ -111,10 +147,11 @@ int compare_command(int argc, char** argv) {
   const auto start = Clock::now();
   int failures = 0;
   for (const auto& r : rows) failures += r.success ? 0 : 1;
+  const std::size_t total = rows.size() + queue.size();
   std::map<pid_t, Running> running;
   std::size_t next = 0;
   if (!rows.empty()) write_results_csv(rows, results_path);
-  progress(rows.size(), cases.size(), failures, start);
+  progress(rows.size(), total, failures, start);
   while (next < queue.size() || !running.empty()) {
     while (next < queue.size() && static_cast<int>(running.size()) < jobs) {
       const std::size_t index = queue[next++];
@@ -151,14 +188,16 @@ int compare_command(int argc, char** argv) {
     rows.push_back(row);
     // written as each case finishes: an interrupted batch keeps what it finished
     write_results_csv(rows, results_path);
-    progress(rows.size(), cases.size(), failures, start);
+    progress(rows.size(), total, failures, start);
   }
   if (rows.empty()) write_results_csv(rows, results_path);
   const std::vector<CaseRow> sorted = read_results_csv(results_path);
   std::fputs(format_table(sorted).c_str(), stdout);
   std::fprintf(stderr, "wrote %s (%zu cases)\n", results_path.c_str(), sorted.size());
+  // the exit code is this batch's: a kept row of another case does not count
   for (const auto& row : sorted)
-    if (row.status == "error") return 1;
+    for (const BatchCase& c : cases)
+      if (same_case(row, c) && row.status == "error") return 1;
   return 0;
 }
 

@@ -80,7 +80,8 @@ const std::map<std::string, const char*> kCommandHelp = {
      "A crash or a case over --timeout seconds of wall time (default 900) loses only that\n"
      "case: status error. Writes DIR/results.csv as each case finishes (default DIR:\n"
      "out/compare), DIR/<scenario>/<variant>/{result.json,trace.csv,log.txt}, and prints a\n"
-     "table. --resume skips cases whose result.json exists. --shard K/N runs the cases whose\n"
+     "table. --resume skips cases whose result.json exists and keeps the rows of DIR/results.csv\n"
+     "it does not rerun (other files, variants, shards). --shard K/N runs the cases whose\n"
      "index i has i % N == K-1; join shards with vsnet merge.\n"
      "exit: 0 every case produced a result, 1 some case errored, 2 bad input\n"},
     {"merge",

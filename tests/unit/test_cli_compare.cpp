@@ -78,6 +78,30 @@ TEST(Compare, ResumeSkipsFinishedCases) {
   EXPECT_EQ(vsnet::read_results_csv((out / "results.csv").string()).size(), 2u);
 }
 
+TEST(Compare, ResumeIntoAFolderHoldingOtherCasesKeepsTheirRows) {
+  const fs::path out = temp_dir("resume_others");
+  const std::string to = " --out " + out.string();
+  ASSERT_EQ(run_vsnet("compare " + kBatch + " --variants base,fast" + to).code, 0);
+  const std::vector<std::string> batch_rows = comparable(out / "results.csv");
+  ASSERT_EQ(batch_rows.size(), 2u);
+  // another file, then another variant of the first, into the same folder
+  ASSERT_EQ(run_vsnet("compare " + kSource + "/assets/scenarios/default.yaml --resume" + to).code, 0);
+  ASSERT_EQ(run_vsnet("compare " + kBatch + " --variants slow --resume" + to).code, 0);
+  const auto rows = vsnet::read_results_csv((out / "results.csv").string());
+  std::vector<std::string> cases;
+  for (const auto& r : rows) cases.push_back(r.scenario + "/" + r.variant);
+  EXPECT_EQ(cases, (std::vector<std::string>{"batch/base", "batch/fast", "batch/slow", "default/base"}));
+  // the rows not rerun are the very rows written before
+  const std::vector<std::string> now = comparable(out / "results.csv");
+  EXPECT_EQ(now[0], batch_rows[0]);
+  EXPECT_EQ(now[1], batch_rows[1]);
+  // a malformed results.csv is reported, not overwritten
+  { std::ofstream(out / "results.csv") << "not,a,results,file\n"; }
+  const Outcome bad = run_vsnet("compare " + kBatch + " --variants base --resume" + to);
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("results.csv:1: not a vsnet results.csv header"), std::string::npos) << bad.err;
+}
+
 TEST(Compare, BadInput) {
   EXPECT_EQ(run_vsnet("compare").code, 2);
   EXPECT_EQ(run_vsnet("compare " + kBatch + " --variants nosuch").code, 2);
