@@ -65,3 +65,10 @@ add_test(NAME readme_snippets
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_snippets.py
     --source ${CMAKE_SOURCE_DIR} --build ${CMAKE_BINARY_DIR})
 set_tests_properties(readme_snippets PROPERTIES TIMEOUT 600)
+
+# The README's Slurm and GNU parallel recipes, run as written on a one-node
+# cluster on localhost (skipped, exit 77, where slurm-wlm/munge/parallel
+# cannot be installed). It runs the thesis sweep three times: keep it alone.
+add_test(NAME batch_recipes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/run_recipes.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(batch_recipes PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
