@@ -56,7 +56,7 @@ add_subdirectory(install)
 add_test(NAME plot_scripts
   COMMAND bash -c "set -e; out=${CMAKE_BINARY_DIR}/test_plot; rm -rf $out; \
     ${CMAKE_BINARY_DIR}/vsnet run ${CMAKE_SOURCE_DIR}/assets/scenarios/default.yaml --out $out/run >/dev/null; \
-    ${CMAKE_SOURCE_DIR}/scripts/plot_run $out/run; test -s $out/run/plots/path3d.png; test -s $out/run/plots/joints.png; \
+    ${CMAKE_SOURCE_DIR}/scripts/plot_run $out/run; test -s $out/run/plots/path3d.png; test -s $out/run/plots/path_views.png; test -s $out/run/plots/joints.png; \
     ${CMAKE_BINARY_DIR}/vsnet compare ${CMAKE_SOURCE_DIR}/tests/scenarios_cli/batch.yaml --variants base,fast --out $out/cmp >/dev/null; \
     ${CMAKE_SOURCE_DIR}/scripts/plot_compare $out/cmp; test -s $out/cmp/compare.png")
 

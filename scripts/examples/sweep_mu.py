@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Sweeps qp_soft's mu (the weight of |qdot|^2) on the thesis 5.1.1 scenario:
-prints a table and plots the max cross-track error and the joint-limit margin
-against mu.
+prints a table and plots the time to goal and the max cross-track error
+against mu (the joint-limit margin, nearly flat on this path, is in the table).
 
 usage: ./scripts/run python scripts/examples/sweep_mu.py [--out DIR] [--quick]
 """
@@ -28,9 +28,11 @@ for mu in mus:
     scenario = vsnet.Scenario.load(args.scenario, set={"pipeline.controller.plugin": "qp_soft",
                                                        "pipeline.controller.params.mu": float(mu)})
     result, _ = vsnet.run(scenario, trace=False, registry=registry)
-    rows.append((mu, result["cross_track_error_m"]["max"], result["joint_limit_margin_min_rad"]))
-    t = result["time_to_goal_s"] if result["time_to_goal_s"] is not None else result["timing"]["sim_s"]
-    print(f"{mu:15.4g} {result['status']:>16} {t:7.3f} {1e3 * rows[-1][1]:21.2f} {rows[-1][2]:19.3f}")
+    reached = result["time_to_goal_s"] is not None
+    # a case that did not reach keeps the time it ran, drawn apart below
+    t = result["time_to_goal_s"] if reached else result["timing"]["sim_s"]
+    rows.append((mu, t, reached, result["cross_track_error_m"]["max"], result["joint_limit_margin_min_rad"]))
+    print(f"{mu:15.4g} {result['status']:>16} {t:7.3f} {1e3 * rows[-1][3]:21.2f} {rows[-1][4]:19.3f}")
 
 try:
     import matplotlib
@@ -39,14 +41,22 @@ try:
 except ImportError:
     print("(no matplotlib: table only)")
 else:
-    mu, cross, margin = np.array(rows).T
+    mu, t, reached, cross, _ = (np.array(column) for column in zip(*rows))
+    reached = reached.astype(bool)
     fig, ax = plt.subplots(figsize=(7, 4))
-    ax.semilogx(mu, 1e3 * cross, "o-", color="tab:blue")
+    ax.semilogx(mu, t, "-", color="tab:blue", lw=0.8)
+    ax.semilogx(mu[reached], t[reached], "o", color="tab:blue", label="time to goal")
+    if (~reached).any():
+        ax.semilogx(mu[~reached], t[~reached], "x", color="tab:blue", ms=9, mew=2,
+                    label="not reached (time it ran)")
     ax.set_xlabel("mu [s^2/rad^2]")
-    ax.set_ylabel("max cross-track error [mm]", color="tab:blue")
+    ax.set_ylabel("time to goal [s]", color="tab:blue")
+    ax.grid(lw=0.3)
     ax2 = ax.twinx()
-    ax2.semilogx(mu, margin, "s--", color="tab:red")
-    ax2.set_ylabel("min joint-limit margin [rad]", color="tab:red")
+    ax2.semilogx(mu, 1e3 * cross, "s--", color="tab:red", label="max cross-track")
+    ax2.set_ylabel("max cross-track error [mm]", color="tab:red")
+    ax.legend(handles=ax.get_legend_handles_labels()[0] + ax2.get_legend_handles_labels()[0], fontsize=8,
+              loc="upper left")
     ax.set_title(f"qp_soft mu sweep on {os.path.basename(args.scenario)}")
     fig.tight_layout()
     os.makedirs(args.out, exist_ok=True)
