@@ -175,8 +175,30 @@ std::vector<std::string> take_variants(YamlNode& root, YamlNode& variants,
   return names;
 }
 
+// The item of a sequence of mappings whose `name` is `name`, or nullptr.
+YamlNode* item_named(YamlNode& list, const std::string& name) {
+  for (YamlNode& item : list.items) {
+    const YamlEntry* e = item.kind == YamlNode::Kind::Map ? item.find("name") : nullptr;
+    if (e && e->value.kind == YamlNode::Kind::Scalar && e->value.scalar == name) return &item;
+  }
+  return nullptr;
+}
+
+// "pallet, pole" (the names of a list's items), for messages.
+std::string item_names(const YamlNode& list) {
+  std::string names;
+  for (const YamlNode& item : list.items) {
+    const YamlEntry* e = item.kind == YamlNode::Kind::Map ? item.find("name") : nullptr;
+    if (e && e->value.kind == YamlNode::Kind::Scalar)
+      names += (names.empty() ? "" : ", ") + e->value.scalar;
+  }
+  return names.empty() ? "none has a name" : "named " + names;
+}
+
 // `key.path=value`: the value replaces (or adds) the node at key.path; a new
-// key is added as given and rejected by validation if unknown.
+// key is added as given and rejected by validation if unknown. A segment
+// into a list is an index or, for a list of named blocks, an item's name
+// (world.obstacles.pole.pose.xyz).
 void apply_set(YamlNode& root, const std::string& arg, const ReadContext& ctx) {
   const SourceMark mark{0, 0, arg};
   const std::size_t eq = arg.find('=');
@@ -210,6 +232,13 @@ void apply_set(YamlNode& root, const std::string& arg, const ReadContext& ctx) {
         ctx.fail(mark, walked,
                  "expected an index below " + std::to_string(at->items.size()) + ", got " + seg);
       next = &at->items[i];
+    } else if (at->kind == YamlNode::Kind::Sequence) {
+      // a list of named blocks (world.obstacles): an item by its name
+      next = item_named(*at, seg);
+      if (!next)
+        ctx.fail(mark, here, "expected an index or the name of an item (" + item_names(*at) +
+                                 "), got \"" + seg + "\"");
+      walked = here + "[" + std::to_string(next - at->items.data()) + "]";
     } else {
       ctx.fail(mark, here, "expected a mapping to set " + seg + " in, got " + describe(*at));
     }

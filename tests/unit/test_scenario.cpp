@@ -259,6 +259,22 @@ TEST(Scenario, SetOverridesNumbersBoolsListsAndStrings) {
   EXPECT_EQ(load_scenario(kGood + "full.yaml", "slow", {"sim.dt=0.003"}).sim.dt, 0.003);
 }
 
+TEST(Scenario, SetSelectsAnObstacleByItsName) {
+  const Scenario s = load_scenario(kGood + "full.yaml", "", {"world.obstacles.pole.pose.xyz=[1, 2, 3]",
+                                                             "world.obstacles.ball.sphere=0.5"});
+  ASSERT_EQ(s.world.obstacles.size(), 4u);
+  EXPECT_EQ(s.world.obstacles[1].name, "pole");
+  EXPECT_EQ(s.world.obstacles[1].pose.xyz, (Vec3{1, 2, 3}));
+  EXPECT_EQ(s.world.obstacles[2].radius, 0.5);
+  EXPECT_EQ(s.world.obstacles[0].pose.xyz, (Vec3{0.6, 0, 0.072}));  // the others stay
+  // a wrong value is named by the item's index, where the reader looks for it
+  EXPECT_EQ(error_of([&] { load_scenario(kGood + "full.yaml", "", {"world.obstacles.pole.pose.xyz=[1]"}); }),
+            "--set world.obstacles.pole.pose.xyz=[1]: world.obstacles[1].pose.xyz: expected 3 numbers, got 1");
+  EXPECT_EQ(error_of([&] { load_scenario(kGood + "full.yaml", "", {"world.obstacles.nosuch.sphere=1"}); }),
+            "--set world.obstacles.nosuch.sphere=1: world.obstacles: expected an index or the name of an "
+            "item (named pallet, pole, ball, scan), got \"nosuch\"");
+}
+
 TEST(Scenario, SetErrorsNameTheArgument) {
   EXPECT_EQ(parse_error(kMinimal, {"sim.dtt=0.1"}),
             "--set sim.dtt=0.1: sim.dtt: expected one of dt, gravity, "
