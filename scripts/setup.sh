@@ -29,6 +29,9 @@ vsnet_install_deps() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 }
 
+# vsnet_build [TARGET...]: configures once, then builds the targets (default:
+# everything). Quiet when nothing changed: make's "Built target" lines are
+# dropped, what is compiled or linked and every error still show.
 vsnet_build() {
   if [ ! -f "$VSNET_BUILD/CMakeCache.txt" ]; then
     # a developer's ccache (not installed by us) makes rebuilds across clones cheap
@@ -36,5 +39,8 @@ vsnet_build() {
     command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
     cmake -S "$VSNET_ROOT" -B "$VSNET_BUILD" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >&2
   fi
-  cmake --build "$VSNET_BUILD" -j "$(nproc)" >&2
+  local targets=()
+  [ $# -gt 0 ] && targets=(--target "$@")
+  cmake --build "$VSNET_BUILD" -j "$(nproc)" "${targets[@]}" 2>&1 |
+    { grep -v -E '^\[ *[0-9]+%\] Built target |^Consolidate compiler generated dependencies' || true; } >&2
 }

@@ -72,3 +72,11 @@ set_tests_properties(readme_snippets PROPERTIES TIMEOUT 600)
 add_test(NAME batch_recipes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/run_recipes.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(batch_recipes PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# ./scripts/run with nothing to rebuild: quiet (no make chatter) and straight to the command.
+add_test(NAME scripts_run_quiet
+  COMMAND bash -c "set -eo pipefail; export VSNET_BUILD=${CMAKE_BINARY_DIR}; \
+    ${CMAKE_SOURCE_DIR}/scripts/run --version >/dev/null 2>&1; \
+    err=$(${CMAKE_SOURCE_DIR}/scripts/run --version 2>&1 >/dev/null); \
+    if [ -n \"$err\" ]; then echo \"scripts/run printed on a no-op build:\"; echo \"$err\"; exit 1; fi; \
+    ${CMAKE_SOURCE_DIR}/scripts/run --version | grep -q '^vsnet '")
