@@ -134,7 +134,8 @@ int compare_command(int argc, char** argv) {
 
   // resumed: the folder's rows of other cases (other files, variants or
   // shards) stay, and a finished case keeps its row
-  const std::vector<CaseRow> earlier = args.has("resume") ? earlier_rows(results_path) : std::vector<CaseRow>{};
+  const std::vector<CaseRow> earlier =
+      args.has("resume") ? earlier_rows(results_path) : std::vector<CaseRow>{};
   std::vector<CaseRow> rows = rows_of_other_cases(earlier, cases);
   std::vector<std::size_t> queue;
   for (std::size_t i = 0; i < cases.size(); ++i) {

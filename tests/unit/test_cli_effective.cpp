@@ -67,8 +67,8 @@ void expect_rerun_is_identical(const Case& c, const std::string& name) {
 TEST(EffectiveScenario, NamesEveryParameterOfEveryPluginWithTheValueUsed) {
   const fs::path out = temp_dir("effective_params");
   // v030 gives the guidance's v_max; everything else is a default
-  ASSERT_EQ(run_vsnet("run " + kThesis + "5_3_speed.yaml --variant v030 --no-trace --out " + out.string()).code,
-            0);
+  const std::string run = "run " + kThesis + "5_3_speed.yaml --variant v030 --no-trace --out ";
+  ASSERT_EQ(run_vsnet(run + out.string()).code, 0);
   const std::string text = slurp(out / "effective_scenario.yaml");
   const vsnet::Scenario given = vsnet::load_scenario(kThesis + "5_3_speed.yaml", "v030");
   const vsnet::Scenario effective = vsnet::load_scenario((out / "effective_scenario.yaml").string());
@@ -120,7 +120,8 @@ TEST(EffectiveScenario, AUserFileGivenRelativeIsWrittenAbsoluteAndStillFound) {
            "map: {robot_base_as_obstacle: false, bounds: {min: [0.3, 0.2, 0], max: [0.6, 0.5, 0.4]}}\n"
            "task: {goal: {xyz: [0.5, -0.3, 0.3], rpy: [3.14159265, 0, 0]}}\n";
   }
-  ASSERT_EQ(run_vsnet("map " + (dir / "box.yaml").string() + " --out " + (dir / "box.bt").string()).code, 0);
+  const std::string map = "map " + (dir / "box.yaml").string() + " --out " + (dir / "box.bt").string();
+  ASSERT_EQ(run_vsnet(map).code, 0);
   {
     std::ofstream(dir / "scan.yaml")
         << "name: scan\n"
@@ -129,6 +130,7 @@ TEST(EffectiveScenario, AUserFileGivenRelativeIsWrittenAbsoluteAndStillFound) {
            "task: {goal: {xyz: [0.5, -0.3, 0.3], rpy: [3.14159265, 0, 0]}, timeout: 20}\n";
   }
   expect_rerun_is_identical({(dir / "scan.yaml").string(), ""}, "rerun_octomap");
-  const std::string text = slurp(fs::path(kBinary) / "test_tmp" / "rerun_octomap" / "elsewhere" / "copy.yaml");
+  const fs::path copy = fs::path(kBinary) / "test_tmp" / "rerun_octomap" / "elsewhere" / "copy.yaml";
+  const std::string text = slurp(copy);
   EXPECT_NE(text.find("octomap: \"" + (dir / "box.bt").string() + "\""), std::string::npos) << text;
 }

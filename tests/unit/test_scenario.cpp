@@ -260,17 +260,22 @@ TEST(Scenario, SetOverridesNumbersBoolsListsAndStrings) {
 }
 
 TEST(Scenario, SetSelectsAnObstacleByItsName) {
-  const Scenario s = load_scenario(kGood + "full.yaml", "", {"world.obstacles.pole.pose.xyz=[1, 2, 3]",
-                                                             "world.obstacles.ball.sphere=0.5"});
+  const Scenario s = load_scenario(
+      kGood + "full.yaml", "",
+      {"world.obstacles.pole.pose.xyz=[1, 2, 3]", "world.obstacles.ball.sphere=0.5"});
   ASSERT_EQ(s.world.obstacles.size(), 4u);
   EXPECT_EQ(s.world.obstacles[1].name, "pole");
   EXPECT_EQ(s.world.obstacles[1].pose.xyz, (Vec3{1, 2, 3}));
   EXPECT_EQ(s.world.obstacles[2].radius, 0.5);
   EXPECT_EQ(s.world.obstacles[0].pose.xyz, (Vec3{0.6, 0, 0.072}));  // the others stay
   // a wrong value is named by the item's index, where the reader looks for it
-  EXPECT_EQ(error_of([&] { load_scenario(kGood + "full.yaml", "", {"world.obstacles.pole.pose.xyz=[1]"}); }),
-            "--set world.obstacles.pole.pose.xyz=[1]: world.obstacles[1].pose.xyz: expected 3 numbers, got 1");
-  EXPECT_EQ(error_of([&] { load_scenario(kGood + "full.yaml", "", {"world.obstacles.nosuch.sphere=1"}); }),
+  auto set_error = [](const std::string& set) {
+    return error_of([&] { load_scenario(kGood + "full.yaml", "", {set}); });
+  };
+  EXPECT_EQ(set_error("world.obstacles.pole.pose.xyz=[1]"),
+            "--set world.obstacles.pole.pose.xyz=[1]: world.obstacles[1].pose.xyz: "
+            "expected 3 numbers, got 1");
+  EXPECT_EQ(set_error("world.obstacles.nosuch.sphere=1"),
             "--set world.obstacles.nosuch.sphere=1: world.obstacles: expected an index or the name of an "
             "item (named pallet, pole, ball, scan), got \"nosuch\"");
 }
@@ -325,7 +330,8 @@ TEST(Scenario, ToYamlRoundTripsExactly) {
 
 TEST(Scenario, BundledAssetsAreFoundBesideTheEngineNotInTheSourceTree) {
   // the build tree mirrors the installed layout: <build>/share/vsnet/assets
-  EXPECT_EQ(bundled_asset_dir(), fs::path(VSNET_BINARY_DIR "/share/vsnet/assets").lexically_normal().string());
+  const fs::path beside_build = fs::path(VSNET_BINARY_DIR "/share/vsnet/assets").lexically_normal();
+  EXPECT_EQ(bundled_asset_dir(), beside_build.string());
   EXPECT_TRUE(fs::is_regular_file(bundled_urdf_path()));
   const Scenario s = parse_scenario(
       "name: s\n"
