@@ -57,7 +57,8 @@ add_test(NAME plot_scripts
   COMMAND bash -c "set -e; out=${CMAKE_BINARY_DIR}/test_plot; rm -rf $out; \
     ${CMAKE_BINARY_DIR}/vsnet run ${CMAKE_SOURCE_DIR}/assets/scenarios/default.yaml --out $out/run >/dev/null; \
     ${CMAKE_SOURCE_DIR}/scripts/plot_run $out/run; test -s $out/run/plots/path3d.png; test -s $out/run/plots/path_views.png; test -s $out/run/plots/joints.png; \
-    ${CMAKE_BINARY_DIR}/vsnet compare ${CMAKE_SOURCE_DIR}/tests/scenarios_cli/batch.yaml --variants base,fast --out $out/cmp >/dev/null; \
+    ${CMAKE_BINARY_DIR}/vsnet compare ${CMAKE_SOURCE_DIR}/tests/scenarios_cli/batch.yaml --variants base,fast,crash \
+      --plugin-path ${CMAKE_BINARY_DIR}/test_plugins/faulty --out $out/cmp >/dev/null || test $? -eq 1; \
     ${CMAKE_SOURCE_DIR}/scripts/plot_compare $out/cmp; test -s $out/cmp/compare.png")
 
 # Every snippet of README.md, run as written (tests/readme/run_snippets.py).
