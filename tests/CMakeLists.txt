@@ -49,14 +49,38 @@ if(dynamicEDT3D_FOUND AND TARGET bench_edt)
 endif()
 
 
-# Test-only plugins (refused ones in their own folder) and the out-of-tree plugin test.
+# Test-only plugins (refused ones in their own folder), the out-of-tree plugin test and
+# the installed vsnet.
 add_subdirectory(plugins)
 add_subdirectory(out_of_tree)
+add_subdirectory(install)
 
 # The plotting scripts on a real run (Debian's python3 with matplotlib, numpy, yaml).
 add_test(NAME plot_scripts
   COMMAND bash -c "set -e; out=${CMAKE_BINARY_DIR}/test_plot; rm -rf $out; \
     ${CMAKE_BINARY_DIR}/vsnet run ${CMAKE_SOURCE_DIR}/assets/scenarios/default.yaml --out $out/run >/dev/null; \
-    ${CMAKE_SOURCE_DIR}/scripts/plot_run $out/run; test -s $out/run/plots/path3d.png; test -s $out/run/plots/joints.png; \
-    ${CMAKE_BINARY_DIR}/vsnet compare ${CMAKE_SOURCE_DIR}/tests/scenarios_cli/batch.yaml --variants base,fast --out $out/cmp >/dev/null; \
+    ${CMAKE_SOURCE_DIR}/scripts/plot_run $out/run; test -s $out/run/plots/path3d.png; test -s $out/run/plots/path_views.png; test -s $out/run/plots/joints.png; \
+    ${CMAKE_BINARY_DIR}/vsnet compare ${CMAKE_SOURCE_DIR}/tests/scenarios_cli/batch.yaml --variants base,fast,crash \
+      --plugin-path ${CMAKE_BINARY_DIR}/test_plugins/faulty --out $out/cmp >/dev/null || test $? -eq 1; \
     ${CMAKE_SOURCE_DIR}/scripts/plot_compare $out/cmp; test -s $out/cmp/compare.png")
+
+# Every snippet of README.md, run as written (tests/readme/run_snippets.py).
+add_test(NAME readme_snippets
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_snippets.py
+    --source ${CMAKE_SOURCE_DIR} --build ${CMAKE_BINARY_DIR})
+set_tests_properties(readme_snippets PROPERTIES TIMEOUT 600)
+
+# The README's Slurm and GNU parallel recipes, run as written on a one-node
+# cluster on localhost (skipped, exit 77, where slurm-wlm/munge/parallel
+# cannot be installed). It runs the thesis sweep three times: keep it alone.
+add_test(NAME batch_recipes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/run_recipes.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(batch_recipes PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# ./scripts/run with nothing to rebuild: quiet (no make chatter) and straight to the command.
+add_test(NAME scripts_run_quiet
+  COMMAND bash -c "set -eo pipefail; export VSNET_BUILD=${CMAKE_BINARY_DIR}; \
+    ${CMAKE_SOURCE_DIR}/scripts/run --version >/dev/null 2>&1; \
+    err=$(${CMAKE_SOURCE_DIR}/scripts/run --version 2>&1 >/dev/null); \
+    if [ -n \"$err\" ]; then echo \"scripts/run printed on a no-op build:\"; echo \"$err\"; exit 1; fi; \
+    ${CMAKE_SOURCE_DIR}/scripts/run --version | grep -q '^vsnet '")

@@ -4,12 +4,15 @@
 
 #include "vsnet/scenario/scenario.h"
 
+#include <dlfcn.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "vsnet/common/format_double.h"
+#include "vsnet/common/install_layout.h"
 #include "vsnet/scenario/scenario_limits.h"
 #include "vsnet/scenario/scenario_reader.h"
 #include "vsnet/scenario/yaml_reader.h"
@@ -18,7 +21,45 @@ namespace vsnet {
 namespace fs = std::filesystem;
 using namespace scenario_detail;
 
-std::string bundled_urdf_path() { return VSNET_ASSET_DIR "/robots/panda.urdf"; }
+namespace {
+// An address inside the engine library, for dladdr().
+void asset_anchor() {}
+}  // namespace
+
+std::string bundled_asset_dir() {
+  // computed once: the executable and the library do not move while loaded
+  static const std::string dir = [] {
+    const fs::path module = module_dir_of(reinterpret_cast<void*>(&asset_anchor));
+    fs::path found = find_in_ancestors(module, VSNET_ASSETS_FROM_PREFIX, "robots/panda.urdf", 3);
+    // nothing found: name where an installed library would look, for the message
+    if (found.empty()) found = (module / VSNET_ASSETS_FROM_LIBDIR).lexically_normal();
+    return found.string();
+  }();
+  return dir;
+}
+
+std::string bundled_urdf_path() { return bundled_asset_dir() + "/robots/panda.urdf"; }
+
+std::string portable_path(const std::string& path) {
+  if (path.empty()) return path;
+  // the asset folder of a build tree is a link into the source tree: compare
+  // where both really are
+  std::error_code ec;
+  const fs::path assets = fs::weakly_canonical(bundled_asset_dir(), ec);
+  if (ec) return path;
+  const fs::path file = fs::weakly_canonical(path, ec);
+  if (ec) return path;
+  const fs::path rest = file.lexically_relative(assets);
+  if (rest.empty() || *rest.begin() == "..") return path;
+  return std::string(kBundledPrefix) + rest.generic_string();
+}
+
+std::string default_limits_path(const std::string& urdf) {
+  const fs::path p(urdf);
+  const fs::path limits = p.parent_path() / (p.stem().string() + "_limits.yaml");
+  std::error_code ec;
+  return fs::is_regular_file(limits, ec) ? limits.string() : "";
+}
 
 // The thesis's pipeline: the one place the default plugin names live.
 // The contract's default: the thesis's pipeline (A* on the distance field,
@@ -126,8 +167,30 @@ std::vector<std::string> take_variants(YamlNode& root, YamlNode& variants,
   return names;
 }
 
+// The item of a sequence of mappings whose `name` is `name`, or nullptr.
+YamlNode* item_named(YamlNode& list, const std::string& name) {
+  for (YamlNode& item : list.items) {
+    const YamlEntry* e = item.kind == YamlNode::Kind::Map ? item.find("name") : nullptr;
+    if (e && e->value.kind == YamlNode::Kind::Scalar && e->value.scalar == name) return &item;
+  }
+  return nullptr;
+}
+
+// "pallet, pole" (the names of a list's items), for messages.
+std::string item_names(const YamlNode& list) {
+  std::string names;
+  for (const YamlNode& item : list.items) {
+    const YamlEntry* e = item.kind == YamlNode::Kind::Map ? item.find("name") : nullptr;
+    if (e && e->value.kind == YamlNode::Kind::Scalar)
+      names += (names.empty() ? "" : ", ") + e->value.scalar;
+  }
+  return names.empty() ? "none has a name" : "named " + names;
+}
+
 // `key.path=value`: the value replaces (or adds) the node at key.path; a new
-// key is added as given and rejected by validation if unknown.
+// key is added as given and rejected by validation if unknown. A segment
+// into a list is an index or, for a list of named blocks, an item's name
+// (world.obstacles.pole.pose.xyz).
 void apply_set(YamlNode& root, const std::string& arg, const ReadContext& ctx) {
   const SourceMark mark{0, 0, arg};
   const std::size_t eq = arg.find('=');
@@ -161,6 +224,13 @@ void apply_set(YamlNode& root, const std::string& arg, const ReadContext& ctx) {
         ctx.fail(mark, walked,
                  "expected an index below " + std::to_string(at->items.size()) + ", got " + seg);
       next = &at->items[i];
+    } else if (at->kind == YamlNode::Kind::Sequence) {
+      // a list of named blocks (world.obstacles): an item by its name
+      next = item_named(*at, seg);
+      if (!next)
+        ctx.fail(mark, here, "expected an index or the name of an item (" + item_names(*at) +
+                                 "), got \"" + seg + "\"");
+      walked = here + "[" + std::to_string(next - at->items.data()) + "]";
     } else {
       ctx.fail(mark, here, "expected a mapping to set " + seg + " in, got " + describe(*at));
     }
@@ -222,6 +292,9 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
              "expected variants only at the top level of the file, got them inside an override");
 
   BlockReader::read(&root, "", ctx, root.mark, false, s);
+  // the limits the robot model reads anyway, named, so that the effective
+  // scenario says which file it used
+  if (s.robot.limits.empty()) s.robot.limits = default_limits_path(s.robot.urdf);
   check_scenario_limits(s);  // engine/scenario/scenario_limits.h: what a run may cost
   return s;
 }

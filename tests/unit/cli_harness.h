@@ -43,10 +43,12 @@ inline fs::path temp_dir(const std::string& name) {
   return dir;
 }
 
-/// Runs `PREFIX vsnet ARGS` through the shell.
-inline Outcome run_vsnet_prefixed(const std::string& prefix, const std::string& args) {
+/// Runs `PREFIX vsnet ARGS` through the shell, from the folder `cwd` ("": this one).
+inline Outcome run_vsnet_prefixed(const std::string& prefix, const std::string& args,
+                                  const fs::path& cwd = {}) {
   const fs::path err_file = fs::temp_directory_path() / ("vsnet_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = prefix + kVsnet + " " + args + " 2>" + err_file.string();
+  const std::string cd = cwd.empty() ? "" : "cd '" + cwd.string() + "' && ";
+  const std::string cmd = cd + prefix + kVsnet + " " + args + " 2>" + err_file.string();
   Outcome o;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   char buf[4096];
@@ -58,8 +60,10 @@ inline Outcome run_vsnet_prefixed(const std::string& prefix, const std::string& 
   return o;
 }
 
-/// Runs `vsnet ARGS` through the shell.
-inline Outcome run_vsnet(const std::string& args) { return run_vsnet_prefixed("", args); }
+/// Runs `vsnet ARGS` through the shell, from the folder `cwd` ("": this one).
+inline Outcome run_vsnet(const std::string& args, const fs::path& cwd = {}) {
+  return run_vsnet_prefixed("", args, cwd);
+}
 
 /// The same, killed after `seconds` (exit code 137): a hang fails the test
 /// instead of stalling the suite.
