@@ -1,6 +1,8 @@
 // The plugin loader: dlopen, check, keep alive, create by name.
 #include "vsnet/plugin/plugin_registry.h"
 
+#include "vsnet/common/install_layout.h"
+
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -69,17 +71,15 @@ std::vector<std::string> PluginRegistry::default_search_path(
       rest.remove_prefix(colon + 1);
     }
   }
-  // An installed engine finds its plugins beside itself; a build-tree engine
-  // has no such folder and uses the build's plugin folder instead. Never both,
-  // or every plugin would be refused once as a duplicate.
-  Dl_info self{};
+  // An installed engine finds its plugins under its prefix; a build-tree
+  // engine has no such folder and uses the build's plugin folder instead.
+  // Never both, or every plugin would be refused once as a duplicate.
   std::error_code ec;
-  if (dladdr(reinterpret_cast<void*>(&engine_anchor), &self) != 0 && self.dli_fname != nullptr) {
-    fs::path installed = fs::path(self.dli_fname).parent_path() / "vsnet" / "plugins";
-    if (fs::is_directory(installed, ec)) {
-      dirs.push_back(installed.string());
-      return dirs;
-    }
+  const fs::path installed = find_in_ancestors(module_dir_of(reinterpret_cast<void*>(&engine_anchor)),
+                                               VSNET_PLUGINS_FROM_PREFIX, ".", 3);
+  if (!installed.empty() && fs::is_directory(installed, ec)) {
+    dirs.push_back(installed.string());
+    return dirs;
   }
 #ifdef VSNET_PLUGIN_BUILD_DIR
   if (fs::is_directory(VSNET_PLUGIN_BUILD_DIR, ec)) dirs.emplace_back(VSNET_PLUGIN_BUILD_DIR);
