@@ -15,6 +15,7 @@
 #include "vsnet/common/install_layout.h"
 #include "vsnet/scenario/scenario_limits.h"
 #include "vsnet/scenario/scenario_reader.h"
+#include "vsnet/scenario/scenario_variants.h"
 #include "vsnet/scenario/yaml_reader.h"
 
 namespace vsnet {
@@ -256,22 +257,25 @@ void tag_variant(YamlNode& node, const std::string& variant) {
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
-                        const std::string& variant, const std::vector<std::string>& sets) {
-  Scenario s;
-  s.source_path = source_path;
-  const fs::path dir = fs::absolute(fs::path(source_path)).parent_path();
-  const ReadContext ctx{source_path, dir.lexically_normal().string(), &s.marks};
+namespace {
 
-  YamlNode root = parse_yaml(yaml, source_path);
+// The file's tree with `variants` taken out (its names into s.variant_names).
+YamlNode parse_root(const std::string& yaml, const ReadContext& ctx, Scenario& s, YamlNode& variants) {
+  YamlNode root = parse_yaml(yaml, ctx.file);
   const SourceMark top{1, 1, ""};
   if (root.kind == YamlNode::Kind::Null)
     ctx.fail(top, "", "expected a mapping of scenario keys, got an empty document");
   if (root.kind != YamlNode::Kind::Map)
     ctx.fail(root.mark, "", "expected a mapping of scenario keys, got " + describe(root));
-
-  YamlNode variants;
   s.variant_names = take_variants(root, variants, ctx);
+  return root;
+}
+
+// Applies `variant` ("" or "base": none) and the --set arguments to `root`,
+// then reads it into `s` and validates it.
+void read_variant(YamlNode root, const YamlNode& variants, const std::string& variant,
+                  const std::vector<std::string>& sets, const ReadContext& ctx, Scenario& s) {
+  const SourceMark top{1, 1, ""};
   if (!variant.empty() && variant != "base") {
     const YamlEntry* v = variants.find(variant);
     if (!v) {
@@ -296,11 +300,9 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
   // scenario says which file it used
   if (s.robot.limits.empty()) s.robot.limits = default_limits_path(s.robot.urdf);
   check_scenario_limits(s);  // engine/scenario/scenario_limits.h: what a run may cost
-  return s;
 }
 
-Scenario load_scenario(const std::string& path, const std::string& variant,
-                       const std::vector<std::string>& sets) {
+std::string read_scenario_file(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec))
     throw ScenarioError(path + ": expected a scenario file, got no such file");
@@ -311,7 +313,53 @@ Scenario load_scenario(const std::string& path, const std::string& variant,
   if (in.is_open()) text << in.rdbuf();
   if (!in.is_open() || in.bad())
     throw ScenarioError(path + ": expected a readable scenario file, got a read error");
-  return parse_scenario(text.str(), path, variant, sets);
+  return text.str();
+}
+
+std::string folder_of(const std::string& source_path) {
+  return fs::absolute(fs::path(source_path)).parent_path().lexically_normal().string();
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
+                        const std::string& variant, const std::vector<std::string>& sets) {
+  Scenario s;
+  s.source_path = source_path;
+  const std::string dir = folder_of(source_path);
+  const ReadContext ctx{source_path, dir, &s.marks};
+  YamlNode variants;
+  YamlNode root = parse_root(yaml, ctx, s, variants);
+  read_variant(std::move(root), variants, variant, sets, ctx, s);
+  return s;
+}
+
+Scenario load_scenario(const std::string& path, const std::string& variant,
+                       const std::vector<std::string>& sets) {
+  return parse_scenario(read_scenario_file(path), path, variant, sets);
+}
+
+std::vector<Scenario> load_scenario_variants(const std::string& path) {
+  const std::string yaml = read_scenario_file(path);
+  const std::string dir = folder_of(path);
+  // parsed once: each variant copies the base tree (without the variants),
+  // not the whole file, so the work grows linearly with their number
+  Scenario first;
+  first.source_path = path;
+  YamlNode variants;
+  const YamlNode root = parse_root(yaml, ReadContext{path, dir, &first.marks}, first, variants);
+  std::vector<Scenario> all;
+  all.reserve(first.variant_names.size() + 1);
+  for (std::size_t i = 0; i <= first.variant_names.size(); ++i) {
+    Scenario s;
+    s.source_path = path;
+    s.variant_names = first.variant_names;
+    s.marks = first.marks;
+    const ReadContext ctx{path, dir, &s.marks};
+    read_variant(root, variants, i == 0 ? "" : first.variant_names[i - 1], {}, ctx, s);
+    all.push_back(std::move(s));
+  }
+  return all;
 }
 
 }  // namespace vsnet

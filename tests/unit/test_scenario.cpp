@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "vsnet/scenario/scenario.h"
+#include "vsnet/scenario/scenario_variants.h"
 
 namespace vsnet {
 namespace {
@@ -445,6 +446,42 @@ TEST(Scenario, EveryBadFileGivesItsMessage) {
     const std::string got = error_of([&] { load_scenario(file, c.variant, c.sets); });
     EXPECT_EQ(got, c.expect) << fs::path(file).filename();
   }
+}
+
+
+// validate reads a file's variants through load_scenario_variants (parsed
+// once, linear in their number): each must be exactly what loading that one
+// variant gives, in file order, base first.
+TEST(Scenario, AllVariantsAtOnceEqualEachLoadedAlone) {
+  int compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(VSNET_SOURCE_DIR "/assets/scenarios/thesis")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string file = entry.path().string();
+    SCOPED_TRACE(file);
+    const std::vector<Scenario> all = load_scenario_variants(file);
+    const Scenario base = load_scenario(file);
+    ASSERT_EQ(all.size(), base.variant_names.size() + 1);
+    EXPECT_EQ(to_yaml(all[0]), to_yaml(base));
+    EXPECT_EQ(all[0].variant, base.variant);
+    for (std::size_t i = 0; i < base.variant_names.size(); ++i) {
+      const Scenario alone = load_scenario(file, base.variant_names[i]);
+      EXPECT_EQ(all[i + 1].variant, base.variant_names[i]);
+      EXPECT_EQ(to_yaml(all[i + 1]), to_yaml(alone)) << base.variant_names[i];
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 5);
+  // a bad variant fails the whole file, with the message loading it alone gives
+  const std::string dir = std::filesystem::temp_directory_path() / "vsnet_variants_at_once";
+  std::filesystem::create_directories(dir);
+  const std::string bad = dir + "/bad.yaml";
+  std::ofstream(bad) << "name: v\ntask: {goal: {xyz: [0.5, 0, 0.4]}}\n"
+                        "variants:\n  ok: {task: {timeout: 5}}\n  broken: {task: {timeout: -1}}\n";
+  std::string alone, at_once;
+  try { load_scenario(bad, "broken"); } catch (const ScenarioError& e) { alone = e.what(); }
+  try { load_scenario_variants(bad); } catch (const ScenarioError& e) { at_once = e.what(); }
+  EXPECT_FALSE(alone.empty());
+  EXPECT_EQ(at_once, alone);
 }
 
 }  // namespace
