@@ -26,10 +26,15 @@ add_library(vsnet_readers STATIC
   ${engine}/world/distance_field.cpp ${engine}/world/obstacle.cpp ${engine}/geometry/shapes.cpp
   ${engine}/model/robot_model.cpp
   ${engine}/runner/json_reader.cpp ${engine}/runner/results_check.cpp ${engine}/runner/batch.cpp
-  ${engine}/runner/trace_writer.cpp)
+  ${engine}/runner/trace_writer.cpp ${engine}/plugin/params.cpp)
 target_include_directories(vsnet_readers PUBLIC ${CMAKE_BINARY_DIR}/include ${OCTOMAP_INCLUDE_DIRS})
-target_compile_definitions(vsnet_readers PUBLIC VSNET_ASSET_DIR="${VSNET_SOURCE_DIR}/assets"
-                           VSNET_VERSION="fuzz")
+# the bundled assets found the engine's way (cmake/vsnet_assets.cmake): the
+# fuzz build mirrors the installed layout, <build>/share/vsnet/assets
+target_compile_definitions(vsnet_readers PUBLIC VSNET_VERSION="fuzz"
+                           VSNET_ASSETS_FROM_PREFIX="share/vsnet/assets"
+                           VSNET_ASSETS_FROM_LIBDIR="share/vsnet/assets")
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/vsnet)
+file(CREATE_LINK ${VSNET_SOURCE_DIR}/assets ${CMAKE_BINARY_DIR}/share/vsnet/assets SYMBOLIC)
 target_compile_options(vsnet_readers PUBLIC ${sanitize} -fsanitize=fuzzer-no-link -g -O1)
 target_link_options(vsnet_readers PUBLIC ${sanitize})
 target_link_libraries(vsnet_readers PUBLIC Eigen3::Eigen urdfdom::urdfdom_model yaml-cpp ${OCTOMAP_LIBRARIES})
