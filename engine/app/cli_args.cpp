@@ -1,7 +1,13 @@
 #include "vsnet/app/cli_args.h"
 
 #include <algorithm>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 
 namespace vsnet {
 
@@ -78,6 +84,19 @@ double parse_positive_double(const Args& args, const std::string& key, double fa
   if (used != text.size() || !(value > 0) || !std::isfinite(value))
     throw UsageError("--" + key + ": expected a positive number, got \"" + text + "\"");
   return value;
+}
+
+void prepare_out_dir(const std::string& dir, const std::string& key) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw UsageError("--" + key + " " + dir + ": cannot create the folder: " + ec.message());
+  if (!std::filesystem::is_directory(dir)) throw UsageError("--" + key + " " + dir + ": not a folder");
+  // access(W_OK) says yes to root on a read-only mount: make a file to know
+  const std::string probe = (std::filesystem::path(dir) / ".vsnet_write_probe").string();
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw UsageError("--" + key + " " + dir + ": cannot write in the folder: " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 }  // namespace vsnet

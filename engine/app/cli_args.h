@@ -32,4 +32,9 @@ Args parse_args(int argc, char** argv, int first, const std::vector<std::string>
 int parse_positive_int(const Args& args, const std::string& key, int fallback);
 double parse_positive_double(const Args& args, const std::string& key, double fallback);
 
+/// Creates the output folder `dir` (of option --`key`) and checks that files
+/// can be made in it: a path through a file, an unwritable or a read-only
+/// place is a UsageError naming it (exit 2), before anything runs.
+void prepare_out_dir(const std::string& dir, const std::string& key);
+
 }  // namespace vsnet

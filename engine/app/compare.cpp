@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -36,9 +38,31 @@ struct Running {
   Clock::time_point start;
 };
 
+// Locks <case>/.lock (flock) and returns its descriptor. The `vsnet run` of
+// the case inherits it and so holds the lock for its whole life, even past a
+// killed parent: a batch resumed at once waits for that run to end instead of
+// starting a second one writing to the same files.
+int lock_case_folder(const BatchCase& c) {
+  const std::string path = (fs::path(c.out_dir) / ".lock").string();
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT, 0644);
+  if (fd < 0) throw std::runtime_error(path + ": cannot open the case lock: " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    std::fprintf(stderr, "waiting for a run still writing to %s (an earlier batch's)\n", c.out_dir.c_str());
+    while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+    }
+  }
+  return fd;
+}
+
+// Waits until no run of an earlier batch writes to the case's folder.
+void wait_for_case_folder(const BatchCase& c) {
+  if (fs::is_directory(c.out_dir)) ::close(lock_case_folder(c));
+}
+
 // Forks `vsnet run` for one case, its output into <case>/log.txt.
 pid_t spawn(const std::string& exe, const BatchCase& c, const std::vector<std::string>& plugin_paths) {
   fs::create_directories(c.out_dir);
+  const int lock = lock_case_folder(c);
   // a stale result from an earlier batch must not pass for this run's
   fs::remove(fs::path(c.out_dir) / "result.json");
   std::vector<std::string> args = {exe, "run", c.file, "--variant", c.variant, "--out", c.out_dir};
@@ -48,6 +72,8 @@ pid_t spawn(const std::string& exe, const BatchCase& c, const std::vector<std::s
   }
   const std::string log = (fs::path(c.out_dir) / "log.txt").string();
   const pid_t pid = ::fork();
+  // the child's copy of `lock` holds the lock from here (not close-on-exec)
+  if (pid != 0) ::close(lock);
   if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
   if (pid == 0) {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -101,12 +127,17 @@ std::vector<CaseRow> rows_of_other_cases(const std::vector<CaseRow>& earlier,
 }
 
 // A case skipped on resume: its earlier row (exit code and all) when the
-// folder has one that is not an error, else the row read from its result.json.
-CaseRow finished_row(const std::vector<CaseRow>& earlier, const BatchCase& c) {
-  for (const CaseRow& row : earlier)
-    if (same_case(row, c) && row.status != "error") return row;
+// folder has one that is not an error, else the row read from its result.json
+// (exit code 3 for a fault, as `vsnet run` returned). None when result.json is
+// missing or unreadable (a full disk truncated it): the case runs again.
+std::optional<CaseRow> finished_row(const std::vector<CaseRow>& earlier, const BatchCase& c) {
+  wait_for_case_folder(c);
+  if (!fs::exists(fs::path(c.out_dir) / "result.json")) return std::nullopt;
   CaseRow row = row_from_result(c, 0, "");
-  row.exit_code = row.success ? 0 : 1;
+  if (row.status == "error") return std::nullopt;
+  for (const CaseRow& kept : earlier)
+    if (same_case(kept, c) && kept.status != "error") return kept;
+  row.exit_code = exit_code_of(row);
   return row;
 }
 
@@ -127,7 +158,7 @@ int compare_command(int argc, char** argv) {
       throw UsageError(e.what());
     }
   }
-  fs::create_directories(out);
+  prepare_out_dir(out, "out");
   const std::string results_path = (fs::path(out) / "results.csv").string();
   const std::string exe = self_executable();
   const std::vector<std::string> plugin_paths = args.all("plugin-path");
@@ -139,8 +170,10 @@ int compare_command(int argc, char** argv) {
   std::vector<CaseRow> rows = rows_of_other_cases(earlier, cases);
   std::vector<std::size_t> queue;
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    if (args.has("resume") && fs::exists(fs::path(cases[i].out_dir) / "result.json")) {
-      rows.push_back(finished_row(earlier, cases[i]));
+    std::optional<CaseRow> finished;
+    if (args.has("resume")) finished = finished_row(earlier, cases[i]);
+    if (finished) {
+      rows.push_back(*finished);
     } else {
       queue.push_back(i);
     }
@@ -219,7 +252,7 @@ int merge_command(int argc, char** argv) {
     }
   }
   const std::string out = args.get("out", "out/merged");
-  fs::create_directories(out);
+  prepare_out_dir(out, "out");
   const std::string results_path = (fs::path(out) / "results.csv").string();
   write_results_csv(rows, results_path);
   std::fputs(format_table(read_results_csv(results_path)).c_str(), stdout);

@@ -23,6 +23,7 @@
 #include "vsnet/runner/runner.h"
 #include "vsnet/runner/world_setup.h"
 #include "vsnet/scenario/scenario.h"
+#include "vsnet/scenario/scenario_variants.h"
 
 namespace {
 
@@ -113,6 +114,7 @@ int cmd_run(int argc, char** argv) {
   RunOptions options;
   options.out_dir = args.get("out", "out/" + scenario.name + "/" + scenario.variant);
   options.write_trace = !args.has("no-trace");
+  prepare_out_dir(options.out_dir, "out");
   const RunResult result = run_scenario(scenario, registry, options);
   std::printf("%s\n", result.summary().c_str());
   std::fprintf(stderr, "wrote %s/result.json\n", options.out_dir.c_str());
@@ -126,9 +128,8 @@ int cmd_validate(int argc, char** argv) {
   int bad = 0;
   for (const auto& file : args.positional) {
     try {
-      const Scenario base = load_scenario(file);
-      validate_setup(base, registry);
-      for (const auto& variant : base.variant_names) validate_setup(load_scenario(file, variant), registry);
+      // base first, then each variant (the file parsed once: linear in variants)
+      for (const Scenario& scenario : load_scenario_variants(file)) validate_setup(scenario, registry);
       std::printf("ok %s\n", file.c_str());
     } catch (const ScenarioError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());

@@ -1,7 +1,9 @@
 #include "vsnet/runner/batch.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -200,12 +202,33 @@ CaseRow row_from_result(const BatchCase& c, int exit_code, const std::string& er
   while (json.count("contacts[" + std::to_string(contacts) + "].link")) ++contacts;
   row.contacts = std::to_string(contacts);
   long long violations = 0;
-  for (const char* k : {"position", "velocity", "acceleration", "jerk"}) {
-    const std::string v = get(json, std::string("limit_violations.") + k);
-    if (!v.empty()) violations += std::stoll(v);
+  try {
+    for (const char* k : {"position", "velocity", "acceleration", "jerk"}) {
+      const std::string v = get(json, std::string("limit_violations.") + k);
+      if (!v.empty()) violations += std::stoll(v);
+    }
+    row.limit_violations = std::to_string(violations);
+    // the row as results.csv will hold it: a value the file's reader would
+    // refuse (a hand-edited or corrupt result.json) makes this an error row
+    std::vector<std::string> cells;
+    for (const Column& column : kColumns) cells.push_back(cell(row, column));
+    check_results_row(results_csv_header(), cells, path, 1);
+  } catch (const std::exception& e) {
+    CaseRow bad;
+    bad.scenario = c.scenario;
+    bad.variant = c.variant;
+    bad.exit_code = exit_code;
+    bad.status = "error";
+    bad.message = std::string("unreadable result.json: ") + e.what();
+    return bad;
   }
-  row.limit_violations = std::to_string(violations);
   return row;
+}
+
+int exit_code_of(const CaseRow& row) {
+  if (row.success) return 0;
+  // Simulation::end() starts a fault's message with "fault: " (result.h)
+  return row.message.rfind("fault: ", 0) == 0 ? 3 : 1;
 }
 
 std::vector<std::string> results_csv_header() {
@@ -235,7 +258,15 @@ void write_results_csv(std::vector<CaseRow> rows, const std::string& path) {
     for (const auto& h : results_csv_header()) header += (header.empty() ? "" : ",") + h;
     out << header << '\n';
     for (const auto& r : rows) out << results_csv_line(r) << '\n';
-    if (!out) throw std::runtime_error(path + ": cannot write");
+    // close() flushes: a full disk shows here, not in the destructor (which
+    // would leave an empty file to rename over the good one)
+    out.close();
+    if (!out) {
+      const std::string reason = std::strerror(errno);
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error(path + ": cannot write (" + reason + "); the previous file is kept");
+    }
   }
   std::filesystem::rename(tmp, path);
 }

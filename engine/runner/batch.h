@@ -40,7 +40,12 @@ struct CaseRow {
 
 /// The row of a finished case: from its result.json when there is one,
 /// otherwise status "error" with `error_message`.
+/// A result.json that cannot be read or holds a value results.csv cannot
+/// (truncated by a full disk, hand-edited) also gives an error row.
 CaseRow row_from_result(const BatchCase& c, int exit_code, const std::string& error_message);
+/// The exit code `vsnet run` returned for a row read from its result.json:
+/// 0 success, 3 a fault (its message starts with "fault: "), else 1.
+int exit_code_of(const CaseRow& row);
 
 std::vector<std::string> results_csv_header();
 std::string results_csv_line(const CaseRow& row);

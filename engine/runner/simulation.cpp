@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -34,7 +35,8 @@ double orientation_error(const Eigen::Isometry3d& tool, const Eigen::Isometry3d&
 void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
-  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+  out.close();  // flushes: a full disk shows here
+  if (!out) throw std::runtime_error(path.string() + ": cannot write (" + std::strerror(errno) + ")");
 }
 
 // Within tolerance for this long counts as reached.
@@ -203,7 +205,7 @@ struct Simulation::Impl {
     result.cross_track_rms_m = ticks > 0 ? std::sqrt(cross_track_sq_sum / static_cast<double>(ticks)) : 0.0;
     for (int k = 0; k < 4; ++k) result.limit_violations[k] = limit_monitor.counts()[k];
     if (!finished || written) return;
-    trace.close();
+    trace.finish();
     if (!out_dir.empty()) write_text(out_dir / "result.json", to_json(result));
     written = true;
   }
@@ -317,6 +319,11 @@ struct Simulation::Impl {
       samples << task_index << ',' << format_double(arc) << ',' << format_double(p.x()) << ','
               << format_double(p.y()) << ',' << format_double(p.z()) << '\n';
     }
+    waypoints.close();
+    samples.close();
+    if (!waypoints || !samples)
+      throw std::runtime_error((out_dir / (waypoints ? "curve.csv" : "path.csv")).string() +
+                               ": cannot write (" + std::strerror(errno) + ")");
   }
 
   // ---- the control tick, in its steps

@@ -1,7 +1,9 @@
 #include "vsnet/runner/trace_writer.h"
 
 #include <charconv>  // from_chars
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -26,11 +28,13 @@ TraceWriter::~TraceWriter() { close(); }
 void TraceWriter::open(const std::string& path, int dof) {
   close();
   file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw std::runtime_error(path + ": cannot write the trace");
+  if (!file_) throw std::runtime_error(path + ": cannot write the trace: " + std::strerror(errno));
+  path_ = path;
+  write_error_ = 0;
   std::string head;
   for (const auto& c : header(dof)) head += (head.empty() ? "" : ",") + c;
   head += '\n';
-  std::fputs(head.c_str(), file_);
+  if (std::fputs(head.c_str(), file_) == EOF && write_error_ == 0) write_error_ = errno;
 }
 
 void TraceWriter::put(double v) {
@@ -57,12 +61,20 @@ void TraceWriter::write(const TraceRow& r) {
   put(r.min_clearance_m);
   put(r.controller_us);
   line_ += '\n';
-  std::fwrite(line_.data(), 1, line_.size(), file_);
+  if (std::fwrite(line_.data(), 1, line_.size(), file_) != line_.size() && write_error_ == 0)
+    write_error_ = errno;
 }
 
 void TraceWriter::close() {
-  if (file_) std::fclose(file_);
+  if (file_ && std::fclose(file_) != 0 && write_error_ == 0) write_error_ = errno;
   file_ = nullptr;
+}
+
+void TraceWriter::finish() {
+  close();
+  if (write_error_ != 0)
+    throw std::runtime_error(path_ + ": cannot write the trace (" + std::strerror(write_error_) +
+                             "): it is incomplete");
 }
 
 int TraceTable::column(const std::string& name) const {

@@ -31,13 +31,19 @@ class TraceWriter {
   void open(const std::string& path, int dof);
   bool is_open() const { return file_ != nullptr; }
   void write(const TraceRow& row);
+  /// Closes the file (never throws; the destructor calls it).
   void close();
+  /// Closes the file; throws std::runtime_error if any write since open()
+  /// failed (a full disk): a run never ends "reached" beside a cut trace.
+  void finish();
 
   static std::vector<std::string> header(int dof);
 
  private:
   void put(double v);
   std::FILE* file_ = nullptr;
+  std::string path_;
+  int write_error_ = 0;  // errno of the first failed write, 0 if none
   std::string line_;
 };
 

@@ -1,9 +1,18 @@
 // `vsnet compare` and `vsnet merge`: one process per case, crashes and hangs
 // lose only their case, --resume, and shards merged equal the unsharded sweep.
+#include <fcntl.h>
+#include <signal.h>
+
 #include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <map>
+#include <thread>
 
 #include "cli_harness.h"
 #include "vsnet/runner/batch.h"
+#include "vsnet/runner/trace_writer.h"
 
 using namespace cli_harness;
 
@@ -109,4 +118,132 @@ TEST(Compare, BadInput) {
   EXPECT_EQ(run_vsnet("compare " + kBatch + " --jobs 0").code, 2);
   EXPECT_EQ(run_vsnet("compare /nonexistent.yaml").code, 2);
   EXPECT_EQ(run_vsnet("merge /nonexistent_dir").code, 2);
+}
+
+// ---- nothing lost, nothing misreported (issue 17)
+
+namespace {
+
+// batch.yaml with a variant whose planner throws: `vsnet run` exits 3 (a fault)
+fs::path batch_with_fault(const fs::path& dir) {
+  const fs::path file = dir / "faulting.yaml";
+  std::ofstream(file) << slurp(kBatch) << "  fault: {pipeline: {planner: {plugin: throwing_planner}}}\n";
+  return file;
+}
+
+std::map<std::string, vsnet::CaseRow> rows_by_variant(const fs::path& results) {
+  std::map<std::string, vsnet::CaseRow> by_variant;
+  for (const auto& r : vsnet::read_results_csv(results.string())) by_variant[r.variant] = r;
+  return by_variant;
+}
+
+// Mounts a tmpfs of `kib` KiB at `dir` (a full disk made small); false where
+// mounting is not allowed (not root, no CAP_SYS_ADMIN).
+bool mount_small_disk(const fs::path& dir, int kib) {
+  const std::string cmd = "mount -t tmpfs -o size=" + std::to_string(kib) + "k tmpfs '" + dir.string() +
+                          "' 2>/dev/null";
+  return std::system(cmd.c_str()) == 0;
+}
+void unmount(const fs::path& dir) { std::system(("umount '" + dir.string() + "'").c_str()); }
+
+}  // namespace
+
+TEST(CompareIntegrity, ResumeKeepsTheExitCodeOfAFault) {
+  const fs::path out = temp_dir("resume_fault");
+  const std::string cmd = "compare " + batch_with_fault(out).string() + " --variants base,fault" + kFaulty +
+                          " --out " + (out / "cmp").string();
+  ASSERT_EQ(run_vsnet(cmd).code, 0);
+  ASSERT_EQ(rows_by_variant(out / "cmp" / "results.csv")["fault"].exit_code, 3);
+  // the row is lost (the parent died before writing it): result.json tells
+  fs::remove(out / "cmp" / "results.csv");
+  ASSERT_EQ(run_vsnet(cmd + " --resume").code, 0);
+  const auto rows = rows_by_variant(out / "cmp" / "results.csv");
+  EXPECT_EQ(rows.at("fault").exit_code, 3) << rows.at("fault").message;
+  EXPECT_EQ(rows.at("base").exit_code, 0);
+}
+
+TEST(CompareIntegrity, ResumeRerunsATruncatedEmptyOrCorruptResult) {
+  const fs::path out = temp_dir("resume_truncated");
+  const std::string cmd = "compare " + kBatch + " --variants base,fast,slow --out " + out.string();
+  ASSERT_EQ(run_vsnet(cmd).code, 0);
+  const fs::path base = out / "batch" / "base" / "result.json", fast = out / "batch" / "fast" / "result.json",
+                 slow = out / "batch" / "slow" / "result.json";
+  const std::string whole = slurp(base);
+  { std::ofstream(base) << whole.substr(0, whole.size() / 2); }  // what a full disk leaves
+  { std::ofstream(fast); }                                        // empty
+  std::string corrupt = slurp(slow);
+  const auto at = corrupt.find("\"position\": ", corrupt.find("\"limit_violations\""));
+  ASSERT_NE(at, std::string::npos) << corrupt;
+  corrupt.insert(at + 12, "\"many\", \"x\": ");  // limit_violations.position: not a number
+  { std::ofstream(slow) << corrupt; }
+  const Outcome o = run_vsnet(cmd + " --resume");
+  ASSERT_EQ(o.code, 0) << o.err;
+  for (const auto& [variant, row] : rows_by_variant(out / "results.csv"))
+    EXPECT_EQ(row.status, "reached") << variant << ": " << row.message;
+  // re-run: whole again (its timings differ, so not the same bytes)
+  EXPECT_GT(slurp(base).size(), whole.size() / 2 + 1) << "base was not re-run";
+  EXPECT_NO_THROW(vsnet::read_flat_json(base.string()));
+}
+
+TEST(CompareIntegrity, ResumeWaitsForTheRunsOfAKilledBatch) {
+  const fs::path out = temp_dir("resume_killed");
+  const std::string args = "compare " + kBatch + " --variants slow --out " + out.string();
+  const pid_t parent = ::fork();
+  ASSERT_GE(parent, 0);
+  if (parent == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execl(kVsnet.c_str(), "vsnet", "compare", kBatch.c_str(), "--variants", "slow", "--out",
+            out.string().c_str(), (char*)nullptr);
+    ::_exit(127);
+  }
+  const fs::path trace = out / "batch" / "slow" / "trace.csv";
+  for (int i = 0; i < 600 && !(fs::exists(trace) && fs::file_size(trace) > 0); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(fs::exists(trace)) << "the case never started";
+  // kill the batch, not its `vsnet run` child (which goes on writing)
+  ::kill(parent, SIGKILL);
+  ::waitpid(parent, nullptr, 0);
+  const Outcome o = run_vsnet(args + " --resume");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.err.find("waiting for a run still writing to"), std::string::npos) << o.err;
+  EXPECT_EQ(rows_by_variant(out / "results.csv").at("slow").status, "reached");
+  EXPECT_NO_THROW(vsnet::read_trace(trace.string()));
+}
+
+TEST(CompareIntegrity, AnUnwritableOutIsBadInput) {
+  const fs::path dir = temp_dir("unwritable_out");
+  { std::ofstream(dir / "a_file") << "x"; }
+  const std::string through_file = (dir / "a_file" / "out").string();
+  const Outcome run = run_vsnet("run " + kSource + "/assets/scenarios/default.yaml --out " + through_file);
+  EXPECT_EQ(run.code, 2) << run.err;
+  EXPECT_NE(run.err.find("--out " + through_file + ": cannot create the folder"), std::string::npos) << run.err;
+  const Outcome cmp = run_vsnet("compare " + kBatch + " --variants base --out " + (dir / "a_file").string());
+  EXPECT_EQ(cmp.code, 2) << cmp.err;
+}
+
+TEST(CompareIntegrity, AFullDiskIsAnErrorNotASuccessWithCutFiles) {
+  const fs::path disk = temp_dir("full_disk");
+  if (!mount_small_disk(disk, 64)) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  // a run whose trace (~1 MB) does not fit
+  const Outcome run = run_vsnet("run " + kSource + "/assets/scenarios/default.yaml --out " + (disk / "run").string());
+  EXPECT_EQ(run.code, 3) << run.out << run.err;
+  EXPECT_NE(run.err.find("cannot write the trace (No space left on device)"), std::string::npos) << run.err;
+  EXPECT_EQ(run.out.find("(success)"), std::string::npos) << run.out;
+  fs::remove_all(disk / "run");
+  // merge into a folder holding a good results.csv, on a disk with no room left
+  const fs::path good = temp_dir("full_disk_source");
+  ASSERT_EQ(run_vsnet("compare " + kBatch + " --variants base,fast,slow --out " + good.string()).code, 0);
+  fs::create_directories(disk / "merged");
+  fs::copy_file(good / "results.csv", disk / "merged" / "results.csv");
+  const std::string before = slurp(disk / "merged" / "results.csv");
+  std::system(("dd if=/dev/zero of='" + (disk / "filler").string() + "' bs=1k count=128 2>/dev/null").c_str());
+  const Outcome merge = run_vsnet("merge " + good.string() + " --out " + (disk / "merged").string());
+  EXPECT_EQ(merge.code, 3) << merge.err;
+  EXPECT_NE(merge.err.find("cannot write (No space left on device); the previous file is kept"),
+            std::string::npos)
+      << merge.err;
+  EXPECT_EQ(slurp(disk / "merged" / "results.csv"), before);
+  unmount(disk);
 }

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "vsnet/runner/batch.h"
+#include "vsnet/runner/trace_writer.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -105,3 +106,26 @@ TEST(ResultsCsv, MalformedFilesNameTheLineAndColumn) {
 }
 
 }  // namespace
+
+// /dev/full fails every write with ENOSPC: a full disk without mounting one.
+TEST(TraceWriterDiskFull, AFailedWriteThrowsAtFinishNotSilently) {
+  vsnet::TraceWriter trace;
+  trace.open("/dev/full", 7);
+  vsnet::TraceRow row;
+  row.q = row.dq = row.cmd_dq = Eigen::VectorXd::Zero(7);
+  for (int i = 0; i < 100; ++i) trace.write(row);  // more than stdio's buffer
+  try {
+    trace.finish();
+    FAIL() << "finish() reported a cut trace as written";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/full: cannot write the trace (No space left on device)"),
+              std::string::npos)
+        << e.what();
+  }
+  vsnet::TraceWriter fine;
+  const std::string path = (std::filesystem::temp_directory_path() / "vsnet_trace_fine.csv").string();
+  fine.open(path, 7);
+  fine.write(row);
+  EXPECT_NO_THROW(fine.finish());
+  std::filesystem::remove(path);
+}
