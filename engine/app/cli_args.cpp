@@ -50,34 +50,40 @@ Args parse_args(int argc, char** argv, int first, const std::vector<std::string>
   return args;
 }
 
-int parse_positive_int(const Args& args, const std::string& key, int fallback) {
+namespace {
+
+// The option's text parsed whole by `parse` (std::stoi or std::stod);
+// `accept` says whether the value is in range. A bad text or value is a
+// UsageError that names the option and what it expected.
+template <typename T, typename Parse, typename Accept>
+T parse_option(const Args& args, const std::string& key, T fallback, Parse parse, Accept accept,
+               const char* expected) {
   if (!args.has(key)) return fallback;
   const std::string text = args.get(key);
   std::size_t used = 0;
-  int value = 0;
+  T value = 0;
   try {
-    value = std::stoi(text, &used);
+    value = parse(text, &used);
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || value < 1)
-    throw UsageError("--" + key + ": expected a positive integer, got \"" + text + "\"");
+  if (used != text.size() || !accept(value))
+    throw UsageError("--" + key + ": expected " + expected + ", got \"" + text + "\"");
   return value;
 }
 
+}  // namespace
+
+int parse_positive_int(const Args& args, const std::string& key, int fallback) {
+  return parse_option(
+      args, key, fallback, [](const std::string& text, std::size_t* used) { return std::stoi(text, used); },
+      [](int value) { return value >= 1; }, "a positive integer");
+}
+
 double parse_positive_double(const Args& args, const std::string& key, double fallback) {
-  if (!args.has(key)) return fallback;
-  const std::string text = args.get(key);
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !(value > 0) || !std::isfinite(value))
-    throw UsageError("--" + key + ": expected a positive number, got \"" + text + "\"");
-  return value;
+  return parse_option(
+      args, key, fallback, [](const std::string& text, std::size_t* used) { return std::stod(text, used); },
+      [](double value) { return value > 0 && std::isfinite(value); }, "a positive number");
 }
 
 }  // namespace vsnet

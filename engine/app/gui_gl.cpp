@@ -1,6 +1,7 @@
 #include "vsnet/app/gui_gl.h"
 
 #include <cmath>
+#include <cstddef>
 
 namespace vsnet::gl {
 namespace {
@@ -60,37 +61,32 @@ void main() {
   fragment = vec4(c, alpha);
 })";
 
-const char* kLineVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec4 colour;
-uniform mat4 view_projection;
-out vec4 line_colour;
-void main() {
-  line_colour = colour;
-  gl_Position = view_projection * vec4(position, 1.0);
-})";
+// The line and texture programs draw a position with one attribute
+// (location 1, of `attribute_type`) passed through to the fragment shader
+// as `vertex_attribute`.
+std::string pass_through_vertex(const std::string& attribute_type) {
+  return "#version 330 core\n"
+         "layout(location = 0) in vec3 position;\n"
+         "layout(location = 1) in " + attribute_type + " attribute;\n"
+         "uniform mat4 view_projection;\n"
+         "out " + attribute_type + " vertex_attribute;\n"
+         "void main() {\n"
+         "  vertex_attribute = attribute;\n"
+         "  gl_Position = view_projection * vec4(position, 1.0);\n"
+         "}";
+}
 
 const char* kLineFragment = R"(#version 330 core
-in vec4 line_colour;
+in vec4 vertex_attribute;
 out vec4 fragment;
-void main() { fragment = line_colour; })";
-
-const char* kTextureVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec2 uv;
-uniform mat4 view_projection;
-out vec2 texture_uv;
-void main() {
-  texture_uv = uv;
-  gl_Position = view_projection * vec4(position, 1.0);
-})";
+void main() { fragment = vertex_attribute; })";
 
 const char* kTextureFragment = R"(#version 330 core
-in vec2 texture_uv;
+in vec2 vertex_attribute;
 uniform sampler2D image;
 uniform float alpha;
 out vec4 fragment;
-void main() { fragment = vec4(texture(image, texture_uv).rgb, alpha); })";
+void main() { fragment = vec4(texture(image, vertex_attribute).rgb, alpha); })";
 
 // A full-viewport triangle with a vertical gradient, no vertex buffer.
 const char* kBackgroundVertex = R"(#version 330 core
@@ -110,16 +106,26 @@ void main() {
   fragment = vec4(mix(bottom, top, clamp(height, 0.0, 1.0)), 1.0);
 })";
 
+// True when `object`'s `status` (GL_COMPILE_STATUS of a shader,
+// GL_LINK_STATUS of a program) is set; else false with `error` = `what` and
+// GL's info log. `get_iv` and `get_log` are the shader or the program
+// queries.
+template <class GetIv, class GetLog>
+bool succeeded(GLuint object, GLenum status, GetIv get_iv, GetLog get_log, const char* what, std::string& error) {
+  GLint ok = 0;
+  get_iv(object, status, &ok);
+  if (ok) return true;
+  char log[2048];
+  get_log(object, sizeof log, nullptr, log);
+  error = std::string(what) + log;
+  return false;
+}
+
 GLuint compile(GLenum type, const char* source, std::string& error) {
   const GLuint shader = glCreateShader(type);
   glShaderSource(shader, 1, &source, nullptr);
   glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    error = std::string("shader: ") + log;
+  if (!succeeded(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, "shader: ", error)) {
     glDeleteShader(shader);
     return 0;
   }
@@ -137,23 +143,16 @@ GLuint link_program(const char* vertex, const char* fragment, std::string& error
   glLinkProgram(program);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    error = std::string("shader link: ") + log;
-    return 0;
-  }
-  return program;
+  return succeeded(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, "shader link: ", error) ? program
+                                                                                                         : 0;
 }
 
 }  // namespace
 
 bool Programs::build(std::string& error) {
   lit = link_program(kLitVertex, kLitFragment, error);
-  line = lit ? link_program(kLineVertex, kLineFragment, error) : 0;
-  texture = line ? link_program(kTextureVertex, kTextureFragment, error) : 0;
+  line = lit ? link_program(pass_through_vertex("vec4").c_str(), kLineFragment, error) : 0;
+  texture = line ? link_program(pass_through_vertex("vec2").c_str(), kTextureFragment, error) : 0;
   background = texture ? link_program(kBackgroundVertex, kBackgroundFragment, error) : 0;
   return background != 0;
 }
@@ -211,18 +210,37 @@ MeshData box_mesh() {
 }
 
 
+void float_attribute(GLuint index, int components, int stride_floats, int offset_floats) {
+  glEnableVertexAttribArray(index);
+  glVertexAttribPointer(index, components, GL_FLOAT, GL_FALSE, stride_floats * static_cast<GLsizei>(sizeof(float)),
+                        reinterpret_cast<void*>(static_cast<std::size_t>(offset_floats) * sizeof(float)));
+}
+
+void create_bound_vertex_array(GLuint& vao, GLuint& vbo) {
+  glGenVertexArrays(1, &vao);
+  glGenBuffers(1, &vbo);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+}
+
+namespace {
+
+// Two vec3 attributes, `first` and `first + 1`, interleaved 6 floats a
+// record in the bound buffer: a mesh's position + normal, or a box
+// instance's centre + size.
+void vec3_pair_attributes(GLuint first) {
+  float_attribute(first, 3, 6, 0);
+  float_attribute(first + 1, 3, 6, 3);
+}
+
+}  // namespace
+
 Mesh upload(const MeshData& data) {
   Mesh mesh;
-  glGenVertexArrays(1, &mesh.vao);
-  glGenBuffers(1, &mesh.vbo);
-  glBindVertexArray(mesh.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, mesh.vbo);
+  create_bound_vertex_array(mesh.vao, mesh.vbo);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.v.size() * sizeof(float)), data.v.data(),
                GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  vec3_pair_attributes(0);
   glBindVertexArray(0);
   mesh.count = static_cast<GLsizei>(data.v.size() / 6);
   return mesh;
@@ -238,26 +256,17 @@ BoxInstances upload_boxes(const Mesh& box, const std::vector<float>& centre_size
   BoxInstances inst;
   inst.count = static_cast<GLsizei>(centre_size.size() / 6);
   if (inst.count == 0) return inst;
-  glGenVertexArrays(1, &inst.vao);
-  glGenBuffers(1, &inst.vbo);
-  glBindVertexArray(inst.vao);
+  create_bound_vertex_array(inst.vao, inst.vbo);
   glBindBuffer(GL_ARRAY_BUFFER, box.vbo);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  vec3_pair_attributes(0);
   glBindBuffer(GL_ARRAY_BUFFER, inst.vbo);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(centre_size.size() * sizeof(float)),
                centre_size.data(), GL_STATIC_DRAW);
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  vec3_pair_attributes(2);
   glVertexAttribDivisor(2, 1);
-  glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
   glVertexAttribDivisor(3, 1);
   glBindVertexArray(0);
   return inst;
 }
-
 
 }  // namespace vsnet::gl

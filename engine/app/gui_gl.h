@@ -21,6 +21,13 @@ struct Programs {
   bool build(std::string& error);
 };
 
+/// Enables attribute `index` of the bound vertex array: `components` floats
+/// at `offset_floats` into records of `stride_floats` floats of the bound
+/// GL_ARRAY_BUFFER.
+void float_attribute(GLuint index, int components, int stride_floats, int offset_floats);
+/// Generates a vertex array and a buffer and leaves both bound.
+void create_bound_vertex_array(GLuint& vao, GLuint& vbo);
+
 /// Interleaved position + normal triangles.
 struct MeshData {
   std::vector<float> v;

@@ -3,6 +3,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -100,6 +101,21 @@ void draw_header(Ctx& c) {
   ImGui::Separator();
 }
 
+// A path field ("##<name>", probed as file.<name>_path) and a button after it
+// (probed as file.<button lower-cased>) that queues {command, path}. The
+// button is the last item, for a tooltip on it.
+void path_and_button(Ctx& c, const std::string& name, std::string& path, const char* button,
+                     const char* command) {
+  ImGui::SetNextItemWidth(-70);
+  ImGui::InputText(("##" + name).c_str(), &path);
+  c.probe.note("file." + name + "_path");
+  ImGui::SameLine();
+  if (ImGui::Button(button, ImVec2(-1, 0))) c.commands.push({command, path});
+  std::string probe_name = button;
+  for (char& ch : probe_name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  c.probe.note("file." + probe_name);
+}
+
 void draw_file_section(Ctx& c) {
   if (!ImGui::CollapsingHeader("Scenario", ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::SetNextItemWidth(-70);
@@ -125,21 +141,11 @@ void draw_file_section(Ctx& c) {
     ImGui::EndCombo();
   }
   c.probe.note("file.variant");
-  ImGui::SetNextItemWidth(-70);
-  ImGui::InputText("##save", &c.state.save_path);
-  c.probe.note("file.save_path");
-  ImGui::SameLine();
-  if (ImGui::Button("Save", ImVec2(-1, 0))) c.commands.push({"save", c.state.save_path});
-  c.probe.note("file.save");
+  path_and_button(c, "save", c.state.save_path, "Save", "save");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("writes the scenario of the current run (with its start pose):\n"
                       "vsnet run on it reproduces this run   (ctrl+s)");
-  ImGui::SetNextItemWidth(-70);
-  ImGui::InputText("##shot", &c.state.shot_path);
-  c.probe.note("file.shot_path");
-  ImGui::SameLine();
-  if (ImGui::Button("PNG", ImVec2(-1, 0))) c.commands.push({"screenshot", c.state.shot_path});
-  c.probe.note("file.png");
+  path_and_button(c, "shot", c.state.shot_path, "PNG", "screenshot");
 }
 
 void draw_speed(Ctx& c) {

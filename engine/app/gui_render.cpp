@@ -324,23 +324,15 @@ bool Renderer::init(std::string& error) {
   r.box = gl::upload(gl::box_mesh());
   glGenVertexArrays(1, &r.empty_vao);
 
-  glGenVertexArrays(1, &r.line_vao);
-  glGenBuffers(1, &r.line_vbo);
-  glBindVertexArray(r.line_vao);
-  glBindBuffer(GL_ARRAY_BUFFER, r.line_vbo);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 7 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  // lines: position + RGBA, 7 floats a vertex
+  gl::create_bound_vertex_array(r.line_vao, r.line_vbo);
+  gl::float_attribute(0, 3, 7, 0);
+  gl::float_attribute(1, 4, 7, 3);
 
-  glGenVertexArrays(1, &r.quad_vao);
-  glGenBuffers(1, &r.quad_vbo);
-  glBindVertexArray(r.quad_vao);
-  glBindBuffer(GL_ARRAY_BUFFER, r.quad_vbo);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  // textured quads: position + uv, 5 floats a vertex
+  gl::create_bound_vertex_array(r.quad_vao, r.quad_vbo);
+  gl::float_attribute(0, 3, 5, 0);
+  gl::float_attribute(1, 2, 5, 3);
   glBindVertexArray(0);
   const GLenum status = glGetError();
   if (status != GL_NO_ERROR) {

@@ -215,23 +215,21 @@ bool GuiSession::commit(const Scenario& edited, const std::vector<std::string>& 
   return true;
 }
 
-bool GuiSession::undo() {
-  if (undo_.empty()) return fail("nothing to undo");
-  redo_.push_back(std::move(edited_));
-  edited_ = std::move(undo_.back());
-  undo_.pop_back();
+// Undo and redo are one step between two stacks: the edited scenario goes
+// onto `onto`, the top of `from` becomes the edited scenario.
+bool GuiSession::step_history(std::vector<Scenario>& from, std::vector<Scenario>& onto, const char* verb,
+                              const char* done) {
+  if (from.empty()) return fail(std::string("nothing to ") + verb);
+  onto.push_back(std::move(edited_));
+  edited_ = std::move(from.back());
+  from.pop_back();
   unsaved_ = true;
-  return say("undone (" + std::to_string(undo_.size()) + " more)");
+  return say(std::string(done) + " (" + std::to_string(from.size()) + " more)");
 }
 
-bool GuiSession::redo() {
-  if (redo_.empty()) return fail("nothing to redo");
-  undo_.push_back(std::move(edited_));
-  edited_ = std::move(redo_.back());
-  redo_.pop_back();
-  unsaved_ = true;
-  return say("redone (" + std::to_string(redo_.size()) + " more)");
-}
+bool GuiSession::undo() { return step_history(undo_, redo_, "undo", "undone"); }
+
+bool GuiSession::redo() { return step_history(redo_, undo_, "redo", "redone"); }
 
 bool GuiSession::move(const std::string& what, const Eigen::Vector3d& xyz) {
   if (!sim_) return fail("no scenario is open");

@@ -150,6 +150,7 @@ class GuiSession {
   bool start(const Scenario& scenario, bool keep_history);
   bool commit(const Scenario& edited, const std::vector<std::string>& sets);
   void remember(const std::string& path);
+  bool step_history(std::vector<Scenario>& from, std::vector<Scenario>& onto, const char* verb, const char* done);
 
   PluginRegistry registry_;
   std::string path_;

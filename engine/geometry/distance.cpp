@@ -99,54 +99,96 @@ DistanceResult capsule_capsule(const Capsule& c, const Capsule& d) {
   return from_cores(c.a + s * dc, c.radius, d.a + t * dd, d.radius, fallback);
 }
 
+namespace {
+
+// The segment p0 + t d, t in [0, 1], in the box frame, against the box
+// [-half, half]: the parameter that minimises its squared distance to the
+// box. That distance, |x - clamp(x)|^2, is a convex C1 piecewise quadratic
+// in t whose breakpoints are where a coordinate crosses a face plane; its
+// derivative is piecewise linear, so the minimiser is found exactly.
+double closest_box_parameter(const Vector3d& p0, const Vector3d& d, const Vector3d& half) {
+  auto slope = [&](double t) {
+    const Vector3d x = p0 + t * d;
+    return (x - x.cwiseMax(-half).cwiseMin(half)).dot(d);  // half of dD/dt
+  };
+  const double g0 = slope(0.0), g1 = slope(1.0);
+  if (g0 >= 0.0) return 0.0;
+  if (g1 <= 0.0) return 1.0;
+  double breaks[6];
+  int n = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] == 0.0) continue;
+    for (double face : {-half[i], half[i]}) {
+      const double t = (face - p0[i]) / d[i];
+      if (t > 0.0 && t < 1.0) breaks[n++] = t;
+    }
+  }
+  std::sort(breaks, breaks + n);
+  double lo = 0.0, g_lo = g0;
+  double hi = 1.0, g_hi = g1;
+  for (int k = 0; k < n; ++k) {
+    const double g = slope(breaks[k]);
+    if (g >= 0.0) {
+      hi = breaks[k];
+      g_hi = g;
+      break;
+    }
+    lo = breaks[k];
+    g_lo = g;
+  }
+  // the slope is linear on [lo, hi]
+  const double t_star = g_hi > g_lo ? lo - g_lo * (hi - lo) / (g_hi - g_lo) : lo;
+  return std::clamp(t_star, lo, hi);
+}
+
+// The same segment where it reaches into the box: the parameter that
+// minimises the inner signed distance m(t) = max_i(|x_i(t)| - h_i), convex
+// and piecewise linear, over the candidates where two of its six lines
+// cross, the ends and `t_outside` (the minimiser of the outer distance).
+// Sets `depth` to m there.
+double deepest_box_parameter(const Vector3d& p0, const Vector3d& d, const Vector3d& half, double t_outside,
+                             double& depth) {
+  auto depth_value = [&](double t) {
+    const Vector3d y = p0 + t * d;
+    return (y.cwiseAbs() - half).maxCoeff();
+  };
+  double best_t = 0.0, best_m = depth_value(0.0);
+  auto consider = [&](double t) {
+    if (!(t >= 0.0 && t <= 1.0)) return;
+    const double m = depth_value(t);
+    if (m < best_m) {
+      best_m = m;
+      best_t = t;
+    }
+  };
+  consider(1.0);
+  consider(t_outside);
+  // line (i, si): si * (p0_i + t d_i) - h_i
+  for (int i = 0; i < 6; ++i) {
+    const int ai = i / 2;
+    const double si = (i % 2) ? 1.0 : -1.0;
+    for (int j = i + 1; j < 6; ++j) {
+      const int aj = j / 2;
+      const double sj = (j % 2) ? 1.0 : -1.0;
+      const double slope_diff = si * d[ai] - sj * d[aj];
+      if (slope_diff == 0.0) continue;
+      const double offset_diff = (sj * p0[aj] - half[aj]) - (si * p0[ai] - half[ai]);
+      consider(offset_diff / slope_diff);
+    }
+  }
+  depth = best_m;
+  return best_t;
+}
+
+}  // namespace
+
 DistanceResult capsule_box(const Capsule& c, const Eigen::Isometry3d& pose, const Vector3d& half) {
-  // The squared distance of the segment point x(t) to the box,
-  // |x - clamp(x)|^2, is a convex C1 piecewise quadratic in t whose
-  // breakpoints are where a coordinate crosses a face plane; its derivative
-  // is piecewise linear, so the minimiser is found exactly.
   const Eigen::Matrix3d& R = pose.linear();
   const Vector3d p0 = R.transpose() * (c.a - pose.translation());
   const Vector3d d = R.transpose() * (c.b - c.a);
   auto point = [&](double t) -> Vector3d { return p0 + t * d; };
-  auto slope = [&](double t) {
-    const Vector3d x = point(t);
-    return (x - x.cwiseMax(-half).cwiseMin(half)).dot(d);  // half of dD/dt
-  };
 
-  double t_star = 0.0;
-  const double g0 = slope(0.0), g1 = slope(1.0);
-  if (g0 >= 0.0) {
-    t_star = 0.0;
-  } else if (g1 <= 0.0) {
-    t_star = 1.0;
-  } else {
-    double breaks[6];
-    int n = 0;
-    for (int i = 0; i < 3; ++i) {
-      if (d[i] == 0.0) continue;
-      for (double face : {-half[i], half[i]}) {
-        const double t = (face - p0[i]) / d[i];
-        if (t > 0.0 && t < 1.0) breaks[n++] = t;
-      }
-    }
-    std::sort(breaks, breaks + n);
-    double lo = 0.0, g_lo = g0;
-    double hi = 1.0, g_hi = g1;
-    for (int k = 0; k < n; ++k) {
-      const double g = slope(breaks[k]);
-      if (g >= 0.0) {
-        hi = breaks[k];
-        g_hi = g;
-        break;
-      }
-      lo = breaks[k];
-      g_lo = g;
-    }
-    // the slope is linear on [lo, hi]
-    t_star = g_hi > g_lo ? lo - g_lo * (hi - lo) / (g_hi - g_lo) : lo;
-    t_star = std::clamp(t_star, lo, hi);
-  }
-
+  const double t_star = closest_box_parameter(p0, d, half);
   Vector3d x = point(t_star);
   Vector3d q = x.cwiseMax(-half).cwiseMin(half);
   const double gap2 = (x - q).squaredNorm();
@@ -161,38 +203,8 @@ DistanceResult capsule_box(const Capsule& c, const Eigen::Isometry3d& pose, cons
     return r;
   }
 
-  // The segment reaches into the box: minimise the inner signed distance
-  // m(t) = max_i(|x_i(t)| - h_i), convex and piecewise linear, over the
-  // candidates where two of its six lines cross (and the ends).
-  auto depth_value = [&](double t) {
-    const Vector3d y = point(t);
-    return (y.cwiseAbs() - half).maxCoeff();
-  };
-  double best_t = 0.0, best_m = depth_value(0.0);
-  auto consider = [&](double t) {
-    if (!(t >= 0.0 && t <= 1.0)) return;
-    const double m = depth_value(t);
-    if (m < best_m) {
-      best_m = m;
-      best_t = t;
-    }
-  };
-  consider(1.0);
-  consider(t_star);
-  // line (i, si): si * (p0_i + t d_i) - h_i
-  for (int i = 0; i < 6; ++i) {
-    const int ai = i / 2;
-    const double si = (i % 2) ? 1.0 : -1.0;
-    for (int j = i + 1; j < 6; ++j) {
-      const int aj = j / 2;
-      const double sj = (j % 2) ? 1.0 : -1.0;
-      const double slope_diff = si * d[ai] - sj * d[aj];
-      if (slope_diff == 0.0) continue;
-      const double offset_diff = (sj * p0[aj] - half[aj]) - (si * p0[ai] - half[ai]);
-      consider(offset_diff / slope_diff);
-    }
-  }
-  x = point(best_t);
+  double best_m = 0.0;
+  x = point(deepest_box_parameter(p0, d, half, t_star, best_m));
   const Vector3d excess = x.cwiseAbs() - half;
   int k = 0;
   excess.maxCoeff(&k);

@@ -2,37 +2,41 @@
 
 namespace vsnet {
 
-Shape Shape::sphere(double radius, const Eigen::Isometry3d& pose) {
+namespace {
+
+// The common part of every factory: a shape of `type` at `pose`, sizes zero.
+Shape placed(Shape::Type type, const Eigen::Isometry3d& pose) {
   Shape s;
-  s.type = Type::Sphere;
-  s.radius = radius;
+  s.type = type;
   s.pose = pose;
+  return s;
+}
+
+}  // namespace
+
+Shape Shape::sphere(double radius, const Eigen::Isometry3d& pose) {
+  Shape s = placed(Type::Sphere, pose);
+  s.radius = radius;
   return s;
 }
 
 Shape Shape::capsule(double radius, double length, const Eigen::Isometry3d& pose) {
-  Shape s;
-  s.type = Type::Capsule;
+  Shape s = placed(Type::Capsule, pose);
   s.radius = radius;
   s.length = length;
-  s.pose = pose;
   return s;
 }
 
 Shape Shape::cylinder(double radius, double length, const Eigen::Isometry3d& pose) {
-  Shape s;
-  s.type = Type::Cylinder;
+  Shape s = placed(Type::Cylinder, pose);
   s.radius = radius;
   s.length = length;
-  s.pose = pose;
   return s;
 }
 
 Shape Shape::box(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose) {
-  Shape s;
-  s.type = Type::Box;
+  Shape s = placed(Type::Box, pose);
   s.size = size;
-  s.pose = pose;
   return s;
 }
 

@@ -6,19 +6,47 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "vsnet/common/format_double.h"
 #include "vsnet/plugin/plugin_api.h"
 
 namespace vsnet {
 
-const char* to_string(PluginKind kind) {
-  switch (kind) {
-    case PluginKind::Planner: return "planner";
-    case PluginKind::Trajectory: return "trajectory";
-    case PluginKind::Guidance: return "guidance";
-    case PluginKind::Controller: return "controller";
-  }
+namespace {
+
+// Each enum's text names, one table a type, in declaration order.
+template <typename Enum>
+struct EnumName {
+  Enum value;
+  const char* name;
+};
+
+template <typename Enum, std::size_t N>
+const char* name_in(const EnumName<Enum> (&names)[N], Enum value) {
+  for (const auto& entry : names)
+    if (entry.value == value) return entry.name;
   return "unknown";
 }
+
+constexpr EnumName<PluginKind> kPluginKindNames[] = {
+    {PluginKind::Planner, "planner"}, {PluginKind::Trajectory, "trajectory"}, {PluginKind::Guidance, "guidance"},
+    {PluginKind::Controller, "controller"}};
+
+constexpr EnumName<ParamType> kParamTypeNames[] = {
+    {ParamType::Number, "number"}, {ParamType::Integer, "integer"}, {ParamType::Bool, "bool"},
+    {ParamType::String, "string"}, {ParamType::Vector, "vector"}};
+
+constexpr EnumName<PlanStatus> kPlanStatusNames[] = {
+    {PlanStatus::Ok, "ok"}, {PlanStatus::NoPath, "no_path"}, {PlanStatus::InvalidInput, "invalid_input"}};
+
+constexpr EnumName<GuidanceStatus> kGuidanceStatusNames[] = {
+    {GuidanceStatus::Ok, "ok"}, {GuidanceStatus::Failed, "failed"}};
+
+constexpr EnumName<ControlStatus> kControlStatusNames[] = {
+    {ControlStatus::Ok, "ok"}, {ControlStatus::Degraded, "degraded"}, {ControlStatus::Failed, "failed"}};
+
+}  // namespace
+
+const char* to_string(PluginKind kind) { return name_in(kPluginKindNames, kind); }
 
 bool parse_plugin_kind(std::string_view text, PluginKind& kind) {
   for (PluginKind k : kAllPluginKinds) {
@@ -30,42 +58,10 @@ bool parse_plugin_kind(std::string_view text, PluginKind& kind) {
   return false;
 }
 
-const char* to_string(ParamType type) {
-  switch (type) {
-    case ParamType::Number: return "number";
-    case ParamType::Integer: return "integer";
-    case ParamType::Bool: return "bool";
-    case ParamType::String: return "string";
-    case ParamType::Vector: return "vector";
-  }
-  return "unknown";
-}
-
-const char* to_string(PlanStatus status) {
-  switch (status) {
-    case PlanStatus::Ok: return "ok";
-    case PlanStatus::NoPath: return "no_path";
-    case PlanStatus::InvalidInput: return "invalid_input";
-  }
-  return "unknown";
-}
-
-const char* to_string(GuidanceStatus status) {
-  switch (status) {
-    case GuidanceStatus::Ok: return "ok";
-    case GuidanceStatus::Failed: return "failed";
-  }
-  return "unknown";
-}
-
-const char* to_string(ControlStatus status) {
-  switch (status) {
-    case ControlStatus::Ok: return "ok";
-    case ControlStatus::Degraded: return "degraded";
-    case ControlStatus::Failed: return "failed";
-  }
-  return "unknown";
-}
+const char* to_string(ParamType type) { return name_in(kParamTypeNames, type); }
+const char* to_string(PlanStatus status) { return name_in(kPlanStatusNames, status); }
+const char* to_string(GuidanceStatus status) { return name_in(kGuidanceStatusNames, status); }
+const char* to_string(ControlStatus status) { return name_in(kControlStatusNames, status); }
 
 ParamError::ParamError(std::string key, std::string message)
     : std::runtime_error(key + ": " + message), key_(std::move(key)), message_(std::move(message)) {}
@@ -73,19 +69,6 @@ ParamError::ParamError(std::string key, std::string message)
 ParamError::~ParamError() = default;
 
 namespace {
-
-// Shortest text that reads back to the same double, so listings and
-// effective_scenario.yaml show "0.05", not "0.050000000000000003".
-std::string format_number(double v) {
-  char buffer[64];
-  auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  return std::string(buffer, result.ptr);
-}
-
-std::string format_bound(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return format_number(v);
-}
 
 // Plain (unquoted) scalars only: "0.5" in quotes is a string in YAML.
 bool parse_double(const YAML::Node& node, double& out) {
@@ -100,7 +83,7 @@ bool parse_double(const YAML::Node& node, double& out) {
 
 std::string list_text(const std::vector<double>& numbers) {
   std::string text = "[";
-  for (std::size_t i = 0; i < numbers.size(); ++i) text += (i ? ", " : "") + format_number(numbers[i]);
+  for (std::size_t i = 0; i < numbers.size(); ++i) text += (i ? ", " : "") + format_double(numbers[i]);
   return text + "]";
 }
 
@@ -108,7 +91,7 @@ std::string list_text(const std::vector<double>& numbers) {
 std::string describe(const ParamInput& v) {
   switch (v.type) {
     case ParamInput::Type::NumberList: return "a list " + list_text(v.numbers);
-    case ParamInput::Type::Number: return "\"" + format_number(v.number) + "\"";
+    case ParamInput::Type::Number: return "\"" + format_double(v.number) + "\"";
     case ParamInput::Type::Bool: return v.boolean ? "\"true\"" : "\"false\"";
     case ParamInput::Type::String: break;
   }
@@ -128,7 +111,7 @@ const char* expectation(ParamType type) {
 }
 
 std::string range_text(const ParamSpec& spec) {
-  return "[" + format_bound(spec.min) + ", " + format_bound(spec.max) + "]";
+  return "[" + format_double(spec.min) + ", " + format_double(spec.max) + "]";
 }
 
 std::vector<std::string> split_choices(const char* choices) {
@@ -146,12 +129,12 @@ std::vector<std::string> split_choices(const char* choices) {
 // `what` as in "expected <what> in [0, 1]", `finite` as in "expected <finite>".
 void check_range(const ParamSpec& spec, double v, const char* what, const char* finite) {
   if (!std::isfinite(v)) {
-    throw ParamError(spec.name, std::string("expected ") + finite + ", got \"" + format_number(v) + "\"");
+    throw ParamError(spec.name, std::string("expected ") + finite + ", got \"" + format_double(v) + "\"");
   }
   if (v < spec.min || v > spec.max) {
     throw ParamError(spec.name, std::string("expected ") + what + " in " + range_text(spec) +
                                     (spec.unit && *spec.unit ? std::string(" ") + spec.unit : "") +
-                                    ", got " + format_number(v));
+                                    ", got " + format_double(v));
   }
 }
 
@@ -170,7 +153,7 @@ Params::Value check_value(const ParamSpec& spec, const ParamInput& input) {
       if (input.type != T::Number) wrong_type(spec, input);
       check_range(spec, input.number, "a number", "a finite number");
       value.number = input.number;
-      value.text = format_number(input.number);
+      value.text = format_double(input.number);
       break;
     case ParamType::Integer: {
       const double v = input.number;

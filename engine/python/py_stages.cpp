@@ -103,33 +103,34 @@ const DistanceField& FieldView::get() const {
   return *sim->field();
 }
 
-// ------------------------------------------------------------- controller
+// ------------------------------------------------------------------ stages
 
-PyController::PyController(py::object stage)
-    : stage_(std::move(stage)),
-      update_(update_of(stage_, "update(state, reference) -> dq_cmd")),
-      reset_(reset_of(stage_)) {}
+PythonStage::PythonStage(py::object stage, const char* update_signature)
+    : stage_(std::move(stage)), update_(update_of(stage_, update_signature)), reset_(reset_of(stage_)) {}
 
-PyController::~PyController() {
-  // the Python references may be the last ones: drop them under the GIL
+PythonStage::~PythonStage() {
   py::gil_scoped_acquire gil;
   update_ = py::object();
   reset_ = py::object();
   stage_ = py::object();
 }
 
-void PyController::reset() {
+void PythonStage::reset() const {
   call_python([&] {
     if (!reset_.is_none()) reset_();
   });
 }
+
+// ------------------------------------------------------------- controller
+
+PyController::PyController(py::object stage) : python_(std::move(stage), "update(state, reference) -> dq_cmd") {}
 
 ControlStatus PyController::update(const ControllerInput& input, ControllerOutput& output) {
   Eigen::VectorXd& dq_cmd = output.dq_cmd;
   call_python([&] {
     if (!limits_) limits_ = std::make_shared<const Limits>(make_limits(input.limits));
     StageState state{input.state, input.J, input.dt, limits_};
-    const py::object out = update_(py::cast(std::move(state)), py::cast(input.reference));
+    const py::object out = python_.update()(py::cast(std::move(state)), py::cast(input.reference));
     if (out.is_none()) throw std::runtime_error("update() returned None, expected one joint velocity [rad/s] per joint");
     try {
       dq_cmd = out.cast<Eigen::VectorXd>();
@@ -144,22 +145,7 @@ ControlStatus PyController::update(const ControllerInput& input, ControllerOutpu
 // --------------------------------------------------------------- guidance
 
 PyGuidance::PyGuidance(py::object stage)
-    : stage_(std::move(stage)),
-      update_(update_of(stage_, "update(curve, state, goal, field) -> Reference")),
-      reset_(reset_of(stage_)) {}
-
-PyGuidance::~PyGuidance() {
-  py::gil_scoped_acquire gil;
-  update_ = py::object();
-  reset_ = py::object();
-  stage_ = py::object();
-}
-
-void PyGuidance::reset() {
-  call_python([&] {
-    if (!reset_.is_none()) reset_();
-  });
-}
+    : python_(std::move(stage), "update(curve, state, goal, field) -> Reference") {}
 
 GuidanceStatus PyGuidance::update(const GuidanceInput& input, GuidanceOutput& output) {
   const Eigen::Quaterniond& goal_orientation = input.goal_orientation;
@@ -171,7 +157,7 @@ GuidanceStatus PyGuidance::update(const GuidanceInput& input, GuidanceOutput& ou
                                goal_orientation.z());
     // weak views: the simulation owns this guidance, a strong one would be a cycle
     py::object field_view = field != nullptr ? py::cast(FieldView{nullptr, sim_}) : py::none();
-    const py::object out = update_(py::cast(CurveView{nullptr, sim_}), py::cast(std::move(s)), goal, field_view);
+    const py::object out = python_.update()(py::cast(CurveView{nullptr, sim_}), py::cast(std::move(s)), goal, field_view);
     reference = to_reference(out);
   });
   return GuidanceStatus::Ok;

@@ -65,19 +65,36 @@ struct FieldView {
   const DistanceField& get() const;
 };
 
+/// The Python side of a stage: the object, the callable to call each tick
+/// (its update(), or the object itself) and its optional reset(). The
+/// references are dropped under the GIL, as they may be the last ones.
+class PythonStage {
+ public:
+  /// `update_signature` names the method in the error for an object that has none.
+  PythonStage(py::object stage, const char* update_signature);
+  ~PythonStage();
+  PythonStage(const PythonStage&) = delete;
+  PythonStage& operator=(const PythonStage&) = delete;
+  /// Calls reset() when the object has one.
+  void reset() const;
+  const py::object& update() const { return update_; }
+
+ private:
+  py::object stage_, update_, reset_;
+};
+
 class PyController final : public Controller {
  public:
   /// `stage`: an object with update(state, reference) (and optionally
   /// reset()), or a callable taking (state, reference).
   explicit PyController(py::object stage);
-  ~PyController() override;
-  void reset() override;
+  void reset() override { python_.reset(); }
   ControlStatus update(const ControllerInput& input, ControllerOutput& output) override;
   /// A Python controller may use the pairs: it gets all the engine offers.
   double proximity_cutoff() const override { return ProximityQuery::kDefaultCutoff; }
 
  private:
-  py::object stage_, update_, reset_;
+  PythonStage python_;
   std::shared_ptr<const Limits> limits_;  // built at the first update, shared by every state
 };
 
@@ -89,12 +106,11 @@ class PyGuidance final : public Guidance {
   explicit PyGuidance(py::object stage);
   /// The simulation calling it, for the curve and field views it hands out.
   void attach(std::weak_ptr<const Simulation> sim) { sim_ = std::move(sim); }
-  ~PyGuidance() override;
-  void reset() override;
+  void reset() override { python_.reset(); }
   GuidanceStatus update(const GuidanceInput& input, GuidanceOutput& output) override;
 
  private:
-  py::object stage_, update_, reset_;
+  PythonStage python_;
   std::weak_ptr<const Simulation> sim_;
 };
 

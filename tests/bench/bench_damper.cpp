@@ -13,6 +13,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "../unit/random_inputs.h"
 #include "../unit/stage_harness.h"
 
 #include "vsnet/plugin/plugin_registry.h"
@@ -43,15 +44,7 @@ std::vector<Obstacle> scene(int target, const Eigen::VectorXd& q0) {
     std::vector<Obstacle> obs;
     for (int k = 0; k < 10; ++k) {
       const Eigen::Isometry3d pose(Eigen::Translation3d(x(rng), y(rng), z(rng)));
-      Obstacle o;
-      o.name = "o" + std::to_string(k);
-      switch (k % 4) {
-        case 0: o.shapes.push_back(Shape::box(Eigen::Vector3d(size(rng), size(rng), size(rng)), pose)); break;
-        case 1: o.shapes.push_back(Shape::sphere(size(rng), pose)); break;
-        case 2: o.shapes.push_back(Shape::cylinder(0.5 * size(rng), 3 * size(rng), pose)); break;
-        case 3: o.shapes.push_back(Shape::capsule(0.5 * size(rng), 2 * size(rng), pose)); break;
-      }
-      obs.push_back(std::move(o));
+      obs.push_back(test::numbered_primitive(k, pose, size, rng, 3));
     }
     ProximityQuery q(panda(), Eigen::Isometry3d::Identity(), obs, true);
     std::vector<ProximityPair> pairs;

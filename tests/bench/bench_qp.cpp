@@ -15,6 +15,8 @@
 
 #include <optimization.h>  // ALGLIB
 
+#include "../unit/alglib_qp.h"
+
 #include "vsnet/model/robot_model.h"
 #include "vsnet/qp/dense_qp.h"
 
@@ -82,36 +84,7 @@ struct AlglibQp {
   alglib::minqpreport rep;
   alglib::real_1d_array x;
   explicit AlglibQp(const DenseQp& p) {
-    const int n = p.n();
-    alglib::minqpcreate(n, state);
-    alglib::real_2d_array H;
-    H.setlength(n, n);
-    alglib::real_1d_array f, lb, ub;
-    f.setlength(n);
-    lb.setlength(n);
-    ub.setlength(n);
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) H[i][j] = p.H(i, j);
-      f[i] = p.f[i];
-      lb[i] = std::isinf(p.lb[i]) ? alglib::fp_neginf : p.lb[i];
-      ub[i] = std::isinf(p.ub[i]) ? alglib::fp_posinf : p.ub[i];
-    }
-    alglib::minqpsetquadraticterm(state, H);
-    alglib::minqpsetlinearterm(state, f);
-    alglib::minqpsetbc(state, lb, ub);
-    const int m = p.n_eq() + p.n_in();
-    alglib::real_2d_array A;
-    alglib::real_1d_array al, au;
-    A.setlength(m, n);
-    al.setlength(m);
-    au.setlength(m);
-    for (int k = 0; k < m; ++k) {
-      const bool eq = k < p.n_eq();
-      for (int i = 0; i < n; ++i) A[k][i] = eq ? p.A_eq(k, i) : p.A_in(k - p.n_eq(), i);
-      al[k] = eq ? p.b_eq[k] : alglib::fp_neginf;
-      au[k] = eq ? p.b_eq[k] : p.b_in[k - p.n_eq()];
-    }
-    alglib::minqpsetlc2dense(state, A, al, au, m);
+    test::load_into_alglib(p, state);
     alglib::minqpsetalgodenseipm(state, 1e-10);
   }
   void solve() {

@@ -1,33 +1,34 @@
 # Test-only plugins. The broken ones live in their own folder, never in the
 # build's plugin folder, so that `vsnet plugins` and the conformance test see
 # only real plugins.
+# vsnet_add_test_plugin(NAME KIND SOURCE DIR [DEFINITION]): a plugin that is
+# never installed, written to DIR; DEFINITION selects what a source shared by
+# several of them builds.
+function(vsnet_add_test_plugin name kind source dir)
+  vsnet_add_plugin(${name} KIND ${kind} SOURCES ${source} OUTPUT_DIRECTORY ${dir} NO_INSTALL)
+  if(ARGC GREATER 4)
+    target_compile_definitions(vsnet_${kind}_${name} PRIVATE ${ARGV4})
+  endif()
+endfunction()
+
 set(VSNET_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test_plugins/refused)
 file(MAKE_DIRECTORY ${VSNET_TEST_PLUGIN_DIR})
 
 # built against another API version, other headers (info size), or exporting nothing
-vsnet_add_plugin(wrong_api KIND planner SOURCES wrong_api.cpp
-  OUTPUT_DIRECTORY ${VSNET_TEST_PLUGIN_DIR} NO_INSTALL)
-vsnet_add_plugin(wrong_size KIND planner SOURCES wrong_size.cpp
-  OUTPUT_DIRECTORY ${VSNET_TEST_PLUGIN_DIR} NO_INSTALL)
-vsnet_add_plugin(no_entry KIND planner SOURCES no_entry.cpp
-  OUTPUT_DIRECTORY ${VSNET_TEST_PLUGIN_DIR} NO_INSTALL)
+vsnet_add_test_plugin(wrong_api planner mismatched_info.cpp ${VSNET_TEST_PLUGIN_DIR} MISMATCHED_API_VERSION)
+vsnet_add_test_plugin(wrong_size planner mismatched_info.cpp ${VSNET_TEST_PLUGIN_DIR} MISMATCHED_INFO_SIZE)
+vsnet_add_test_plugin(no_entry planner no_entry.cpp ${VSNET_TEST_PLUGIN_DIR})
 # what a build against plugin API 4 exports (the out-of-tree test builds the same file)
 add_library(vsnet_guidance_legacy_api4 MODULE ${CMAKE_CURRENT_SOURCE_DIR}/../out_of_tree/project/legacy_api4.cpp)
 set_target_properties(vsnet_guidance_legacy_api4 PROPERTIES PREFIX "libvsnet_guidance_"
   OUTPUT_NAME legacy_api4 LIBRARY_OUTPUT_DIRECTORY ${VSNET_TEST_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
 # a default that fails its own schema
-vsnet_add_plugin(bad_default KIND controller SOURCES bad_default.cpp
-  OUTPUT_DIRECTORY ${VSNET_TEST_PLUGIN_DIR} NO_INSTALL)
+vsnet_add_test_plugin(bad_default controller bad_default.cpp ${VSNET_TEST_PLUGIN_DIR})
 # two libraries declaring guidance "twin": the first by file name wins
-vsnet_add_plugin(twin_a KIND guidance SOURCES twin.cpp
-  OUTPUT_DIRECTORY ${VSNET_TEST_PLUGIN_DIR} NO_INSTALL)
-target_compile_definitions(vsnet_guidance_twin_a PRIVATE TWIN_VERSION="a")
-vsnet_add_plugin(twin_b KIND guidance SOURCES twin.cpp
-  OUTPUT_DIRECTORY ${VSNET_TEST_PLUGIN_DIR} NO_INSTALL)
-target_compile_definitions(vsnet_guidance_twin_b PRIVATE TWIN_VERSION="b")
+vsnet_add_test_plugin(twin_a guidance twin.cpp ${VSNET_TEST_PLUGIN_DIR} TWIN_VERSION="a")
+vsnet_add_test_plugin(twin_b guidance twin.cpp ${VSNET_TEST_PLUGIN_DIR} TWIN_VERSION="b")
 # accepted, but its constructor throws
-vsnet_add_plugin(throwing KIND controller SOURCES throwing.cpp
-  OUTPUT_DIRECTORY ${VSNET_TEST_PLUGIN_DIR} NO_INSTALL)
+vsnet_add_test_plugin(throwing controller throwing.cpp ${VSNET_TEST_PLUGIN_DIR})
 # not a shared library at all
 file(WRITE ${VSNET_TEST_PLUGIN_DIR}/libvsnet_planner_garbage.so "this is not an ELF file\n")
 
@@ -48,20 +49,12 @@ endforeach()
 
 # Plugins that load but misbehave when run (the runner must fail cleanly, exit 3).
 set(VSNET_FAULTY_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test_plugins/faulty)
-vsnet_add_plugin(nan_controller KIND controller SOURCES faulty.cpp
-  OUTPUT_DIRECTORY ${VSNET_FAULTY_PLUGIN_DIR} NO_INSTALL)
-target_compile_definitions(vsnet_controller_nan_controller PRIVATE FAULTY_NAN_CONTROLLER)
-vsnet_add_plugin(throwing_planner KIND planner SOURCES faulty.cpp
-  OUTPUT_DIRECTORY ${VSNET_FAULTY_PLUGIN_DIR} NO_INSTALL)
-vsnet_add_plugin(crashing_controller KIND controller SOURCES faulty.cpp
-  OUTPUT_DIRECTORY ${VSNET_FAULTY_PLUGIN_DIR} NO_INSTALL)
-target_compile_definitions(vsnet_controller_crashing_controller PRIVATE FAULTY_CRASHING_CONTROLLER)
-vsnet_add_plugin(hanging_controller KIND controller SOURCES faulty.cpp
-  OUTPUT_DIRECTORY ${VSNET_FAULTY_PLUGIN_DIR} NO_INSTALL)
-target_compile_definitions(vsnet_controller_hanging_controller PRIVATE FAULTY_HANGING_CONTROLLER)
+vsnet_add_test_plugin(nan_controller controller faulty.cpp ${VSNET_FAULTY_PLUGIN_DIR} FAULTY_NAN_CONTROLLER)
+vsnet_add_test_plugin(throwing_planner planner faulty.cpp ${VSNET_FAULTY_PLUGIN_DIR})
+vsnet_add_test_plugin(crashing_controller controller faulty.cpp ${VSNET_FAULTY_PLUGIN_DIR} FAULTY_CRASHING_CONTROLLER)
+vsnet_add_test_plugin(hanging_controller controller faulty.cpp ${VSNET_FAULTY_PLUGIN_DIR} FAULTY_HANGING_CONTROLLER)
 # plans in joint space only (Path::joint_waypoints)
-vsnet_add_plugin(joint_planner KIND planner SOURCES joint_planner.cpp
-  OUTPUT_DIRECTORY ${VSNET_FAULTY_PLUGIN_DIR} NO_INSTALL)
+vsnet_add_test_plugin(joint_planner planner joint_planner.cpp ${VSNET_FAULTY_PLUGIN_DIR})
 add_dependencies(vsnet_test_plugins vsnet_planner_joint_planner)
 add_dependencies(vsnet_test_plugins vsnet_controller_nan_controller vsnet_planner_throwing_planner
   vsnet_controller_crashing_controller vsnet_controller_hanging_controller)

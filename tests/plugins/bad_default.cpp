@@ -1,15 +1,7 @@
 // A controller whose declared default is outside its own range.
-#include "vsnet/plugin/plugin_api.h"
+#include "idle_stages.h"
 
 namespace {
-
-struct Nothing : vsnet::Controller {
-  explicit Nothing(const vsnet::Params&) {}
-  void reset() override {}
-  vsnet::ControlStatus update(const vsnet::ControllerInput&, vsnet::ControllerOutput&) override {
-    return vsnet::ControlStatus::Failed;
-  }
-};
 
 constexpr vsnet::ParamSpec kParams[] = {
     {.name = "gain", .type = vsnet::ParamType::Number, .default_value = "2.5", .unit = "1/s",
@@ -17,7 +9,7 @@ constexpr vsnet::ParamSpec kParams[] = {
 };
 
 constexpr vsnet::PluginInfo kInfo =
-    vsnet::make_plugin_info<Nothing>("bad_default", "0.0.1", "test: invalid default", kParams);
+    vsnet::make_plugin_info<idle_stages::Controller>("bad_default", "0.0.1", "test: invalid default", kParams);
 
 }  // namespace
 

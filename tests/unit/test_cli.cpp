@@ -22,6 +22,33 @@ std::string scenario(const std::string& name) { return kSource + "/tests/scenari
 const std::string kDefault = kSource + "/assets/scenarios/default.yaml";
 const std::string kFaulty = " --plugin-path " + kBinary + "/test_plugins/faulty";
 
+// Runs `vsnet run ARGS --out OUT`, expects exit `code` and result.json's
+// `status`; returns result.json.
+std::string run_expecting(const std::string& args, const fs::path& out, int code, const std::string& status) {
+  const Outcome o = run_vsnet("run " + args + " --out " + out.string());
+  EXPECT_EQ(o.code, code) << o.out << o.err;
+  const std::string result = slurp(out / "result.json");
+  EXPECT_NE(result.find("\"status\": \"" + status + "\""), std::string::npos) << result;
+  return result;
+}
+
+// The CLI scenario `file` (with `options`) run into a new folder `name`: a
+// collision (exit 1) of a link matching the regex `link` with `obstacle`.
+std::string run_into_collision(const std::string& name, const std::string& file, const std::string& options,
+                               const std::string& link, const std::string& obstacle) {
+  const std::string result = run_expecting(scenario(file) + options, temp_dir(name), 1, "collision");
+  EXPECT_TRUE(std::regex_search(
+      result, std::regex("\"link\": \"" + link + "\",\\s*\"obstacle\": \"" + obstacle + "\"")))
+      << result;
+  return result;
+}
+
+// The default scenario with the faulty test plugin that `set` chooses, run
+// into `out`: an internal fault (exit 3) with `status`.
+std::string run_into_fault(const fs::path& out, const std::string& set, const std::string& status) {
+  return run_expecting(kDefault + kFaulty + " --set " + set, out, 3, status);
+}
+
 }  // namespace
 
 TEST(Cli, RunDefaultWritesResultTraceAndEffectiveScenario) {
@@ -70,23 +97,13 @@ TEST(Cli, SetOverridesAndVariantNameInResult) {
 }
 
 TEST(Cli, CollisionIsReportedWithLinkAndObstacle) {
-  const fs::path out = temp_dir("wall");
-  const Outcome o = run_vsnet("run " + scenario("wall.yaml") + " --out " + out.string());
-  EXPECT_EQ(o.code, 1) << o.out << o.err;
-  const std::string result = slurp(out / "result.json");
-  EXPECT_NE(result.find("\"status\": \"collision\""), std::string::npos) << result;
+  const std::string result = run_into_collision("wall", "wall.yaml", "", "panda_[a-z0-9]+", "wall");
   EXPECT_NE(result.find("\"collision_free\": false"), std::string::npos);
-  EXPECT_TRUE(std::regex_search(result, std::regex("\"link\": \"panda_[a-z0-9]+\",\\s*\"obstacle\": \"wall\"")))
-      << result;
 }
 
 TEST(Cli, NanFromControllerIsAFaultWithResultWritten) {
   const fs::path out = temp_dir("nan");
-  const Outcome o = run_vsnet("run " + kDefault + kFaulty + " --out " + out.string() +
-                          " --set pipeline.controller.plugin=nan_controller");
-  EXPECT_EQ(o.code, 3) << o.out << o.err;
-  const std::string result = slurp(out / "result.json");
-  EXPECT_NE(result.find("\"status\": \"controller_failed\""), std::string::npos) << result;
+  const std::string result = run_into_fault(out, "pipeline.controller.plugin=nan_controller", "controller_failed");
   EXPECT_NE(result.find("non-finite"), std::string::npos) << result;
   // the 50 good ticks before the fault are in the trace (+ header)
   std::ifstream trace(out / "trace.csv");
@@ -96,12 +113,8 @@ TEST(Cli, NanFromControllerIsAFaultWithResultWritten) {
 }
 
 TEST(Cli, ThrowingPlannerIsAFault) {
-  const fs::path out = temp_dir("throw");
-  const Outcome o = run_vsnet("run " + kDefault + kFaulty + " --out " + out.string() +
-                          " --set pipeline.planner.plugin=throwing_planner");
-  EXPECT_EQ(o.code, 3) << o.out << o.err;
-  const std::string result = slurp(out / "result.json");
-  EXPECT_NE(result.find("\"status\": \"planning_failed\""), std::string::npos);
+  const std::string result =
+      run_into_fault(temp_dir("throw"), "pipeline.planner.plugin=throwing_planner", "planning_failed");
   EXPECT_NE(result.find("out of cheese"), std::string::npos);
 }
 
@@ -240,23 +253,13 @@ TEST(Cli, MapWritesTheOccupancyAsOctomap) {
 TEST(Cli, ResultReportsTheDistanceTransformTime) {
   const fs::path out = temp_dir("edt_ms");
   ASSERT_EQ(run_vsnet("run " + kDefault + " --no-trace --out " + out.string()).code, 0);
-  const std::string result = slurp(out / "result.json");
-  const auto at = result.find("\"edt_ms\": ");
-  ASSERT_NE(at, std::string::npos);
-  EXPECT_GT(std::stod(result.substr(at + 10)), 0.0);
+  EXPECT_GT(number(vsnet::read_flat_json((out / "result.json").string()), "timing.edt_ms"), 0.0);
 }
 
 TEST(Cli, AGrazeUnderBulletsEdgeRoundingIsAContact) {
   // The wrist passes box3's edge by less than Bullet's 1 mm edge rounding:
   // Bullet alone saw no contact (the run "reached" with min clearance
   // -0.65 mm); the exact clearance makes it one, at its first micrometre.
-  const fs::path out = temp_dir("graze");
-  const Outcome o = run_vsnet("run " + scenario("graze.yaml") + " --no-trace --out " + out.string());
-  EXPECT_EQ(o.code, 1) << o.out << o.err;
-  const std::string result = slurp(out / "result.json");
-  EXPECT_NE(result.find("\"status\": \"collision\""), std::string::npos) << result;
-  EXPECT_TRUE(std::regex_search(result, std::regex("\"link\": \"panda_link7\",\\s*\"obstacle\": \"box3\""))) << result;
-  const auto at = result.find("\"min_clearance_m\": ");
-  ASSERT_NE(at, std::string::npos);
-  EXPECT_LT(std::stod(result.substr(at + 19)), 0.0);
+  const std::string result = run_into_collision("graze", "graze.yaml", " --no-trace", "panda_link7", "box3");
+  EXPECT_LT(number(vsnet::parse_flat_json(result), "min_clearance_m"), 0.0);
 }

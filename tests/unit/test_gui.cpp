@@ -42,6 +42,18 @@ std::string display_prefix(bool& skip) {
   return "";
 }
 
+// The GUI tests need a display: each is skipped when there is none, and
+// runs its commands behind `prefix_` otherwise.
+class Gui : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    bool skip = false;
+    prefix_ = display_prefix(skip);
+    if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+  }
+  std::string prefix_;
+};
+
 // Runs `vsnet ARGS` behind `prefix`. The exit code is vsnet's own, written by
 // a shell inside the display wrapper: xvfb-run can replace it with its own
 // (exit 5 when its clean-up races a command that ends within milliseconds).
@@ -91,12 +103,9 @@ double number(const vsnet::FlatJson& json, const std::string& key) {
   return std::stod(it->second.text);
 }
 
-TEST(Gui, FramesScreenshotShowsTheRobot) {
-  bool skip = false;
-  const std::string prefix = display_prefix(skip);
-  if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+TEST_F(Gui, FramesScreenshotShowsTheRobot) {
   const fs::path dir = temp_dir("gui_frames");
-  const Outcome o = run_gui(prefix, "gui " + kDefault + " --frames 120 --screenshot " + (dir / "out.png").string() +
+  const Outcome o = run_gui(prefix_, "gui " + kDefault + " --frames 120 --screenshot " + (dir / "out.png").string() +
                                         " --probe " + (dir / "probe.json").string(),
                             dir);
   ASSERT_EQ(o.code, 0) << o.err;
@@ -158,10 +167,7 @@ TEST(Gui, FramesScreenshotShowsTheRobot) {
   EXPECT_LT(stray, 20);
 }
 
-TEST(Gui, CommandsEditReplanSaveReproduceHeadless) {
-  bool skip = false;
-  const std::string prefix = display_prefix(skip);
-  if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+TEST_F(Gui, CommandsEditReplanSaveReproduceHeadless) {
   const fs::path dir = temp_dir("gui_commands");
   {
     std::ofstream cmd(dir / "commands.txt");
@@ -178,7 +184,7 @@ TEST(Gui, CommandsEditReplanSaveReproduceHeadless) {
         << "result " << (dir / "gui_result.json").string() << "\n"
         << "save " << (dir / "saved.yaml").string() << "\n";
   }
-  const Outcome o = run_gui(prefix, "gui " + kDefault + " --commands " + (dir / "commands.txt").string(), dir);
+  const Outcome o = run_gui(prefix_, "gui " + kDefault + " --commands " + (dir / "commands.txt").string(), dir);
   ASSERT_EQ(o.code, 0) << o.err;
   ASSERT_TRUE(fs::exists(dir / "mid.png"));
   EXPECT_GT(load_png(dir / "mid.png").width, 0);
@@ -222,16 +228,13 @@ TEST(Gui, CommandsEditReplanSaveReproduceHeadless) {
   EXPECT_GT(compared, 20u);
 }
 
-TEST(Gui, BadCommandNamesFileAndLine) {
-  bool skip = false;
-  const std::string prefix = display_prefix(skip);
-  if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+TEST_F(Gui, BadCommandNamesFileAndLine) {
   const fs::path dir = temp_dir("gui_bad");
   {
     std::ofstream cmd(dir / "bad.txt");
     cmd << "step 10\nset pipeline.controller.params.lambda fast\n";
   }
-  const Outcome o = run_gui(prefix, "gui " + kDefault + " --commands " + (dir / "bad.txt").string(), dir);
+  const Outcome o = run_gui(prefix_, "gui " + kDefault + " --commands " + (dir / "bad.txt").string(), dir);
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("bad.txt:2: "), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("lambda"), std::string::npos) << o.err;
@@ -264,10 +267,7 @@ CommandRun run_commands(const std::string& name, const std::string& lines) {
   return r;
 }
 
-TEST(Gui, GarbageNumbersInACommandFileExitTwoWithFileAndLine) {
-  bool skip = false;
-  display_prefix(skip);
-  if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+TEST_F(Gui, GarbageNumbersInACommandFileExitTwoWithFileAndLine) {
   // each was accepted by atof/atoll before (as 1, 0.5 0 0.3, 0, ...)
   for (const std::string bad : {"step 1x", "move goal 0.5 abc 0.3", "camera 1 2 x", "frames 3.5", "slice nan",
                                 "speed 1e", "move goal 0.5 0 0.3 4", "step -5"}) {
@@ -277,10 +277,7 @@ TEST(Gui, GarbageNumbersInACommandFileExitTwoWithFileAndLine) {
   }
 }
 
-TEST(Gui, ReplanAfterAnEditKeepsTheRunsTimeAndRefusesAStartInCollision) {
-  bool skip = false;
-  display_prefix(skip);
-  if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+TEST_F(Gui, ReplanAfterAnEditKeepsTheRunsTimeAndRefusesAStartInCollision) {
   // the history runs on across a replan: t is 0.3 + 0.2 s, not 0.2
   const CommandRun ok = run_commands("gui_history", "step 300\nmove side_box 0.45 0.40 0.15\nreplan\nstep 200\n"
                                                     "screenshot /dev/null\n");
@@ -296,10 +293,7 @@ TEST(Gui, ReplanAfterAnEditKeepsTheRunsTimeAndRefusesAStartInCollision) {
   EXPECT_NE(refused.outcome.err.find("side_box"), std::string::npos) << refused.outcome.err;
 }
 
-TEST(Gui, AfterTheLastTaskAReplanRunsItAgainToTheMovedGoalAndUndoRedoRestoreEdits) {
-  bool skip = false;
-  display_prefix(skip);
-  if (skip) GTEST_SKIP() << "no xvfb-run and no DISPLAY";
+TEST_F(Gui, AfterTheLastTaskAReplanRunsItAgainToTheMovedGoalAndUndoRedoRestoreEdits) {
   // the goal moved after the run: the replan runs the last task to it, from where the robot is
   const fs::path result = temp_dir("gui_after_last_result") / "result.json";
   const CommandRun again = run_commands("gui_after_last", "run\nscreenshot /dev/null\nmove goal 0.45 -0.25 0.3\n"

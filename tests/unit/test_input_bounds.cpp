@@ -15,6 +15,8 @@
 #include <sstream>
 #include <string>
 
+#include "error_text.h"
+
 #include "vsnet/model/robot_model.h"
 #include "vsnet/runner/json_reader.h"
 #include "vsnet/sim/sim_world.h"
@@ -27,12 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string model_error(const std::string& xml) {
-  try {
-    RobotModel::parse_urdf(xml, "r.urdf");
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_text<ModelError>([&] { RobotModel::parse_urdf(xml, "r.urdf"); });
 }
 
 std::string tiny_urdf(const std::string& limit, const std::string& mass = "1") {
@@ -87,12 +84,7 @@ TEST(UrdfBounds, LimitsFileOfTheWrongShapeNamesFileAndLine) {
   auto error_of = [&](const std::string& text) {
     const std::string path = (dir / "l.yaml").string();
     std::ofstream(path) << text;
-    try {
-      m.load_limits_yaml(path);
-    } catch (const ModelError& e) {
-      return std::string(e.what()).substr(path.size());
-    }
-    return std::string("(no error)");
+    return test::after_prefix(test::error_text<ModelError>([&] { m.load_limits_yaml(path); }), path);
   };
   EXPECT_EQ(error_of("just a scalar\n"), ":1: expected a mapping with key 'joints'");
   EXPECT_EQ(error_of("joints: 5\n"), ":1: joints: expected a mapping of joint name -> limits");
@@ -184,12 +176,12 @@ TEST(OctomapBounds, DeepChainIsRefusedWithoutRecursion) {
 
 TEST(OctomapBounds, HeaderFieldsAreChecked) {
   auto error_of = [](const std::string& header) {
-    try {
-      check_octomap_bytes("# Octomap OcTree binary file\n" + header + "data\n" + std::string("\x02\x00", 2), "h.bt");
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what()).substr(std::string("h.bt: not a valid binary OctoMap (.bt) file: ").size());
-    }
-    return std::string("(no error)");
+    return test::after_prefix(test::error_text<std::runtime_error>([&] {
+                                check_octomap_bytes("# Octomap OcTree binary file\n" + header + "data\n" +
+                                                        std::string("\x02\x00", 2),
+                                                    "h.bt");
+                              }),
+                              "h.bt: not a valid binary OctoMap (.bt) file: ");
   };
   EXPECT_EQ(error_of("id OcTree\nsize 2\nres 0.1\n"), "(no error)");
   EXPECT_EQ(error_of("id ColorOcTree\nsize 2\nres 0.1\n"), "id 'ColorOcTree' is not OcTree (the only tree vsnet reads)");

@@ -280,35 +280,42 @@ TEST(LimitMonitor, PositionJustOutside) {
   EXPECT_NEAR(r.first->value - r.first->limit, 1e-3, 1e-9);
 }
 
+// Checks that `r` counted violations of `kind` and of no other kind, the
+// first of them included; returns that first one (nullptr when missing).
+const LimitViolation* first_of_only(const LimitRun& r, LimitKind kind) {
+  const auto k = static_cast<std::size_t>(kind);
+  EXPECT_GT(r.counts[k], 0);
+  long long others = 0;
+  for (std::size_t i = 0; i < r.counts.size(); ++i)
+    if (i != k) others += r.counts[i];
+  EXPECT_EQ(others, 0);
+  EXPECT_TRUE(r.first.has_value());
+  if (!r.first) return nullptr;
+  EXPECT_EQ(r.first->kind, kind);
+  return &*r.first;
+}
+
 TEST(LimitMonitor, VelocityJustOutside) {
-  const RobotModel model = panda();
-  const LimitRun r = run_limits(model.limits(), 1.01, 0.99, 0.99, 0.0);
-  EXPECT_GT(r.counts[1], 0);
-  EXPECT_EQ(r.counts[0] + r.counts[2] + r.counts[3], 0);
-  ASSERT_TRUE(r.first);
-  EXPECT_EQ(r.first->kind, LimitKind::Velocity);
-  EXPECT_GT(std::abs(r.first->value), r.first->limit);
-  EXPECT_LT(std::abs(r.first->value), 1.011 * r.first->limit);
+  const LimitRun r = run_limits(panda().limits(), 1.01, 0.99, 0.99, 0.0);
+  const LimitViolation* first = first_of_only(r, LimitKind::Velocity);
+  ASSERT_NE(first, nullptr);
+  EXPECT_GT(std::abs(first->value), first->limit);
+  EXPECT_LT(std::abs(first->value), 1.011 * first->limit);
 }
 
 TEST(LimitMonitor, AccelerationJustOutside) {
-  const RobotModel model = panda();
-  const LimitRun r = run_limits(model.limits(), 0.99, 1.01, 0.99, 0.0);
-  EXPECT_GT(r.counts[2], 0);
-  EXPECT_EQ(r.counts[0] + r.counts[1] + r.counts[3], 0);
-  ASSERT_TRUE(r.first);
-  EXPECT_EQ(r.first->kind, LimitKind::Acceleration);
-  EXPECT_NEAR(std::abs(r.first->value) / r.first->limit, 1.01, 1e-6);
+  const LimitRun r = run_limits(panda().limits(), 0.99, 1.01, 0.99, 0.0);
+  const LimitViolation* first = first_of_only(r, LimitKind::Acceleration);
+  ASSERT_NE(first, nullptr);
+  EXPECT_NEAR(std::abs(first->value) / first->limit, 1.01, 1e-6);
 }
 
 TEST(LimitMonitor, JerkJustOutside) {
   const RobotModel model = panda();
   const LimitRun r = run_limits(model.limits(), 0.99, 0.99, 1.01, 0.0);
-  EXPECT_GT(r.counts[3], 0);
-  EXPECT_EQ(r.counts[0] + r.counts[1] + r.counts[2], 0);
-  ASSERT_TRUE(r.first);
-  EXPECT_EQ(r.first->kind, LimitKind::Jerk);
-  EXPECT_GT(std::abs(r.first->value), r.first->limit);
+  const LimitViolation* first = first_of_only(r, LimitKind::Jerk);
+  ASSERT_NE(first, nullptr);
+  EXPECT_GT(std::abs(first->value), first->limit);
   EXPECT_FALSE(LimitMonitor(model.limits(), 0.001).first_violation().has_value());
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "random_inputs.h"
 #include "stage_harness.h"
 
 #include "vsnet/plugin/plugin_registry.h"
@@ -26,18 +27,13 @@ class DlsTest : public ::testing::Test {
 
 TEST_F(DlsTest, WithoutActiveLimitsItIsTheDampedLeastSquaresSolution) {
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-1, 1);
   auto dls = make({{"lambda", "0.1"}});
   for (int trial = 0; trial < 20; ++trial) {
-    const Jacobian J = Jacobian::NullaryExpr(6, 7, [&] { return u(rng); });
-    std::vector<JointLimits> limits(7);  // all infinite
-    RobotState state;
-    state.q = Eigen::VectorXd::Zero(7);
-    Reference ref;
-    ref.v_ref = Eigen::Vector3d(u(rng), u(rng), u(rng));
-    ref.w_ref = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const test::UnlimitedTick tick = test::random_unlimited_tick(rng);
+    const Jacobian& J = tick.J;
+    const Reference& ref = tick.ref;
     Eigen::VectorXd dq;
-    ASSERT_EQ(test::control(*dls, state, ref, J, limits, 0.001, dq), ControlStatus::Ok);
+    ASSERT_EQ(test::control(*dls, tick.state, ref, J, tick.limits, 0.001, dq), ControlStatus::Ok);
     Eigen::Matrix<double, 6, 1> x;
     x << ref.v_ref, ref.w_ref;
     const Eigen::VectorXd expected =

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "random_inputs.h"
 #include "stage_harness.h"
 
 #include "vsnet/plugin/plugin_registry.h"
@@ -27,18 +28,13 @@ class JacobianTransposeTest : public ::testing::Test {
 
 TEST_F(JacobianTransposeTest, WithoutActiveLimitsItIsTheTransposeLaw) {
   std::mt19937 rng(1);
-  std::uniform_real_distribution<double> u(-1, 1);
   auto jt = make({{"gain_linear", "3"}, {"gain_angular", "0.5"}});
   for (int trial = 0; trial < 20; ++trial) {
-    const Jacobian J = Jacobian::NullaryExpr(6, 7, [&] { return u(rng); });
-    std::vector<JointLimits> limits(7);  // infinite
-    RobotState state;
-    state.q = Eigen::VectorXd::Zero(7);
-    Reference ref;
-    ref.v_ref = Eigen::Vector3d(u(rng), u(rng), u(rng));
-    ref.w_ref = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const test::UnlimitedTick tick = test::random_unlimited_tick(rng);
+    const Jacobian& J = tick.J;
+    const Reference& ref = tick.ref;
     Eigen::VectorXd dq;
-    ASSERT_EQ(test::control(*jt, state, ref, J, limits, 1e-3, dq), ControlStatus::Ok);
+    ASSERT_EQ(test::control(*jt, tick.state, ref, J, tick.limits, 1e-3, dq), ControlStatus::Ok);
     Eigen::Matrix<double, 6, 1> x;
     x << 3 * ref.v_ref, 0.5 * ref.w_ref;
     EXPECT_TRUE(dq.isApprox(J.transpose() * x, 1e-12));

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "error_text.h"
+
 #include "vsnet/plugin/plugin_api.h"
 
 namespace vsnet {
@@ -33,12 +35,7 @@ constexpr ParamSpec kParams[] = {
 constexpr PluginInfo kInfo = make_plugin_info<Dummy>("dummy", "1.0.0", "test", kParams);
 
 std::string error_of(const std::vector<std::pair<std::string, std::string>>& raw) {
-  try {
-    make_params(kInfo, raw);
-  } catch (const ParamError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_text<ParamError>([&] { make_params(kInfo, raw); });
 }
 
 TEST(PluginParams, DefaultsAreFilledInAndTyped) {

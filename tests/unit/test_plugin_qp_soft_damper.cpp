@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "qp_soft_fixture.h"
+#include "random_inputs.h"
 #include "stage_harness.h"
 
 #include "vsnet/model/robot_model.h"
@@ -22,17 +23,31 @@ namespace {
 using test::Params_;
 
 constexpr double kDi = 0.3, kDs = 0.05, kXi = 1.0;  // the defaults [m], [m], [-]
+constexpr double kDt = 0.001;                       // [s] the control period
 
 class QpSoftDamperTest : public test::QpSoftFixture {
  protected:
-  Eigen::VectorXd random_q(std::mt19937& rng) const {
-    std::uniform_real_distribution<double> u(0.1, 0.9);
-    Eigen::VectorXd q(7);
-    for (int i = 0; i < 7; ++i) {
-      const auto& l = model_->limits()[i];
-      q[i] = l.lower + (l.upper - l.lower) * u(rng);
-    }
-    return q;
+  // A random configuration away from the limits, the previous commands
+  // zero: 0 satisfies every damper with d > d_s.
+  RobotState random_state_at_rest(std::mt19937& rng) const {
+    RobotState state;
+    state.q = test::random_configuration(*model_, rng, 0.1, 0.9);
+    state.dq_cmd_prev = Eigen::VectorXd::Zero(7);
+    state.dq_cmd_prevprev = Eigen::VectorXd::Zero(7);
+    return state;
+  }
+  // A vector with entries uniform in [-1, 1].
+  static Eigen::Vector3d random_vector(std::mt19937& rng) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    return Eigen::Vector3d(u(rng), u(rng), u(rng));
+  }
+  // A reference halfway along the path with v_ref of up to `speed` [m/s]
+  // a component, random.
+  static Reference halfway_reference(std::mt19937& rng, double speed) {
+    Reference ref;
+    ref.v_ref = speed * random_vector(rng);
+    ref.progress = 0.5;
+    return ref;
   }
   // Pairs on random links at random points with random normals; distances
   // drawn from [d_lo, d_hi].
@@ -80,28 +95,21 @@ TEST_F(QpSoftDamperTest, AsksForPairsWithinItsInfluenceDistanceOnlyWithDampers) 
 // damper row holds on the next command, to the solver's tolerance.
 TEST_F(QpSoftDamperTest, EveryDamperRowHoldsOnRandomInputs) {
   std::mt19937 rng(21);
-  std::uniform_real_distribution<double> u(-1, 1);
-  const double dt = 0.001;
   int binding = 0, rows = 0;
   for (int trial = 0; trial < 300; ++trial) {
     auto qp = make();
-    RobotState state;
-    state.q = random_q(rng);
+    // previous commands zero, so the rows are feasible and the exact
+    // penalty must leave the slack at 0
+    const RobotState state = random_state_at_rest(rng);
     const Poses poses = model_->forward_kinematics(state.q);
     const Jacobian J = tool_jacobian(poses);
-    // previous commands zero: 0 satisfies every damper with d > d_s, so the
-    // rows are feasible and the exact penalty must leave the slack at 0
-    state.dq_cmd_prev = Eigen::VectorXd::Zero(7);
-    state.dq_cmd_prevprev = Eigen::VectorXd::Zero(7);
-    Reference ref;
-    ref.v_ref = 0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng));
-    ref.w_ref = 0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng));
-    ref.progress = 0.5;
+    Reference ref = halfway_reference(rng, 0.5);
+    ref.w_ref = 0.5 * random_vector(rng);
     // distances just above d_s make the rows bind within one tick's box
     const std::vector<ProximityPair> pairs =
         random_pairs(rng, poses, 1 + trial % 30, kDs + 1e-5, kDs + 2e-3);
     Eigen::VectorXd dq(7);
-    ASSERT_EQ(test::control(*qp, state, ref, J, model_->limits(), dt, dq, &pairs), ControlStatus::Ok);
+    ASSERT_EQ(test::control(*qp, state, ref, J, model_->limits(), kDt, dq, &pairs), ControlStatus::Ok);
     for (const ProximityPair& p : pairs) {
       const double approach = -p.normal.dot(p.J_point * dq);
       const double rhs = kXi * (p.distance - kDs) / (kDi - kDs);
@@ -115,26 +123,20 @@ TEST_F(QpSoftDamperTest, EveryDamperRowHoldsOnRandomInputs) {
 
 TEST_F(QpSoftDamperTest, FarPairsAndNoneModeChangeNothing) {
   std::mt19937 rng(22);
-  std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 50; ++trial) {
-    RobotState state;
-    state.q = random_q(rng);
+    const RobotState state = random_state_at_rest(rng);
     const Poses poses = model_->forward_kinematics(state.q);
     const Jacobian J = tool_jacobian(poses);
-    state.dq_cmd_prev = Eigen::VectorXd::Zero(7);
-    state.dq_cmd_prevprev = Eigen::VectorXd::Zero(7);
-    Reference ref;
-    ref.v_ref = 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
-    ref.progress = 0.5;
+    const Reference ref = halfway_reference(rng, 0.3);
     const auto near = random_pairs(rng, poses, 10, kDs, kDs + 1e-3);
     const auto far = random_pairs(rng, poses, 10, kDi + 1e-6, 0.5);
     Eigen::VectorXd plain(7), with_far(7), none_near(7);
     auto a = make({{"collision_avoidance", "none"}});
-    ASSERT_EQ(test::control(*a, state, ref, J, model_->limits(), 0.001, plain, nullptr), ControlStatus::Ok);
+    ASSERT_EQ(test::control(*a, state, ref, J, model_->limits(), kDt, plain, nullptr), ControlStatus::Ok);
     auto b = make();
-    ASSERT_EQ(test::control(*b, state, ref, J, model_->limits(), 0.001, with_far, &far), ControlStatus::Ok);
+    ASSERT_EQ(test::control(*b, state, ref, J, model_->limits(), kDt, with_far, &far), ControlStatus::Ok);
     auto c = make({{"collision_avoidance", "none"}});
-    ASSERT_EQ(test::control(*c, state, ref, J, model_->limits(), 0.001, none_near, &near), ControlStatus::Ok);
+    ASSERT_EQ(test::control(*c, state, ref, J, model_->limits(), kDt, none_near, &near), ControlStatus::Ok);
     EXPECT_LT((plain - with_far).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_EQ(plain, none_near);
   }
@@ -146,19 +148,12 @@ TEST_F(QpSoftDamperTest, FarPairsAndNoneModeChangeNothing) {
 // (or at least not in) as fast as the box lets it.
 TEST_F(QpSoftDamperTest, SlackKeepsTheQpFeasibleInsideTheStoppingDistance) {
   std::mt19937 rng(23);
-  std::uniform_real_distribution<double> u(-1, 1);
-  const double dt = 0.001;
   int moving_out = 0, total = 0;
   for (int trial = 0; trial < 100; ++trial) {
     auto qp = make();
-    RobotState state;
-    state.q = random_q(rng);
-    state.dq_cmd_prev = Eigen::VectorXd::Zero(7);
-    state.dq_cmd_prevprev = Eigen::VectorXd::Zero(7);
-    Reference ref;
-    ref.v_ref = 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
-    ref.progress = 0.5;
-    LimitMonitor monitor(model_->limits(), dt);
+    RobotState state = random_state_at_rest(rng);
+    const Reference ref = halfway_reference(rng, 0.3);
+    LimitMonitor monitor(model_->limits(), kDt);
     Eigen::VectorXd dq(7);
     // a few ticks, penetrating pairs re-sampled at the current configuration
     for (int tick = 0; tick < 20; ++tick) {
@@ -166,16 +161,16 @@ TEST_F(QpSoftDamperTest, SlackKeepsTheQpFeasibleInsideTheStoppingDistance) {
       const Jacobian J = tool_jacobian(poses);
       std::mt19937 pair_rng(1000 + trial);  // the same pairs each tick
       const auto pairs = random_pairs(pair_rng, poses, 1 + trial % 3, -0.01, kDs - 0.01);
-      ASSERT_EQ(test::control(*qp, state, ref, J, model_->limits(), dt, dq, &pairs), ControlStatus::Ok)
+      ASSERT_EQ(test::control(*qp, state, ref, J, model_->limits(), kDt, dq, &pairs), ControlStatus::Ok)
           << "trial " << trial << " tick " << tick;
-      EXPECT_EQ(monitor.update(tick * dt, state.q, dq), 0);
+      EXPECT_EQ(monitor.update(tick * kDt, state.q, dq), 0);
       if (tick == 19) {
         for (const ProximityPair& p : pairs) {
           moving_out += p.normal.dot(p.J_point * dq) > 0.0;
           ++total;
         }
       }
-      state.q += dt * dq;
+      state.q += kDt * dq;
       state.dq_cmd_prevprev = state.dq_cmd_prev;
       state.dq_cmd_prev = dq;
     }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "error_text.h"
 #include "stage_harness.h"
 
 #include "vsnet/plugin/plugin_registry.h"
@@ -28,21 +29,20 @@ std::string diagnostic_for(const PluginRegistry& registry, const std::string& fi
   return found;
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
+// The diagnostic expected for a refused `file` of kRefusedDir.
+std::string refusal(const std::string& file, const std::string& reason) {
+  return "refused " + kRefusedDir + "/" + file + ": " + reason;
 }
+
+std::string message_of(const std::function<void()>& f) { return test::error_text(f); }
 
 TEST(PluginRegistry, RefusesWrongApiVersionWithBothNumbers) {
   PluginRegistry registry({kRefusedDir});
   EXPECT_EQ(diagnostic_for(registry, "libvsnet_planner_wrong_api.so"),
-            "refused " + kRefusedDir + "/libvsnet_planner_wrong_api.so: built for plugin API version " +
-                std::to_string(kPluginApiVersion + 1) + ", this engine implements version " +
-                std::to_string(kPluginApiVersion) + "; rebuild the plugin against this engine");
+            refusal("libvsnet_planner_wrong_api.so",
+                    "built for plugin API version " + std::to_string(kPluginApiVersion + 1) +
+                        ", this engine implements version " + std::to_string(kPluginApiVersion) +
+                        "; rebuild the plugin against this engine"));
   EXPECT_EQ(registry.lookup(PluginKind::Planner, "wrong_api"), nullptr);
 }
 
@@ -51,40 +51,39 @@ TEST(PluginRegistry, RefusesWrongApiVersionWithBothNumbers) {
 TEST(PluginRegistry, RefusesAPluginBuiltAgainstApi4) {
   PluginRegistry registry({kRefusedDir});
   EXPECT_EQ(diagnostic_for(registry, "libvsnet_guidance_legacy_api4.so"),
-            "refused " + kRefusedDir +
-                "/libvsnet_guidance_legacy_api4.so: built for plugin API version 4, this engine implements "
-                "version 5; rebuild the plugin against this engine");
+            refusal("libvsnet_guidance_legacy_api4.so",
+                    "built for plugin API version 4, this engine implements version 5; rebuild the plugin "
+                    "against this engine"));
 }
 
 TEST(PluginRegistry, RefusesWrongInfoSize) {
   PluginRegistry registry({kRefusedDir});
   EXPECT_EQ(diagnostic_for(registry, "libvsnet_planner_wrong_size.so"),
-            "refused " + kRefusedDir + "/libvsnet_planner_wrong_size.so: PluginInfo has size " +
-                std::to_string(sizeof(PluginInfo) + 8) + " bytes in the plugin, " +
-                std::to_string(sizeof(PluginInfo)) +
-                " in this engine (same API version, different headers); rebuild the plugin");
+            refusal("libvsnet_planner_wrong_size.so",
+                    "PluginInfo has size " + std::to_string(sizeof(PluginInfo) + 8) + " bytes in the plugin, " +
+                        std::to_string(sizeof(PluginInfo)) +
+                        " in this engine (same API version, different headers); rebuild the plugin"));
 }
 
 TEST(PluginRegistry, RefusesMissingEntryPoint) {
   PluginRegistry registry({kRefusedDir});
   EXPECT_EQ(diagnostic_for(registry, "libvsnet_planner_no_entry.so"),
-            "refused " + kRefusedDir +
-                "/libvsnet_planner_no_entry.so: missing entry point vsnet_plugin_info() (a plugin "
-                "defines it with VSNET_PLUGIN(info))");
+            refusal("libvsnet_planner_no_entry.so",
+                    "missing entry point vsnet_plugin_info() (a plugin defines it with VSNET_PLUGIN(info))"));
 }
 
 TEST(PluginRegistry, RefusesAFileThatIsNotALibrary) {
   PluginRegistry registry({kRefusedDir});
   const std::string d = diagnostic_for(registry, "libvsnet_planner_garbage.so");
-  EXPECT_EQ(d.rfind("refused " + kRefusedDir + "/libvsnet_planner_garbage.so: cannot load: ", 0), 0u) << d;
+  EXPECT_EQ(d.rfind(refusal("libvsnet_planner_garbage.so", "cannot load: "), 0), 0u) << d;
 }
 
 TEST(PluginRegistry, RefusesAnInvalidDefaultAndSaysWhyOnLookup) {
   PluginRegistry registry({kRefusedDir});
   const std::string d = diagnostic_for(registry, "libvsnet_controller_bad_default.so");
-  EXPECT_EQ(d, "refused " + kRefusedDir +
-                   "/libvsnet_controller_bad_default.so: controller 'bad_default': parameter gain: "
-                   "invalid default in the plugin's schema: expected a number in [0, 1] 1/s, got 2.5");
+  EXPECT_EQ(d, refusal("libvsnet_controller_bad_default.so",
+                       "controller 'bad_default': parameter gain: invalid default in the plugin's schema: "
+                       "expected a number in [0, 1] 1/s, got 2.5"));
   EXPECT_EQ(message_of([&] { registry.find(PluginKind::Controller, "bad_default"); }),
             "controller plugin 'bad_default' was " + d + "; available controller plugins: throwing");
 }
@@ -92,8 +91,9 @@ TEST(PluginRegistry, RefusesAnInvalidDefaultAndSaysWhyOnLookup) {
 TEST(PluginRegistry, RefusesTheSecondOfTwoPluginsWithTheSameName) {
   PluginRegistry registry({kRefusedDir});
   EXPECT_EQ(diagnostic_for(registry, "libvsnet_guidance_twin_b.so"),
-            "refused " + kRefusedDir + "/libvsnet_guidance_twin_b.so: duplicate guidance 'twin'; the one in " +
-                kRefusedDir + "/libvsnet_guidance_twin_a.so comes first on the search path and is used");
+            refusal("libvsnet_guidance_twin_b.so", "duplicate guidance 'twin'; the one in " + kRefusedDir +
+                                                       "/libvsnet_guidance_twin_a.so comes first on the search "
+                                                       "path and is used"));
   EXPECT_STREQ(registry.find(PluginKind::Guidance, "twin").version, "a");
   EXPECT_EQ(diagnostic_for(registry, "libvsnet_guidance_twin_a.so"), "");
 }

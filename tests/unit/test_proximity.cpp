@@ -9,29 +9,18 @@
 
 #include <gtest/gtest.h>
 
+#include "panda_suite.h"
+#include "random_inputs.h"
+
 #include "vsnet/geometry/gjk.h"
 #include "vsnet/sim/proximity.h"
 
 namespace vsnet {
 namespace {
 
-class ProximityTest : public ::testing::Test {
+class ProximityTest : public test::PandaSuite {
  protected:
-  static void SetUpTestSuite() {
-    model_ = new RobotModel(RobotModel::load_urdf(VSNET_SOURCE_DIR "/assets/robots/panda.urdf"));
-  }
-  static void TearDownTestSuite() { delete model_; }
-  static RobotModel* model_;
-
-  Eigen::VectorXd random_q(std::mt19937& rng) const {
-    std::uniform_real_distribution<double> u(0, 1);
-    Eigen::VectorXd q(7);
-    for (int i = 0; i < 7; ++i) {
-      const auto& l = model_->limits()[i];
-      q[i] = l.lower + (l.upper - l.lower) * u(rng);
-    }
-    return q;
-  }
+  Eigen::VectorXd random_q(std::mt19937& rng) const { return test::random_configuration(*model_, rng); }
 
   // Primitives scattered around the arm's reach, every kind.
   static std::vector<Obstacle> clutter(std::mt19937& rng, int count) {
@@ -43,15 +32,7 @@ class ProximityTest : public ::testing::Test {
       pose.linear() = (Eigen::AngleAxisd(ang(rng), Eigen::Vector3d::UnitZ()) *
                        Eigen::AngleAxisd(ang(rng), Eigen::Vector3d::UnitX()))
                           .toRotationMatrix();
-      Obstacle o;
-      o.name = "o" + std::to_string(k);
-      switch (k % 4) {
-        case 0: o.shapes.push_back(Shape::box(Eigen::Vector3d(size(rng), size(rng), size(rng)), pose)); break;
-        case 1: o.shapes.push_back(Shape::sphere(size(rng), pose)); break;
-        case 2: o.shapes.push_back(Shape::cylinder(0.5 * size(rng), 4 * size(rng), pose)); break;
-        case 3: o.shapes.push_back(Shape::capsule(0.5 * size(rng), 2 * size(rng), pose)); break;
-      }
-      out.push_back(std::move(o));
+      out.push_back(test::numbered_primitive(k, pose, size, rng, 4));
     }
     return out;
   }
@@ -91,8 +72,17 @@ class ProximityTest : public ::testing::Test {
     }
     for (std::size_t i = 1; i < fast.size(); ++i) EXPECT_LE(fast[i - 1].distance, fast[i].distance);
   }
+
+  // The tree search's pairs at `poses` against the brute force's; returns
+  // how many pairs there were.
+  static int compare_with_brute_force(ProximityQuery& query, const Poses& poses) {
+    std::vector<ProximityPair> fast, slow;
+    query.update(poses, fast);
+    query.update_brute_force(poses, slow);
+    expect_same(fast, slow);
+    return static_cast<int>(fast.size());
+  }
 };
-RobotModel* ProximityTest::model_ = nullptr;
 
 TEST_F(ProximityTest, TreeEqualsBruteForceInClutter) {
   std::mt19937 rng(11);
@@ -100,18 +90,13 @@ TEST_F(ProximityTest, TreeEqualsBruteForceInClutter) {
   for (int scene = 0; scene < 20; ++scene) {
     const std::vector<Obstacle> obstacles = clutter(rng, 10);
     ProximityQuery query(*model_, Eigen::Isometry3d::Identity(), obstacles, true);
-    std::vector<ProximityPair> fast, slow;
     // a random walk, so that the warm start carries from tick to tick
     Eigen::VectorXd q = random_q(rng);
     std::normal_distribution<double> step(0, 0.05);
     for (int t = 0; t < 25; ++t) {
       if (t % 10 == 0) q = random_q(rng);
       for (int i = 0; i < 7; ++i) q[i] += step(rng);
-      const Poses poses = model_->forward_kinematics(q);
-      query.update(poses, fast);
-      query.update_brute_force(poses, slow);
-      expect_same(fast, slow);
-      pairs_seen += static_cast<int>(fast.size());
+      pairs_seen += compare_with_brute_force(query, model_->forward_kinematics(q));
     }
   }
   EXPECT_GT(pairs_seen, 2000);
@@ -121,15 +106,8 @@ TEST_F(ProximityTest, TreeEqualsBruteForceOnVoxels) {
   std::mt19937 rng(12);
   std::vector<Obstacle> obstacles = {voxels(rng)};
   ProximityQuery query(*model_, Eigen::Isometry3d::Identity(), obstacles, false);
-  std::vector<ProximityPair> fast, slow;
   int pairs_seen = 0;
-  for (int t = 0; t < 60; ++t) {
-    const Poses poses = model_->forward_kinematics(random_q(rng));
-    query.update(poses, fast);
-    query.update_brute_force(poses, slow);
-    expect_same(fast, slow);
-    pairs_seen += static_cast<int>(fast.size());
-  }
+  for (int t = 0; t < 60; ++t) pairs_seen += compare_with_brute_force(query, model_->forward_kinematics(random_q(rng)));
   EXPECT_GT(pairs_seen, 100);
 }
 

@@ -13,6 +13,9 @@
 
 #include <optimization.h>  // ALGLIB
 
+#include "alglib_qp.h"
+#include "panda_suite.h"
+
 #include "vsnet/model/robot_model.h"
 #include "vsnet/qp/dense_qp.h"
 
@@ -80,41 +83,7 @@ bool alglib_solve(const DenseQp& p, Eigen::VectorXd& x, int* termination = nullp
   const int n = p.n();
   alglib::minqpstate state;
   alglib::minqpreport rep;
-  alglib::minqpcreate(n, state);
-  alglib::real_2d_array H;
-  H.setlength(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) H[i][j] = i >= j ? p.H(i, j) : p.H(j, i);
-  alglib::real_1d_array f, lb, ub;
-  f.setlength(n);
-  lb.setlength(n);
-  ub.setlength(n);
-  for (int i = 0; i < n; ++i) {
-    f[i] = p.f[i];
-    lb[i] = std::isinf(p.lb[i]) ? alglib::fp_neginf : p.lb[i];
-    ub[i] = std::isinf(p.ub[i]) ? alglib::fp_posinf : p.ub[i];
-  }
-  alglib::minqpsetquadraticterm(state, H);
-  alglib::minqpsetlinearterm(state, f);
-  alglib::minqpsetbc(state, lb, ub);
-  const int m = p.n_eq() + p.n_in();
-  if (m > 0) {
-    alglib::real_2d_array A;
-    alglib::real_1d_array al, au;
-    A.setlength(m, n);
-    al.setlength(m);
-    au.setlength(m);
-    for (int k = 0; k < p.n_eq(); ++k) {
-      for (int i = 0; i < n; ++i) A[k][i] = p.A_eq(k, i);
-      al[k] = au[k] = p.b_eq[k];
-    }
-    for (int k = 0; k < p.n_in(); ++k) {
-      for (int i = 0; i < n; ++i) A[p.n_eq() + k][i] = p.A_in(k, i);
-      al[p.n_eq() + k] = alglib::fp_neginf;
-      au[p.n_eq() + k] = p.b_in[k];
-    }
-    alglib::minqpsetlc2dense(state, A, al, au, m);
-  }
+  test::load_into_alglib(p, state);
   alglib::minqpsetalgodenseipm(state, 1e-12);
   alglib::minqpoptimize(state);
   alglib::real_1d_array xs;
@@ -191,14 +160,8 @@ DenseQp thesis_problem(std::mt19937& rng, const RobotModel& model, int n_extra) 
   return p;
 }
 
-class QpTest : public ::testing::Test {
+class QpTest : public test::PandaSuite {
  protected:
-  static void SetUpTestSuite() {
-    model_ = new RobotModel(RobotModel::load_urdf(VSNET_SOURCE_DIR "/assets/robots/panda.urdf"));
-  }
-  static void TearDownTestSuite() { delete model_; }
-  static RobotModel* model_;
-
   // Solves with ours and ALGLIB's, checks agreement and KKT; returns our status.
   void check_against_alglib(const DenseQp& p, QpSolver& solver, const std::string& what) {
     SCOPED_TRACE(what);
@@ -223,7 +186,6 @@ class QpTest : public ::testing::Test {
   double worst_kkt_ = 0, worst_diff_ = 0;
   int solved_ = 0;
 };
-RobotModel* QpTest::model_ = nullptr;
 
 TEST_F(QpTest, UnconstrainedAndSimpleBounds) {
   DenseQp p(2, 0, 0);

@@ -11,6 +11,8 @@
 #include <optional>
 #include <sstream>
 
+#include "error_text.h"
+
 #include "vsnet/scenario/scenario.h"
 
 namespace vsnet {
@@ -25,14 +27,7 @@ const std::string kMinimal =
     "robot: {initial_q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}\n"
     "task: {goal: {xyz: [0.5, 0, 0.4], rpy: [3.14159, 0, 0]}}\n";
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string error_of(const std::function<void()>& f) { return test::error_text<ScenarioError>(f); }
 
 std::string parse_error(const std::string& yaml, const std::vector<std::string>& sets = {}) {
   return error_of([&] { parse_scenario(yaml, "s.yaml", "", sets); });
@@ -40,6 +35,17 @@ std::string parse_error(const std::string& yaml, const std::vector<std::string>&
 
 std::string abs_path(const std::string& p) {
   return fs::absolute(fs::path(p)).lexically_normal().string();
+}
+
+// Every value of a map block: voxel size [m], bounds [m], whether the
+// robot's base is an obstacle, the voxel budget.
+void expect_map(const MapConfig& map, double voxel_size, const Vec3& min, const Vec3& max, bool base_as_obstacle,
+                std::int64_t max_voxels) {
+  EXPECT_EQ(map.voxel_size, voxel_size);
+  EXPECT_EQ(map.bounds.min, min);
+  EXPECT_EQ(map.bounds.max, max);
+  EXPECT_EQ(map.robot_base_as_obstacle, base_as_obstacle);
+  EXPECT_EQ(map.max_voxels, max_voxels);
 }
 
 TEST(Scenario, FullFileLoadsEveryValue) {
@@ -71,11 +77,7 @@ TEST(Scenario, FullFileLoadsEveryValue) {
   EXPECT_EQ(o[3].octomap, abs_path(kGood + "maps/shelf.bt"));
   EXPECT_EQ(o[3].pose.xyz, (Vec3{0, 0, 0}));
 
-  EXPECT_EQ(s.map.voxel_size, 0.01);
-  EXPECT_EQ(s.map.bounds.min, (Vec3{-0.5, -0.5, 0}));
-  EXPECT_EQ(s.map.bounds.max, (Vec3{0.5, 0.5, 1.0}));
-  EXPECT_FALSE(s.map.robot_base_as_obstacle);
-  EXPECT_EQ(s.map.max_voxels, 2'000'000);
+  expect_map(s.map, 0.01, {-0.5, -0.5, 0}, {0.5, 0.5, 1.0}, false, 2'000'000);
 
   ASSERT_EQ(s.tasks.size(), 1u);
   const TaskConfig& t = s.tasks[0];
@@ -140,11 +142,7 @@ TEST(Scenario, MinimalFileGetsEveryDefault) {
   EXPECT_EQ(s.robot.tool.rpy, (Vec3{0, 0, -0.7854}));
   EXPECT_TRUE(s.world.ground);
   EXPECT_TRUE(s.world.obstacles.empty());
-  EXPECT_EQ(s.map.voxel_size, 0.02);
-  EXPECT_EQ(s.map.bounds.min, (Vec3{-1, -1, 0}));
-  EXPECT_EQ(s.map.bounds.max, (Vec3{1, 1, 1.3}));
-  EXPECT_TRUE(s.map.robot_base_as_obstacle);
-  EXPECT_EQ(s.map.max_voxels, 50'000'000);
+  expect_map(s.map, 0.02, {-1, -1, 0}, {1, 1, 1.3}, true, 50'000'000);
   ASSERT_EQ(s.tasks.size(), 1u);
   EXPECT_TRUE(s.tasks[0].via.empty());
   EXPECT_EQ(s.tasks[0].approach.direction, (Vec3{0, 0, -1}));

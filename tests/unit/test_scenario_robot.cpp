@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "error_text.h"
+
 #include "vsnet/model/robot_model.h"
 #include "vsnet/scenario/scenario.h"
 
@@ -21,12 +23,7 @@ std::string scenario(const std::string& q, const std::string& tool = "") {
 std::string check_error(const std::string& yaml, const std::vector<std::string>& sets = {}) {
   const Scenario s = parse_scenario(yaml, "s.yaml", "", sets);
   const RobotModel robot = RobotModel::load_urdf(s.robot.urdf);
-  try {
-    check_against_robot(s, robot);
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::error_text<ScenarioError>([&] { check_against_robot(s, robot); });
 }
 
 TEST(ScenarioRobot, ReadyPoseOfThePandaPasses) {

@@ -270,6 +270,11 @@ class World:
         return f"<vsnet.World {', '.join(self.names) or 'no obstacles'}{' (edited)' if self.changed else ''}>"
 
 
+def _engine_property(name, doc=None):
+    """A read-only property that reads the engine simulation's attribute `name`."""
+    return property(lambda self: getattr(self._sim, name), doc=doc)
+
+
 class Simulation:
     """One run, stepped from Python: the engine's Simulation, the class `vsnet run`
     drives, so stepping it to the end gives the CLI's result.
@@ -310,54 +315,19 @@ class Simulation:
         result.json times restart. Returns whether planning succeeded."""
         return self._sim.replan()
 
-    @property
-    def done(self):
-        return self._sim.done
-
-    @property
-    def status(self):
-        """"running", then the result's status ("reached", "collision", ...)."""
-        return self._sim.status
-
-    @property
-    def time(self):
-        """[s] simulated time since the start (across replans)."""
-        return self._sim.time
-
-    @property
-    def state(self):
-        """A State snapshot: t, q, dq, command, tool (4x4), tool_position, tool_quaternion,
-        s_star, cross_track, cross_track_m, reference, clearance, contacts."""
-        return self._sim.state
-
-    @property
-    def reference(self):
-        return self._sim.reference
-
-    @property
-    def waypoints(self):
-        """The planner's waypoints of the current task, (N, 3) [m]; empty before planning."""
-        return self._sim.waypoints
-
-    @property
-    def curve(self):
-        """The current trajectory Curve (a live view), or None before planning."""
-        return self._sim.curve
-
-    @property
-    def field(self):
-        """The planner's DistanceField, or None."""
-        return self._sim.field
-
-    @property
-    def model(self):
-        """The RobotModel: fk(q), jacobian(q), limits, joint_names."""
-        return self._sim.model
-
-    @property
-    def scenario(self):
-        """The scenario with the world as edited (a copy)."""
-        return self._sim.scenario
+    # read-only views of the engine simulation
+    done = _engine_property("done")
+    status = _engine_property("status", '"running", then the result\'s status ("reached", "collision", ...).')
+    time = _engine_property("time", "[s] simulated time since the start (across replans).")
+    state = _engine_property("state", "A State snapshot: t, q, dq, command, tool (4x4), tool_position, "
+                             "tool_quaternion, s_star, cross_track, cross_track_m, reference, clearance, contacts.")
+    reference = _engine_property("reference")
+    waypoints = _engine_property("waypoints",
+                                 "The planner's waypoints of the current task, (N, 3) [m]; empty before planning.")
+    curve = _engine_property("curve", "The current trajectory Curve (a live view), or None before planning.")
+    field = _engine_property("field", "The planner's DistanceField, or None.")
+    model = _engine_property("model", "The RobotModel: fk(q), jacobian(q), limits, joint_names.")
+    scenario = _engine_property("scenario", "The scenario with the world as edited (a copy).")
 
     def result(self):
         """The result so far (final once done): result.json's fields as a dict."""
