@@ -67,11 +67,11 @@ void main() {
 std::string pass_through_vertex(const std::string& attribute_type) {
   return "#version 330 core\n"
          "layout(location = 0) in vec3 position;\n"
-         "layout(location = 1) in " + attribute_type + " attribute;\n"
+         "layout(location = 1) in " + attribute_type + " value;\n"
          "uniform mat4 view_projection;\n"
          "out " + attribute_type + " vertex_attribute;\n"
          "void main() {\n"
-         "  vertex_attribute = attribute;\n"
+         "  vertex_attribute = value;\n"
          "  gl_Position = view_projection * vec4(position, 1.0);\n"
          "}";
 }
