@@ -32,3 +32,8 @@ pipeline:
   controller:
     plugin: qp_soft
     params: {gamma: 1, kappa: 1, kappa_mode: sqrt_progress, mu: 0.002, joint_term: exponential, chi: 1, lambda: 8, c: 1000, collision_avoidance: none}
+variants:
+  thesis:
+    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, 0]}}
+    pipeline: {guidance: {params: {orientation_error: euler}}}

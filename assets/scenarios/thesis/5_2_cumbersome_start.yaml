@@ -39,3 +39,11 @@ pipeline:   # the chapter 5 parameters
     params: {gamma: 1, kappa: 1, kappa_mode: sqrt_progress, mu: 0.002, joint_term: exponential, chi: 1, lambda: 8, c: 1000, collision_avoidance: none}
 variants:
   no_joint_term: {pipeline: {controller: {params: {joint_term: none}}}}
+  thesis:
+    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, 0]}}
+    pipeline: {guidance: {params: {orientation_error: euler}}}
+  thesis_no_joint_term:
+    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, 0]}}
+    pipeline: {guidance: {params: {orientation_error: euler}}, controller: {params: {joint_term: none}}}

@@ -41,3 +41,11 @@ pipeline:   # the chapter 5 parameters
 variants:
   v015: {}
   v030: {pipeline: {guidance: {params: {v_max: 0.3}}}}
+  thesis_v015:
+    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, 0]}}
+    pipeline: {guidance: {params: {orientation_error: euler}}}
+  thesis_v030:
+    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, 0]}}
+    pipeline: {guidance: {params: {orientation_error: euler, v_max: 0.3}}}

@@ -36,3 +36,17 @@ pipeline:   # the chapter 5 parameters with the 5.4 exceptions: v_max 0.3, kappa
 variants:
   with_joint_term: {}
   no_joint_term: {pipeline: {controller: {params: {joint_term: none}}}}
+  thesis_with_joint_term:
+    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, -2.3832]}}
+    pipeline:
+      trajectory: {plugin: polyline}
+      guidance: {plugin: waypoint_los}
+      controller: {params: {kappa: 2}}
+  thesis_no_joint_term:
+    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, -2.3832]}}
+    pipeline:
+      trajectory: {plugin: polyline}
+      guidance: {plugin: waypoint_los}
+      controller: {params: {kappa: 2, joint_term: none}}
