@@ -6,6 +6,18 @@ description: >
   planner must find another path and the arm must keep clear. This cell is
   the world of every other chapter 5 scenario. The thesis's pipeline with
   the chapter 5 parameters; the layout is ours (the figures are missing).
+
+  Thesis's and vsnet's: the task, the chapter 5 parameters and the pipeline (A*, relaxed
+  B-spline, LOS, soft QP) are the thesis's; the cell's geometry, start and goal are
+  vsnet's (the thesis's figures are missing). The base case is vsnet's improved default:
+  the rotation-vector orientation error (no wrap), the goal in the base frame with the
+  TCP's convention (tool down = roll pi) and today's FCI limits (panda_limits.yaml).
+  Variant thesis is the thesis as its text allows: the Euler roll-pitch-yaw difference of
+  eq. 4.12 (los orientation_error: euler, which wraps at +-pi, section 6.3), the goal in
+  the thesis's convention, Theta_goal = [0, 0, 0] for tool down (robot.tool turned pi
+  about the TCP's x axis, so the wrap sits at tool up, not at the goal), and Table 1.1's
+  velocity, acceleration and jerk limits (panda_limits_thesis.yaml; position limits stay
+  the URDF's).
 robot:
   initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]
 world:

@@ -11,6 +11,21 @@ description: >
   Figure 5.12. Variant no_joint_term shows that the early peak is the
   joint term's (a few mm without it, joint 2 ending closer to its limit).
   Start and pick pose are ours: the thesis does not list them.
+
+  Thesis's and vsnet's: the task, the chapter 5 parameters and the pipeline (A*, relaxed
+  B-spline, LOS, soft QP) are the thesis's; the cell's geometry, start and goal are
+  vsnet's (the thesis's figures are missing). The base case is vsnet's improved default:
+  the rotation-vector orientation error (no wrap), the goal in the base frame with the
+  TCP's convention (tool down = roll pi) and today's FCI limits (panda_limits.yaml).
+  Variants thesis and thesis_no_joint_term are the thesis as its text allows: the Euler
+  roll-pitch-yaw difference of eq. 4.12 (los orientation_error: euler, which wraps at
+  +-pi, section 6.3), the goal in the thesis's convention, Theta_goal = [0, 0, 0] for
+  tool down (robot.tool turned pi about the TCP's x axis, so the wrap sits at tool up,
+  not at the goal), and Table 1.1's velocity, acceleration and jerk limits
+  (panda_limits_thesis.yaml; position limits stay the URDF's). Measured: the thesis
+  variant reaches like the base (peak 86 mm): with the goal at [0, 0, 0] and the error's
+  sign that shrinks it, roll never nears +-pi here, so the thesis's second peak (about 6
+  cm at about 4 s, from the roll wrap) does not appear.
 robot:
   initial_q: [0, -1.6, 0, -2.0, 2.6, 2.5, 0.785398]
 world:

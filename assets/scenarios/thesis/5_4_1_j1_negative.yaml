@@ -8,6 +8,24 @@ description: >
   (eq. 4.42) joints 2, 3 and 5 take over the turn and the goal is reached.
   In the full chapter 5 cell with the 5.4 parameters (v_max 0.3, kappa 1).
   The start pose and goal are ours: the thesis does not list its pairs.
+
+  Thesis's and vsnet's: the task, the chapter 5 parameters and the pipeline (A*, relaxed
+  B-spline, LOS, soft QP) are the thesis's; the cell's geometry, start and goal are
+  vsnet's (the thesis's figures are missing). The base case is vsnet's improved default:
+  the rotation-vector orientation error (no wrap), the goal in the base frame with the
+  TCP's convention (tool down = roll pi) and today's FCI limits (panda_limits.yaml). The
+  thesis ran 5.4 and B with its earlier guidance (5.4: appendices A.1.1, A.2.2); the base
+  case and the with_joint_term/no_joint_term pair use vsnet's B-spline and LOS. Variants
+  thesis_with_joint_term and thesis_no_joint_term are the thesis as its text allows: the
+  rough path as discrete waypoints (trajectory polyline, guidance waypoint_los: yaw =
+  atan2(y, x) on the rough path, the goal's angles on the last 0.1 m, Euler differences
+  that wrap), qp_soft kappa 2 > gamma 1 (A.2.2), the goal in the thesis's convention
+  (tool down = [0, 0, psi], robot.tool turned pi about the TCP's x axis) and Table 1.1's
+  limits (panda_limits_thesis.yaml). Measured: both thesis variants end at joint 7's
+  limit (limit_violation), not at joint 1's: this pair turns the tool through the robot's
+  back, where atan2(y, x) wraps from -pi to pi before the tool's yaw does, and w_ref_z
+  jumps to +w_max the wrong way round (the wrap of section 6.3, in yaw); the thesis's own
+  pairs, not listed, may not have crossed it.
 robot:
   initial_q: [-2.2, 0.2, 0, -1.9, 0, 2.1, 0.785398]
 world:
