@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <vector>
@@ -196,4 +199,66 @@ TEST(Thesis, S5_4_JointTermPairsFailWithoutTheTermAtTheNamedJointAndSucceedWithI
       if (other != joint + " ") EXPECT_EQ(message.find(other), std::string::npos) << file << ": " << message;
     }
   }
+}
+
+// Thesis mode (the scenarios' `thesis*` variants): the same pose in the
+// thesis's goal convention. 5.1.1's goal is roll pi (tool down) in the TCP's
+// frame and [0, 0, 0] in the thesis's (the tool frame turned pi about x):
+// both runs end at the same place, with Table 1.1's limits in the thesis's.
+TEST(ThesisMode, S5_1_1_TheThesisConventionNamesTheSameGoalPose) {
+  const fs::path out = compare("mode_5_1_1", kThesis + "5_1_1_no_obstacles.yaml", "base,thesis");
+  const fs::path base = out / "thesis_5_1_1_no_obstacles" / "base";
+  const fs::path thesis = out / "thesis_5_1_1_no_obstacles" / "thesis";
+  expect_clean_success(result(base), "5.1.1 base");
+  expect_clean_success(result(thesis), "5.1.1 thesis");
+  const auto tb = read_csv(base / "trace.csv"), tt = read_csv(thesis / "trace.csv");
+  const Eigen::Vector3d pb(tb.at("tool_x").back(), tb.at("tool_y").back(), tb.at("tool_z").back());
+  const Eigen::Vector3d pt(tt.at("tool_x").back(), tt.at("tool_y").back(), tt.at("tool_z").back());
+  EXPECT_LT((pb - pt).norm(), 0.002) << "the same goal position";
+  // the same physical tool orientation: the thesis tool frame is the TCP's turned pi about x
+  const Eigen::Quaterniond qb(tb.at("tool_qw").back(), tb.at("tool_qx").back(), tb.at("tool_qy").back(),
+                              tb.at("tool_qz").back());
+  const Eigen::Quaterniond qt(tt.at("tool_qw").back(), tt.at("tool_qx").back(), tt.at("tool_qy").back(),
+                              tt.at("tool_qz").back());
+  const Eigen::Quaterniond flip(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  EXPECT_LT((qb * flip).angularDistance(qt), 0.05) << "tool down in both conventions";
+  EXPECT_LT(qt.angularDistance(Eigen::Quaterniond::Identity()), 0.05) << "the thesis's goal is [0, 0, 0]";
+  std::ifstream eff(thesis / "effective_scenario.yaml");
+  const std::string effective((std::istreambuf_iterator<char>(eff)), std::istreambuf_iterator<char>());
+  EXPECT_NE(effective.find("panda_limits_thesis.yaml"), std::string::npos) << "Table 1.1's limits";
+}
+
+// Section 6.3's wrap, where vsnet's 5.4.1 shows it: the appendix-A guidance
+// (yaw target atan2(y, x), Euler differences) is run on a pair that turns the
+// tool through the robot's back. Where the tool's bearing atan2(y, x) crosses
+// +-pi, the yaw error jumps by 2 pi and w_ref_z steps by at least w_max (1
+// rad/s) in one tick, the wrong way round: joint 7 winds into its limit
+// instead of joint 1. vsnet's rotation-vector error has no such step there.
+TEST(ThesisMode, S6_3_TheEulerWrapStepsWrefWhereTheBearingCrossesPiIn5_4_1) {
+  const fs::path out = compare("mode_5_4_1", kThesis + "5_4_1_j1_negative.yaml", "no_joint_term,thesis_no_joint_term");
+  const fs::path base = out / "thesis_5_4_1_j1_negative" / "no_joint_term";
+  const fs::path thesis = out / "thesis_5_4_1_j1_negative" / "thesis_no_joint_term";
+  const auto rb = result(base), rt = result(thesis);
+  EXPECT_EQ(text(rb, "status"), "limit_violation");
+  EXPECT_NE(text(rb, "message").find("joint 1 "), std::string::npos) << text(rb, "message");
+  EXPECT_EQ(text(rt, "status"), "limit_violation");
+  EXPECT_NE(text(rt, "message").find("joint 7 "), std::string::npos) << text(rt, "message");
+
+  const auto largest_step = [](const std::map<std::string, std::vector<double>>& tr, std::size_t& at) {
+    const auto& w = tr.at("w_ref_z");
+    double best = 0.0;
+    for (std::size_t i = 1; i < w.size(); ++i)
+      if (std::abs(w[i] - w[i - 1]) > best) best = std::abs(w[i] - w[i - 1]), at = i;
+    return best;
+  };
+  const auto tt = read_csv(thesis / "trace.csv"), tb = read_csv(base / "trace.csv");
+  std::size_t step = 0, unused = 0;
+  EXPECT_GT(largest_step(tt, step), 1.0) << "a step of at least w_max";
+  EXPECT_LT(largest_step(tb, unused), 0.1) << "no step with the rotation-vector error";
+  // the step comes where the bearing crosses +-pi (sign change at |bearing| near pi)
+  const auto bearing = [&](std::size_t i) { return std::atan2(tt.at("tool_y")[i], tt.at("tool_x")[i]); };
+  bool crossed = false;
+  for (std::size_t i = step > 50 ? step - 50 : 1; i < std::min(step + 50, tt.at("t").size()); ++i)
+    if (std::abs(bearing(i)) > 2.5 && bearing(i) * bearing(i - 1) < 0) crossed = true;
+  EXPECT_TRUE(crossed) << "the bearing crosses +-pi within 50 ms of the step at t = " << tt.at("t")[step];
 }
