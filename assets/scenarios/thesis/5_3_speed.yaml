@@ -4,7 +4,7 @@ description: >
   the ready pose over two via points above the free half of the pallet to
   the 5.1 place pose, approached from above over 10 cm, in the full chapter
   5 cell. Each via point is a corner of the planned path, which the relaxed
-  B-spline rounds into a high-curvature section (about 100 1/m at the first
+  B-spline rounds into a high-curvature section (at most about 185 1/m, computed by scripts/reproduce, at the first
   via point). Variant v015 follows the curve at v_max 0.15 m/s, v030 at
   0.3 m/s (guidance only: the planner and hence the curve are the same):
   at 0.3 the tool leaves the curve by over a centimetre in the first bend,
