@@ -71,6 +71,7 @@ void WaypointLos::sample_waypoints(const Curve& curve) {
     waypoint_s_.push_back(s);
   }
   curve_length_ = length;
+  curve_ = &curve;
 }
 
 // A.1.1: n is the waypoint closest to the tool; the reference is waypoint
@@ -112,7 +113,7 @@ GuidanceStatus WaypointLos::update(const GuidanceInput& in, GuidanceOutput& out)
   const Curve& curve = in.curve;
   Reference& ref = out.reference;
   const Eigen::Vector3d p = in.state.tool.translation();
-  if (waypoints_.empty() || curve.length() != curve_length_) sample_waypoints(curve);
+  if (waypoints_.empty() || &curve != curve_ || curve.length() != curve_length_) sample_waypoints(curve);
   const double length = curve_length_;
 
   const Eigen::Vector3d direction = translation(p, ref);

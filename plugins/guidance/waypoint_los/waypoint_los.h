@@ -35,6 +35,7 @@ class WaypointLos : public Guidance {
   std::vector<Eigen::Vector3d> waypoints_;  // [m] world; empty until the first update
   std::vector<double> waypoint_s_;          // [m] arc length of each waypoint on the curve
   double curve_length_ = -1.0;              // [m] of the curve the waypoints came from
+  const Curve* curve_ = nullptr;            // that curve (a replan may give another)
 };
 
 /// Roll, pitch, yaw [rad] of R = Rz(yaw) Ry(pitch) Rx(roll), each in its
