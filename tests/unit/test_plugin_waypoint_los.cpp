@@ -29,9 +29,10 @@ class WaypointLosTest : public ::testing::Test {
   XCurve curve_;
 
   Reference at(const Eigen::Vector3d& p, const Eigen::Quaterniond& tool = Eigen::Quaterniond::Identity(),
-               const Eigen::Quaterniond& goal = Eigen::Quaterniond::Identity()) {
+               const Eigen::Quaterniond& goal = Eigen::Quaterniond::Identity(),
+               std::vector<std::pair<std::string, std::string>> params = {}) {
     auto guidance = registry_.create_guidance(
-        "waypoint_los", registry_.make_params(PluginKind::Guidance, "waypoint_los", {}));
+        "waypoint_los", registry_.make_params(PluginKind::Guidance, "waypoint_los", params));
     RobotState state;
     state.tool.translation() = p;
     state.tool.linear() = tool.toRotationMatrix();
@@ -69,10 +70,13 @@ TEST_F(WaypointLosTest, RoughPathYawFacesAwayFromTheBaseFinePathTheGoal) {
 
 TEST_F(WaypointLosTest, TheEulerDifferenceWrapsAndTurnsTheLongWayRound) {
   // bearing atan2(-0.07, -0.5) = -3.0026, tool yaw 3.0: 0.28 rad apart the
-  // short way, but the principal-range difference is -6.0: w_max the long way
-  const Reference r = at({-0.5, -0.07, 0.0}, yaw(3.0));
-  EXPECT_NEAR(r.w_ref.z(), -1.0, 1e-9);
-  EXPECT_NEAR(r.w_ref.head<2>().norm(), 0.0, 1e-9);
+  // short way, but the raw principal-range difference (the thesis's) is
+  // -6.0: w_max the long way; the default wraps it: 0.28 rad/s the short way
+  const Reference raw = at({-0.5, -0.07, 0.0}, yaw(3.0), Eigen::Quaterniond::Identity(), {{"euler_difference", "raw"}});
+  EXPECT_NEAR(raw.w_ref.z(), -1.0, 1e-9);
+  EXPECT_NEAR(raw.w_ref.head<2>().norm(), 0.0, 1e-9);
+  const Reference wrapped = at({-0.5, -0.07, 0.0}, yaw(3.0));
+  EXPECT_NEAR(wrapped.w_ref.z(), std::atan2(-0.07, -0.5) - 3.0 + 2 * M_PI, 1e-9);
 }
 
 }  // namespace

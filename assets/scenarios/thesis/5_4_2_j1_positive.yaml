@@ -57,12 +57,12 @@ variants:
     task: {goal: {rpy: [0, 0, -2.3832]}}
     pipeline:
       trajectory: {plugin: polyline}
-      guidance: {plugin: waypoint_los}
+      guidance: {plugin: waypoint_los, params: {euler_difference: raw}}
       controller: {params: {kappa: 2}}
   thesis_no_joint_term:
     robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
     task: {goal: {rpy: [0, 0, -2.3832]}}
     pipeline:
       trajectory: {plugin: polyline}
-      guidance: {plugin: waypoint_los}
+      guidance: {plugin: waypoint_los, params: {euler_difference: raw}}
       controller: {params: {kappa: 2, joint_term: none}}

@@ -35,6 +35,9 @@ constexpr ParamSpec kParams[] = {
      .max = kInf, .doc = "orientation gain: w_ref = k_w (Theta_d - Theta)"},
     {.name = "w_max", .type = ParamType::Number, .default_value = "1", .unit = "rad/s", .min = 0.0,
      .max = kInf, .doc = "cap on the angular speed"},
+    {.name = "euler_difference", .type = ParamType::String, .default_value = "wrapped", .unit = "",
+     .choices = "wrapped|raw",
+     .doc = "each angle difference brought into (-pi, pi], or raw: the thesis's, jumps by 2 pi at a wrap"},
 };
 
 }  // namespace
@@ -54,7 +57,8 @@ WaypointLos::WaypointLos(const Params& params)
       fine_distance_(params.number("fine_distance")),
       k_w_(params.number("k_w")),
       gain_sqrt_progress_(params.string("orientation_gain") == "sqrt_progress"),
-      w_max_(params.number("w_max")) {
+      w_max_(params.number("w_max")),
+      wrap_difference_(params.string("euler_difference") == "wrapped") {
   if (v_min_ > v_max_)
     throw ParamError("v_min", "must not exceed v_max (" + params.text("v_max") + "), got " +
                                   params.text("v_min"));
@@ -136,7 +140,10 @@ GuidanceStatus WaypointLos::update(const GuidanceInput& in, GuidanceOutput& out)
       fine ? euler_roll_pitch_yaw(in.goal_orientation.normalized().toRotationMatrix())
                               : Eigen::Vector3d(0.0, 0.0, std::atan2(p.y(), p.x()));
   const double gain = fine && gain_sqrt_progress_ ? k_w_ * std::sqrt(ref.progress) : k_w_;
-  Eigen::Vector3d w = gain * (theta_d - theta);
+  Eigen::Vector3d difference = theta_d - theta;
+  if (wrap_difference_)
+    for (int i = 0; i < 3; ++i) difference[i] = std::remainder(difference[i], 2.0 * M_PI);
+  Eigen::Vector3d w = gain * difference;
   const double w_norm = w.norm();
   if (w_norm > w_max_) w *= w_max_ / w_norm;
   ref.w_ref = w;

@@ -32,6 +32,7 @@ class WaypointLos : public Guidance {
   double k_w_;                // [1/s] orientation gain
   bool gain_sqrt_progress_;   // fine path: kappa(s) = k_w sqrt(s*/L) (eq. 4.13), else k_w
   double w_max_;              // [rad/s]
+  bool wrap_difference_;      // each Euler difference brought into (-pi, pi]: no 2 pi jumps
   std::vector<Eigen::Vector3d> waypoints_;  // [m] world; empty until the first update
   std::vector<double> waypoint_s_;          // [m] arc length of each waypoint on the curve
   double curve_length_ = -1.0;              // [m] of the curve the waypoints came from
