@@ -4,13 +4,25 @@ description: >
   the ready pose over two via points above the free half of the pallet to
   the 5.1 place pose, approached from above over 10 cm, in the full chapter
   5 cell. Each via point is a corner of the planned path, which the relaxed
-  B-spline rounds into a high-curvature section (about 100 1/m at the first
+  B-spline rounds into a high-curvature section (at most about 185 1/m, computed by scripts/reproduce, at the first
   via point). Variant v015 follows the curve at v_max 0.15 m/s, v030 at
   0.3 m/s (guidance only: the planner and hence the curve are the same):
   at 0.3 the tool leaves the curve by over a centimetre in the first bend,
   at 0.15 by about a millimetre (its largest cross-track, about 7 mm, is
   the start-up of the first 0.2 m, where the 0.3 run has about 4 mm).
   The path is ours.
+
+  Thesis's and vsnet's: the task, the chapter 5 parameters and the pipeline (A*, relaxed
+  B-spline, LOS, soft QP) are the thesis's; the cell's geometry, start and goal are
+  vsnet's (the thesis's figures are missing). The base case is vsnet's improved default:
+  the rotation-vector orientation error (no wrap), the goal in the base frame with the
+  TCP's convention (tool down = roll pi) and today's FCI limits (panda_limits.yaml).
+  Variants thesis_v015 and thesis_v030 are the thesis as its text allows: the Euler
+  roll-pitch-yaw difference of eq. 4.12 (los orientation_error: euler, which wraps at
+  +-pi, section 6.3), the goal in the thesis's convention, Theta_goal = [0, 0, 0] for
+  tool down (robot.tool turned pi about the TCP's x axis, so the wrap sits at tool up,
+  not at the goal), and Table 1.1's velocity, acceleration and jerk limits
+  (panda_limits_thesis.yaml; position limits stay the URDF's).
 robot:
   initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]
 world:
@@ -41,3 +53,11 @@ pipeline:   # the chapter 5 parameters
 variants:
   v015: {}
   v030: {pipeline: {guidance: {params: {v_max: 0.3}}}}
+  thesis_v015:
+    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, 0]}}
+    pipeline: {guidance: {params: {orientation_error: euler}}}
+  thesis_v030:
+    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, 0]}}
+    pipeline: {guidance: {params: {orientation_error: euler, v_max: 0.3}}}
