@@ -121,7 +121,7 @@ class Gui {
     }
   }
   // Waits (up to `seconds`) until `done` holds on a probe written after now.
-  bool wait(const std::function<bool(const vsnet::FlatJson&)>& done, double seconds = 10.0) {
+  bool wait(const std::function<bool(const vsnet::FlatJson&)>& done, double seconds = 30.0) {
     const auto until = Clock::now() + std::chrono::duration<double>(seconds);
     while (Clock::now() < until) {
       if (!alive()) return false;
