@@ -83,6 +83,23 @@ class AabbTree {
     return index;
   }
 
+  /// Recomputes the boxes of the subtree under `index` from its items' boxes
+  /// (after they moved: same items, same tree, new bounds).
+  template <class Item>
+  const Eigen::AlignedBox3d& refit(int index, const std::vector<Item>& items) {
+    Node& node = nodes_[index];
+    if (node.left < 0) {
+      node.box = items[node.first].box;
+      for (int i = node.first; i < node.first + node.count; ++i) node.box.extend(items[i].box);
+    } else {
+      const int right = node.right;
+      Eigen::AlignedBox3d box = refit(node.left, items);
+      box.extend(refit(right, items));
+      nodes_[index].box = box;  // the recursion may not reallocate, but reads stay simple
+    }
+    return nodes_[index].box;
+  }
+
   /// Branch and bound under `root` for what is nearest to `query`: calls
   /// consider(i) for every item i (but `skip`, which the caller has already
   /// considered; -1 for none) whose box is nearer to `query` than `best` [m].

@@ -66,6 +66,52 @@ Percentiles percentiles(std::vector<double>& samples) {
   return p;
 }
 
+const char* to_string(RobotMotion motion) {
+  switch (motion) {
+    case RobotMotion::Stopped: return "stopped";
+    case RobotMotion::Moving: return "moving";
+    case RobotMotion::Unreported: break;
+  }
+  return "unreported";
+}
+
+namespace {
+
+// "moving_obstacles": only in scenes that have them, so static scenes'
+// result.json stay as they were.
+void write_dynamic(JsonWriter& w, const DynamicWorldResult& d) {
+  w.key("moving_obstacles").begin_object();
+  w.key("perception").begin_object();
+  w.key("rate_hz").value(d.perception_rate_hz).key("latency_s").value(d.perception_latency_s);
+  w.key("world_updates").value(d.world_updates);
+  w.end_object();
+  w.key("separation").begin_array();
+  for (const SeparationRecord& s : d.separations) {
+    w.begin_object();
+    w.key("obstacle").value(s.obstacle).key("min_m").value(s.min_separation_m);
+    w.key("t").value(s.t).key("link").value(s.link);
+    w.end_object();
+  }
+  w.end_array();
+  w.key("ssm").begin_object();
+  w.key("violation_ticks").value(d.ssm_violation_ticks);
+  w.key("min_margin_m").value(d.min_ssm_margin_m);
+  w.key("slowed_s").value(d.slowed_s).key("stopped_s").value(d.stopped_s);
+  w.key("violations").begin_array();
+  for (const SsmViolationRecord& v : d.ssm_violations) {
+    w.begin_object();
+    w.key("t").value(v.t).key("obstacle").value(v.obstacle).key("link").value(v.link);
+    w.key("separation_m").value(v.separation_m).key("protective_m").value(v.protective_m);
+    w.key("duration_s").value(v.duration_s);
+    w.end_object();
+  }
+  w.end_array();
+  w.end_object();
+  w.end_object();
+}
+
+}  // namespace
+
 std::string to_json(const RunResult& r) {
   static const char* kStages[4] = {"planner", "trajectory", "guidance", "controller"};
   JsonWriter w;
@@ -82,6 +128,7 @@ std::string to_json(const RunResult& r) {
     w.begin_object();
     w.key("t").value(c.t).key("link").value(c.link).key("obstacle").value(c.obstacle);
     w.key("depth_m").value(c.depth_m);
+    if (c.robot != RobotMotion::Unreported) w.key("robot").value(to_string(c.robot));
     w.end_object();
   }
   w.end_array();
@@ -102,6 +149,7 @@ std::string to_json(const RunResult& r) {
   w.key("path").begin_object();
   w.key("waypoints").value(r.path_waypoints).key("length_m").value(r.path_length_m);
   w.end_object();
+  if (r.dynamic.present) write_dynamic(w, r.dynamic);
   auto percentile_object = [&](const char* name, const Percentiles& p) {
     w.key(name).begin_object();
     w.key("median").value(p.median).key("p99").value(p.p99).key("max").value(p.max);

@@ -11,11 +11,56 @@ namespace vsnet {
 enum class RunStatus { Reached, Timeout, Collision, LimitViolation, PlanningFailed, ControllerFailed };
 const char* to_string(RunStatus status);
 
+/// Whether the robot moved while a contact lasted (reported only in scenes
+/// with moving obstacles: a person walking into a stopped robot is another
+/// event than the robot hitting a person).
+enum class RobotMotion { Unreported, Stopped, Moving };
+const char* to_string(RobotMotion motion);
+
 struct ContactRecord {
   double t = 0.0;          // [s] when the pair came into contact
   std::string link;        // robot link
   std::string obstacle;    // obstacle name, "ground", or another link (self-collision)
   double depth_m = 0.0;    // [m] deepest penetration while the contact lasted
+  /// Moving if some measured |dq_i| > kRobotMovingThreshold at the start of
+  /// the step in which the contact began (after it, a push moves any robot).
+  RobotMotion robot = RobotMotion::Unreported;
+};
+
+/// [rad/s] A robot counts as moving while some measured |dq_i| exceeds this:
+/// 0.01 rad/s moves a point 1 m from the axis by 1 cm/s, ten times below the
+/// ISO 10218-1 reduced-speed figure's scale of concern and far above the
+/// motors' tracking noise at rest (~1e-5 rad/s with the MLCP solver).
+inline constexpr double kRobotMovingThreshold = 0.01;
+
+/// One moving obstacle's closest approach to the robot (the truth, every tick).
+struct SeparationRecord {
+  std::string obstacle;
+  double min_separation_m = std::numeric_limits<double>::infinity();
+  double t = 0.0;     // [s] when
+  std::string link;   // the nearest robot link then
+};
+
+/// A tick where the separation fell below the protective separation distance.
+struct SsmViolationRecord {
+  double t = 0.0;            // [s] the first tick of the episode
+  std::string obstacle;      // the body part
+  std::string link;          // the nearest robot link
+  double separation_m = 0.0; // [m] the smallest separation of the episode
+  double protective_m = 0.0; // [m] S_p then
+  double duration_s = 0.0;   // [s] how long the separation stayed below S_p
+};
+
+/// What result.json says about moving obstacles (only when the scene has them).
+struct DynamicWorldResult {
+  bool present = false;
+  double perception_rate_hz = 0.0, perception_latency_s = 0.0;
+  std::vector<SeparationRecord> separations;  // per moving obstacle, scenario order
+  std::vector<SsmViolationRecord> ssm_violations;  // each episode once (at most 1000)
+  long long ssm_violation_ticks = 0;
+  double min_ssm_margin_m = std::numeric_limits<double>::infinity();  // min of S - S_p
+  double slowed_s = 0.0, stopped_s = 0.0;  // [s] time under speed scaling < 1, and at 0
+  long long world_updates = 0;  // camera frames that changed the net's view
 };
 
 struct Percentiles {
@@ -51,6 +96,7 @@ struct RunResult {
     double wall_s = 0.0, sim_s = 0.0, real_time_factor = 0.0;
   } timing;
   std::array<PluginStamp, 4> plugins;  // planner, trajectory, guidance, controller
+  DynamicWorldResult dynamic;
 
   bool collision_free() const { return contacts.empty(); }
   bool success() const;

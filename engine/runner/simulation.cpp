@@ -6,8 +6,10 @@
 #include <fstream>
 
 #include "vsnet/geometry/rotation.h"
+#include "vsnet/model/limit_shaping.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
+#include "vsnet/runner/dynamic_run.h"
 #include "vsnet/runner/json_writer.h"
 #include "vsnet/runner/map_setup.h"
 #include "vsnet/runner/setup.h"
@@ -50,7 +52,7 @@ bool pipeline_needs_field(const std::array<StageSetup, 4>& stages, const StageOv
 }
 
 std::vector<ObstaclePose> obstacle_poses(const std::vector<Obstacle>& obstacles) {
-  // today's obstacles are static, their shapes given in the world frame
+  // the shapes are given in the world frame at t = 0: every pose starts at identity
   std::vector<ObstaclePose> poses;
   for (const Obstacle& o : obstacles) poses.push_back({o.name, Eigen::Isometry3d::Identity()});
   return poses;
@@ -74,11 +76,15 @@ struct Simulation::Impl {
         limit_monitor(model.limits(), s.sim.dt),
         proximity(model, base, obstacles, s.world.ground),
         world_query(model, base, obstacles),
+        dynamic(s, model, base, obstacles),
         poses_of_obstacles(obstacle_poses(obstacles)),
         world{world_query, poses_of_obstacles},
         robot{model, base, tool_frame} {
     result.scenario = s.name;
     result.variant = s.variant;
+    result.dynamic.present = dynamic.active();
+    result.dynamic.perception_rate_hz = s.perception.rate_hz;
+    result.dynamic.perception_latency_s = s.perception.latency_s;
     for (int i = 0; i < 4; ++i) result.plugins[i] = {stages[i].info->name, stages[i].info->version};
     create_stages(registry, overrides);
     if (pipeline_needs_field(stages, overrides)) {
@@ -347,7 +353,42 @@ struct Simulation::Impl {
   bool run_stages(double& controller_us) {
     state.t = t;
     world.t = t;
-    return run_guidance() && run_controller(controller_us);
+    sense_world();
+    if (!run_guidance() || !run_controller(controller_us)) return false;
+    scale_command();
+    return true;
+  }
+
+  // The net's view of the moving obstacles (the perception block): a new
+  // camera frame moves them in the stages' WorldView, the dampers' proximity
+  // query, the planner's WorldQuery and, when a stage needs one, the field.
+  void sense_world() {
+    if (!dynamic.active() || !dynamic.sense(t, poses_of_obstacles)) return;
+    ++world.version;
+    ++result.dynamic.world_updates;
+    for (int index : dynamic.world().moving()) {
+      proximity.set_obstacle_pose(index, poses_of_obstacles[index].pose);
+      world_query.set_obstacle_pose(index, poses_of_obstacles[index].pose);
+    }
+    if (world.field != nullptr)
+      field_storage = build_distance_field(scenario, dynamic.world().placed(obstacles, poses_of_obstacles));
+  }
+
+  // Speed and separation monitoring's speed scale (ssm.speed_scaling), applied
+  // to the controller's command like a speed override: every joint's
+  // velocity times the scale (so every point of the arm slows by it, along
+  // the same path), at most as fast as the acceleration and jerk limits allow.
+  void scale_command() {
+    if (!dynamic.active()) return;
+    speed_scale = dynamic.speed_scale(t, root_poses, state.dq, poses_of_obstacles);
+    if (speed_scale >= 1.0) return;
+    Eigen::VectorXd& dq_cmd = command.output.dq_cmd;
+    for (int i = 0; i < model.dof(); ++i) {
+      bool conflict = false;
+      const CommandInterval smooth = smooth_interval(model.limits()[i], state.dq_cmd_prev[i],
+                                                     state.dq_cmd_prevprev[i], dt, 1.0, conflict);
+      dq_cmd[i] = smooth.clamp(speed_scale * dq_cmd[i]);
+    }
   }
 
   bool run_guidance() {
@@ -440,6 +481,9 @@ struct Simulation::Impl {
     const Eigen::VectorXd& dq_cmd = command.output.dq_cmd;
     // the Panda's reflex judges the command before it is executed
     const int new_violations = limit_monitor.update(t, state.q, dq_cmd);
+    // the world moves with the arm: its contacts after the step are at t + dt
+    if (dynamic.active()) dynamic.move_truth(static_cast<double>(ticks + 1) * dt, sim, clearance_monitor);
+    dq_before_step = state.dq;
     sim.step(dq_cmd);
     ++ticks;
     t = static_cast<double>(ticks) * dt;  // not a running sum: no drift over long runs
@@ -457,6 +501,7 @@ struct Simulation::Impl {
     tick_contacts = contact_monitor.update(t);
     add_clearance_contacts(t, clearance_monitor, tick_contacts);
     record_contacts();
+    if (dynamic.active()) dynamic.monitor(t, root_poses, state.dq, speed_scale, result.dynamic);
     if (cl.distance < result.min_clearance_m) {
       result.min_clearance_m = cl.distance;
       result.min_clearance_link = cl.link;
@@ -477,8 +522,14 @@ struct Simulation::Impl {
     clearance_now = cl.distance;
   }
 
-  // Each (link, obstacle) pair once, with its deepest penetration.
+  // Each (link, obstacle) pair once, with its deepest penetration; with
+  // moving obstacles also whether the robot was moving when it began (at
+  // the start of the step that made it: a push afterwards moves any robot).
   void record_contacts() {
+    RobotMotion motion = RobotMotion::Unreported;
+    if (dynamic.active())
+      motion = dq_before_step.cwiseAbs().maxCoeff() > kRobotMovingThreshold ? RobotMotion::Moving
+                                                                             : RobotMotion::Stopped;
     for (const auto& c : tick_contacts) {
       bool known = false;
       for (auto& rec : result.contacts) {
@@ -487,7 +538,7 @@ struct Simulation::Impl {
           known = true;
         }
       }
-      if (!known && result.contacts.size() < 1000) result.contacts.push_back({t, c.link, c.obstacle, c.depth});
+      if (!known && result.contacts.size() < 1000) result.contacts.push_back({t, c.link, c.obstacle, c.depth, motion});
     }
   }
 
@@ -530,7 +581,8 @@ struct Simulation::Impl {
   LimitMonitor limit_monitor;
   ProximityQuery proximity;
   ClearanceWorldQuery world_query;
-  const std::vector<ObstaclePose> poses_of_obstacles;
+  DynamicRun dynamic;  // moving obstacles: truth, the net's view, SSM
+  std::vector<ObstaclePose> poses_of_obstacles;  // the net's view (WorldView::obstacles)
   WorldView world;  // what the stages see; field set when the pipeline needs one
   const RobotView robot;
   std::vector<ProximityPair> proximity_pairs;
@@ -573,6 +625,8 @@ struct Simulation::Impl {
   int held = 0, hold_ticks = 100;
   double cross_track_sq_sum = 0.0, plan_wall_us = 0.0;
   double clearance_now = 0.0;  // [m] of the current configuration
+  double speed_scale = 1.0;    // SSM's scale of this tick's command
+  Eigen::VectorXd dq_before_step;  // [rad/s] measured at the start of this tick's step
   double position_error = 0.0, orientation_error_rad = 0.0;  // [m], [rad] of the tool to the goal
   std::vector<double> controller_samples, step_samples;
   Clock::time_point loop_start;

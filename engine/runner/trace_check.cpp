@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "vsnet/model/robot_model.h"
+#include "vsnet/runner/moving_world.h"
 #include "vsnet/runner/trace_writer.h"
 #include "vsnet/runner/world_setup.h"
 #include "vsnet/sim/monitors.h"
@@ -56,6 +57,9 @@ CheckReport check_trace(const Scenario& scenario, const std::string& trace_path,
   SimWorld sim(model, base, obstacles, options);
   ContactMonitor contacts(sim);
   ClearanceMonitor clearance(model, base, obstacles);
+  // moving obstacles: at their true pose at every row and sub-step time,
+  // from the scenario's keyframes (the trace's t column says when)
+  const MovingWorld moving(scenario);
 
   CheckReport report;
   report.trace_path = trace_path;
@@ -66,6 +70,11 @@ CheckReport check_trace(const Scenario& scenario, const std::string& trace_path,
   std::vector<Contact> found;
   auto check = [&](const Eigen::VectorXd& config, double t) {
     ++report.configurations;
+    for (int index : moving.moving()) {
+      const Eigen::Isometry3d pose = moving.displacement(index, t);
+      sim.set_obstacle_pose(index, pose);
+      clearance.set_obstacle_pose(index, pose);
+    }
     model.forward_kinematics(config, poses);
     const Clearance& cl = clearance.update(poses);
     found = contacts.check_configuration(config, t);

@@ -23,7 +23,8 @@ struct CheckReport {
 
 /// Reads the trace (columns t, q1..qn; others ignored), interpolates
 /// `substeps` configurations per interval linearly in joint space, and checks
-/// each. Throws ScenarioError for a bad scenario, std::runtime_error
+/// each; moving obstacles are placed at their true pose at each row's and
+/// sub-step's time (t interpolated like q). Throws ScenarioError for a bad scenario, std::runtime_error
 /// ("FILE:LINE: ...") for a bad trace.
 CheckReport check_trace(const Scenario& scenario, const std::string& trace_path, int substeps);
 

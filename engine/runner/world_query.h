@@ -26,6 +26,10 @@ class ClearanceWorldQuery final : public WorldQuery {
   /// grazing the margin cannot be certified in finitely many steps).
   bool motion_free(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double margin) const override;
   std::string closest_pair(const Eigen::VectorXd& q) const override;
+  /// Places a movable obstacle where the net sees it (ClearanceMonitor::set_obstacle_pose).
+  void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement) {
+    monitor_.set_obstacle_pose(obstacle, displacement);
+  }
 
   /// [m] r_i per joint: a bound on the distance of every collision-shape
   /// point downstream of joint i from its axis, for every configuration

@@ -52,6 +52,7 @@ struct Field {
   Text text = Text::Any;
   bool unit_vector = false;    // Vec3: non-zero, normalised on load
   std::string_view unique;     // a list of named blocks: "obstacle name", each name once
+  bool omit_default = false;   // the writer leaves the key out while it holds its default
 
   /// A copy with `member` set to `value` (the makers below are built with it).
   template <class T, class V>
@@ -73,6 +74,7 @@ constexpr Field operator|(Field left, const Field& right) {
   if (right.text != unset.text) left.text = right.text;
   left.unit_vector = left.unit_vector || right.unit_vector;
   if (!right.unique.empty()) left.unique = right.unique;
+  left.omit_default = left.omit_default || right.omit_default;
   return left;
 }
 
@@ -105,6 +107,12 @@ constexpr Field unit_vector() { return Field{}.set(&Field::unit_vector, true); }
 /// The items of a list of named blocks have different names; `what`
 /// ("obstacle name") names them in messages.
 constexpr Field unique(std::string_view what) { return Field{}.set(&Field::unique, what); }
+
+/// effective_scenario.yaml leaves the key out while its value is the
+/// default (blocks added after the first release, such as `motion` and
+/// `perception`, so that the effective scenarios of older files stay as
+/// they were); reading it back gives the same value either way.
+constexpr Field omitted_if_default() { return Field{}.set(&Field::omit_default, true); }
 
 }  // namespace field
 

@@ -92,6 +92,37 @@ void check_block(const MapConfig& map, const BlockReader& block) {
   }
 }
 
+void check_block(const Motion& motion, const BlockReader& block) {
+  const std::string list_path = block.path("keyframes");
+  if (block.present() && motion.keyframes.empty())
+    block.fail(block.ctx().lookup(list_path), list_path,
+               "expected at least one keyframe {t, xyz, rpy}, got none");
+  for (std::size_t i = 1; i < motion.keyframes.size(); ++i) {
+    const double before = motion.keyframes[i - 1].t, now = motion.keyframes[i].t;
+    if (now > before) continue;
+    const std::string p = index_path(list_path, i) + ".t";
+    block.fail(block.ctx().lookup(p), p,
+               "expected more than keyframes[" + std::to_string(i - 1) +
+                   "].t = " + format_double(before) + " (strictly increasing), got " +
+                   format_double(now));
+  }
+}
+
+void check_block(ObstacleConfig& obstacle, const BlockReader& block) {
+  if (obstacle.kind == ObstacleConfig::Kind::Octomap && obstacle.moves()) {
+    const std::string p = block.path("motion");
+    block.fail(block.ctx().lookup(p), p,
+               "expected no motion on an octomap obstacle (only primitives move), got " +
+                   std::to_string(obstacle.motion.keyframes.size()) +
+                   (obstacle.motion.keyframes.size() == 1 ? " keyframe" : " keyframes"));
+  }
+  Vec3 orientation = obstacle.pose.rpy;
+  for (Keyframe& k : obstacle.motion.keyframes) {
+    if (std::isnan(k.rpy[0])) k.rpy = orientation;
+    orientation = k.rpy;
+  }
+}
+
 }  // namespace scenario_detail
 
 namespace {

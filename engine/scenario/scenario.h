@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -107,8 +108,41 @@ struct RobotConfig {
   }
 };
 
+/// One pose of a moving obstacle (world frame) at time t.
+struct Keyframe {
+  static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+  double t = 0.0;
+  Vec3 xyz{0, 0, 0};
+  Vec3 rpy{kUnset, kUnset, kUnset};  // unset (NaN) until loaded: the previous orientation
+  bool operator==(const Keyframe&) const = default;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // [s] > 0, strictly increasing along the list
+    a("t", t, field::required("a time [s]") | field::positive("[s]"));
+    // [m] world frame
+    a("xyz", xyz, field::required("3 numbers [m]"));
+    // [rad] roll-pitch-yaw; left out: the previous keyframe's (the first: the pose's)
+    a("rpy", rpy);
+  }
+};
+
+/// A keyframed motion: the pose at t is linear in xyz and slerped in
+/// orientation between neighbouring keyframes, the obstacle's `pose` before
+/// the first (it is the pose at t = 0), the last keyframe's after it.
+struct Motion {
+  std::vector<Keyframe> keyframes;
+  bool operator==(const Motion&) const = default;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // in time order; at least one
+    a("keyframes", keyframes, field::list("a list of keyframes {t, xyz, rpy}"));
+  }
+};
+
 struct ObstacleConfig {
-  enum class Kind { Box, Cylinder, Sphere, Octomap };
+  enum class Kind { Box, Cylinder, Sphere, Capsule, Octomap };
   std::string name;
   Kind kind = Kind::Box;
   Vec3 size{0, 0, 0};
@@ -116,6 +150,9 @@ struct ObstacleConfig {
   double length = 0.0;
   std::string octomap;
   Pose pose;
+  Motion motion;  // no keyframes: static
+
+  bool moves() const { return !motion.keyframes.empty(); }
 
   template <class Archive>
   void visit(Archive& a) {
@@ -123,7 +160,8 @@ struct ObstacleConfig {
     a("name", name, field::required("an obstacle name") | field::non_empty("a name"));
     // the shape: exactly one of these keys
     a.choice(kind, {{"box", Kind::Box}, {"cylinder", Kind::Cylinder},
-                    {"sphere", Kind::Sphere}, {"octomap", Kind::Octomap}});
+                    {"sphere", Kind::Sphere}, {"capsule", Kind::Capsule},
+                    {"octomap", Kind::Octomap}});
     switch (kind) {
       case Kind::Box:
         // [m] full extents
@@ -141,13 +179,23 @@ struct ObstacleConfig {
         // [m]
         a("sphere", radius, field::positive("[m]"));
         break;
+      case Kind::Capsule:
+        a.block("capsule", [this](auto& c) {
+          // [m]
+          c("radius", radius, field::required("a radius [m]") | field::positive("[m]"));
+          // [m] between the two sphere centres, along the capsule's local z
+          c("length", length, field::required("a length [m]") | field::non_negative("[m]"));
+        });
+        break;
       case Kind::Octomap:
         // an OctoMap .bt (its occupied voxels), read as an absolute path
         a("octomap", octomap, field::text(Text::File));
         break;
     }
-    // in the world frame
+    // in the world frame (for a moving obstacle: at t = 0)
     a("pose", pose);
+    // keyframed poses over time; any primitive may move, an octomap may not
+    a("motion", motion, field::omitted_if_default());
   }
 };
 
@@ -256,6 +304,57 @@ struct SimConfig {
   }
 };
 
+/// When the net (planner map, distance field, the stages' obstacle poses,
+/// the dampers' proximity pairs) sees the moving obstacles: a camera takes a
+/// frame every 1 / rate_hz seconds, available latency_s after it was taken.
+/// The monitors always judge against the true poses.
+struct PerceptionConfig {
+  double rate_hz = 30.0;
+  double latency_s = 0.033;
+  bool operator==(const PerceptionConfig&) const = default;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // [Hz] frames per second (a depth camera: 30)
+    a("rate_hz", rate_hz, field::positive("[Hz]"));
+    // [s] from a frame's exposure to the net's use of it
+    a("latency_s", latency_s, field::non_negative("[s]"));
+  }
+};
+
+/// Speed and separation monitoring (ISO/TS 15066:2016, 5.5.4) against every
+/// moving obstacle (each counts as a body part of a person): the monitor
+/// always runs in scenes with moving obstacles; `speed_scaling` also slows
+/// the robot's reference so that the separation stays above S_p.
+struct SsmConfig {
+  bool speed_scaling = false;
+  double person_speed = 1.6;
+  double intrusion = 0.0;
+  double sensor_uncertainty = 0.01;
+  double robot_uncertainty = 0.001;
+  double robot_speed = 0.3;
+  double margin = 0.03;
+  bool operator==(const SsmConfig&) const = default;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // slow and stop the robot as a person approaches (engine-side, any pipeline)
+    a("speed_scaling", speed_scaling);
+    // [m/s] v_h: ISO 13855's walking approach speed
+    a("person_speed", person_speed, field::non_negative("[m/s]"));
+    // [m] C: how far a body part reaches past the sensed boundary (ISO 13855)
+    a("intrusion", intrusion, field::non_negative("[m]"));
+    // [m] Z_d: the person's position uncertainty (the sensor)
+    a("sensor_uncertainty", sensor_uncertainty, field::non_negative("[m]"));
+    // [m] Z_r: the robot's position uncertainty
+    a("robot_uncertainty", robot_uncertainty, field::non_negative("[m]"));
+    // [m/s] the fastest robot point at full speed; scaling plans with it
+    a("robot_speed", robot_speed, field::positive("[m/s]"));
+    // [m] scaling keeps this much above S_p (the robot slows with a lag)
+    a("margin", margin, field::non_negative("[m]"));
+  }
+};
+
 /// The pipeline's stages are the plugin kinds; to_string gives the pipeline keys.
 using Stage = PluginKind;
 inline constexpr std::array<Stage, 4> kStages{Stage::Planner, Stage::Trajectory,
@@ -316,6 +415,8 @@ struct Scenario {
   std::string description;
   RobotConfig robot;
   WorldConfig world;
+  PerceptionConfig perception;
+  SsmConfig ssm;
   MapConfig map;
   std::vector<TaskConfig> tasks;
   SimConfig sim;
@@ -338,6 +439,10 @@ struct Scenario {
     a("description", description);
     a("robot", robot);
     a("world", world);
+    // written to effective_scenario.yaml only when it differs from the defaults
+    a("perception", perception, field::omitted_if_default());
+    // written only when it differs from the defaults
+    a("ssm", ssm, field::omitted_if_default());
     a("map", map);
     // `task:` (one) or `tasks:` (done in order); never empty
     a.one_or_list("task", "tasks", tasks, field::required("a task {goal, ...}"));

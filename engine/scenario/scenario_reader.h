@@ -71,6 +71,9 @@ template <class T>
 void check_block(const T&, const BlockReader&) {}
 void check_block(const MapConfig::Bounds& bounds, const BlockReader& block);
 void check_block(const MapConfig& map, const BlockReader& block);
+void check_block(const Motion& motion, const BlockReader& block);
+/// Also fills each keyframe's left-out rpy with the previous orientation.
+void check_block(ObstacleConfig& obstacle, const BlockReader& block);
 
 /// One mapping block of the scenario tree, read into a config struct.
 class BlockReader {
@@ -107,6 +110,8 @@ class BlockReader {
   void reserved(std::string_view) {}  // read before the visit
 
   const std::string& path() const { return path_; }
+  /// Whether the block was written (not absent, not null).
+  bool present() const { return node_ != nullptr; }
   std::string path(std::string_view key) const { return join_path(path_, key); }
   const ReadContext& ctx() const { return ctx_; }
   /// Throws the error `what` at `at`, naming `key_path` as shown_path() does.

@@ -75,11 +75,21 @@ std::string text(const std::vector<ParamEntry>& params) {
 template <class T>
 concept Plain = requires(const T& value) { text(value); };
 
+// Field::omit_default: a value still at its default is not written (the
+// blocks that may be left out compare with a member operator==).
+template <class T>
+bool left_out(const T& value, const Field& field) {
+  if constexpr (requires(const T& v) { v.operator==(v); })
+    return field.omit_default && value == T{};
+  return false;
+}
+
 // A block in flow style: {key: value, ...}.
 class FlowWriter {
  public:
   template <class T>
-  void operator()(std::string_view key, const T& value, const Field& = {}) {
+  void operator()(std::string_view key, const T& value, const Field& field = {}) {
+    if (left_out(value, field)) return;
     add(key, flow(value));
   }
   template <class Fields>
@@ -125,7 +135,8 @@ class BlockWriter {
       : out_(out), depth_(depth), indent_(std::move(indent)), prefix_(std::move(first_prefix)) {}
 
   template <class T>
-  void operator()(std::string_view key, const T& value, const Field& = {}) {
+  void operator()(std::string_view key, const T& value, const Field& field = {}) {
+    if (left_out(value, field)) return;
     if constexpr (Plain<T>) {
       line(std::string(key) + ": " + text(value));
     } else if constexpr (requires { value.begin(); }) {

@@ -93,13 +93,20 @@ ClearanceMonitor::ClearanceMonitor(const RobotModel& model, const Eigen::Isometr
     link_names_.push_back(links[i].name);
     for (const Shape& s : links[i].collision) robot_.push_back({static_cast<int>(i), s, -1});
   }
-  for (std::size_t o = 0; o < obstacles.size(); ++o) {
-    obstacle_names_.push_back(obstacles[o].name);
-    for (const Shape& s : obstacles[o].shapes) items_.push_back({s, world_aabb(s), static_cast<int>(o)});
-  }
+  for (const Obstacle& o : obstacles) obstacle_names_.push_back(o.name);
+  for (int pass = 0; pass < 2; ++pass)  // the static items first, then the movable ones
+    for (std::size_t o = 0; o < obstacles.size(); ++o)
+      if (obstacles[o].movable == (pass == 1))
+        for (const Shape& s : obstacles[o].shapes)
+          items_.push_back({s, world_aabb(s), static_cast<int>(o), s.pose});
+  int statics = 0;
+  while (statics < static_cast<int>(items_.size()) && !obstacles[items_[statics].obstacle].movable) ++statics;
+  moving_first_ = static_cast<std::size_t>(statics);
   if (!items_.empty()) {
     tree_.reserve(2 * items_.size());
-    tree_.build(items_, 0, static_cast<int>(items_.size()));
+    if (statics > 0) static_root_ = tree_.build(items_, 0, statics);
+    const int moving = static_cast<int>(items_.size()) - statics;
+    if (moving > 0) moving_root_ = tree_.build(items_, statics, moving);
   }
   per_link_.resize(links.size());
   for (std::size_t i = 0; i < links.size(); ++i) {
@@ -110,6 +117,19 @@ ClearanceMonitor::ClearanceMonitor(const RobotModel& model, const Eigen::Isometr
 
 const Clearance& ClearanceMonitor::update(const Poses& poses) { return evaluate(poses, false); }
 const Clearance& ClearanceMonitor::update_world(const Poses& world_poses) { return evaluate(world_poses, true); }
+
+void ClearanceMonitor::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement) {
+  if (moving_root_ < 0) return;
+  bool moved = false;
+  for (std::size_t i = moving_first_; i < items_.size(); ++i) {
+    Item& item = items_[i];
+    if (item.obstacle != obstacle) continue;
+    item.shape.pose = displacement * item.start_pose;
+    item.box = world_aabb(item.shape);
+    moved = true;
+  }
+  if (moved) tree_.refit(moving_root_, items_);
+}
 
 const Clearance& ClearanceMonitor::evaluate(const Poses& poses, bool world_frame) {
   for (Clearance& c : per_link_) c.distance = std::numeric_limits<double>::infinity();
@@ -142,7 +162,8 @@ const Clearance& ClearanceMonitor::evaluate(const Poses& poses, bool world_frame
     };
     if (rs.warm >= 0) consider(rs.warm);
 
-    tree_.search(0, items_, box, best, rs.warm, consider);
+    for (int root : {static_root_, moving_root_})
+      if (root >= 0) tree_.search(root, items_, box, best, rs.warm, consider);
     if (best_item >= 0) {
       rs.warm = best_item;
       const int obstacle = items_[best_item].obstacle;

@@ -85,6 +85,9 @@ class ClearanceMonitor {
   const Clearance& update(const Poses& poses);
   /// Same, with link poses already in the world frame (SimWorld::link_poses).
   const Clearance& update_world(const Poses& world_poses);
+  /// Places a movable obstacle (Obstacle::movable) at `displacement` [world
+  /// <- its t = 0 pose]; the next update sees it there. Static ones: ignored.
+  void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement);
   const Clearance& minimum() const { return minimum_; }
   /// Per URDF link (index as in the model): its minimum; links without
   /// collision shapes keep an infinite distance.
@@ -95,12 +98,17 @@ class ClearanceMonitor {
     Shape shape;  // world frame
     Eigen::AlignedBox3d box;
     int obstacle = 0;
+    Eigen::Isometry3d start_pose = Eigen::Isometry3d::Identity();  // shape.pose at t = 0
   };
   struct RobotShape {
     int link = 0;
     Shape shape;             // in the link frame
     int warm = -1;           // last nearest item
   };
+  // The static items come first under static_root_, the movable ones after
+  // them under moving_root_ (refit when one moves); -1: none of that kind.
+  int static_root_ = -1, moving_root_ = -1;
+  std::size_t moving_first_ = 0;  // the first movable item
   const Clearance& evaluate(const Poses& poses, bool world_frame);
 
   Eigen::Isometry3d base_;

@@ -44,17 +44,29 @@ ProximityQuery::ProximityQuery(const RobotModel& model, const Eigen::Isometry3d&
 
   // one tree per obstacle over its shapes (an octomap has thousands of boxes)
   for (const Obstacle& o : obstacles) {
-    for (const Shape& s : o.shapes) items_.push_back({s, world_aabb(s)});
+    for (const Shape& s : o.shapes) items_.push_back({s, world_aabb(s), s.pose});
     trees_.push_back({});
   }
   forest_.reserve(2 * items_.size() + 1);
   int first = 0;
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
     const int count = static_cast<int>(obstacles[o].shapes.size());
+    trees_[o].first = first;
     if (count > 0) trees_[o].root = forest_.build(items_, first, count);
     first += count;
   }
   warm_.assign(robot_.size() * obstacles.size(), -1);
+}
+
+void ProximityQuery::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement) {
+  const Obstacle& o = obstacles_[obstacle];
+  const Tree& tree = trees_[obstacle];
+  if (!o.movable || tree.root < 0) return;
+  for (int i = tree.first; i < tree.first + static_cast<int>(o.shapes.size()); ++i) {
+    items_[i].shape.pose = displacement * items_[i].start_pose;
+    items_[i].box = world_aabb(items_[i].shape);
+  }
+  forest_.refit(tree.root, items_);
 }
 
 ProximityQuery::Posed ProximityQuery::pose_shape(const RobotShape& rs,

@@ -53,6 +53,10 @@ class ProximityQuery {
   /// start): the oracle for the tests, and the baseline for the benchmark.
   void update_brute_force(const Poses& root_poses, std::vector<ProximityPair>& pairs) const;
 
+  /// Places a movable obstacle (Obstacle::movable) at `displacement` [world
+  /// <- its t = 0 pose], as the net last saw it; static ones: ignored.
+  void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement);
+
   /// False when there is nothing a pair could come from (no obstacle, no ground).
   bool active() const { return !obstacles_.empty() || ground_; }
   double cutoff() const { return cutoff_; }
@@ -72,9 +76,11 @@ class ProximityQuery {
   struct Item {
     Shape shape;  // world
     Eigen::AlignedBox3d box;
+    Eigen::Isometry3d start_pose = Eigen::Isometry3d::Identity();  // shape.pose at t = 0
   };
   struct Tree {
     int root = -1;  // in forest_; -1 for an obstacle without shapes
+    int first = 0;  // its range of items_
   };
   // One robot shape in the world for this tick.
   struct Posed {

@@ -429,6 +429,14 @@ void SimWorld::update_transforms() {
   body_->updateCollisionObjectWorldTransforms(bt_->world_to_local, bt_->local_origin);
 }
 
+void SimWorld::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement) {
+  if (obstacle < 0 || obstacle >= static_cast<int>(obstacles_.size()))
+    throw std::out_of_range("SimWorld::set_obstacle_pose: no obstacle " + std::to_string(obstacle));
+  btCollisionObject& object = *bt_->statics[static_cast<std::size_t>(obstacle)];
+  object.setWorldTransform(to_bt(displacement));
+  world_->updateSingleAabb(&object);
+}
+
 void SimWorld::set_configuration(const Eigen::VectorXd& q) {
   if (q.size() != model_.dof()) throw std::invalid_argument("SimWorld: q has the wrong size");
   for (int j = 0; j < q.size(); ++j) {

@@ -70,6 +70,12 @@ class SimWorld {
   /// exactly this configuration (for re-checking a recorded trajectory).
   void set_configuration(const Eigen::VectorXd& q);
 
+  /// Moves obstacle `obstacle` kinematically to `displacement` [world <- its
+  /// t = 0 pose]: its collision object follows, the next step() or
+  /// set_configuration() finds its contacts there. Bullet treats it as an
+  /// immovable body (a person does not yield to the arm).
+  void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement);
+
   const Eigen::VectorXd& q() const { return q_; }    // [rad] measured
   const Eigen::VectorXd& dq() const { return dq_; }  // [rad/s] measured
   /// Motor torques of the last step [Nm]: the solver's impulse / dt.

@@ -1,5 +1,5 @@
 #pragma once
-// Static obstacles of the world, as primitive shapes in the world frame.
+// The obstacles of the world, as primitive shapes in the world frame.
 
 #include <string>
 #include <vector>
@@ -13,6 +13,9 @@ namespace vsnet {
 struct Obstacle {
   std::string name;
   std::vector<Shape> shapes;  // world frame; an octomap obstacle has one Box per occupied leaf
+  /// Moves during the run (a scenario `motion`): `shapes` are then its pose
+  /// at t = 0, and the monitors keep it out of their static search trees.
+  bool movable = false;
 };
 
 /// Every occupied leaf of an OctoMap `.bt` file as an axis-aligned box of the

@@ -1,4 +1,4 @@
-# expect: {file}:9:35: world.obstacles[0].sphere: expected exactly one of box, cylinder, sphere, octomap, got box and sphere
+# expect: {file}:9:35: world.obstacles[0].sphere: expected exactly one of box, cylinder, sphere, capsule, octomap, got box and sphere
 name: bad
 robot:
   initial_q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]

@@ -1,0 +1,30 @@
+name: hand_hits_arm
+description: >
+  A hand (capsule) reaches to where the arm's hand is at t = 1.2 s and
+  parks there: without speed scaling the moving arm runs into it; with it
+  (variant ssm) the arm has stopped when the hand arrives, so the contact is
+  a person touching a stopped robot. For the contact's robot field and for
+  `vsnet check` with moving obstacles.
+robot:
+  initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]
+world:
+  ground: true
+  obstacles:
+    - name: hand
+      capsule: {radius: 0.04, length: 0.12}
+      pose: {xyz: [0.95, -0.15, 0.45], rpy: [0, 1.5708, 0]}
+      motion:
+        keyframes:
+          - {t: 0.5, xyz: [0.95, -0.15, 0.45]}
+          - {t: 1.2, xyz: [0.48, -0.15, 0.45]}
+          - {t: 3.2, xyz: [0.48, -0.15, 0.45]}
+          - {t: 4.0, xyz: [0.95, -0.15, 0.45]}
+task:
+  goal: {xyz: [0.5, -0.3, 0.3], rpy: [3.14159265, 0, 0]}
+  approach: {direction: [0, 0, -1], distance: 0.10}
+  tolerance: {position: 0.001, orientation: 0.02}
+  timeout: 20
+sim:
+  stop_on_contact: false
+variants:
+  ssm: {ssm: {speed_scaling: true}}
