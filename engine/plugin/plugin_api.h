@@ -238,14 +238,17 @@ class EmptyWorldQuery final : public WorldQuery {
 /// Where an obstacle is at the instant of a WorldView.
 struct ObstaclePose {
   std::string name;  // as in the scenario's world.obstacles
-  /// world <- the obstacle's frame as it was loaded: identity for today's
-  /// static obstacles, whose shapes are given in the world frame.
+  /// world <- the obstacle's frame as it was loaded: identity for static
+  /// obstacles, whose shapes are given in the world frame; for a moving one
+  /// the displacement from its t = 0 pose (shapes at t = pose * shapes at 0).
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
 };
 
 /// What every stage sees of the world at one instant. Today's worlds are
 /// static (version 0 for the whole run); with moving obstacles the engine
-/// gives the poses at time t and bumps `version` whenever anything here
+/// gives the poses as the net sees them at t (the scenario's `perception`:
+/// the newest camera frame, taken at most 1/rate_hz + latency_s earlier)
+/// and bumps `version` whenever anything here
 /// changed (poses, field, query), so a stage can refresh what it derived
 /// from an earlier view only when the version differs.
 struct WorldView {

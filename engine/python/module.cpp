@@ -76,9 +76,15 @@ py::dict to_dict(const ObstacleConfig& o) {
     case ObstacleConfig::Kind::Box: d["box"] = o.size; break;
     case ObstacleConfig::Kind::Sphere: d["sphere"] = o.radius; break;
     case ObstacleConfig::Kind::Cylinder: d["cylinder"] = py::dict("radius"_a = o.radius, "length"_a = o.length); break;
+    case ObstacleConfig::Kind::Capsule: d["capsule"] = py::dict("radius"_a = o.radius, "length"_a = o.length); break;
     case ObstacleConfig::Kind::Octomap: d["octomap"] = o.octomap; break;
   }
   d["pose"] = to_dict(o.pose);
+  if (o.moves()) {
+    py::list keys;
+    for (const Keyframe& k : o.motion.keyframes) keys.append(py::dict("t"_a = k.t, "xyz"_a = k.xyz, "rpy"_a = k.rpy));
+    d["motion"] = py::dict("keyframes"_a = keys);
+  }
   return d;
 }
 
@@ -105,9 +111,10 @@ ObstacleConfig obstacle_from_dict(const py::handle& item, const std::string& key
   const auto d = py::reinterpret_borrow<py::dict>(item);
   for (auto [k, v] : d) {
     const std::string name = py::str(k);
-    if (name != "name" && name != "box" && name != "sphere" && name != "cylinder" && name != "octomap" &&
-        name != "pose")
-      throw py::value_error(key + ": unknown key \"" + name + "\" (expected name, box, sphere, cylinder, octomap, pose)");
+    if (name != "name" && name != "box" && name != "sphere" && name != "cylinder" && name != "capsule" &&
+        name != "octomap" && name != "pose" && name != "motion")
+      throw py::value_error(key + ": unknown key \"" + name +
+                            "\" (expected name, box, sphere, cylinder, capsule, octomap, pose, motion)");
   }
   ObstacleConfig o;
   if (!d.contains("name")) throw py::value_error(key + ".name: required");
@@ -132,17 +139,44 @@ ObstacleConfig obstacle_from_dict(const py::handle& item, const std::string& key
     o.length = to_number(c["length"], key + ".cylinder.length");
     ++shapes;
   }
+  if (d.contains("capsule")) {
+    o.kind = ObstacleConfig::Kind::Capsule;
+    const py::object c = d["capsule"];
+    if (!py::isinstance<py::dict>(c) || !c.contains("radius") || !c.contains("length"))
+      throw py::value_error(key + ".capsule: expected {radius, length}");
+    o.radius = to_number(c["radius"], key + ".capsule.radius");
+    o.length = to_number(c["length"], key + ".capsule.length");
+    ++shapes;
+  }
   if (d.contains("octomap")) {
     o.kind = ObstacleConfig::Kind::Octomap;
     o.octomap = fspath(d["octomap"]);
     ++shapes;
   }
-  if (shapes != 1) throw py::value_error(key + ": expected exactly one of box, cylinder, sphere, octomap");
+  if (shapes != 1) throw py::value_error(key + ": expected exactly one of box, cylinder, sphere, capsule, octomap");
   if (d.contains("pose")) {
     const py::object p = d["pose"];
     if (!py::isinstance<py::dict>(p)) throw py::value_error(key + ".pose: expected {xyz, rpy}");
     if (p.contains("xyz")) o.pose.xyz = to_vec3(p["xyz"], key + ".pose.xyz");
     if (p.contains("rpy")) o.pose.rpy = to_vec3(p["rpy"], key + ".pose.rpy");
+  }
+  if (d.contains("motion")) {
+    // {keyframes: [{t, xyz, rpy}]}; a keyframe without rpy keeps the previous orientation
+    const py::object m = d["motion"];
+    if (!py::isinstance<py::dict>(m) || !m.contains("keyframes") || !py::isinstance<py::list>(m["keyframes"]))
+      throw py::value_error(key + ".motion: expected {keyframes: [{t, xyz, rpy}, ...]}");
+    Vec3 orientation = o.pose.rpy;
+    const py::list keys = m["keyframes"];
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      const std::string at = key + ".motion.keyframes[" + std::to_string(i) + "]";
+      if (!py::isinstance<py::dict>(keys[i]) || !keys[i].contains("t") || !keys[i].contains("xyz"))
+        throw py::value_error(at + ": expected {t, xyz, rpy}");
+      Keyframe& k = o.motion.keyframes.emplace_back();
+      k.t = to_number(keys[i]["t"], at + ".t");
+      k.xyz = to_vec3(keys[i]["xyz"], at + ".xyz");
+      k.rpy = keys[i].contains("rpy") ? to_vec3(keys[i]["rpy"], at + ".rpy") : orientation;
+      orientation = k.rpy;
+    }
   }
   return o;
 }

@@ -234,9 +234,25 @@ void ScriptSimulation::set_obstacles(std::vector<ObstacleConfig> obstacles) {
       case ObstacleConfig::Kind::Cylinder:
         if (!positive(o.radius) || !positive(o.length)) fail("cylinder: expected a positive radius and length [m]");
         break;
+      case ObstacleConfig::Kind::Capsule:
+        if (!positive(o.radius) || !(std::isfinite(o.length) && o.length >= 0))
+          fail("capsule: expected a positive radius and a length >= 0 [m]");
+        break;
       case ObstacleConfig::Kind::Octomap:
         if (o.octomap.empty()) fail("octomap: expected a file");
+        if (o.moves()) fail("motion: expected no motion on an octomap obstacle (only primitives move)");
         break;
+    }
+    // the scenario file's rules for keyframes: t > 0, strictly increasing, finite poses
+    for (std::size_t k = 0; k < o.motion.keyframes.size(); ++k) {
+      const Keyframe& key = o.motion.keyframes[k];
+      const std::string at = "motion.keyframes[" + std::to_string(k) + "]";
+      if (!(std::isfinite(key.t) && key.t > 0)) fail(at + ".t: expected a positive time [s]");
+      if (k > 0 && !(key.t > o.motion.keyframes[k - 1].t)) fail(at + ".t: expected strictly increasing times");
+      for (double v : key.xyz)
+        if (!std::isfinite(v)) fail(at + ".xyz: expected 3 finite numbers [m]");
+      for (double v : key.rpy)
+        if (!std::isfinite(v)) fail(at + ".rpy: expected 3 finite numbers [rad]");
     }
     for (double v : o.pose.xyz)
       if (!std::isfinite(v)) fail("pose.xyz: expected 3 finite numbers [m]");

@@ -338,6 +338,23 @@ class WorldEdits(unittest.TestCase):
         # the running engine keeps its world until replan()
         self.assertEqual(len(vsnet.Scenario.load(THESIS).obstacles), 2)
 
+    def test_capsules_and_keyframes(self):
+        sim = vsnet.Simulation(THESIS)
+        sim.world.add_capsule("forearm", 0.045, 0.25, [0.9, -0.6, 0.4], [1.5708, 0, 0])
+        sim.world.set_motion("forearm", [{"t": 1.0, "xyz": [0.9, -0.6, 0.4]},
+                                         {"t": 2.0, "xyz": [0.45, 0.0, 0.4], "rpy": [1.5708, 0, 0.3]}])
+        arm = sim.world.obstacles[2]
+        self.assertEqual(arm["capsule"], {"radius": 0.045, "length": 0.25})
+        keys = arm["motion"]["keyframes"]
+        self.assertEqual(keys[0]["rpy"], [1.5708, 0.0, 0.0])  # the previous orientation
+        self.assertEqual(keys[1]["rpy"], [1.5708, 0.0, 0.3])
+        with self.assertRaises(ValueError):
+            sim.world.set_motion("forearm", [{"t": 1.0, "xyz": [0, 0, 1]}, {"t": 1.0, "xyz": [0, 0, 1]}])
+        with self.assertRaises(ValueError):
+            sim.world.set_motion("forearm", [{"t": 0.0, "xyz": [0, 0, 1]}])
+        sim.world.set_motion("forearm", [])
+        self.assertNotIn("motion", sim.world.obstacles[2])
+
     def test_replan_continues_from_the_current_configuration(self):
         sim = vsnet.Simulation(THESIS)
         sim.step(500)

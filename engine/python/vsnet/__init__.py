@@ -236,6 +236,26 @@ class World:
         self.add({"name": name, "cylinder": {"radius": float(radius), "length": float(length)},
                   "pose": {"xyz": _vec3(xyz, "xyz"), "rpy": _vec3(rpy, "rpy")}})
 
+    def add_capsule(self, name, radius, length, xyz, rpy=(0.0, 0.0, 0.0)):
+        """A capsule along its local z, `length` [m] between its sphere centres."""
+        self.add({"name": name, "capsule": {"radius": float(radius), "length": float(length)},
+                  "pose": {"xyz": _vec3(xyz, "xyz"), "rpy": _vec3(rpy, "rpy")}})
+
+    def set_motion(self, name, keyframes):
+        """Gives obstacle `name` (a primitive) keyframes: a list of dicts
+        {"t": s, "xyz": [...], "rpy": [...]} (rpy optional: the previous
+        orientation), t > 0 strictly increasing, counted from the start of
+        the engine that runs them (replan() starts a new one); [] stops it."""
+        obstacles = self._sim.obstacles()
+        for o in obstacles:
+            if o["name"] == name:
+                o.pop("motion", None)
+                if keyframes:
+                    o["motion"] = {"keyframes": [dict(k) for k in keyframes]}
+                self._sim.set_obstacles(obstacles)
+                return
+        raise KeyError(f"no obstacle named {name!r} (obstacles: {', '.join(o['name'] for o in obstacles) or 'none'})")
+
     def move(self, name, pose=None, *, xyz=None, rpy=None):
         """Moves obstacle `name`: pose is a dict {xyz, rpy}, a 4x4 matrix, or
         a position xyz [m] (keeping the orientation); or give xyz= / rpy=."""
