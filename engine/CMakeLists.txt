@@ -33,8 +33,7 @@ target_link_libraries(vsnet_engine_objects
   PRIVATE urdfdom::urdfdom_model yaml-cpp dl)
 target_compile_definitions(vsnet_engine_objects PUBLIC
   VSNET_VERSION="${PROJECT_VERSION}"
-  PRIVATE VSNET_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets"
-          VSNET_PLUGIN_BUILD_DIR="${VSNET_PLUGIN_BUILD_DIR}")
+  PRIVATE VSNET_PLUGIN_BUILD_DIR="${VSNET_PLUGIN_BUILD_DIR}")
 target_compile_options(vsnet_engine_objects PRIVATE -Wall -Wextra)
 
 foreach(kind SHARED STATIC)

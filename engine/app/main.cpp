@@ -80,7 +80,8 @@ const std::map<std::string, const char*> kCommandHelp = {
      "A crash or a case over --timeout seconds of wall time (default 900) loses only that\n"
      "case: status error. Writes DIR/results.csv as each case finishes (default DIR:\n"
      "out/compare), DIR/<scenario>/<variant>/{result.json,trace.csv,log.txt}, and prints a\n"
-     "table. --resume skips cases whose result.json exists. --shard K/N runs the cases whose\n"
+     "table. --resume skips cases whose result.json exists and keeps the rows of DIR/results.csv\n"
+     "it does not rerun (other files, variants, shards). --shard K/N runs the cases whose\n"
      "index i has i % N == K-1; join shards with vsnet merge.\n"
      "exit: 0 every case produced a result, 1 some case errored, 2 bad input\n"},
     {"merge",
@@ -176,6 +177,13 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   if (command == "--version" || command == "version") {
     std::printf("vsnet %s (plugin API %d)\n", VSNET_VERSION, kPluginApiVersion);
+    // where this copy finds what it bundles: an installed vsnet names its prefix
+    std::printf("assets: %s\n", bundled_asset_dir().c_str());
+    std::string plugin_dirs;
+    for (const std::string& dir : PluginRegistry::default_search_path())
+      plugin_dirs.append(plugin_dirs.empty() ? "" : ":")
+          .append(std::filesystem::path(dir).lexically_normal().string());
+    std::printf("plugins: %s\n", plugin_dirs.c_str());
     return kExitOk;
   }
   if (command == "--help" || command == "-h" || command == "help") {

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "vsnet/runner/json_reader.h"
+#include "vsnet/runner/results_check.h"
 #include "vsnet/scenario/scenario.h"
 
 namespace vsnet {
@@ -243,9 +244,9 @@ std::vector<CaseRow> read_results_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ":1: empty file");
+  if (!std::getline(in, line)) throw ResultsFileError(path + ":1: empty file");
   const std::vector<std::string> header = parse_csv_line(line);
-  if (header != results_csv_header()) throw std::runtime_error(path + ":1: not a vsnet results.csv header");
+  if (header != results_csv_header()) throw ResultsFileError(path + ":1: not a vsnet results.csv header");
   std::vector<CaseRow> rows;
   int line_no = 1;
   while (std::getline(in, line)) {
@@ -260,13 +261,15 @@ std::vector<CaseRow> read_results_csv(const std::string& path) {
     }
     const auto f = parse_csv_line(line);
     if (f.size() != header.size())
-      throw std::runtime_error(path + ":" + std::to_string(first_line) + ": expected " +
-                               std::to_string(header.size()) + " fields, got " + std::to_string(f.size()));
+      throw ResultsFileError(path + ":" + std::to_string(first_line) + ": expected " +
+                             std::to_string(header.size()) + " fields, got " + std::to_string(f.size()));
     CaseRow r;
     for (std::size_t i = 0; i < header.size(); ++i)
       if (const std::string error = set_cell(r, kColumns[i], f[i]); !error.empty())
-        throw std::runtime_error(path + ":" + std::to_string(first_line) + ": " +
-                                 std::string(kColumns[i].name) + ": " + error);
+        throw ResultsFileError(path + ":" + std::to_string(first_line) + ": " +
+                               std::string(kColumns[i].name) + ": " + error);
+    // the numeric text columns too: exit 2 with file:line:column (results_check.h)
+    check_results_row(header, f, path, first_line);
     rows.push_back(std::move(r));
   }
   return rows;
