@@ -79,11 +79,14 @@ bool is_file(const Field& field) {
   return field.text == Text::File || field.text == Text::OptionalFile;
 }
 // An optional file that is not given is left out: `limits: ""` would read
-// as "a file named nothing".
+// as "a file named nothing". So is a block still at its default under
+// Field::omit_default (those blocks compare with a member operator==).
 template <class T>
 bool omitted(const T& value, const Field& field) {
   if constexpr (std::is_same_v<T, std::string>)
     return field.text == Text::OptionalFile && value.empty();
+  if constexpr (requires(const T& v) { v.operator==(v); })
+    return field.omit_default && value == T{};
   return false;
 }
 // The flow text of a plain field: files as portable_path() writes them.
