@@ -72,7 +72,7 @@ class PyController final : public Controller {
   explicit PyController(py::object stage);
   ~PyController() override;
   void reset() override;
-  ControlStatus update(const ControllerInput& input, Eigen::VectorXd& dq_cmd) override;
+  ControlStatus update(const ControllerInput& input, ControllerOutput& output) override;
   /// A Python controller may use the pairs: it gets all the engine offers.
   double proximity_cutoff() const override { return ProximityQuery::kDefaultCutoff; }
 
@@ -85,14 +85,13 @@ class PyGuidance final : public Guidance {
  public:
   /// `stage`: an object with update(curve, state, goal, field) -> Reference
   /// (or a dict with v_ref, w_ref and optionally s_star, progress,
-  /// cross_track), and optionally reset(); or such a callable.
+  /// cross_track, q_ref, dq_ref), and optionally reset(); or such a callable.
   explicit PyGuidance(py::object stage);
   /// The simulation calling it, for the curve and field views it hands out.
   void attach(std::weak_ptr<const Simulation> sim) { sim_ = std::move(sim); }
   ~PyGuidance() override;
   void reset() override;
-  Reference update(const Curve& curve, const RobotState& state, const Eigen::Quaterniond& goal_orientation,
-                   const DistanceField* field) override;
+  GuidanceStatus update(const GuidanceInput& input, GuidanceOutput& output) override;
 
  private:
   py::object stage_, update_, reset_;

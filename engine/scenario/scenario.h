@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "vsnet/plugin/plugin_kind.h"
 #include "vsnet/scenario/archive.h"
 
 namespace vsnet {
@@ -255,11 +256,10 @@ struct SimConfig {
   }
 };
 
-enum class Stage { Planner, Trajectory, Guidance, Controller };
+/// The pipeline's stages are the plugin kinds; to_string gives the pipeline keys.
+using Stage = PluginKind;
 inline constexpr std::array<Stage, 4> kStages{Stage::Planner, Stage::Trajectory,
                                               Stage::Guidance, Stage::Controller};
-/// "planner", "trajectory", "guidance", "controller": the pipeline keys.
-const char* to_string(Stage stage);
 /// The plugin a stage uses when the scenario names none (the one table of them).
 const char* default_plugin(Stage stage);
 
