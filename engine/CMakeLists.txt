@@ -1,5 +1,5 @@
 # The engine library: every module folder except app/ (the executable).
-set(VSNET_ENGINE_MODULES model world geometry qp sim plugin scenario runner)
+set(VSNET_ENGINE_MODULES model world geometry qp sim plugin scenario runner planning)
 set(VSNET_ENGINE_SOURCES "")
 foreach(module ${VSNET_ENGINE_MODULES})
   file(GLOB module_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)

@@ -1,0 +1,167 @@
+#pragma once
+// Whole-arm collision checking for planning: the robot's collision capsules
+// (the model ClearanceMonitor uses) against every obstacle, the ground and
+// the robot itself, with a margin, for single configurations and for straight
+// joint-space motions.
+//
+// Soundness. config_free(q, margin) never says "free" where the exact
+// distance of a capsule (geometry/distance.h, the functions ClearanceMonitor
+// evaluates) is below the margin: batch kernels (arm_kernels.h) bound every
+// capsule x primitive distance from below, and every lane whose bound is not
+// clear of the margin is decided by the exact scalar function. The answer is
+// therefore the exact one, up to rounding (1e-9 m of slack is given to the
+// bounds).
+// motion_free(qa, qb, margin) is sound on the whole straight segment
+// q(s) = qa + s (qb - qa), not at a resolution: a configuration whose
+// capsule c has lower-bounded clearance d_c certifies every s' with
+// |s' - s| * sum_i |qb_i - qa_i| reach(i, c) <= d_c - margin
+// (ArmKinematics::reach: no capsule point moves farther), so the walk steps
+// by these certified intervals, from both ends. It gives up ("not free")
+// where the clearance comes within `certify_tolerance_m` of the margin: a
+// motion that close is not certified (a false "not free" there, never a
+// false "free").
+//
+// Obstacles: primitives are checked densely by the batch kernels; a world of
+// more than `dense_limit` shapes (OctoMap voxels) goes through an AABB tree
+// with exact distances instead. The ground (z = 0) counts for config_free and
+// motion_free when enabled, except for links that cannot move vertically
+// (the base and links turned only about vertical axes, as SimWorld exempts
+// them); clearance() excludes it, as ClearanceMonitor does.
+//
+// Not thread-safe: a checker owns its scratch buffers (no allocation per
+// query); use one per thread.
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "vsnet/geometry/aabb_tree.h"
+#include "vsnet/geometry/distance.h"
+#include "vsnet/model/robot_model.h"
+#include "vsnet/planning/arm_kernels.h"
+#include "vsnet/planning/arm_kinematics.h"
+#include "vsnet/world/obstacle.h"
+
+namespace vsnet::planning {
+
+struct CheckerOptions {
+  bool ground = true;          // keep the moving links above z = 0 (config_free, motion_free)
+  bool self_collision = true;  // the self-collision pairs below
+  /// Self-collision pairs by URDF link name; unset: Franka's own pairs
+  /// (default_self_collision_pairs of sim/sim_world.h), none for other robots.
+  std::optional<std::vector<std::pair<std::string, std::string>>> self_pairs;
+  std::string kernel;                 // "", "scalar", "avx2", "avx512" (pick_kernels)
+  double certify_tolerance_m = 2e-5;  // [m] motion_free gives up this close to the margin
+  int dense_limit = 512;              // obstacle shapes checked densely; more: the AABB tree
+  long long max_motion_samples = 200000;  // motion_free gives up after this many configurations
+};
+
+/// What is nearest to the robot at a configuration.
+struct NearestPair {
+  enum class Kind { None, Obstacle, Ground, Self };
+  Kind kind = Kind::None;
+  double distance = std::numeric_limits<double>::infinity();  // [m] signed, < 0 penetrating
+  int link = -1;   // URDF link of the robot
+  int other = -1;  // obstacle index, or the other link (Self); -1 for the ground
+  std::string text;  // "panda_link5 / shelf_top", "panda_hand / ground", "" for None
+};
+
+struct CheckerStats {
+  long long configurations = 0;  // forward kinematics evaluated
+  long long exact_calls = 0;     // exact scalar distances after the batch bounds
+  long long motion_checks = 0;
+};
+
+class ArmChecker {
+ public:
+  /// `base`: world <- the robot's root link. Throws std::invalid_argument for
+  /// an unknown link in options.self_pairs.
+  ArmChecker(const RobotModel& model, const Eigen::Isometry3d& base,
+             const std::vector<Obstacle>& obstacles, const CheckerOptions& options = {});
+
+  int dof() const { return kin_.dof(); }
+  const ArmKinematics& kinematics() const { return kin_; }
+  const char* kernel_name() const { return kernels_.name; }
+  const CheckerStats& stats() const { return stats_; }
+  int self_pair_count() const { return static_cast<int>(self_pairs_.size()); }
+
+  /// Exact minimum signed distance [m] of the capsules to the obstacles (ground
+  /// excluded, as ClearanceMonitor); +inf without obstacles. q: dof() entries.
+  double clearance(const double* q);
+  double clearance(const Eigen::VectorXd& q) { return clearance(q.data()); }
+  /// True when every capsule keeps at least `margin` [m] from every obstacle,
+  /// from the ground (when enabled) and from its self-collision partners.
+  bool config_free(const double* q, double margin);
+  bool config_free(const Eigen::VectorXd& q, double margin) { return config_free(q.data(), margin); }
+  /// True when config_free holds on the whole straight joint segment qa -> qb.
+  bool motion_free(const double* qa, const double* qb, double margin);
+  bool motion_free(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double margin) {
+    return motion_free(qa.data(), qb.data(), margin);
+  }
+  /// The nearest pair over everything config_free checks (obstacles, ground, self).
+  NearestPair nearest(const double* q);
+  NearestPair nearest(const Eigen::VectorXd& q) { return nearest(q.data()); }
+  /// nearest(q).text, e.g. "panda_link5 / shelf_top"; "" when nothing is near.
+  std::string closest_pair(const Eigen::VectorXd& q) { return nearest(q.data()).text; }
+
+ private:
+  struct Item {  // one obstacle shape (tree mode and exact fallbacks)
+    Shape shape;  // world frame
+    Eigen::AlignedBox3d box;
+    int obstacle = 0;
+  };
+  struct SelfPair {
+    int first = 0, second = 0;         // capsule indices
+    std::vector<double> reach;         // per joint: relative motion bound [m/rad]
+  };
+  struct Lanes;  // the obstacle lane arrays (arm_checker.cpp)
+
+  void build_obstacle_lanes(const std::vector<Obstacle>& obstacles);
+  void build_self_pairs(const RobotModel& model);
+  void place(const double* q);  // forward kinematics into frame_ / capsules_
+  Capsule capsule(int c) const;
+  double exact(int c, int item) { ++stats_.exact_calls; return capsule_shape(capsule(c), items_[item].shape).distance; }
+  double ground_distance(int c) const;
+  // Lower bound of capsule c's distance to the obstacles, refined exactly
+  // below `refine_below`; -inf-free: returns +inf without obstacles. Sets
+  // `item` to the item of the exact minimum when asked (exact_min = true).
+  double capsule_obstacle_distance(int c, double refine_below, bool exact_min, int* item);
+  bool obstacles_clear(double margin);
+  bool self_clear(double margin);
+  double self_distance(int p);  // exact
+  // The certified half-width [fraction of the segment] around the placed
+  // configuration; < 0 when it is not certified (too close, or colliding).
+  double certified_step(double margin, const double* dq_abs);
+
+  ArmKinematics kin_;
+  CheckerOptions options_;
+  Kernels kernels_;
+  std::vector<std::string> link_names_, obstacle_names_;
+  Poses poses_;
+  CapsuleFrame frame_;
+  std::vector<KernelCapsule> capsules_;
+  std::vector<char> ground_checked_;  // per capsule
+  std::vector<int> check_order_;      // capsules, distal first (they collide most)
+
+  std::vector<Item> items_;
+  bool dense_ = true;
+  std::vector<double> lane_storage_;
+  ObstacleLanes lanes_;
+  std::vector<int> slot_item_;  // lane slot -> item, -1 padding
+  std::vector<double> row_;     // one capsule's bounds
+  AabbTree tree_;
+
+  std::vector<SelfPair> self_pairs_;
+  std::vector<double> pair_storage_;
+  PairLanes pair_lanes_{};
+  std::vector<double> pair_out_;
+  std::vector<double> reach_scratch_;  // per capsule: sum_i |dq_i| reach(i, c)
+  CheckerStats stats_;
+};
+
+}  // namespace vsnet::planning

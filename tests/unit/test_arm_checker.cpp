@@ -1,0 +1,396 @@
+// The whole-arm checker against independent oracles: ClearanceMonitor's exact
+// distances (the robot model's own forward kinematics), the ground and the
+// self pairs by geometry/distance.h directly, dense sampling of motions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vsnet/geometry/distance.h"
+#include "vsnet/model/robot_model.h"
+#include "vsnet/planning/arm_checker.h"
+#include "vsnet/planning/arm_kernels.h"
+#include "vsnet/sim/monitors.h"
+#include "vsnet/sim/sim_world.h"
+
+namespace vsnet::planning {
+namespace {
+
+const RobotModel& panda() {
+  static const RobotModel model = RobotModel::load_urdf(std::string(VSNET_SOURCE_DIR) + "/assets/robots/panda.urdf");
+  return model;
+}
+
+Eigen::VectorXd random_q(std::mt19937& rng) {
+  Eigen::VectorXd q(panda().dof());
+  for (int i = 0; i < q.size(); ++i) {
+    const JointLimits& l = panda().limits()[i];
+    q[i] = std::uniform_real_distribution<double>(l.lower, l.upper)(rng);
+  }
+  return q;
+}
+
+Eigen::Isometry3d random_pose(std::mt19937& rng, double reach) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(reach * u(rng), reach * u(rng), 0.6 + 0.6 * u(rng));
+  pose.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+  return pose;
+}
+
+// `count` primitives of every type, sized 2-20 cm, around the arm.
+std::vector<Obstacle> random_scene(std::mt19937& rng, int count) {
+  std::uniform_real_distribution<double> size(0.02, 0.2);
+  std::vector<Obstacle> scene;
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Isometry3d pose = random_pose(rng, 0.8);
+    Obstacle o;
+    o.name = "obstacle" + std::to_string(i);
+    switch (i % 4) {
+      case 0: o.shapes.push_back(Shape::sphere(size(rng), pose)); break;
+      case 1: o.shapes.push_back(Shape::box(Eigen::Vector3d(size(rng), size(rng), 2 * size(rng)), pose)); break;
+      case 2: o.shapes.push_back(Shape::cylinder(size(rng), 2 * size(rng), pose)); break;
+      default: o.shapes.push_back(Shape::capsule(0.5 * size(rng), 2 * size(rng), pose)); break;
+    }
+    scene.push_back(o);
+  }
+  return scene;
+}
+
+Eigen::Isometry3d random_base(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = Eigen::Vector3d(u(rng), u(rng), 0.0);
+  base.linear() = Eigen::AngleAxisd(10 * u(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return base;
+}
+
+// Everything config_free checks, from the model's own kinematics and the
+// monitor: the minimum over obstacles (ClearanceMonitor), the ground (links
+// beyond joint 1) and Franka's self pairs.
+struct Oracle {
+  ClearanceMonitor monitor;
+  Eigen::Isometry3d base;
+  LinkPairs pairs = default_self_collision_pairs(panda());
+  Oracle(const Eigen::Isometry3d& b, const std::vector<Obstacle>& scene) : monitor(panda(), b, scene), base(b) {}
+
+  double obstacles(const Eigen::VectorXd& q) { return monitor.update(panda().forward_kinematics(q)).distance; }
+  double everything(const Eigen::VectorXd& q) {
+    const Poses poses = panda().forward_kinematics(q);
+    double best = monitor.update(poses).distance;
+    auto capsules_of = [&](int link) {
+      std::vector<Capsule> out;
+      for (const Shape& s : panda().links()[link].collision) out.push_back(to_capsule(s, base * poses[link]));
+      return out;
+    };
+    for (std::size_t l = 0; l < panda().links().size(); ++l) {
+      const std::string& name = panda().links()[l].name;
+      if (name == "panda_link0" || name == "panda_link1") continue;  // they cannot move down
+      for (const Capsule& c : capsules_of(static_cast<int>(l))) best = std::min(best, capsule_ground(c).distance);
+    }
+    for (const auto& [a, b] : pairs)
+      for (const Capsule& ca : capsules_of(panda().link_index(a)))
+        for (const Capsule& cb : capsules_of(panda().link_index(b)))
+          best = std::min(best, capsule_capsule(ca, cb).distance);
+    return best;
+  }
+};
+
+TEST(ArmKinematics, CapsulesFollowTheRobotModel) {
+  std::mt19937 rng(1);
+  const Eigen::Isometry3d base = random_base(rng);
+  ArmKinematics kin(panda(), base);
+  Poses poses(panda().links().size());
+  CapsuleFrame frame;
+  for (auto* v : {&frame.ax, &frame.ay, &frame.az, &frame.bx, &frame.by, &frame.bz}) v->resize(kin.capsule_count());
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::VectorXd q = random_q(rng);
+    kin.capsule_ends(q.data(), poses, frame);
+    const Poses reference = panda().forward_kinematics(q);
+    int c = 0;
+    for (std::size_t l = 0; l < panda().links().size(); ++l)
+      for (const Shape& s : panda().links()[l].collision) {
+        const Capsule cap = to_capsule(s, base * reference[l]);
+        // the URDF's capsules may run either way along their axis
+        const Eigen::Vector3d a(frame.ax[c], frame.ay[c], frame.az[c]), b(frame.bx[c], frame.by[c], frame.bz[c]);
+        EXPECT_LT(std::min((a - cap.a).norm() + (b - cap.b).norm(), (a - cap.b).norm() + (b - cap.a).norm()), 1e-12);
+        EXPECT_DOUBLE_EQ(kin.capsules()[c].radius, cap.radius);
+        ++c;
+      }
+    EXPECT_EQ(c, kin.capsule_count());
+  }
+}
+
+TEST(ArmKinematics, NoCapsulePointMovesFartherThanTheReachBound) {
+  std::mt19937 rng(2);
+  ArmKinematics kin(panda(), Eigen::Isometry3d::Identity());
+  Poses pa(panda().links().size()), pb(panda().links().size());
+  std::normal_distribution<double> g(0.0, 1.0);
+  double tightest = 0.0;  // the largest displacement / bound seen
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Eigen::VectorXd qa = random_q(rng);
+    Eigen::VectorXd dq(7);
+    for (int i = 0; i < 7; ++i) dq[i] = 0.3 * g(rng);
+    kin.link_poses(qa.data(), pa);
+    const Eigen::VectorXd qb = qa + dq;
+    kin.link_poses(qb.data(), pb);
+    for (int c = 0; c < kin.capsule_count(); ++c) {
+      const LinkCapsule& cap = kin.capsules()[c];
+      double bound = 0.0;
+      for (int i = 0; i < 7; ++i) bound += std::abs(dq[i]) * kin.reach(i, c);
+      // surface points: both ends pushed out along random directions
+      for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector3d dir = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+        const Eigen::Vector3d local = (k % 2 ? cap.a : cap.b) + cap.radius * dir;
+        const double moved = (pb[cap.link] * local - pa[cap.link] * local).norm();
+        EXPECT_LE(moved, bound + 1e-12);
+        if (bound > 0) tightest = std::max(tightest, moved / bound);
+      }
+    }
+  }
+  EXPECT_GT(tightest, 0.5);  // the bound is not vacuous
+}
+
+// Random capsule x primitive pairs, many of them near contact.
+TEST(ArmKernels, EveryKernelBoundsTheExactDistanceFromBelow) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), size(0.01, 0.3);
+  const char* names[] = {"scalar", "avx2", "avx512"};
+  int tight = 0, lanes_seen = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<Obstacle> scene = random_scene(rng, 16);
+    const Eigen::Vector3d a(0.8 * u(rng), 0.8 * u(rng), 0.6 + 0.6 * u(rng));
+    const Eigen::Vector3d b = a + size(rng) * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Capsule cap{a, b, 0.5 * size(rng)};
+    for (const Obstacle& o : scene) {
+      const Shape& s = o.shapes[0];
+      // lanes: this one shape, padded
+      std::vector<double> col(8 * 15, 1e6);
+      ObstacleLanes lanes;
+      auto c = [&](int f) { return col.data() + 8 * f; };
+      // padding: far away; the boxes' padding with unit axes
+      for (int f = 0; f < 15; ++f) std::fill(c(f), c(f) + 8, f < 3 ? 1e6 : 0.0);
+      if (s.type == Shape::Type::Box) for (int f : {3, 7, 11}) std::fill(c(f), c(f) + 8, 1.0);
+      switch (s.type) {
+        case Shape::Type::Sphere:
+          c(0)[0] = s.pose.translation().x(), c(1)[0] = s.pose.translation().y(), c(2)[0] = s.pose.translation().z();
+          c(3)[0] = s.radius;
+          lanes.sx = c(0), lanes.sy = c(1), lanes.sz = c(2), lanes.sr = c(3), lanes.spheres = 8;
+          break;
+        case Shape::Type::Capsule: {
+          const Capsule d = to_capsule(s, Eigen::Isometry3d::Identity());
+          for (int i = 0; i < 3; ++i) c(i)[0] = d.a[i], c(3 + i)[0] = d.b[i];
+          c(6)[0] = d.radius;
+          c(7)[0] = 1.0 / (d.b - d.a).squaredNorm();
+          lanes.cex = c(0), lanes.cey = c(1), lanes.cez = c(2), lanes.cfx = c(3), lanes.cfy = c(4), lanes.cfz = c(5);
+          lanes.cr = c(6), lanes.cinv = c(7), lanes.capsules = 8;
+          break;
+        }
+        case Shape::Type::Box:
+          for (int i = 0; i < 3; ++i) {
+            c(i)[0] = s.pose.translation()[i];
+            for (int ax = 0; ax < 3; ++ax) c(3 + 3 * ax + i)[0] = s.pose.linear()(i, ax);
+            c(12 + i)[0] = 0.5 * s.size[i];
+          }
+          lanes.bx = c(0), lanes.by = c(1), lanes.bz = c(2), lanes.u0x = c(3), lanes.u0y = c(4), lanes.u0z = c(5);
+          lanes.u1x = c(6), lanes.u1y = c(7), lanes.u1z = c(8), lanes.u2x = c(9), lanes.u2y = c(10), lanes.u2z = c(11);
+          lanes.hx = c(12), lanes.hy = c(13), lanes.hz = c(14), lanes.boxes = 8;
+          break;
+        case Shape::Type::Cylinder:
+          for (int i = 0; i < 3; ++i) c(i)[0] = s.pose.translation()[i], c(3 + i)[0] = s.pose.linear()(i, 2);
+          for (int k = 1; k < 8; ++k) c(5)[k] = 1.0;
+          c(6)[0] = 0.5 * s.length, c(7)[0] = s.radius;
+          lanes.yx = c(0), lanes.yy = c(1), lanes.yz = c(2), lanes.wx = c(3), lanes.wy = c(4), lanes.wz = c(5);
+          lanes.yh = c(6), lanes.yr = c(7), lanes.cylinders = 8;
+          break;
+      }
+      const KernelCapsule kc{a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), cap.radius, 1.0 / (b - a).squaredNorm()};
+      const double exact = capsule_shape(cap, s).distance;
+      double value[3];
+      for (int k = 0; k < 3; ++k) {
+        std::vector<double> row(8);
+        pick_kernels(names[k]).row(kc, lanes, row.data());
+        value[k] = row[0];
+        EXPECT_LE(row[0], exact + 1e-12) << names[k] << " " << to_string(s.type);
+        for (int pad = 1; pad < 8; ++pad) EXPECT_GT(row[pad], 1e5);
+      }
+      // closed forms agree to rounding; the iterated bounds of boxes and
+      // cylinders drift a little further (the SIMD files contract to FMA)
+      const bool closed_form = s.type == Shape::Type::Sphere || s.type == Shape::Type::Capsule;
+      EXPECT_NEAR(value[1], value[0], closed_form ? 1e-12 : 1e-6) << to_string(s.type);
+      EXPECT_NEAR(value[2], value[0], closed_form ? 1e-12 : 1e-6) << to_string(s.type);
+      if (s.type == Shape::Type::Sphere || s.type == Shape::Type::Capsule) EXPECT_NEAR(value[0], exact, 1e-12);
+      ++lanes_seen;
+      if (value[0] > exact - 1e-3) ++tight;
+    }
+  }
+  // the boxes' and cylinders' bounds are mostly within a millimetre of the distance
+  EXPECT_GT(tight, 0.9 * lanes_seen);
+}
+
+TEST(ArmKernels, TheWidestIsPickedAndScalarCanBeForced) {
+  EXPECT_STREQ(pick_kernels("scalar").name, "scalar");
+  const Kernels widest = pick_kernels("");
+  if (__builtin_cpu_supports("avx512f")) EXPECT_STREQ(widest.name, "avx512");
+  EXPECT_STREQ(pick_kernels("avx2").name, __builtin_cpu_supports("avx2") ? "avx2" : "scalar");
+}
+
+class ArmCheckerScenes : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ArmCheckerScenes, ClearanceIsTheMonitorsExactDistance) {
+  std::mt19937 rng(4);
+  for (int scene_index = 0; scene_index < 20; ++scene_index) {
+    const Eigen::Isometry3d base = random_base(rng);
+    const std::vector<Obstacle> scene = random_scene(rng, 10);
+    CheckerOptions options;
+    options.kernel = GetParam();
+    ArmChecker checker(panda(), base, scene, options);
+    ASSERT_STREQ(checker.kernel_name(), GetParam());
+    Oracle oracle(base, scene);
+    for (int trial = 0; trial < 100; ++trial) {
+      const Eigen::VectorXd q = random_q(rng);
+      EXPECT_NEAR(checker.clearance(q), oracle.obstacles(q), 1e-9);
+    }
+  }
+}
+
+TEST_P(ArmCheckerScenes, ConfigFreeIsExactlyTheMarginTestOfTheExactDistances) {
+  std::mt19937 rng(5);
+  int free = 0, blocked = 0;
+  for (int scene_index = 0; scene_index < 30; ++scene_index) {
+    const Eigen::Isometry3d base = random_base(rng);
+    const std::vector<Obstacle> scene = random_scene(rng, 4 + scene_index % 12);
+    CheckerOptions options;
+    options.kernel = GetParam();
+    ArmChecker checker(panda(), base, scene, options);
+    Oracle oracle(base, scene);
+    for (int trial = 0; trial < 100; ++trial) {
+      const Eigen::VectorXd q = random_q(rng);
+      const double exact = oracle.everything(q);
+      for (double margin : {0.0, 0.005, 0.02, 0.05}) {
+        const bool verdict = checker.config_free(q, margin);
+        // never free below the margin; never blocked clearly above it
+        if (exact < margin - 1e-9) EXPECT_FALSE(verdict) << "exact " << exact << " margin " << margin;
+        if (exact > margin + 1e-9) EXPECT_TRUE(verdict) << "exact " << exact << " margin " << margin;
+        (verdict ? free : blocked)++;
+      }
+    }
+  }
+  EXPECT_GT(free, 1000);
+  EXPECT_GT(blocked, 1000);
+}
+
+TEST_P(ArmCheckerScenes, MotionFreeHoldsOnDenseSamplesOfTheSegment) {
+  std::mt19937 rng(6);
+  std::normal_distribution<double> g(0.0, 1.0);
+  int certified = 0, dense_free = 0;
+  for (int scene_index = 0; scene_index < 12; ++scene_index) {
+    const Eigen::Isometry3d base = random_base(rng);
+    const std::vector<Obstacle> scene = random_scene(rng, 10);
+    CheckerOptions options;
+    options.kernel = GetParam();
+    ArmChecker checker(panda(), base, scene, options);
+    Oracle oracle(base, scene);
+    for (int trial = 0; trial < 40; ++trial) {
+      const double margin = trial % 2 ? 0.01 : 0.0;
+      const Eigen::VectorXd qa = random_q(rng);
+      Eigen::VectorXd dq(7);
+      for (int i = 0; i < 7; ++i) dq[i] = g(rng);
+      const Eigen::VectorXd qb = qa + dq.normalized() * 0.5;
+      if (!checker.config_free(qa, margin)) continue;
+      const bool verdict = checker.motion_free(qa, qb, margin);
+      double lowest = std::numeric_limits<double>::infinity();
+      for (int k = 0; k <= 1000; ++k) lowest = std::min(lowest, oracle.everything(qa + (k / 1000.0) * (qb - qa)));
+      if (verdict) {
+        ++certified;
+        EXPECT_GE(lowest, margin - 1e-9);
+      }
+      if (lowest > margin + 2e-3) {
+        ++dense_free;
+        EXPECT_TRUE(verdict) << "a motion 2 mm clear of its margin everywhere was not certified";
+      }
+    }
+  }
+  EXPECT_GT(certified, 50);
+  EXPECT_GT(dense_free, 50);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kernels, ArmCheckerScenes,
+                         ::testing::Values("scalar", __builtin_cpu_supports("avx2") ? "avx2" : "scalar",
+                                           __builtin_cpu_supports("avx512f") ? "avx512" : "scalar"));
+
+// A thin wall between two free configurations: sampling the ends is not enough.
+TEST(ArmChecker, AMotionThroughAThinWallIsNotFree) {
+  Obstacle wall;
+  wall.name = "wall";
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(0.6, 0.0, 0.5);  // 5 mm thick, in the plane y = 0, x > 0.2
+  wall.shapes.push_back(Shape::box(Eigen::Vector3d(0.8, 0.005, 1.0), pose));
+  ArmChecker checker(panda(), Eigen::Isometry3d::Identity(), {wall});
+  Eigen::VectorXd qa(7), qb(7);
+  qa << 0.7, 0.3, 0, -1.8, 0, 2.1, 0.8;  // the arm on one side of the wall ...
+  qb = qa;
+  qb[0] = -0.7;  // ... and on the other
+  ASSERT_TRUE(checker.config_free(qa, 0.005)) << checker.closest_pair(qa) << " " << checker.nearest(qa).distance;
+  ASSERT_TRUE(checker.config_free(qb, 0.005)) << checker.closest_pair(qb);
+  EXPECT_FALSE(checker.motion_free(qa, qb, 0.0));
+  Oracle oracle(Eigen::Isometry3d::Identity(), {wall});
+  double lowest = 1.0;
+  for (int k = 0; k <= 200; ++k) lowest = std::min(lowest, oracle.everything(qa + k / 200.0 * (qb - qa)));
+  EXPECT_LT(lowest, 0.0);
+}
+
+TEST(ArmChecker, TheTreeAnswersAsTheDenseKernels) {
+  std::mt19937 rng(7);
+  const std::vector<Obstacle> scene = random_scene(rng, 40);
+  CheckerOptions tree_options;
+  tree_options.dense_limit = 0;
+  ArmChecker dense(panda(), Eigen::Isometry3d::Identity(), scene);
+  ArmChecker tree(panda(), Eigen::Isometry3d::Identity(), scene, tree_options);
+  for (int trial = 0; trial < 500; ++trial) {
+    const Eigen::VectorXd q = random_q(rng);
+    EXPECT_NEAR(dense.clearance(q), tree.clearance(q), 1e-12);
+    EXPECT_EQ(dense.config_free(q, 0.01), tree.config_free(q, 0.01));
+    const Eigen::VectorXd q2 = q + 0.1 * Eigen::VectorXd::Ones(7);
+    EXPECT_EQ(dense.motion_free(q, q2, 0.0), tree.motion_free(q, q2, 0.0));
+  }
+}
+
+TEST(ArmChecker, ClosestPairNamesTheLinkAndTheObstacle) {
+  Eigen::VectorXd ready(7);
+  ready << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+  Obstacle ball;
+  ball.name = "ball";
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(0.307, 0.0, 0.30);  // below the hand's TCP (z 0.487)
+  ball.shapes.push_back(Shape::sphere(0.05, pose));
+  ArmChecker checker(panda(), Eigen::Isometry3d::Identity(), {ball});
+  const NearestPair n = checker.nearest(ready);
+  EXPECT_EQ(n.text, "panda_hand / ball");
+  EXPECT_EQ(n.kind, NearestPair::Kind::Obstacle);
+  EXPECT_NEAR(n.distance, checker.clearance(ready), 1e-12);
+  EXPECT_TRUE(checker.config_free(ready, 0.0));
+  EXPECT_FALSE(checker.config_free(ready, n.distance + 1e-6));
+}
+
+TEST(ArmChecker, WithoutObstaclesTheClearanceIsInfiniteAndTheGroundStillCounts) {
+  ArmChecker checker(panda(), Eigen::Isometry3d::Identity(), {});
+  Eigen::VectorXd ready(7);
+  ready << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+  EXPECT_EQ(checker.clearance(ready), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(checker.config_free(ready, 0.02));
+  Eigen::VectorXd down = ready;
+  down[1] = 1.7;  // the shoulder forward: the hand below the floor
+  down[3] = -0.1;
+  EXPECT_FALSE(checker.config_free(down, 0.0));
+  EXPECT_NE(checker.closest_pair(down).find("/ ground"), std::string::npos);
+  CheckerOptions no_ground;
+  no_ground.ground = false;
+  no_ground.self_collision = false;
+  EXPECT_TRUE(ArmChecker(panda(), Eigen::Isometry3d::Identity(), {}, no_ground).config_free(down, 0.0));
+}
+
+}  // namespace
+}  // namespace vsnet::planning
