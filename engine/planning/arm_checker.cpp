@@ -14,6 +14,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // only when its bound exceeds the threshold by this much.
 constexpr double kBoundSlack = 1e-9;
 constexpr double kFar = 1e6;  // [m] where padding lanes sit
+// The motion check's steps grow with the clearance it can prove; beyond this
+// much [m] above the margin a cheap (looser) bound is good enough for a step.
+constexpr double kLooseBeyond = 0.1;
 
 int padded(int n) { return (n + kLaneBlock - 1) / kLaneBlock * kLaneBlock; }
 
@@ -183,7 +186,7 @@ void ArmChecker::place(const double* q) {
   const std::vector<LinkCapsule>& caps = kin_.capsules();
   for (std::size_t c = 0; c < capsules_.size(); ++c) {
     KernelCapsule& k = capsules_[c];
-    k = {frame_.ax[c], frame_.ay[c], frame_.az[c], frame_.bx[c], frame_.by[c], frame_.bz[c], caps[c].radius, 0.0};
+    k = {frame_.ax[c], frame_.ay[c], frame_.az[c], frame_.bx[c], frame_.by[c], frame_.bz[c], caps[c].radius, 0.0, kInf};
     const double dx = k.bx - k.ax, dy = k.by - k.ay, dz = k.bz - k.az;
     const double len2 = dx * dx + dy * dy + dz * dz;
     k.inv_length2 = len2 > 1e-30 ? 1.0 / len2 : 0.0;
@@ -229,6 +232,9 @@ double ArmChecker::capsule_obstacle_distance(int c, double refine_below, bool ex
     if (item) *item = best_item;
     return best;
   }
+  // exact minimum: tight bounds everywhere; a bound refined below refine_below:
+  // lanes clear of it may keep their cheap bounds
+  capsules_[c].threshold = exact_min ? kInf : refine_below + kLooseBeyond;
   kernels_.row(capsules_[c], lanes_, row_.data());
   double bound = kInf;  // of the lanes not decided exactly
   const int total = lanes_.total();
@@ -265,6 +271,7 @@ bool ArmChecker::obstacles_clear(double margin) {
       if (bound < margin) return false;
       continue;
     }
+    capsules_[c].threshold = margin + kBoundSlack;
     kernels_.row(capsules_[c], lanes_, row_.data());
     const int total = lanes_.total();
     for (int k = 0; k < total; ++k) {

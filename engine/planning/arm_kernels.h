@@ -26,10 +26,16 @@ namespace vsnet::planning {
 constexpr int kLaneBlock = 8;  // padding of every lane array (the widest kernel)
 
 /// One robot capsule, world frame. inv_length2 = 1 / |b - a|^2, 0 for a sphere.
+/// Box and cylinder lanes first take a cheap bound (the gap of the segment's
+/// bounds in the box frame; the capsule around the cylinder); a block of lanes
+/// whose cheap bounds all reach `threshold` [m] keeps them (still lower bounds,
+/// only looser): a caller deciding "at least the margin" passes the margin,
+/// one that needs the tight bounds passes +inf.
 struct KernelCapsule {
   double ax, ay, az, bx, by, bz;  // [m]
   double radius;                  // [m]
   double inv_length2;             // [1/m^2]
+  double threshold;               // [m]
 };
 
 /// Obstacle primitives of each type as lane arrays (each count a multiple of kLaneBlock).

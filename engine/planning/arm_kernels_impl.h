@@ -20,6 +20,14 @@ inline V dot(const Vec3L& a, const Vec3L& b) { return a.x * b.x + a.y * b.y + a.
 inline V vabs(V x) { return vsel(x < splat(0.0), -x, x); }
 inline V clamp01(V x) { return vmin(vmax(x, splat(0.0)), splat(1.0)); }
 inline V clamp_sym(V x, V h) { return vmin(vmax(x, -h), h); }
+// The smallest lane.
+inline double lowest(V x) {
+  double lanes[kWidth];
+  store(lanes, x);
+  double m = lanes[0];
+  for (int i = 1; i < kWidth; ++i) m = lanes[i] < m ? lanes[i] : m;
+  return m;
+}
 inline Vec3L splat3(double x, double y, double z) { return {splat(x), splat(y), splat(z)}; }
 inline Vec3L load3(const double* x, const double* y, const double* z, int k) {
   return {load(x + k), load(y + k), load(z + k)};
@@ -102,8 +110,8 @@ inline V box_bound(const Vec3L& a, const Vec3L& d, V inv_len2, const Vec3L& h) {
   return vsel(outside > splat(0.0), outside, -vmin(h.x, vmin(h.y, h.z)));
 }
 
-inline void box_lanes(const Vec3L& a, const Vec3L& d, V inv_len2, V radius, const ObstacleLanes& o,
-                      double* out) {
+inline void box_lanes(const Vec3L& a, const Vec3L& d, V inv_len2, V radius, double threshold,
+                      const ObstacleLanes& o, double* out) {
   for (int k = 0; k < o.boxes; k += kWidth) {
     const Vec3L rel = sub(a, load3(o.bx, o.by, o.bz, k));
     const Vec3L u0 = load3(o.u0x, o.u0y, o.u0z, k), u1 = load3(o.u1x, o.u1y, o.u1z, k),
@@ -112,6 +120,17 @@ inline void box_lanes(const Vec3L& a, const Vec3L& d, V inv_len2, V radius, cons
     const Vec3L la = {dot(u0, rel), dot(u1, rel), dot(u2, rel)};
     const Vec3L ld = {dot(u0, d), dot(u1, d), dot(u2, d)};
     const Vec3L h = load3(o.hx, o.hy, o.hz, k);
+    // the gap of the segment's bounds (box frame) first: a block clear of the
+    // threshold by it needs no more
+    const V gx = axis_gap(la.x, la.x + ld.x, h.x), gy = axis_gap(la.y, la.y + ld.y, h.y),
+            gz = axis_gap(la.z, la.z + ld.z, h.z);
+    // overlapping bounds prove nothing: the core may be inside, at most the smallest half extent deep
+    const V g2 = gx * gx + gy * gy + gz * gz;
+    const V cheap = vsel(g2 > splat(0.0), vsqrt(g2), -vmin(h.x, vmin(h.y, h.z))) - radius;
+    if (lowest(cheap) >= threshold) {
+      store(out + k, cheap);
+      continue;
+    }
     store(out + k, box_bound(la, ld, inv_len2, h) - radius);
   }
 }
@@ -126,12 +145,22 @@ inline Vec3L cylinder_nearest(const Vec3L& p, const Vec3L& w, V hl, V rc) {
   return {z * w.x + shrink * radial.x, z * w.y + shrink * radial.y, z * w.z + shrink * radial.z};
 }
 
-inline void cylinder_lanes(const Vec3L& a0, const Vec3L& d, V inv_len2, V radius, const ObstacleLanes& o,
-                           double* out) {
+inline void cylinder_lanes(const Vec3L& a0, const Vec3L& d, V len2, V inv_len2, V radius, double threshold,
+                           const ObstacleLanes& o, double* out) {
   for (int k = 0; k < o.cylinders; k += kWidth) {
     const Vec3L a = sub(a0, load3(o.yx, o.yy, o.yz, k));  // centre at the origin
     const Vec3L w = load3(o.wx, o.wy, o.wz, k);
     const V hl = load(o.yh + k), rc = load(o.yr + k);
+    // the capsule around the cylinder first: a block clear of the threshold by it needs no more
+    const Vec3L axis_start = {-hl * w.x, -hl * w.y, -hl * w.z};
+    const Vec3L axis = {splat(2.0) * hl * w.x, splat(2.0) * hl * w.y, splat(2.0) * hl * w.z};
+    const V axis2 = splat(4.0) * hl * hl;
+    const V inv_axis2 = vsel(axis2 > splat(1e-30), splat(1.0) / vmax(axis2, splat(1e-30)), splat(0.0));
+    const V cheap = segment_gap(a, d, len2, inv_len2, axis_start, axis, axis2, inv_axis2) - rc - radius;
+    if (lowest(cheap) >= threshold) {
+      store(out + k, cheap);
+      continue;
+    }
     V t = clamp01(-dot(a, d) * inv_len2);
     Vec3L p = add_scaled(a, t, d);
     for (int i = 0; i < kProjections; ++i) {
@@ -161,9 +190,9 @@ inline void row_impl(const KernelCapsule& c, const ObstacleLanes& o, double* out
   out += o.spheres;
   capsule_lanes(a, d, len2, inv_len2, radius, o, out);
   out += o.capsules;
-  box_lanes(a, d, inv_len2, radius, o, out);
+  box_lanes(a, d, inv_len2, radius, c.threshold, o, out);
   out += o.boxes;
-  cylinder_lanes(a, d, inv_len2, radius, o, out);
+  cylinder_lanes(a, d, len2, inv_len2, radius, c.threshold, o, out);
 }
 
 inline void pairs_impl(const PairLanes& p, double* out) {

@@ -56,7 +56,22 @@ ArmKinematics::ArmKinematics(const RobotModel& model, const Eigen::Isometry3d& b
     s.axis = link.axis.normalized();
     s.z_axis = (s.axis - Vector3d::UnitZ()).norm() < 1e-15;
     for (const Shape& shape : link.collision) capsules_.push_back(link_capsule(static_cast<int>(i), shape));
+    // a signed permutation: every column a +-unit vector
+    s.permutation = true;
+    for (int j = 0; j < 3; ++j) {
+      int axis = 0;
+      s.rotation.col(j).cwiseAbs().maxCoeff(&axis);
+      s.column_of[j] = axis;
+      s.column_sign[j] = s.rotation(axis, j) > 0 ? 1.0 : -1.0;
+      s.permutation = s.permutation && (s.rotation.col(j) - s.column_sign[j] * Vector3d::Unit(axis)).norm() < 1e-12;
+    }
   }
+  // only links that carry capsules, and their ancestors, are placed
+  std::vector<char> needed(links.size(), 0);
+  for (const LinkCapsule& c : capsules_)
+    for (int k = c.link; k >= 0 && !needed[k]; k = steps_[k].parent) needed[k] = 1;
+  for (std::size_t i = 0; i < links.size(); ++i)
+    if (needed[i]) needed_.push_back(static_cast<int>(i));
   upstream_.assign(links.size() * dof_, 0);
   for (std::size_t i = 0; i < links.size(); ++i)
     for (int k = static_cast<int>(i); k >= 0; k = steps_[k].parent)
@@ -97,12 +112,18 @@ void ArmKinematics::compute_reach(const std::vector<JointLimits>& limits) {
 }
 
 void ArmKinematics::link_poses(const double* q, Poses& poses) const {
-  for (std::size_t i = 0; i < steps_.size(); ++i) {
+  for (int i : needed_) {
     const Step& s = steps_[i];
     const Eigen::Isometry3d& parent = s.parent >= 0 ? poses[s.parent] : base_;
     const Matrix3d parent_r = parent.linear();
     const Vector3d parent_p = parent.translation();
-    Matrix3d r = parent_r * s.rotation;
+    Matrix3d r;
+    if (s.permutation) {
+      // a quarter-turn origin (the Panda's every joint): columns swapped and negated
+      for (int j = 0; j < 3; ++j) r.col(j) = s.column_sign[j] * parent_r.col(s.column_of[j]);
+    } else {
+      r = parent_r * s.rotation;
+    }
     Vector3d p = parent_p + parent_r * s.translation;
     if (s.joint >= 0) {
       const double qi = q[s.joint];

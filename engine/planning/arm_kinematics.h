@@ -52,8 +52,9 @@ class ArmKinematics {
   const std::vector<LinkCapsule>& capsules() const { return capsules_; }
   const Eigen::Isometry3d& base() const { return base_; }
 
-  /// World pose of every link (index as in the model) at q, into `poses`
-  /// (sized once by the constructor's link count; no allocation after that).
+  /// World pose at q of every link that carries a capsule, and of their
+  /// ancestors, into `poses` (index as in the model; sized by the caller to
+  /// the model's link count; other entries are left as they are).
   void link_poses(const double* q, Poses& poses) const;
   /// World-frame ends of every capsule at q; `poses` is scratch (link_poses).
   void capsule_ends(const double* q, Poses& poses, CapsuleFrame& out) const;
@@ -73,12 +74,16 @@ class ArmKinematics {
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // origin, parent -> joint frame
     Eigen::Vector3d translation = Eigen::Vector3d::Zero();   // [m]
     Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+    bool permutation = false;        // rotation is a signed permutation:
+    int column_of[3] = {0, 1, 2};    // its column j = column_sign[j] * e_{column_of[j]}
+    double column_sign[3] = {1, 1, 1};
   };
   void compute_reach(const std::vector<JointLimits>& limits);
 
   int dof_ = 0;
   Eigen::Isometry3d base_;
   std::vector<Step> steps_;
+  std::vector<int> needed_;  // links placed by link_poses: capsule carriers and their ancestors
   std::vector<LinkCapsule> capsules_;
   std::vector<double> reach_;     // capsule-major, dof_ per capsule
   std::vector<char> upstream_;    // link-major, dof_ per link

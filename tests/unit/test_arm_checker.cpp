@@ -206,15 +206,19 @@ TEST(ArmKernels, EveryKernelBoundsTheExactDistanceFromBelow) {
           lanes.yh = c(6), lanes.yr = c(7), lanes.cylinders = 8;
           break;
       }
-      const KernelCapsule kc{a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), cap.radius, 1.0 / (b - a).squaredNorm()};
+      KernelCapsule kc{a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), cap.radius, 1.0 / (b - a).squaredNorm(), 0.0};
       const double exact = capsule_shape(cap, s).distance;
       double value[3];
       for (int k = 0; k < 3; ++k) {
-        std::vector<double> row(8);
-        pick_kernels(names[k]).row(kc, lanes, row.data());
-        value[k] = row[0];
-        EXPECT_LE(row[0], exact + 1e-12) << names[k] << " " << to_string(s.type);
-        for (int pad = 1; pad < 8; ++pad) EXPECT_GT(row[pad], 1e5);
+        // below any threshold the cheap first bounds must be lower bounds too
+        for (double threshold : {-1.0, 0.0, 0.05, 0.3, std::numeric_limits<double>::infinity()}) {
+          kc.threshold = threshold;
+          std::vector<double> row(8);
+          pick_kernels(names[k]).row(kc, lanes, row.data());
+          value[k] = row[0];
+          EXPECT_LE(row[0], exact + 1e-12) << names[k] << " " << to_string(s.type) << " threshold " << threshold;
+          for (int pad = 1; pad < 8; ++pad) EXPECT_GT(row[pad], 1e5);
+        }
       }
       // closed forms agree to rounding; the iterated bounds of boxes and
       // cylinders drift a little further (the SIMD files contract to FMA)

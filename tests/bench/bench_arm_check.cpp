@@ -1,0 +1,175 @@
+// Whole-arm checking: forward kinematics of the capsules, one configuration
+// against 10 primitives (a shelf of boxes, posts, balls), a 0.5 rad motion,
+// and an OctoMap-sized world of boxes through the AABB tree.
+// The kernel argument: 0 scalar, 1 AVX2, 2 AVX-512 (falling back to narrower
+// ones on CPUs without them; the label says which ran).
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vsnet/model/robot_model.h"
+#include "vsnet/planning/arm_checker.h"
+
+namespace {
+
+using vsnet::Obstacle;
+using vsnet::RobotModel;
+using vsnet::Shape;
+using vsnet::planning::ArmChecker;
+using vsnet::planning::CheckerOptions;
+
+const RobotModel& panda() {
+  static const RobotModel model = RobotModel::load_urdf(std::string(VSNET_SOURCE_DIR) + "/assets/robots/panda.urdf");
+  return model;
+}
+
+Eigen::Isometry3d at(double x, double y, double z) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(x, y, z);
+  return pose;
+}
+
+// A shelf in front of the robot (two sides, three boards, a back), two
+// posts and two balls: 10 primitives of three types.
+std::vector<Obstacle> ten_primitives() {
+  std::vector<Obstacle> scene;
+  auto add = [&](const std::string& name, const Shape& shape) { scene.push_back({name, {shape}}); };
+  add("shelf_left", Shape::box({0.3, 0.02, 0.9}, at(0.65, 0.4, 0.45)));
+  add("shelf_right", Shape::box({0.3, 0.02, 0.9}, at(0.65, -0.4, 0.45)));
+  add("shelf_bottom", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 0.2)));
+  add("shelf_middle", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 0.5)));
+  add("shelf_top", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 0.9)));
+  add("shelf_back", Shape::box({0.02, 0.8, 0.9}, at(0.81, 0.0, 0.45)));
+  add("post_a", Shape::cylinder(0.04, 1.2, at(-0.4, 0.5, 0.6)));
+  add("post_b", Shape::cylinder(0.04, 1.2, at(-0.4, -0.5, 0.6)));
+  add("ball_a", Shape::sphere(0.08, at(0.2, 0.6, 1.0)));
+  add("ball_b", Shape::sphere(0.08, at(0.2, -0.6, 0.3)));
+  return scene;
+}
+
+const char* kernel_of(int arg) { return arg == 0 ? "scalar" : arg == 1 ? "avx2" : "avx512"; }
+
+std::vector<Eigen::VectorXd> random_configurations(int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<Eigen::VectorXd> out;
+  for (int k = 0; k < count; ++k) {
+    Eigen::VectorXd q(7);
+    for (int i = 0; i < 7; ++i) {
+      const auto& l = panda().limits()[i];
+      q[i] = std::uniform_real_distribution<double>(l.lower, l.upper)(rng);
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
+ArmChecker make_checker(const std::vector<Obstacle>& scene, int kernel) {
+  CheckerOptions options;
+  options.kernel = kernel_of(kernel);
+  return ArmChecker(panda(), Eigen::Isometry3d::Identity(), scene, options);
+}
+
+// Random configurations as they come (about half collide: the early exits count).
+void BM_ConfigFree10Primitives(benchmark::State& state) {
+  ArmChecker checker = make_checker(ten_primitives(), static_cast<int>(state.range(0)));
+  const auto qs = random_configurations(4096, 1);
+  std::size_t k = 0;
+  long long free = 0;
+  for (auto _ : state) {
+    free += checker.config_free(qs[k++ & 4095], 0.01);
+  }
+  state.SetLabel(std::string(checker.kernel_name()) + ", free " +
+                 std::to_string(100 * free / std::max<long long>(1, state.iterations())) + " %");
+}
+BENCHMARK(BM_ConfigFree10Primitives)->Arg(0)->Arg(1)->Arg(2);
+
+// Only configurations that are free: every capsule against every primitive.
+void BM_ConfigFree10PrimitivesFreeOnly(benchmark::State& state) {
+  ArmChecker checker = make_checker(ten_primitives(), static_cast<int>(state.range(0)));
+  std::vector<Eigen::VectorXd> free;
+  for (const auto& q : random_configurations(20000, 2))
+    if (checker.config_free(q, 0.01) && free.size() < 4096) free.push_back(q);
+  std::size_t k = 0;
+  const long long exact_before = checker.stats().exact_calls;
+  for (auto _ : state) benchmark::DoNotOptimize(checker.config_free(free[k++ % free.size()], 0.01));
+  state.counters["exact_per_check"] =
+      static_cast<double>(checker.stats().exact_calls - exact_before) / std::max<long long>(1, state.iterations());
+  state.SetLabel(checker.kernel_name());
+}
+BENCHMARK(BM_ConfigFree10PrimitivesFreeOnly)->Arg(0)->Arg(1)->Arg(2);
+
+void BM_Clearance10Primitives(benchmark::State& state) {
+  ArmChecker checker = make_checker(ten_primitives(), static_cast<int>(state.range(0)));
+  const auto qs = random_configurations(4096, 3);
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(checker.clearance(qs[k++ & 4095]));
+  state.SetLabel(checker.kernel_name());
+}
+BENCHMARK(BM_Clearance10Primitives)->Arg(0)->Arg(2);
+
+// Free 0.5 rad edges (joint-space length) between free configurations.
+void BM_MotionFree05Rad(benchmark::State& state) {
+  ArmChecker checker = make_checker(ten_primitives(), static_cast<int>(state.range(0)));
+  std::mt19937 rng(4);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> edges;
+  for (const auto& qa : random_configurations(40000, 5)) {
+    if (edges.size() >= 512) break;
+    Eigen::VectorXd dq(7);
+    for (int i = 0; i < 7; ++i) dq[i] = g(rng);
+    const Eigen::VectorXd qb = qa + 0.5 * dq.normalized();
+    if (checker.config_free(qa, 0.01) && checker.motion_free(qa, qb, 0.01)) edges.emplace_back(qa, qb);
+  }
+  const long long before = checker.stats().configurations;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& e = edges[k++ % edges.size()];
+    benchmark::DoNotOptimize(checker.motion_free(e.first, e.second, 0.01));
+  }
+  state.counters["configs_per_edge"] =
+      static_cast<double>(checker.stats().configurations - before) / std::max<long long>(1, state.iterations());
+  state.SetLabel(checker.kernel_name());
+}
+BENCHMARK(BM_MotionFree05Rad)->Arg(0)->Arg(2);
+
+void BM_CapsuleForwardKinematics(benchmark::State& state) {
+  vsnet::planning::ArmKinematics kin(panda(), Eigen::Isometry3d::Identity());
+  vsnet::Poses poses(panda().links().size());
+  vsnet::planning::CapsuleFrame frame;
+  for (auto* v : {&frame.ax, &frame.ay, &frame.az, &frame.bx, &frame.by, &frame.bz}) v->resize(kin.capsule_count());
+  const auto qs = random_configurations(4096, 6);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    kin.capsule_ends(qs[k++ & 4095].data(), poses, frame);
+    benchmark::DoNotOptimize(frame.ax.data());
+  }
+}
+BENCHMARK(BM_CapsuleForwardKinematics);
+
+// An OctoMap-like world: 4000 boxes of 2 cm in a slab beside the robot (the AABB tree).
+void BM_ConfigFreeVoxelWorld(benchmark::State& state) {
+  Obstacle voxels{"octomap", {}};
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 100; ++j)
+      voxels.shapes.push_back(Shape::box({0.02, 0.02, 0.02}, at(0.3 + 0.02 * i, -1.0 + 0.02 * j, 0.1)));
+  ArmChecker checker = make_checker({voxels}, 2);
+  const auto qs = random_configurations(4096, 7);
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(checker.config_free(qs[k++ & 4095], 0.01));
+}
+BENCHMARK(BM_ConfigFreeVoxelWorld);
+
+}  // namespace
+
+namespace {
+// What the robot costs without a world: kinematics, ground, the self pairs.
+void BM_ConfigFreeNoObstacles(benchmark::State& state) {
+  ArmChecker checker = make_checker({}, 2);
+  const auto qs = random_configurations(4096, 8);
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(checker.config_free(qs[k++ & 4095], 0.01));
+}
+BENCHMARK(BM_ConfigFreeNoObstacles);
+}  // namespace
