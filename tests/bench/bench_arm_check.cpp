@@ -173,3 +173,47 @@ void BM_ConfigFreeNoObstacles(benchmark::State& state) {
 }
 BENCHMARK(BM_ConfigFreeNoObstacles);
 }  // namespace
+
+#include "vsnet/planning/panda_ik.h"
+
+namespace {
+using vsnet::planning::JointVector7;
+using vsnet::planning::PandaIk;
+
+vsnet::Frame tcp() {
+  vsnet::Frame tool;
+  tool.link = panda().link_index("panda_link8");
+  tool.offset = vsnet::make_pose(Eigen::Vector3d(0, 0, 0.1034), Eigen::Vector3d(0, 0, -0.7854));
+  return tool;
+}
+
+std::vector<Eigen::Isometry3d> reachable_poses(const PandaIk& ik) {
+  std::vector<Eigen::Isometry3d> poses;
+  for (const auto& q : random_configurations(256, 9)) poses.push_back(ik.forward(JointVector7(q)));
+  return poses;
+}
+
+// A tool pose, q7 swept over 32 values: every solution (about 30-60 each).
+void BM_PandaIkSweep32(benchmark::State& state) {
+  const PandaIk ik(panda(), Eigen::Isometry3d::Identity(), tcp());
+  const auto poses = reachable_poses(ik);
+  std::size_t k = 0, solutions = 0;
+  for (auto _ : state) solutions += ik.solve(poses[k++ & 255]).size();
+  state.counters["solutions"] = static_cast<double>(solutions) / std::max<std::size_t>(1, k);
+}
+BENCHMARK(BM_PandaIkSweep32);
+
+// One q7: up to 8 candidates, verified.
+void BM_PandaIkOneQ7(benchmark::State& state) {
+  const PandaIk ik(panda(), Eigen::Isometry3d::Identity(), tcp());
+  const auto poses = reachable_poses(ik);
+  std::vector<JointVector7> out;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    out.clear();
+    ik.solve_with_q7(poses[k++ & 255], 0.3, {}, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_PandaIkOneQ7);
+}  // namespace
