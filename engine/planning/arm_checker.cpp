@@ -47,14 +47,26 @@ std::vector<char> ground_exempt_links(const RobotModel& model, const Eigen::Isom
 
 ArmChecker::ArmChecker(const RobotModel& model, const Eigen::Isometry3d& base,
                        const std::vector<Obstacle>& obstacles, const CheckerOptions& options)
-    : kin_(model, base), options_(options), kernels_(pick_kernels(options.kernel)) {
+    : kin_(model, base, pick_kernels(options.kernel).sincos), options_(options), kernels_(pick_kernels(options.kernel)) {
   for (const Link& link : model.links()) link_names_.push_back(link.name);
   for (const Obstacle& o : obstacles) obstacle_names_.push_back(o.name);
   poses_.resize(model.links().size());
   const int nc = kin_.capsule_count();
   for (std::vector<double>* v : {&frame_.ax, &frame_.ay, &frame_.az, &frame_.bx, &frame_.by, &frame_.bz})
     v->assign(nc, 0.0);
-  capsules_.resize(nc);
+  stride_ = padded(nc);
+  capsule_storage_.assign(8 * stride_, kFar);
+  double* col = capsule_storage_.data();
+  capsule_lanes_ = {col, col + stride_, col + 2 * stride_, col + 3 * stride_, col + 4 * stride_, col + 5 * stride_,
+                    col + 6 * stride_, col + 7 * stride_, stride_};
+  for (int c = 0; c < stride_; ++c) {
+    const bool real = c < nc;
+    const LinkCapsule* cap = real ? &kin_.capsules()[c] : nullptr;
+    col[6 * stride_ + c] = real ? cap->radius : 0.0;
+    const double len2 = real ? (cap->b - cap->a).squaredNorm() : 0.0;
+    col[7 * stride_ + c] = len2 > 1e-30 ? 1.0 / len2 : 0.0;
+    if (real) inv_length2_.push_back(col[7 * stride_ + c]);
+  }
   reach_scratch_.assign(nc, 0.0);
   const std::vector<char> exempt = ground_exempt_links(model, base);
   ground_checked_.resize(nc);
@@ -75,68 +87,67 @@ void ArmChecker::build_obstacle_lanes(const std::vector<Obstacle>& obstacles) {
   }
   std::vector<int> by_type[4];
   for (std::size_t i = 0; i < items_.size(); ++i) by_type[static_cast<int>(items_[i].shape.type)].push_back(static_cast<int>(i));
-  const int spheres = padded(static_cast<int>(by_type[int(Shape::Type::Sphere)].size()));
-  const int capsules = padded(static_cast<int>(by_type[int(Shape::Type::Capsule)].size()));
-  const int boxes = padded(static_cast<int>(by_type[int(Shape::Type::Box)].size()));
-  const int cylinders = padded(static_cast<int>(by_type[int(Shape::Type::Cylinder)].size()));
+  const int spheres = static_cast<int>(by_type[int(Shape::Type::Sphere)].size());
+  const int capsules = static_cast<int>(by_type[int(Shape::Type::Capsule)].size());
+  const int boxes = static_cast<int>(by_type[int(Shape::Type::Box)].size());
+  const int cylinders = static_cast<int>(by_type[int(Shape::Type::Cylinder)].size());
   // columns: 4 sphere, 8 capsule, 15 box, 8 cylinder fields
   lane_storage_.assign(4 * spheres + 8 * capsules + 15 * boxes + 8 * cylinders, 0.0);
   double* next = lane_storage_.data();
-  auto column = [&next](int n, double fill) {
-    double* c = next;
-    std::fill(c, c + n, fill);
-    next += n;
-    return c;
+  auto columns = [&next](int fields, int n, double** out) {
+    for (int f = 0; f < fields; ++f, next += n) out[f] = next;
   };
-  auto fill = [&](Shape::Type type, int lanes, auto&& write) {
-    const std::vector<int>& list = by_type[static_cast<int>(type)];
-    for (int k = 0; k < lanes; ++k) {
-      slot_item_.push_back(k < static_cast<int>(list.size()) ? list[k] : -1);
-      if (k < static_cast<int>(list.size())) write(k, items_[list[k]].shape);
-    }
+  // the kernel order: spheres, capsules, boxes, cylinders
+  for (Shape::Type type : {Shape::Type::Sphere, Shape::Type::Capsule, Shape::Type::Box, Shape::Type::Cylinder})
+    for (int item : by_type[static_cast<int>(type)]) slot_item_.push_back(item);
+  auto shape_of = [&](Shape::Type type, int k) -> const Shape& {
+    return items_[by_type[static_cast<int>(type)][k]].shape;
   };
   ObstacleLanes& L = lanes_;
-  double *sx = column(spheres, kFar), *sy = column(spheres, kFar), *sz = column(spheres, kFar), *sr = column(spheres, 0);
-  L = {};
-  L.sx = sx, L.sy = sy, L.sz = sz, L.sr = sr, L.spheres = spheres;
-  fill(Shape::Type::Sphere, spheres, [&](int k, const Shape& s) {
-    sx[k] = s.pose.translation().x(), sy[k] = s.pose.translation().y(), sz[k] = s.pose.translation().z();
-    sr[k] = s.radius;
-  });
+  double* sph[4];
+  columns(4, spheres, sph);
+  L.sx = sph[0], L.sy = sph[1], L.sz = sph[2], L.sr = sph[3], L.spheres = spheres;
+  for (int k = 0; k < spheres; ++k) {
+    const Shape& s = shape_of(Shape::Type::Sphere, k);
+    for (int i = 0; i < 3; ++i) sph[i][k] = s.pose.translation()[i];
+    sph[3][k] = s.radius;
+  }
   double* cap[8];
-  for (int f = 0; f < 8; ++f) cap[f] = column(capsules, f < 6 ? kFar : 0.0);
+  columns(8, capsules, cap);
   L.cex = cap[0], L.cey = cap[1], L.cez = cap[2], L.cfx = cap[3], L.cfy = cap[4], L.cfz = cap[5];
   L.cr = cap[6], L.cinv = cap[7], L.capsules = capsules;
-  fill(Shape::Type::Capsule, capsules, [&](int k, const Shape& s) {
-    const Capsule c = to_capsule(s, Eigen::Isometry3d::Identity());
+  for (int k = 0; k < capsules; ++k) {
+    const Capsule c = to_capsule(shape_of(Shape::Type::Capsule, k), Eigen::Isometry3d::Identity());
     for (int i = 0; i < 3; ++i) cap[i][k] = c.a[i], cap[3 + i][k] = c.b[i];
     cap[6][k] = c.radius;
     const double len2 = (c.b - c.a).squaredNorm();
     cap[7][k] = len2 > 1e-30 ? 1.0 / len2 : 0.0;
-  });
+  }
   double* box[15];
-  for (int f = 0; f < 15; ++f) box[f] = column(boxes, f < 3 ? kFar : (f == 3 || f == 7 || f == 11 ? 1.0 : 0.0));
+  columns(15, boxes, box);
   L.bx = box[0], L.by = box[1], L.bz = box[2];
   L.u0x = box[3], L.u0y = box[4], L.u0z = box[5], L.u1x = box[6], L.u1y = box[7], L.u1z = box[8];
   L.u2x = box[9], L.u2y = box[10], L.u2z = box[11], L.hx = box[12], L.hy = box[13], L.hz = box[14];
   L.boxes = boxes;
-  fill(Shape::Type::Box, boxes, [&](int k, const Shape& s) {
+  for (int k = 0; k < boxes; ++k) {
+    const Shape& s = shape_of(Shape::Type::Box, k);
     for (int i = 0; i < 3; ++i) {
       box[i][k] = s.pose.translation()[i];
       for (int axis = 0; axis < 3; ++axis) box[3 + 3 * axis + i][k] = s.pose.linear()(i, axis);
       box[12 + i][k] = 0.5 * s.size[i];
     }
-  });
+  }
   double* cyl[8];
-  for (int f = 0; f < 8; ++f) cyl[f] = column(cylinders, f < 3 ? kFar : (f == 5 ? 1.0 : 0.0));
+  columns(8, cylinders, cyl);
   L.yx = cyl[0], L.yy = cyl[1], L.yz = cyl[2], L.wx = cyl[3], L.wy = cyl[4], L.wz = cyl[5];
   L.yh = cyl[6], L.yr = cyl[7], L.cylinders = cylinders;
-  fill(Shape::Type::Cylinder, cylinders, [&](int k, const Shape& s) {
+  for (int k = 0; k < cylinders; ++k) {
+    const Shape& s = shape_of(Shape::Type::Cylinder, k);
     for (int i = 0; i < 3; ++i) cyl[i][k] = s.pose.translation()[i], cyl[3 + i][k] = s.pose.linear()(i, 2);
     cyl[6][k] = 0.5 * s.length;
     cyl[7][k] = s.radius;
-  });
-  row_.assign(L.total(), 0.0);
+  }
+  matrix_.assign(static_cast<std::size_t>(L.total()) * stride_, 0.0);
 }
 
 void ArmChecker::build_self_pairs(const RobotModel& model) {
@@ -155,7 +166,7 @@ void ArmChecker::build_self_pairs(const RobotModel& model) {
         if (caps[j].link != b) continue;
         // joints moving both capsules move them rigidly together: only the
         // joints that move one of them change their distance
-        SelfPair p{i, j, std::vector<double>(n, 0.0)};
+        SelfPair p{std::min(i, j), std::max(i, j), 0, std::vector<double>(n, 0.0)};
         for (int q = 0; q < n; ++q) {
           const bool mi = kin_.moves(q, a), mj = kin_.moves(q, b);
           if (mi != mj) p.reach[q] = mi ? kin_.reach(q, i) : kin_.reach(q, j);
@@ -164,57 +175,53 @@ void ArmChecker::build_self_pairs(const RobotModel& model) {
       }
     }
   }
-  const int lanes = padded(static_cast<int>(self_pairs_.size()));
-  pair_storage_.assign(14 * lanes, kFar);
-  double* col[14];
-  for (int f = 0; f < 14; ++f) col[f] = pair_storage_.data() + f * lanes;
-  std::fill(col[6], col[6] + lanes, 0.0);
-  std::fill(col[13], col[13] + lanes, 0.0);
-  for (int k = 0; k < lanes; ++k) col[7][k] = -kFar;  // padding pairs far apart
-  for (std::size_t k = 0; k < self_pairs_.size(); ++k) {
-    col[6][k] = caps[self_pairs_[k].first].radius;
-    col[13][k] = caps[self_pairs_[k].second].radius;
+  for (SelfPair& p : self_pairs_) {
+    auto row = std::find(self_rows_.begin(), self_rows_.end(), p.first);
+    p.row = static_cast<int>(row - self_rows_.begin());
+    if (row == self_rows_.end()) self_rows_.push_back(p.first);
   }
-  pair_lanes_ = {col[0], col[1], col[2], col[3], col[4], col[5], col[6],
-                 col[7], col[8], col[9], col[10], col[11], col[12], col[13], lanes};
-  pair_out_.assign(lanes, 0.0);
+  const int rows = static_cast<int>(self_rows_.size());
+  self_storage_.assign(8 * rows, 0.0);
+  double* col = self_storage_.data();
+  self_lanes_ = {};
+  self_lanes_.cex = col, self_lanes_.cey = col + rows, self_lanes_.cez = col + 2 * rows;
+  self_lanes_.cfx = col + 3 * rows, self_lanes_.cfy = col + 4 * rows, self_lanes_.cfz = col + 5 * rows;
+  self_lanes_.cr = col + 6 * rows, self_lanes_.cinv = col + 7 * rows, self_lanes_.capsules = rows;
+  for (int r = 0; r < rows; ++r) {
+    col[6 * rows + r] = caps[self_rows_[r]].radius;
+    col[7 * rows + r] = inv_length2_[self_rows_[r]];
+  }
+  self_matrix_.assign(static_cast<std::size_t>(rows) * stride_, 0.0);
+}
+
+void ArmChecker::self_bounds(double loose_above) {
+  if (!self_rows_.empty()) kernels_.row(capsule_lanes_, self_lanes_, {loose_above, -kInf}, 0, self_matrix_.data());
 }
 
 void ArmChecker::place(const double* q) {
   ++stats_.configurations;
   kin_.capsule_ends(q, poses_, frame_);
-  const std::vector<LinkCapsule>& caps = kin_.capsules();
-  for (std::size_t c = 0; c < capsules_.size(); ++c) {
-    KernelCapsule& k = capsules_[c];
-    k = {frame_.ax[c], frame_.ay[c], frame_.az[c], frame_.bx[c], frame_.by[c], frame_.bz[c], caps[c].radius, 0.0, kInf};
-    const double dx = k.bx - k.ax, dy = k.by - k.ay, dz = k.bz - k.az;
-    const double len2 = dx * dx + dy * dy + dz * dz;
-    k.inv_length2 = len2 > 1e-30 ? 1.0 / len2 : 0.0;
-  }
-  if (self_pairs_.empty()) return;
-  const int lanes = pair_lanes_.count;
-  double* col = pair_storage_.data();
-  for (std::size_t k = 0; k < self_pairs_.size(); ++k) {
-    const KernelCapsule& p = capsules_[self_pairs_[k].first];
-    const KernelCapsule& r = capsules_[self_pairs_[k].second];
-    const double v[12] = {p.ax, p.ay, p.az, p.bx, p.by, p.bz, r.ax, r.ay, r.az, r.bx, r.by, r.bz};
-    for (int f = 0; f < 6; ++f) col[f * lanes + k] = v[f];
-    for (int f = 0; f < 6; ++f) col[(7 + f) * lanes + k] = v[6 + f];
-  }
+  const std::vector<double>* ends[6] = {&frame_.ax, &frame_.ay, &frame_.az, &frame_.bx, &frame_.by, &frame_.bz};
+  for (int f = 0; f < 6; ++f) std::copy(ends[f]->begin(), ends[f]->end(), capsule_storage_.begin() + f * stride_);
+  const int rows = static_cast<int>(self_rows_.size());
+  for (int r = 0; r < rows; ++r)
+    for (int f = 0; f < 6; ++f) self_storage_[f * rows + r] = (*ends[f])[self_rows_[r]];
 }
 
 Capsule ArmChecker::capsule(int c) const {
-  const KernelCapsule& k = capsules_[c];
   Capsule out;
-  out.a = Eigen::Vector3d(k.ax, k.ay, k.az);
-  out.b = Eigen::Vector3d(k.bx, k.by, k.bz);
-  out.radius = k.radius;
+  out.a = Eigen::Vector3d(frame_.ax[c], frame_.ay[c], frame_.az[c]);
+  out.b = Eigen::Vector3d(frame_.bx[c], frame_.by[c], frame_.bz[c]);
+  out.radius = kin_.capsules()[c].radius;
   return out;
 }
 
 double ArmChecker::ground_distance(int c) const {
-  const KernelCapsule& k = capsules_[c];
-  return std::min(k.az, k.bz) - k.radius;
+  return std::min(frame_.az[c], frame_.bz[c]) - kin_.capsules()[c].radius;
+}
+
+void ArmChecker::bound_matrix(double loose_above) {
+  if (dense_ && !items_.empty()) kernels_.row(capsule_lanes_, lanes_, {loose_above, -kInf}, 0, matrix_.data());
 }
 
 double ArmChecker::capsule_obstacle_distance(int c, double refine_below, bool exact_min, int* item) {
@@ -232,22 +239,21 @@ double ArmChecker::capsule_obstacle_distance(int c, double refine_below, bool ex
     if (item) *item = best_item;
     return best;
   }
-  // exact minimum: tight bounds everywhere; a bound refined below refine_below:
-  // lanes clear of it may keep their cheap bounds
-  capsules_[c].threshold = exact_min ? kInf : refine_below + kLooseBeyond;
-  kernels_.row(capsules_[c], lanes_, row_.data());
-  double bound = kInf;  // of the lanes not decided exactly
   const int total = lanes_.total();
+  auto bound_of = [&](int slot) { return matrix_[static_cast<std::size_t>(slot) * stride_ + c] - kBoundSlack; };
+  int skip = -1;
   if (exact_min) {
     // the lowest bound first: its exact distance prunes most others
-    int first = static_cast<int>(std::min_element(row_.begin(), row_.end()) - row_.begin());
-    if (slot_item_[first] >= 0) best = exact(c, slot_item_[first]), best_item = slot_item_[first];
-    row_[first] = kInf;
+    skip = 0;
+    for (int k = 1; k < total; ++k) skip = bound_of(k) < bound_of(skip) ? k : skip;
+    best = exact(c, slot_item_[skip]), best_item = slot_item_[skip];
     refine_below = kInf;
   }
+  double bound = kInf;  // of the lanes not decided exactly
   for (int k = 0; k < total; ++k) {
-    const double lb = row_[k] - kBoundSlack;
-    if (lb >= std::min(refine_below, best) || slot_item_[k] < 0) {
+    if (k == skip) continue;
+    const double lb = bound_of(k);
+    if (lb >= std::min(refine_below, best)) {
       bound = std::min(bound, lb);
       continue;
     }
@@ -260,24 +266,27 @@ double ArmChecker::capsule_obstacle_distance(int c, double refine_below, bool ex
 
 bool ArmChecker::obstacles_clear(double margin) {
   if (items_.empty()) return true;
-  for (int c : check_order_) {
-    if (!dense_) {
+  if (!dense_) {
+    for (int c : check_order_) {
       // tree: any shape nearer than the margin; the search stops once one is found
-      const Capsule cap = capsule(c);
       double bound = margin;
-      tree_.search(0, items_, capsule_aabb(cap), bound, -1, [&](int i) {
+      tree_.search(0, items_, capsule_aabb(capsule(c)), bound, -1, [&](int i) {
         if (exact(c, i) < margin) bound = -kInf;
       });
       if (bound < margin) return false;
-      continue;
     }
-    capsules_[c].threshold = margin + kBoundSlack;
-    kernels_.row(capsules_[c], lanes_, row_.data());
-    const int total = lanes_.total();
-    for (int k = 0; k < total; ++k) {
-      if (row_[k] - kBoundSlack >= margin || slot_item_[k] < 0) continue;
-      if (exact(c, slot_item_[k]) < margin) return false;
-    }
+    return true;
+  }
+  // every capsule at once, one obstacle row at a time; a row with a lane
+  // below the margin is decided exactly before the kernel goes on
+  const BoundRequest request{margin + kBoundSlack, margin + kBoundSlack};
+  const int total = lanes_.total(), nc = kin_.capsule_count();
+  for (int next = 0; next < total;) {
+    next = kernels_.row(capsule_lanes_, lanes_, request, next, matrix_.data());
+    const int slot = next - 1;
+    const double* row = matrix_.data() + static_cast<std::size_t>(slot) * stride_;
+    for (int c = 0; c < nc; ++c)
+      if (row[c] - kBoundSlack < margin && exact(c, slot_item_[slot]) < margin) return false;
   }
   return true;
 }
@@ -289,9 +298,9 @@ double ArmChecker::self_distance(int p) {
 
 bool ArmChecker::self_clear(double margin) {
   if (self_pairs_.empty()) return true;
-  kernels_.pairs(pair_lanes_, pair_out_.data());
+  self_bounds(margin + kBoundSlack);
   for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
-    if (pair_out_[p] - kBoundSlack >= margin) continue;
+    if (self_bound(static_cast<int>(p)) - kBoundSlack >= margin) continue;
     if (self_distance(static_cast<int>(p)) < margin) return false;
   }
   return true;
@@ -307,6 +316,7 @@ bool ArmChecker::config_free(const double* q, double margin) {
 double ArmChecker::clearance(const double* q) {
   if (items_.empty()) return kInf;
   place(q);
+  bound_matrix(kInf);
   double best = kInf;
   for (int c : check_order_) best = std::min(best, capsule_obstacle_distance(c, kInf, true, nullptr));
   return best;
@@ -314,6 +324,7 @@ double ArmChecker::clearance(const double* q) {
 
 NearestPair ArmChecker::nearest(const double* q) {
   place(q);
+  bound_matrix(kInf);
   NearestPair n;
   const std::vector<LinkCapsule>& caps = kin_.capsules();
   for (int c : check_order_) {
@@ -342,6 +353,7 @@ double ArmChecker::certified_step(double margin, const double* dq_abs) {
   const double need = margin + options_.certify_tolerance_m;
   const int n = kin_.dof();
   double step = kInf;
+  bound_matrix(need + kLooseBeyond);
   for (int c : check_order_) {
     double motion = 0.0;  // [m] per unit of s
     for (int i = 0; i < n; ++i) motion += dq_abs[i] * kin_.reach(i, c);
@@ -351,11 +363,11 @@ double ArmChecker::certified_step(double margin, const double* dq_abs) {
     if (motion > 0.0) step = std::min(step, (d - margin) / motion);
   }
   if (!self_pairs_.empty()) {
-    kernels_.pairs(pair_lanes_, pair_out_.data());
+    self_bounds(need + kLooseBeyond);
     for (std::size_t p = 0; p < self_pairs_.size(); ++p) {
       double motion = 0.0;
       for (int i = 0; i < n; ++i) motion += dq_abs[i] * self_pairs_[p].reach[i];
-      double d = pair_out_[p] - kBoundSlack;
+      double d = self_bound(static_cast<int>(p)) - kBoundSlack;
       if (d < need) d = self_distance(static_cast<int>(p));
       if (d < need) return -1.0;
       if (motion > 0.0) step = std::min(step, (d - margin) / motion);

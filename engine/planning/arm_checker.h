@@ -116,7 +116,8 @@ class ArmChecker {
     int obstacle = 0;
   };
   struct SelfPair {
-    int first = 0, second = 0;         // capsule indices
+    int first = 0, second = 0;         // capsule indices, first < second
+    int row = 0;                       // first's row in self_matrix_
     std::vector<double> reach;         // per joint: relative motion bound [m/rad]
   };
   struct Lanes;  // the obstacle lane arrays (arm_checker.cpp)
@@ -127,9 +128,12 @@ class ArmChecker {
   Capsule capsule(int c) const;
   double exact(int c, int item) { ++stats_.exact_calls; return capsule_shape(capsule(c), items_[item].shape).distance; }
   double ground_distance(int c) const;
-  // Lower bound of capsule c's distance to the obstacles, refined exactly
-  // below `refine_below`; -inf-free: returns +inf without obstacles. Sets
-  // `item` to the item of the exact minimum when asked (exact_min = true).
+  // Fills matrix_ for the placed configuration (dense mode); lanes proven at
+  // least `loose_above` [m] may hold that value instead of a tight bound.
+  void bound_matrix(double loose_above);
+  // Lower bound of capsule c's distance to the obstacles (from matrix_),
+  // refined exactly below `refine_below`; +inf without obstacles. With
+  // exact_min (matrix_ tight) it is the exact minimum and `item` its item.
   double capsule_obstacle_distance(int c, double refine_below, bool exact_min, int* item);
   bool obstacles_clear(double margin);
   bool self_clear(double margin);
@@ -144,7 +148,10 @@ class ArmChecker {
   std::vector<std::string> link_names_, obstacle_names_;
   Poses poses_;
   CapsuleFrame frame_;
-  std::vector<KernelCapsule> capsules_;
+  int stride_ = 0;                    // capsule lanes (capsule count, padded)
+  std::vector<double> capsule_storage_;
+  CapsuleLanes capsule_lanes_;
+  std::vector<double> inv_length2_;   // per capsule, constant (rigid links)
   std::vector<char> ground_checked_;  // per capsule
   std::vector<int> check_order_;      // capsules, distal first (they collide most)
 
@@ -152,14 +159,21 @@ class ArmChecker {
   bool dense_ = true;
   std::vector<double> lane_storage_;
   ObstacleLanes lanes_;
-  std::vector<int> slot_item_;  // lane slot -> item, -1 padding
-  std::vector<double> row_;     // one capsule's bounds
+  std::vector<int> slot_item_;  // obstacle slot (kernel order) -> item
+  std::vector<double> matrix_;  // bounds, slot-major: matrix_[slot * stride_ + capsule]
   AabbTree tree_;
 
+  // self-collision: the pairs' first capsules as capsule obstacles (one row
+  // each) against the capsule lanes
   std::vector<SelfPair> self_pairs_;
-  std::vector<double> pair_storage_;
-  PairLanes pair_lanes_{};
-  std::vector<double> pair_out_;
+  std::vector<int> self_rows_;         // capsule of each row
+  std::vector<double> self_storage_;
+  ObstacleLanes self_lanes_;
+  std::vector<double> self_matrix_;    // self_matrix_[row * stride_ + capsule]
+  void self_bounds(double loose_above);
+  double self_bound(int p) const {
+    return self_matrix_[static_cast<std::size_t>(self_pairs_[p].row) * stride_ + self_pairs_[p].second];
+  }
   std::vector<double> reach_scratch_;  // per capsule: sum_i |dq_i| reach(i, c)
   CheckerStats stats_;
 };

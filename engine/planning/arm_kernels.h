@@ -1,9 +1,9 @@
 #pragma once
-// The batch kernels of the whole-arm checker: one robot capsule against a
-// block of obstacle primitives of one type, or a block of capsule pairs,
-// several lanes per instruction. Each kernel writes a LOWER BOUND [m] of the
-// signed distance of every lane:
-//   - sphere and capsule obstacles, capsule pairs: the closed-form distance
+// The batch kernels of the whole-arm checker: the robot's capsules (one per
+// lane) against one obstacle primitive at a time, several lanes per
+// instruction (the self-collision pairs run as capsule obstacles too). The
+// kernel writes a LOWER BOUND [m] of the signed distance of every lane:
+//   - sphere and capsule obstacles: the closed-form distance
 //     (Ericson's segment-segment closest points), exact up to rounding;
 //   - boxes and cylinders: a few alternating projections between the core
 //     segment and the solid give a direction n, and the separation of the two
@@ -16,8 +16,8 @@
 // for the scalar kernel, GCC vector types compiled for AVX2 (4 lanes) and
 // AVX-512 (8 lanes) in their own translation units, picked at run time.
 //
-// Arrays are structure-of-arrays, padded to a multiple of kLaneBlock with
-// lanes far away (their bound is huge), so no kernel needs a mask.
+// Lane arrays are structure-of-arrays, padded to a multiple of kLaneBlock
+// with lanes far away (their bound is huge), so no kernel needs a mask.
 
 #include <string_view>
 
@@ -25,20 +25,29 @@ namespace vsnet::planning {
 
 constexpr int kLaneBlock = 8;  // padding of every lane array (the widest kernel)
 
-/// One robot capsule, world frame. inv_length2 = 1 / |b - a|^2, 0 for a sphere.
-/// Box and cylinder lanes first take a cheap bound (the gap of the segment's
-/// bounds in the box frame; the capsule around the cylinder); a block of lanes
-/// whose cheap bounds all reach `threshold` [m] keeps them (still lower bounds,
-/// only looser): a caller deciding "at least the margin" passes the margin,
-/// one that needs the tight bounds passes +inf.
-struct KernelCapsule {
-  double ax, ay, az, bx, by, bz;  // [m]
-  double radius;                  // [m]
-  double inv_length2;             // [1/m^2]
-  double threshold;               // [m]
+/// The robot's capsules as lanes (world frame), `count` a multiple of
+/// kLaneBlock (padding lanes far away). inv_length2 = 1 / |b - a|^2, 0 for a
+/// sphere (constant per capsule: the links are rigid).
+struct CapsuleLanes {
+  const double *ax = nullptr, *ay = nullptr, *az = nullptr, *bx = nullptr, *by = nullptr, *bz = nullptr;
+  const double *radius = nullptr, *inv_length2 = nullptr;
+  int count = 0;
 };
 
-/// Obstacle primitives of each type as lane arrays (each count a multiple of kLaneBlock).
+/// How much of the bounds a caller needs. Box, cylinder (and sphere and
+/// capsule) lanes first take a cheap test (the gap of the segment's bounds in
+/// the box frame; the capsule around the cylinder; squared distances); a
+/// block of lanes all proven at least `loose_above` [m] stores `loose_above`
+/// itself (a valid lower bound, only looser). `stop_below`: the kernel returns
+/// after the first obstacle with a lane below it (an early exit for "is
+/// everything at least the margin"); -inf computes every row.
+struct BoundRequest {
+  double loose_above;  // [m] +inf: tight bounds everywhere
+  double stop_below;   // [m]
+};
+
+/// Obstacle primitives of each type as arrays, read one obstacle at a time
+/// (broadcast against the capsule lanes); counts are exact (no padding).
 struct ObstacleLanes {
   // spheres: centre, radius
   const double *sx = nullptr, *sy = nullptr, *sz = nullptr, *sr = nullptr;
@@ -60,22 +69,22 @@ struct ObstacleLanes {
   int total() const { return spheres + capsules + boxes + cylinders; }
 };
 
-/// Capsule pairs (self-collision) as lane arrays; `count` a multiple of kLaneBlock.
-struct PairLanes {
-  const double *pax, *pay, *paz, *pbx, *pby, *pbz, *pr;  // first capsule: ends, radius
-  const double *qax, *qay, *qaz, *qbx, *qby, *qbz, *qr;  // second capsule
-  int count = 0;
-};
+/// Bounds of every capsule lane against obstacles [first, total()) in the
+/// order spheres, capsules, boxes, cylinders: obstacle o's row is
+/// out[o * capsules.count, (o + 1) * capsules.count). Returns the obstacle
+/// after the last row written: total(), or one past the first row with a
+/// lane below request.stop_below.
+using RowKernel = int (*)(const CapsuleLanes& capsules, const ObstacleLanes& obstacles,
+                          const BoundRequest& request, int first, double* out);
 
-/// Bounds of one capsule against every obstacle lane, written to out[0, total())
-/// in the order spheres, capsules, boxes, cylinders.
-using RowKernel = void (*)(const KernelCapsule& capsule, const ObstacleLanes& obstacles, double* out);
-/// Distances of every pair lane, out[0, count).
-using PairKernel = void (*)(const PairLanes& pairs, double* out);
+/// sin and cos of kLaneBlock angles (|x| < 1e3 [rad]), within 2 ulp of the
+/// standard library's (fdlibm's polynomials; 7 libm calls were a third of the
+/// forward kinematics).
+using SincosKernel = void (*)(const double* x, double* s, double* c);
 
 struct Kernels {
   RowKernel row = nullptr;
-  PairKernel pairs = nullptr;
+  SincosKernel sincos = nullptr;
   const char* name = "";
   int lanes = 1;  // doubles per instruction
 };
@@ -87,11 +96,11 @@ struct Kernels {
 Kernels pick_kernels(std::string_view forced = "");
 
 // One set per instruction set (arm_kernels_<isa>.cpp).
-void row_scalar(const KernelCapsule&, const ObstacleLanes&, double*);
-void pairs_scalar(const PairLanes&, double*);
-void row_avx2(const KernelCapsule&, const ObstacleLanes&, double*);
-void pairs_avx2(const PairLanes&, double*);
-void row_avx512(const KernelCapsule&, const ObstacleLanes&, double*);
-void pairs_avx512(const PairLanes&, double*);
+int rows_scalar(const CapsuleLanes&, const ObstacleLanes&, const BoundRequest&, int, double*);
+void sincos_scalar(const double*, double*, double*);
+int rows_avx2(const CapsuleLanes&, const ObstacleLanes&, const BoundRequest&, int, double*);
+void sincos_avx2(const double*, double*, double*);
+int rows_avx512(const CapsuleLanes&, const ObstacleLanes&, const BoundRequest&, int, double*);
+void sincos_avx512(const double*, double*, double*);
 
 }  // namespace vsnet::planning

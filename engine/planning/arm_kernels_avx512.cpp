@@ -23,20 +23,29 @@ inline V vmin(V a, V b) { return a < b ? a : b; }
 inline V vmax(V a, V b) { return a > b ? a : b; }
 template <class Mask>
 inline V vsel(Mask m, V a, V b) { return m ? a : b; }
+template <class Mask>
+inline bool all_of(Mask m) { return _mm512_cmpneq_epi64_mask((__m512i)m, _mm512_setzero_si512()) == 0xFF; }
+template <class Mask>
+inline bool any_of(Mask m) { return _mm512_cmpneq_epi64_mask((__m512i)m, _mm512_setzero_si512()) != 0; }
 
 #include "vsnet/planning/arm_kernels_impl.h"
 
 }  // namespace
 
-void row_avx512(const KernelCapsule& c, const ObstacleLanes& o, double* out) { row_impl(c, o, out); }
-void pairs_avx512(const PairLanes& p, double* out) { pairs_impl(p, out); }
+int rows_avx512(const CapsuleLanes& c, const ObstacleLanes& o, const BoundRequest& r, int first, double* out) {
+  return rows_impl(c, o, r, first, out);
+}
+
+void sincos_avx512(const double* x, double* s, double* c) { sincos_impl(x, s, c); }
 
 }  // namespace vsnet::planning
 
 #pragma GCC pop_options
 #else
 namespace vsnet::planning {
-void row_avx512(const KernelCapsule& c, const ObstacleLanes& o, double* out) { row_scalar(c, o, out); }
-void pairs_avx512(const PairLanes& p, double* out) { pairs_scalar(p, out); }
+int rows_avx512(const CapsuleLanes& c, const ObstacleLanes& o, const BoundRequest& r, int first, double* out) {
+  return rows_scalar(c, o, r, first, out);
+}
+void sincos_avx512(const double* x, double* s, double* c) { sincos_scalar(x, s, c); }
 }  // namespace vsnet::planning
 #endif

@@ -5,6 +5,7 @@
 //   kWidth            lanes in V
 //   V splat(double); V load(const double*); void store(double*, V);
 //   V vsqrt(V); V vmin(V, V); V vmax(V, V); V vsel(mask, V if_true, V if_false)
+//   bool all_of(mask); bool any_of(mask)
 // No standard-library template may be used here: in the SIMD files this code
 // is compiled for another instruction set, and an instantiation shared with
 // the rest of the program would break the one-definition rule.
@@ -38,8 +39,8 @@ inline Vec3L load3(const double* x, const double* y, const double* z, int k) {
 // (Real-Time Collision Detection 5.1.9) without branches: s from the
 // unconstrained optimum (0 for parallel cores), t optimal for s and clamped,
 // then s optimal for that t, which is the optimum whenever the first s was.
-inline V segment_gap(const Vec3L& p1, const Vec3L& d1, V a, V inv_a, const Vec3L& p2,
-                     const Vec3L& d2, V e, V inv_e) {
+inline V segment_gap2(const Vec3L& p1, const Vec3L& d1, V a, V inv_a, const Vec3L& p2,
+                      const Vec3L& d2, V e, V inv_e) {
   const Vec3L r = sub(p1, p2);
   const V f = dot(d2, r), c = dot(d1, r), b = dot(d1, d2);
   const V denom = a * e - b * b;
@@ -47,29 +48,73 @@ inline V segment_gap(const Vec3L& p1, const Vec3L& d1, V a, V inv_a, const Vec3L
   const V t = clamp01((b * s0 + f) * inv_e);
   const V s = clamp01((b * t - c) * inv_a);
   const Vec3L w = sub(add_scaled(p1, s, d1), add_scaled(p2, t, d2));
-  return vsqrt(dot(w, w));
+  return dot(w, w);  // squared
 }
 
-inline void sphere_lanes(const Vec3L& a, const Vec3L& d, V inv_len2, V radius, const ObstacleLanes& o,
-                         double* out) {
-  for (int k = 0; k < o.spheres; k += kWidth) {
-    const Vec3L centre = load3(o.sx, o.sy, o.sz, k);
-    const V t = clamp01(dot(sub(centre, a), d) * inv_len2);
-    const Vec3L w = sub(add_scaled(a, t, d), centre);
-    store(out + k, vsqrt(dot(w, w)) - radius - load(o.sr + k));
-  }
+using Mask = decltype(V{} < V{});
+
+// The robot's capsules of lanes [k, k + kWidth).
+struct CapsuleBlock {
+  Vec3L a, d;
+  V len2, inv_len2, radius;
+};
+inline CapsuleBlock load_capsules(const CapsuleLanes& c, int k) {
+  CapsuleBlock b;
+  b.a = load3(c.ax, c.ay, c.az, k);
+  b.d = sub(load3(c.bx, c.by, c.bz, k), b.a);
+  b.len2 = dot(b.d, b.d);
+  b.inv_len2 = load(c.inv_length2 + k);
+  b.radius = load(c.radius + k);
+  return b;
 }
 
-inline void capsule_lanes(const Vec3L& a, const Vec3L& d, V len2, V inv_len2, V radius,
-                          const ObstacleLanes& o, double* out) {
-  for (int k = 0; k < o.capsules; k += kWidth) {
-    const Vec3L e = load3(o.cex, o.cey, o.cez, k);
-    const Vec3L f = load3(o.cfx, o.cfy, o.cfz, k);
-    const Vec3L d2 = sub(f, e);
-    const V inv_e = load(o.cinv + k);
-    const V gap = segment_gap(a, d, len2, inv_len2, e, d2, dot(d2, d2), inv_e);
-    store(out + k, gap - radius - load(o.cr + k));
+// Lanes proven at least loose_above by a squared core gap g2 (cores at least
+// sqrt(g2) apart; `reach` = loose_above + the radii).
+inline Mask clear_by_gap2(V g2, V reach) { return (reach <= splat(0.0)) | (g2 >= reach * reach); }
+
+// Each row function writes one obstacle's row and returns whether a lane fell
+// below req.stop_below.
+inline bool below(V bound, const BoundRequest& req) { return any_of(bound < splat(req.stop_below)); }
+inline bool sphere_row(const CapsuleLanes& caps, const Vec3L& centre, double r_obstacle,
+                       const BoundRequest& req, double* out) {
+  bool stop = false;
+  for (int k = 0; k < caps.count; k += kWidth) {
+    const CapsuleBlock c = load_capsules(caps, k);
+    const V t = clamp01(dot(sub(centre, c.a), c.d) * c.inv_len2);
+    const Vec3L w = sub(add_scaled(c.a, t, c.d), centre);
+    const V g2 = dot(w, w);
+    const V radii = c.radius + splat(r_obstacle);
+    if (all_of(clear_by_gap2(g2, splat(req.loose_above) + radii))) {
+      store(out + k, splat(req.loose_above));
+      stop = stop || req.loose_above < req.stop_below;
+      continue;
+    }
+    const V bound = vsqrt(g2) - radii;
+    store(out + k, bound);
+    stop = stop || below(bound, req);
   }
+  return stop;
+}
+
+inline bool capsule_row(const CapsuleLanes& caps, const Vec3L& e, const Vec3L& f, double r_obstacle,
+                        double inv_e, const BoundRequest& req, double* out) {
+  bool stop = false;
+  const Vec3L d2 = sub(f, e);
+  const V e2 = dot(d2, d2);
+  for (int k = 0; k < caps.count; k += kWidth) {
+    const CapsuleBlock c = load_capsules(caps, k);
+    const V g2 = segment_gap2(c.a, c.d, c.len2, c.inv_len2, e, d2, e2, splat(inv_e));
+    const V radii = c.radius + splat(r_obstacle);
+    if (all_of(clear_by_gap2(g2, splat(req.loose_above) + radii))) {
+      store(out + k, splat(req.loose_above));
+      stop = stop || req.loose_above < req.stop_below;
+      continue;
+    }
+    const V bound = vsqrt(g2) - radii;
+    store(out + k, bound);
+    stop = stop || below(bound, req);
+  }
+  return stop;
 }
 
 constexpr int kProjections = 3;  // alternating projections before the separating axis
@@ -110,29 +155,39 @@ inline V box_bound(const Vec3L& a, const Vec3L& d, V inv_len2, const Vec3L& h) {
   return vsel(outside > splat(0.0), outside, -vmin(h.x, vmin(h.y, h.z)));
 }
 
-inline void box_lanes(const Vec3L& a, const Vec3L& d, V inv_len2, V radius, double threshold,
-                      const ObstacleLanes& o, double* out) {
-  for (int k = 0; k < o.boxes; k += kWidth) {
-    const Vec3L rel = sub(a, load3(o.bx, o.by, o.bz, k));
-    const Vec3L u0 = load3(o.u0x, o.u0y, o.u0z, k), u1 = load3(o.u1x, o.u1y, o.u1z, k),
-                u2 = load3(o.u2x, o.u2y, o.u2z, k);
+
+// A box (centre, unit axes u, half extents h), broadcast.
+struct BoxSplat {
+  Vec3L centre, u0, u1, u2, h;
+  double min_half;
+};
+
+inline bool box_row(const CapsuleLanes& caps, const BoxSplat& box, const BoundRequest& req, double* out) {
+  bool stop = false;
+  for (int k = 0; k < caps.count; k += kWidth) {
+    const CapsuleBlock c = load_capsules(caps, k);
+    const Vec3L rel = sub(c.a, box.centre);
     // into the box frame (a rotation: |d| and inv_len2 are unchanged)
-    const Vec3L la = {dot(u0, rel), dot(u1, rel), dot(u2, rel)};
-    const Vec3L ld = {dot(u0, d), dot(u1, d), dot(u2, d)};
-    const Vec3L h = load3(o.hx, o.hy, o.hz, k);
-    // the gap of the segment's bounds (box frame) first: a block clear of the
-    // threshold by it needs no more
-    const V gx = axis_gap(la.x, la.x + ld.x, h.x), gy = axis_gap(la.y, la.y + ld.y, h.y),
-            gz = axis_gap(la.z, la.z + ld.z, h.z);
-    // overlapping bounds prove nothing: the core may be inside, at most the smallest half extent deep
+    const Vec3L la = {dot(box.u0, rel), dot(box.u1, rel), dot(box.u2, rel)};
+    const Vec3L ld = {dot(box.u0, c.d), dot(box.u1, c.d), dot(box.u2, c.d)};
+    // the gap of the segment's bounds first: a block clear of loose_above by it needs no more;
+    // overlapping bounds prove nothing (the core may be inside, at most min_half deep)
+    const V gx = axis_gap(la.x, la.x + ld.x, box.h.x), gy = axis_gap(la.y, la.y + ld.y, box.h.y),
+            gz = axis_gap(la.z, la.z + ld.z, box.h.z);
     const V g2 = gx * gx + gy * gy + gz * gz;
-    const V cheap = vsel(g2 > splat(0.0), vsqrt(g2), -vmin(h.x, vmin(h.y, h.z))) - radius;
-    if (lowest(cheap) >= threshold) {
-      store(out + k, cheap);
+    const V reach = splat(req.loose_above) + c.radius;
+    const Mask clear = ((reach > splat(0.0)) & (g2 >= reach * reach)) |
+                       ((reach <= splat(0.0)) & ((g2 > splat(0.0)) | (splat(-box.min_half) >= reach)));
+    if (all_of(clear)) {
+      store(out + k, splat(req.loose_above));
+      stop = stop || req.loose_above < req.stop_below;
       continue;
     }
-    store(out + k, box_bound(la, ld, inv_len2, h) - radius);
+    const V bound = box_bound(la, ld, c.inv_len2, box.h) - c.radius;
+    store(out + k, bound);
+    stop = stop || below(bound, req);
   }
+  return stop;
 }
 
 // Nearest point of the solid cylinder (centre 0, unit axis w, half length hl, radius rc) to p.
@@ -145,65 +200,121 @@ inline Vec3L cylinder_nearest(const Vec3L& p, const Vec3L& w, V hl, V rc) {
   return {z * w.x + shrink * radial.x, z * w.y + shrink * radial.y, z * w.z + shrink * radial.z};
 }
 
-inline void cylinder_lanes(const Vec3L& a0, const Vec3L& d, V len2, V inv_len2, V radius, double threshold,
-                           const ObstacleLanes& o, double* out) {
-  for (int k = 0; k < o.cylinders; k += kWidth) {
-    const Vec3L a = sub(a0, load3(o.yx, o.yy, o.yz, k));  // centre at the origin
-    const Vec3L w = load3(o.wx, o.wy, o.wz, k);
-    const V hl = load(o.yh + k), rc = load(o.yr + k);
-    // the capsule around the cylinder first: a block clear of the threshold by it needs no more
-    const Vec3L axis_start = {-hl * w.x, -hl * w.y, -hl * w.z};
-    const Vec3L axis = {splat(2.0) * hl * w.x, splat(2.0) * hl * w.y, splat(2.0) * hl * w.z};
-    const V axis2 = splat(4.0) * hl * hl;
-    const V inv_axis2 = vsel(axis2 > splat(1e-30), splat(1.0) / vmax(axis2, splat(1e-30)), splat(0.0));
-    const V cheap = segment_gap(a, d, len2, inv_len2, axis_start, axis, axis2, inv_axis2) - rc - radius;
-    if (lowest(cheap) >= threshold) {
-      store(out + k, cheap);
+// A cylinder (centre, unit axis w, half length hl, radius rc), broadcast.
+struct CylinderSplat {
+  Vec3L centre, w, axis_start, axis;  // the core segment: axis_start + t axis
+  double hl, rc, axis2, inv_axis2;
+};
+
+// The separating-axis bound of a core segment (from the centre: a, d) against the cylinder.
+inline V cylinder_bound(const Vec3L& a, const Vec3L& d, V inv_len2, const Vec3L& w, V hl, V rc) {
+  V t = clamp01(-dot(a, d) * inv_len2);
+  Vec3L p = add_scaled(a, t, d);
+  for (int i = 0; i < kProjections; ++i) {
+    t = clamp01(dot(sub(cylinder_nearest(p, w, hl, rc), a), d) * inv_len2);
+    p = add_scaled(a, t, d);
+  }
+  const Vec3L g = sub(p, cylinder_nearest(p, w, hl, rc));
+  const V g2 = dot(g, g);
+  const V inv_norm = splat(1.0) / vsqrt(vmax(g2, splat(1e-300)));
+  const Vec3L n = {g.x * inv_norm, g.y * inv_norm, g.z * inv_norm};
+  // support of the cylinder along n: its axis segment plus its disc
+  const V nw = dot(n, w);
+  const V support = hl * vabs(nw) + rc * vsqrt(vmax(splat(0.0), splat(1.0) - nw * nw));
+  const Vec3L b = {a.x + d.x, a.y + d.y, a.z + d.z};
+  const V separation = vmin(dot(n, a), dot(n, b)) - support;
+  // as for boxes: inside, the core is at most min(radius, half length) deep
+  const V outside = vsel(g2 > splat(1e-24), separation, splat(-1e300));
+  return vsel(outside > splat(0.0), outside, -vmin(hl, rc));
+}
+
+inline bool cylinder_row(const CapsuleLanes& caps, const CylinderSplat& cyl, const BoundRequest& req,
+                         double* out) {
+  bool stop = false;
+  for (int k = 0; k < caps.count; k += kWidth) {
+    const CapsuleBlock c = load_capsules(caps, k);
+    // the capsule around the cylinder first (it contains the cylinder: a lower bound)
+    const V g2 = segment_gap2(c.a, c.d, c.len2, c.inv_len2, cyl.axis_start, cyl.axis, splat(cyl.axis2),
+                              splat(cyl.inv_axis2));
+    const V radii = c.radius + splat(cyl.rc);
+    if (all_of(clear_by_gap2(g2, splat(req.loose_above) + radii))) {
+      store(out + k, splat(req.loose_above));
+      stop = stop || req.loose_above < req.stop_below;
       continue;
     }
-    V t = clamp01(-dot(a, d) * inv_len2);
-    Vec3L p = add_scaled(a, t, d);
-    for (int i = 0; i < kProjections; ++i) {
-      t = clamp01(dot(sub(cylinder_nearest(p, w, hl, rc), a), d) * inv_len2);
-      p = add_scaled(a, t, d);
-    }
-    const Vec3L g = sub(p, cylinder_nearest(p, w, hl, rc));
-    const V g2 = dot(g, g);
-    const V inv_norm = splat(1.0) / vsqrt(vmax(g2, splat(1e-300)));
-    const Vec3L n = {g.x * inv_norm, g.y * inv_norm, g.z * inv_norm};
-    // support of the cylinder along n: its axis segment plus its disc
-    const V nw = dot(n, w);
-    const V support = hl * vabs(nw) + rc * vsqrt(vmax(splat(0.0), splat(1.0) - nw * nw));
-    const Vec3L b = {a.x + d.x, a.y + d.y, a.z + d.z};
-    const V separation = vmin(dot(n, a), dot(n, b)) - support;
-    // as for boxes: inside, the core is at most min(radius, half length) deep
-    const V outside = vsel(g2 > splat(1e-24), separation, splat(-1e300));
-    store(out + k, vsel(outside > splat(0.0), outside, -vmin(hl, rc)) - radius);
+    const V bound =
+        cylinder_bound(sub(c.a, cyl.centre), c.d, c.inv_len2, cyl.w, splat(cyl.hl), splat(cyl.rc)) - c.radius;
+    store(out + k, bound);
+    stop = stop || below(bound, req);
   }
+  return stop;
 }
 
-inline void row_impl(const KernelCapsule& c, const ObstacleLanes& o, double* out) {
-  const Vec3L a = splat3(c.ax, c.ay, c.az);
-  const Vec3L d = splat3(c.bx - c.ax, c.by - c.ay, c.bz - c.az);
-  const V len2 = dot(d, d), inv_len2 = splat(c.inv_length2), radius = splat(c.radius);
-  sphere_lanes(a, d, inv_len2, radius, o, out);
-  out += o.spheres;
-  capsule_lanes(a, d, len2, inv_len2, radius, o, out);
-  out += o.capsules;
-  box_lanes(a, d, inv_len2, radius, c.threshold, o, out);
-  out += o.boxes;
-  cylinder_lanes(a, d, len2, inv_len2, radius, c.threshold, o, out);
+inline int rows_impl(const CapsuleLanes& caps, const ObstacleLanes& o, const BoundRequest& req, int first,
+                     double* out) {
+  const int total = o.total();
+  const int capsules_end = o.spheres + o.capsules, boxes_end = capsules_end + o.boxes;
+  for (int i = first; i < total; ++i) {
+    double* row = out + static_cast<long>(i) * caps.count;
+    bool stop;
+    if (i < o.spheres) {
+      stop = sphere_row(caps, splat3(o.sx[i], o.sy[i], o.sz[i]), o.sr[i], req, row);
+    } else if (i < capsules_end) {
+      const int k = i - o.spheres;
+      stop = capsule_row(caps, splat3(o.cex[k], o.cey[k], o.cez[k]), splat3(o.cfx[k], o.cfy[k], o.cfz[k]), o.cr[k],
+                        o.cinv[k], req, row);
+    } else if (i < boxes_end) {
+      const int k = i - capsules_end;
+      BoxSplat b;
+      b.centre = splat3(o.bx[k], o.by[k], o.bz[k]);
+      b.u0 = splat3(o.u0x[k], o.u0y[k], o.u0z[k]);
+      b.u1 = splat3(o.u1x[k], o.u1y[k], o.u1z[k]);
+      b.u2 = splat3(o.u2x[k], o.u2y[k], o.u2z[k]);
+      b.h = splat3(o.hx[k], o.hy[k], o.hz[k]);
+      b.min_half = o.hx[k] < o.hy[k] ? (o.hx[k] < o.hz[k] ? o.hx[k] : o.hz[k]) : (o.hy[k] < o.hz[k] ? o.hy[k] : o.hz[k]);
+      stop = box_row(caps, b, req, row);
+    } else {
+      const int k = i - boxes_end;
+      CylinderSplat c;
+      const double hl = o.yh[k];
+      c.centre = splat3(o.yx[k], o.yy[k], o.yz[k]);
+      c.w = splat3(o.wx[k], o.wy[k], o.wz[k]);
+      c.axis_start = splat3(o.yx[k] - hl * o.wx[k], o.yy[k] - hl * o.wy[k], o.yz[k] - hl * o.wz[k]);
+      c.axis = splat3(2 * hl * o.wx[k], 2 * hl * o.wy[k], 2 * hl * o.wz[k]);
+      c.hl = hl, c.rc = o.yr[k];
+      c.axis2 = 4 * hl * hl;
+      c.inv_axis2 = c.axis2 > 1e-30 ? 1.0 / c.axis2 : 0.0;
+      stop = cylinder_row(caps, c, req, row);
+    }
+    if (stop) return i + 1;
+  }
+  return total;
 }
 
-inline void pairs_impl(const PairLanes& p, double* out) {
-  for (int k = 0; k < p.count; k += kWidth) {
-    const Vec3L a1 = load3(p.pax, p.pay, p.paz, k), b1 = load3(p.pbx, p.pby, p.pbz, k);
-    const Vec3L a2 = load3(p.qax, p.qay, p.qaz, k), b2 = load3(p.qbx, p.qby, p.qbz, k);
-    const Vec3L d1 = sub(b1, a1), d2 = sub(b2, a2);
-    const V l1 = dot(d1, d1), l2 = dot(d2, d2);
-    const V tiny = splat(1e-30);
-    const V inv1 = vsel(l1 > tiny, splat(1.0) / vmax(l1, tiny), splat(0.0));
-    const V inv2 = vsel(l2 > tiny, splat(1.0) / vmax(l2, tiny), splat(0.0));
-    store(out + k, segment_gap(a1, d1, l1, inv1, a2, d2, l2, inv2) - load(p.pr + k) - load(p.qr + k));
+// sin and cos of kLaneBlock angles (|x| < 1e3 [rad]): the nearest quarter turn
+// k by the 1.5 * 2^52 rounding trick, r = x - k pi/2 in two parts (the first
+// exact in k), fdlibm's kernel polynomials on [-pi/4, pi/4], and the quadrant
+// k mod 4 (as k - 4 round(k / 4) in {-2, ..., 2}) choosing and signing them.
+inline void sincos_impl(const double* x, double* s, double* c) {
+  const double kRound = 6755399441055744.0;
+  for (int i = 0; i < kLaneBlock; i += kWidth) {
+    const V xi = load(x + i);
+    const V k = (xi * splat(0.636619772367581343076) + splat(kRound)) - splat(kRound);
+    const V r = (xi - k * splat(1.57079632673412561417e+00)) - k * splat(6.07710050650619224932e-11);
+    const V z = r * r;
+    const V sr = r + r * z * (splat(-1.66666666666666324348e-01) + z * (splat(8.33333333332248946124e-03) +
+                 z * (splat(-1.98412698298579493134e-04) + z * (splat(2.75573137070700676789e-06) +
+                 z * (splat(-2.50507602534068634195e-08) + z * splat(1.58969099521155010221e-10))))));
+    const V cr = splat(1.0) - splat(0.5) * z + z * z * (splat(4.16666666666666019037e-02) +
+                 z * (splat(-1.38888888888741095749e-03) + z * (splat(2.48015872894767294178e-05) +
+                 z * (splat(-2.75573143513906633035e-07) + z * (splat(2.08757232129817482790e-09) +
+                 z * splat(-1.13596475577881948265e-11))))));
+    const V quarter = k - splat(4.0) * ((k * splat(0.25) + splat(kRound)) - splat(kRound));
+    const Mask odd = (quarter == splat(1.0)) | (quarter == splat(-1.0));
+    const Mask sin_negative = (quarter == splat(2.0)) | (quarter == splat(-2.0)) | (quarter == splat(-1.0));
+    const Mask cos_negative = (quarter == splat(2.0)) | (quarter == splat(-2.0)) | (quarter == splat(1.0));
+    const V sv = vsel(odd, cr, sr), cv = vsel(odd, sr, cr);
+    store(s + i, vsel(sin_negative, -sv, sv));
+    store(c + i, vsel(cos_negative, -cv, cv));
   }
 }

@@ -36,8 +36,8 @@ LinkCapsule link_capsule(int link, const Shape& shape) {
   return c;
 }
 
-ArmKinematics::ArmKinematics(const RobotModel& model, const Eigen::Isometry3d& base)
-    : dof_(model.dof()), base_(base) {
+ArmKinematics::ArmKinematics(const RobotModel& model, const Eigen::Isometry3d& base, SincosKernel sincos)
+    : dof_(model.dof()), base_(base), sincos_(sincos) {
   if (dof_ > kMaxJoints)
     throw std::invalid_argument("ArmKinematics: " + std::to_string(dof_) + " joints, at most " +
                                 std::to_string(kMaxJoints));
@@ -112,6 +112,9 @@ void ArmKinematics::compute_reach(const std::vector<JointLimits>& limits) {
 }
 
 void ArmKinematics::link_poses(const double* q, Poses& poses) const {
+  double angles[kMaxJoints] = {}, sines[kMaxJoints], cosines[kMaxJoints];
+  std::copy(q, q + dof_, angles);
+  for (int i = 0; i < dof_; i += kLaneBlock) sincos_(angles + i, sines + i, cosines + i);
   for (int i : needed_) {
     const Step& s = steps_[i];
     const Eigen::Isometry3d& parent = s.parent >= 0 ? poses[s.parent] : base_;
@@ -130,7 +133,7 @@ void ArmKinematics::link_poses(const double* q, Poses& poses) const {
       if (s.prismatic) {
         p += r * (qi * s.axis);
       } else if (s.z_axis) {
-        const double c = std::cos(qi), sn = std::sin(qi);
+        const double c = cosines[s.joint], sn = sines[s.joint];
         const Vector3d x = r.col(0), y = r.col(1);
         r.col(0) = c * x + sn * y;
         r.col(1) = c * y - sn * x;

@@ -19,11 +19,12 @@
 #include <Eigen/Geometry>
 
 #include "vsnet/model/robot_model.h"
+#include "vsnet/planning/arm_kernels.h"
 
 namespace vsnet::planning {
 
 /// The most actuated joints a planning model handles (fixed-size buffers).
-constexpr int kMaxJoints = 16;
+constexpr int kMaxJoints = 16;  // a multiple of kLaneBlock (sincos runs in blocks)
 
 /// A collision capsule of the robot in its link frame. Robot spheres are
 /// capsules of length 0; cylinders and boxes are replaced by a capsule that
@@ -44,8 +45,8 @@ struct CapsuleFrame {
 
 class ArmKinematics {
  public:
-  /// `base`: world <- the model's root link.
-  ArmKinematics(const RobotModel& model, const Eigen::Isometry3d& base);
+  /// `base`: world <- the model's root link; `sincos` from pick_kernels.
+  ArmKinematics(const RobotModel& model, const Eigen::Isometry3d& base, SincosKernel sincos = pick_kernels().sincos);
 
   int dof() const { return dof_; }
   int capsule_count() const { return static_cast<int>(capsules_.size()); }
@@ -82,6 +83,7 @@ class ArmKinematics {
 
   int dof_ = 0;
   Eigen::Isometry3d base_;
+  SincosKernel sincos_;
   std::vector<Step> steps_;
   std::vector<int> needed_;  // links placed by link_poses: capsule carriers and their ancestors
   std::vector<LinkCapsule> capsules_;

@@ -3,6 +3,7 @@
 // self pairs by geometry/distance.h directly, dense sampling of motions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -98,6 +99,23 @@ struct Oracle {
   }
 };
 
+TEST(ArmKernels, SinesAndCosinesAreThoseOfTheStandardLibrary) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-20.0, 20.0);
+  std::vector<double> x(4096), s(4096), c(4096);
+  for (double& v : x) v = u(rng);
+  const double special[] = {0.0, M_PI / 4, -M_PI / 2, M_PI, 3.7525, -3.0718, 2.8973, -M_PI / 4};
+  std::copy(std::begin(special), std::end(special), x.begin());
+  for (const char* name : {"scalar", "avx2", "avx512"}) {
+    const Kernels kernels = pick_kernels(name);
+    for (std::size_t i = 0; i < x.size(); i += kLaneBlock) kernels.sincos(&x[i], &s[i], &c[i]);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      EXPECT_NEAR(s[i], std::sin(x[i]), 4e-16) << name << " " << x[i];
+      EXPECT_NEAR(c[i], std::cos(x[i]), 4e-16) << name << " " << x[i];
+    }
+  }
+}
+
 TEST(ArmKinematics, CapsulesFollowTheRobotModel) {
   std::mt19937 rng(1);
   const Eigen::Isometry3d base = random_base(rng);
@@ -153,85 +171,128 @@ TEST(ArmKinematics, NoCapsulePointMovesFartherThanTheReachBound) {
   EXPECT_GT(tightest, 0.5);  // the bound is not vacuous
 }
 
-// Random capsule x primitive pairs, many of them near contact.
+// Lane arrays of one shape per obstacle (kernel order: the shapes are sorted by type).
+struct TestLanes {
+  std::vector<std::vector<double>> columns;
+  ObstacleLanes lanes;
+  std::vector<Shape> order;  // the shapes in slot order
+  double* column(int n) {
+    columns.emplace_back(std::max(n, 1), 0.0);
+    return columns.back().data();
+  }
+  explicit TestLanes(const std::vector<Obstacle>& scene) {
+    columns.reserve(64);
+    for (Shape::Type type : {Shape::Type::Sphere, Shape::Type::Capsule, Shape::Type::Box, Shape::Type::Cylinder})
+      for (const Obstacle& o : scene)
+        if (o.shapes[0].type == type) order.push_back(o.shapes[0]);
+    auto count = [&](Shape::Type t) {
+      return static_cast<int>(std::count_if(order.begin(), order.end(), [t](const Shape& s) { return s.type == t; }));
+    };
+    const int ns = count(Shape::Type::Sphere), nc = count(Shape::Type::Capsule), nb = count(Shape::Type::Box),
+              ny = count(Shape::Type::Cylinder);
+    double* f[15];
+    for (int i = 0; i < 4; ++i) f[i] = column(ns);
+    lanes.sx = f[0], lanes.sy = f[1], lanes.sz = f[2], lanes.sr = f[3], lanes.spheres = ns;
+    for (int k = 0; k < ns; ++k) {
+      for (int i = 0; i < 3; ++i) f[i][k] = order[k].pose.translation()[i];
+      f[3][k] = order[k].radius;
+    }
+    for (int i = 0; i < 8; ++i) f[i] = column(nc);
+    lanes.cex = f[0], lanes.cey = f[1], lanes.cez = f[2], lanes.cfx = f[3], lanes.cfy = f[4], lanes.cfz = f[5];
+    lanes.cr = f[6], lanes.cinv = f[7], lanes.capsules = nc;
+    for (int k = 0; k < nc; ++k) {
+      const Capsule d = to_capsule(order[ns + k], Eigen::Isometry3d::Identity());
+      for (int i = 0; i < 3; ++i) f[i][k] = d.a[i], f[3 + i][k] = d.b[i];
+      f[6][k] = d.radius, f[7][k] = 1.0 / (d.b - d.a).squaredNorm();
+    }
+    for (int i = 0; i < 15; ++i) f[i] = column(nb);
+    lanes.bx = f[0], lanes.by = f[1], lanes.bz = f[2], lanes.u0x = f[3], lanes.u0y = f[4], lanes.u0z = f[5];
+    lanes.u1x = f[6], lanes.u1y = f[7], lanes.u1z = f[8], lanes.u2x = f[9], lanes.u2y = f[10], lanes.u2z = f[11];
+    lanes.hx = f[12], lanes.hy = f[13], lanes.hz = f[14], lanes.boxes = nb;
+    for (int k = 0; k < nb; ++k) {
+      const Shape& s = order[ns + nc + k];
+      for (int i = 0; i < 3; ++i) {
+        f[i][k] = s.pose.translation()[i];
+        for (int ax = 0; ax < 3; ++ax) f[3 + 3 * ax + i][k] = s.pose.linear()(i, ax);
+        f[12 + i][k] = 0.5 * s.size[i];
+      }
+    }
+    for (int i = 0; i < 8; ++i) f[i] = column(ny);
+    lanes.yx = f[0], lanes.yy = f[1], lanes.yz = f[2], lanes.wx = f[3], lanes.wy = f[4], lanes.wz = f[5];
+    lanes.yh = f[6], lanes.yr = f[7], lanes.cylinders = ny;
+    for (int k = 0; k < ny; ++k) {
+      const Shape& s = order[ns + nc + nb + k];
+      for (int i = 0; i < 3; ++i) f[i][k] = s.pose.translation()[i], f[3 + i][k] = s.pose.linear()(i, 2);
+      f[6][k] = 0.5 * s.length, f[7][k] = s.radius;
+    }
+  }
+};
+
+// Random capsules (one per lane) against random primitives, many near contact.
 TEST(ArmKernels, EveryKernelBoundsTheExactDistanceFromBelow) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0), size(0.01, 0.3);
   const char* names[] = {"scalar", "avx2", "avx512"};
-  int tight = 0, lanes_seen = 0;
-  for (int trial = 0; trial < 400; ++trial) {
-    std::vector<Obstacle> scene = random_scene(rng, 16);
-    const Eigen::Vector3d a(0.8 * u(rng), 0.8 * u(rng), 0.6 + 0.6 * u(rng));
-    const Eigen::Vector3d b = a + size(rng) * Eigen::Vector3d(u(rng), u(rng), u(rng));
-    const Capsule cap{a, b, 0.5 * size(rng)};
-    for (const Obstacle& o : scene) {
-      const Shape& s = o.shapes[0];
-      // lanes: this one shape, padded
-      std::vector<double> col(8 * 15, 1e6);
-      ObstacleLanes lanes;
-      auto c = [&](int f) { return col.data() + 8 * f; };
-      // padding: far away; the boxes' padding with unit axes
-      for (int f = 0; f < 15; ++f) std::fill(c(f), c(f) + 8, f < 3 ? 1e6 : 0.0);
-      if (s.type == Shape::Type::Box) for (int f : {3, 7, 11}) std::fill(c(f), c(f) + 8, 1.0);
-      switch (s.type) {
-        case Shape::Type::Sphere:
-          c(0)[0] = s.pose.translation().x(), c(1)[0] = s.pose.translation().y(), c(2)[0] = s.pose.translation().z();
-          c(3)[0] = s.radius;
-          lanes.sx = c(0), lanes.sy = c(1), lanes.sz = c(2), lanes.sr = c(3), lanes.spheres = 8;
-          break;
-        case Shape::Type::Capsule: {
-          const Capsule d = to_capsule(s, Eigen::Isometry3d::Identity());
-          for (int i = 0; i < 3; ++i) c(i)[0] = d.a[i], c(3 + i)[0] = d.b[i];
-          c(6)[0] = d.radius;
-          c(7)[0] = 1.0 / (d.b - d.a).squaredNorm();
-          lanes.cex = c(0), lanes.cey = c(1), lanes.cez = c(2), lanes.cfx = c(3), lanes.cfy = c(4), lanes.cfz = c(5);
-          lanes.cr = c(6), lanes.cinv = c(7), lanes.capsules = 8;
-          break;
-        }
-        case Shape::Type::Box:
-          for (int i = 0; i < 3; ++i) {
-            c(i)[0] = s.pose.translation()[i];
-            for (int ax = 0; ax < 3; ++ax) c(3 + 3 * ax + i)[0] = s.pose.linear()(i, ax);
-            c(12 + i)[0] = 0.5 * s.size[i];
+  constexpr int kCapsules = 16;  // two AVX-512 blocks
+  int tight = 0, pairs_seen = 0;
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int trial = 0; trial < 100; ++trial) {
+    const std::vector<Obstacle> scene = random_scene(rng, 16);
+    const TestLanes obstacles(scene);
+    std::vector<double> col(8 * kCapsules);
+    std::vector<Capsule> caps;
+    for (int c = 0; c < kCapsules; ++c) {
+      const Eigen::Vector3d a(0.8 * u(rng), 0.8 * u(rng), 0.6 + 0.6 * u(rng));
+      const Eigen::Vector3d b = c % 5 == 0 ? a : Eigen::Vector3d(a + size(rng) * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+      caps.push_back({a, b, 0.5 * size(rng)});
+      for (int i = 0; i < 3; ++i) col[i * kCapsules + c] = a[i], col[(3 + i) * kCapsules + c] = b[i];
+      col[6 * kCapsules + c] = caps.back().radius;
+      const double len2 = (b - a).squaredNorm();
+      col[7 * kCapsules + c] = len2 > 0 ? 1.0 / len2 : 0.0;
+    }
+    const double* p = col.data();
+    const CapsuleLanes lanes{p, p + 16, p + 32, p + 48, p + 64, p + 80, p + 96, p + 112, kCapsules};
+    const int total = obstacles.lanes.total();
+    std::vector<double> tight_values;
+    for (int k = 0; k < 3; ++k) {
+      // below any loose_above the cheap first tests must give lower bounds too
+      for (double loose : {-1.0, 0.0, 0.05, 0.3, inf}) {
+        std::vector<double> out(static_cast<std::size_t>(total) * kCapsules);
+        ASSERT_EQ(pick_kernels(names[k]).row(lanes, obstacles.lanes, {loose, -inf}, 0, out.data()), total);
+        for (int o = 0; o < total; ++o)
+          for (int c = 0; c < kCapsules; ++c) {
+            const double exact = capsule_shape(caps[c], obstacles.order[o]).distance;
+            const double value = out[o * kCapsules + c];
+            EXPECT_LE(value, exact + 1e-12) << names[k] << " " << to_string(obstacles.order[o].type) << " loose " << loose;
+            if (loose == inf && k == 0) {
+              tight_values.push_back(value);
+              ++pairs_seen;
+              if (value > exact - 1e-3) ++tight;
+              const Shape::Type t = obstacles.order[o].type;
+              if (t == Shape::Type::Sphere || t == Shape::Type::Capsule) EXPECT_NEAR(value, exact, 1e-12);
+            } else if (loose == inf) {
+              // closed forms agree to rounding; the iterated bounds of boxes and
+              // cylinders drift a little further (the SIMD files contract to FMA)
+              const Shape::Type t = obstacles.order[o].type;
+              const bool closed = t == Shape::Type::Sphere || t == Shape::Type::Capsule;
+              EXPECT_NEAR(value, tight_values[o * kCapsules + c], closed ? 1e-12 : 1e-6) << names[k];
+            }
           }
-          lanes.bx = c(0), lanes.by = c(1), lanes.bz = c(2), lanes.u0x = c(3), lanes.u0y = c(4), lanes.u0z = c(5);
-          lanes.u1x = c(6), lanes.u1y = c(7), lanes.u1z = c(8), lanes.u2x = c(9), lanes.u2y = c(10), lanes.u2z = c(11);
-          lanes.hx = c(12), lanes.hy = c(13), lanes.hz = c(14), lanes.boxes = 8;
-          break;
-        case Shape::Type::Cylinder:
-          for (int i = 0; i < 3; ++i) c(i)[0] = s.pose.translation()[i], c(3 + i)[0] = s.pose.linear()(i, 2);
-          for (int k = 1; k < 8; ++k) c(5)[k] = 1.0;
-          c(6)[0] = 0.5 * s.length, c(7)[0] = s.radius;
-          lanes.yx = c(0), lanes.yy = c(1), lanes.yz = c(2), lanes.wx = c(3), lanes.wy = c(4), lanes.wz = c(5);
-          lanes.yh = c(6), lanes.yr = c(7), lanes.cylinders = 8;
-          break;
       }
-      KernelCapsule kc{a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), cap.radius, 1.0 / (b - a).squaredNorm(), 0.0};
-      const double exact = capsule_shape(cap, s).distance;
-      double value[3];
-      for (int k = 0; k < 3; ++k) {
-        // below any threshold the cheap first bounds must be lower bounds too
-        for (double threshold : {-1.0, 0.0, 0.05, 0.3, std::numeric_limits<double>::infinity()}) {
-          kc.threshold = threshold;
-          std::vector<double> row(8);
-          pick_kernels(names[k]).row(kc, lanes, row.data());
-          value[k] = row[0];
-          EXPECT_LE(row[0], exact + 1e-12) << names[k] << " " << to_string(s.type) << " threshold " << threshold;
-          for (int pad = 1; pad < 8; ++pad) EXPECT_GT(row[pad], 1e5);
-        }
+      // the early exit stops after the first row with a lane below the threshold
+      std::vector<double> out(static_cast<std::size_t>(total) * kCapsules);
+      const int stopped = pick_kernels(names[k]).row(lanes, obstacles.lanes, {0.02, 0.02}, 0, out.data());
+      for (int o = 0; o + 1 < stopped; ++o)
+        for (int c = 0; c < kCapsules; ++c) EXPECT_GE(out[o * kCapsules + c], 0.02);
+      if (stopped < total) {
+        double low = inf;
+        for (int c = 0; c < kCapsules; ++c) low = std::min(low, out[(stopped - 1) * kCapsules + c]);
+        EXPECT_LT(low, 0.02);
       }
-      // closed forms agree to rounding; the iterated bounds of boxes and
-      // cylinders drift a little further (the SIMD files contract to FMA)
-      const bool closed_form = s.type == Shape::Type::Sphere || s.type == Shape::Type::Capsule;
-      EXPECT_NEAR(value[1], value[0], closed_form ? 1e-12 : 1e-6) << to_string(s.type);
-      EXPECT_NEAR(value[2], value[0], closed_form ? 1e-12 : 1e-6) << to_string(s.type);
-      if (s.type == Shape::Type::Sphere || s.type == Shape::Type::Capsule) EXPECT_NEAR(value[0], exact, 1e-12);
-      ++lanes_seen;
-      if (value[0] > exact - 1e-3) ++tight;
     }
   }
   // the boxes' and cylinders' bounds are mostly within a millimetre of the distance
-  EXPECT_GT(tight, 0.9 * lanes_seen);
+  EXPECT_GT(tight, 0.9 * pairs_seen);
 }
 
 TEST(ArmKernels, TheWidestIsPickedAndScalarCanBeForced) {
