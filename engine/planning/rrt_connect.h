@@ -1,0 +1,88 @@
+#pragma once
+// RRT-Connect in joint space (Kuffner and LaValle, ICRA 2000) on the
+// whole-arm checker, then shortcutting.
+//
+// One tree grows from the start, one from every free goal configuration (a
+// set of IK solutions, or one joint goal); each iteration extends one tree
+// by at most `step_rad` towards a uniform sample within the joint limits and
+// then pulls the other tree towards the new node until it connects or is
+// blocked. Every edge is a straight joint segment that ArmChecker::motion_free
+// certified at the margin, so the path is sound, not sampled.
+//
+// Deterministic: the sampler is a seeded std::mt19937_64 and the budget is a
+// number of iterations, so the outcome depends on the inputs only, never on
+// the machine's load; the wall-clock cap only guards against runaway inputs
+// (a run that hits it says so).
+//
+// Simplification: a greedy pass (from each kept node, the farthest later node
+// it sees directly), then random shortcuts between two points on the path.
+// The final path's edges are re-checked with motion_free before it is
+// returned.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vsnet/model/robot_model.h"
+#include "vsnet/planning/arm_checker.h"
+
+namespace vsnet::planning {
+
+struct RrtOptions {
+  double margin = 0.0;               // [m] clearance every configuration of the path keeps
+  double step_rad = 0.6;             // [rad] longest extension (joint-space Euclidean)
+  long long max_iterations = 20000;  // the budget: extensions of either tree
+  double max_seconds = 30.0;         // [s] wall-clock cap (a guard, not the budget)
+  unsigned long long seed = 1;
+  double limit_margin = 0.0;         // [rad] samples keep this inside the joint limits
+  int shortcut_attempts = 60;        // random shortcuts after the greedy pass
+};
+
+struct RrtResult {
+  enum class Status { Solved, StartInCollision, NoFreeGoal, IterationLimit, TimeLimit };
+  Status status = Status::IterationLimit;
+  std::vector<Eigen::VectorXd> path;  // start, ..., a goal configuration (Solved only)
+  int goal_index = -1;                // which of the goals it reaches
+  long long iterations = 0;
+  double planning_seconds = 0.0;      // until the trees connected
+  double total_seconds = 0.0;         // with simplification and the re-check
+  double raw_length_rad = 0.0;        // joint-space length before / after simplification
+  double length_rad = 0.0;
+  std::string message;                // why it failed, e.g. "start in collision: panda_link5 / shelf_top"
+};
+
+const char* to_string(RrtResult::Status status);
+
+class RrtConnect {
+ public:
+  /// `limits`: one per joint of the checker's robot (the sampling box).
+  RrtConnect(ArmChecker& checker, const std::vector<JointLimits>& limits);
+
+  RrtResult plan(const Eigen::VectorXd& start, const std::vector<Eigen::VectorXd>& goals,
+                 const RrtOptions& options = {});
+
+ private:
+  struct Tree {
+    std::vector<double> q;     // node-major, dof doubles per node
+    std::vector<int> parent;   // -1 for a root
+    std::vector<int> root;     // which goal a node descends from (the start tree: 0)
+    int size() const { return static_cast<int>(parent.size()); }
+  };
+  enum class Extend { Trapped, Advanced, Reached };
+
+  int nearest(const Tree& tree, const double* q) const;
+  Extend extend(Tree& tree, const double* target, const RrtOptions& options);
+  std::vector<Eigen::VectorXd> join(const Tree& start_tree, int a, const Tree& goal_tree, int b) const;
+  void simplify(std::vector<Eigen::VectorXd>& path, const RrtOptions& options);
+
+  ArmChecker& checker_;
+  std::vector<JointLimits> limits_;
+  int dof_;
+  double scratch_[kMaxJoints];
+};
+
+/// Joint-space length [rad] of a path (sum of Euclidean edge lengths).
+double path_length(const std::vector<Eigen::VectorXd>& path);
+
+}  // namespace vsnet::planning
