@@ -67,7 +67,6 @@ ArmChecker::ArmChecker(const RobotModel& model, const Eigen::Isometry3d& base,
     col[7 * stride_ + c] = len2 > 1e-30 ? 1.0 / len2 : 0.0;
     if (real) inv_length2_.push_back(col[7 * stride_ + c]);
   }
-  reach_scratch_.assign(nc, 0.0);
   const std::vector<char> exempt = ground_exempt_links(model, base);
   ground_checked_.resize(nc);
   for (int c = 0; c < nc; ++c) ground_checked_[c] = options_.ground && !exempt[kin_.capsules()[c].link];
@@ -379,25 +378,34 @@ double ArmChecker::certified_step(double margin, const double* dq_abs) {
 bool ArmChecker::motion_free(const double* qa, const double* qb, double margin) {
   ++stats_.motion_checks;
   const int n = kin_.dof();
-  double dq[kMaxJoints], dq_abs[kMaxJoints], q[kMaxJoints];
+  double dq[kMaxJoints], dq_abs[kMaxJoints], q[kMaxJoints] = {};
   for (int i = 0; i < n; ++i) dq[i] = qb[i] - qa[i], dq_abs[i] = std::abs(dq[i]);
-  // both ends certify an interval around themselves; walk inwards from each
-  // in turn until the certified intervals meet
-  double lo = 0.0, hi = 1.0;
-  bool from_low = false;  // the goal end first: extensions often end in collision
-  for (long long samples = 0; samples < options_.max_motion_samples; ++samples) {
-    const double s = from_low ? lo : hi;
-    for (int i = 0; i < n; ++i) q[i] = qa[i] + s * dq[i];
-    if (s == 1.0) for (int i = 0; i < n; ++i) q[i] = qb[i];  // the end exactly, not qa + 1 * dq
+  // Uncovered parts of [0, 1], first in, first out: each is sampled at its
+  // middle, whose certified interval covers it or leaves up to two smaller
+  // parts. Breadth first, so a colliding motion is found at a coarse
+  // resolution (the ends first: extensions often end in collision).
+  auto certify = [&](double s) {
+    for (int i = 0; i < n; ++i) q[i] = s == 1.0 ? qb[i] : qa[i] + s * dq[i];
     place(q);
-    const double step = certified_step(margin, dq_abs);
+    return certified_step(margin, dq_abs);
+  };
+  const double step_b = certify(1.0);
+  if (step_b < 0.0) return false;
+  const double step_a = certify(0.0);
+  if (step_a < 0.0) return false;
+  intervals_.clear();
+  if (step_a < 1.0 - step_b) intervals_.push_back({step_a, 1.0 - step_b});
+  long long samples = 2;
+  for (std::size_t next = 0; next < intervals_.size(); ++next) {
+    if (++samples > options_.max_motion_samples) return false;
+    const auto [lo, hi] = intervals_[next];
+    const double mid = 0.5 * (lo + hi);
+    const double step = certify(mid);
     if (step < 0.0) return false;
-    if (from_low) lo = s + step;
-    else hi = s - step;
-    if (lo >= hi) return true;
-    from_low = !from_low;
+    if (mid - step > lo) intervals_.push_back({lo, mid - step});
+    if (mid + step < hi) intervals_.push_back({mid + step, hi});
   }
-  return false;
+  return true;
 }
 
 }  // namespace vsnet::planning

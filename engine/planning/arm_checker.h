@@ -15,8 +15,10 @@
 // q(s) = qa + s (qb - qa), not at a resolution: a configuration whose
 // capsule c has lower-bounded clearance d_c certifies every s' with
 // |s' - s| * sum_i |qb_i - qa_i| reach(i, c) <= d_c - margin
-// (ArmKinematics::reach: no capsule point moves farther), so the walk steps
-// by these certified intervals, from both ends. It gives up ("not free")
+// (ArmKinematics::reach: no capsule point moves farther), so the check
+// samples the ends, then the middle of every part not yet covered by a
+// certified interval, breadth first (a collision shows at a coarse
+// resolution), until the intervals cover the segment. It gives up ("not free")
 // where the clearance comes within `certify_tolerance_m` of the margin: a
 // motion that close is not certified (a false "not free" there, never a
 // false "free").
@@ -174,7 +176,7 @@ class ArmChecker {
   double self_bound(int p) const {
     return self_matrix_[static_cast<std::size_t>(self_pairs_[p].row) * stride_ + self_pairs_[p].second];
   }
-  std::vector<double> reach_scratch_;  // per capsule: sum_i |dq_i| reach(i, c)
+  std::vector<std::pair<double, double>> intervals_;  // motion_free's uncovered parts (reused)
   CheckerStats stats_;
 };
 

@@ -36,7 +36,9 @@ struct RrtOptions {
   double max_seconds = 30.0;         // [s] wall-clock cap (a guard, not the budget)
   unsigned long long seed = 1;
   double limit_margin = 0.0;         // [rad] samples keep this inside the joint limits
-  int shortcut_attempts = 60;        // random shortcuts after the greedy pass
+  // random shortcuts after the greedy pass: on the shelf benchmark 60 of them
+  // shorten paths by 4-12 % at 3-6 times the planning time, so none by default
+  int shortcut_attempts = 0;
 };
 
 struct RrtResult {

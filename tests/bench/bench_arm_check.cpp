@@ -217,3 +217,84 @@ void BM_PandaIkOneQ7(benchmark::State& state) {
 }
 BENCHMARK(BM_PandaIkOneQ7);
 }  // namespace
+
+#include <algorithm>
+#include <chrono>
+
+#include "vsnet/planning/rrt_connect.h"
+
+namespace {
+using vsnet::planning::RrtConnect;
+using vsnet::planning::RrtOptions;
+using vsnet::planning::RrtResult;
+
+// The shelf of test_rrt_connect: compartments 0.26-0.69 m and 0.71-1.04 m.
+std::vector<Obstacle> rrt_shelf() {
+  std::vector<Obstacle> scene;
+  auto add = [&](const std::string& name, const Shape& shape) { scene.push_back({name, {shape}}); };
+  add("shelf_left", Shape::box({0.3, 0.02, 1.1}, at(0.65, 0.4, 0.55)));
+  add("shelf_right", Shape::box({0.3, 0.02, 1.1}, at(0.65, -0.4, 0.55)));
+  add("shelf_bottom", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 0.25)));
+  add("shelf_middle", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 0.7)));
+  add("shelf_top", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 1.05)));
+  add("shelf_back", Shape::box({0.02, 0.8, 1.1}, at(0.81, 0.0, 0.55)));
+  return scene;
+}
+
+// Plan from the ready pose (or the other compartment) to the free IK goals of
+// a horizontal tool pose in a compartment; a new seed every iteration; the
+// median of planning + simplification over the iterations, and the success rate.
+void BM_RrtConnectShelf(benchmark::State& state) {
+  const std::vector<Obstacle> scene = rrt_shelf();
+  ArmChecker checker = make_checker(scene, 2);
+  const PandaIk ik(panda(), Eigen::Isometry3d::Identity(), tcp());
+  const double margin = 0.005;
+  auto goals_at = [&](double x, double y, double z) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    pose.translation() = Eigen::Vector3d(x, y, z);
+    std::vector<Eigen::VectorXd> goals;
+    for (const JointVector7& q : ik.solve(pose))
+      if (checker.config_free(Eigen::VectorXd(q), margin)) goals.emplace_back(q);
+    return goals;
+  };
+  const auto lower = goals_at(0.6, 0.0, 0.47), upper = goals_at(0.55, 0.1, 0.85);
+  Eigen::VectorXd ready(7);
+  ready << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+  // problem 0: ready -> lower compartment; 1: ready -> upper; 2: lower -> upper (board in between)
+  const int problem = static_cast<int>(state.range(0));
+  const Eigen::VectorXd start = problem == 2 ? lower.front() : ready;
+  const auto& goals = problem == 0 ? lower : upper;
+  RrtConnect planner(checker, panda().limits());
+  std::vector<double> times_us;
+  long long solved = 0, iterations = 0, edges = 0, motions = 0;
+  double planning_us = 0.0, length = 0.0;
+  unsigned long long seed = 0;
+  for (auto _ : state) {
+    RrtOptions options;
+    options.margin = margin;
+    options.seed = ++seed;
+    options.shortcut_attempts = static_cast<int>(state.range(1));
+    const auto t0 = std::chrono::steady_clock::now();
+    const RrtResult result = planner.plan(start, goals, options);
+    times_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    solved += result.status == RrtResult::Status::Solved;
+    planning_us += 1e6 * result.planning_seconds;
+    length += result.length_rad;
+    iterations += result.iterations;
+    edges += static_cast<long long>(result.path.size()) - 1;
+  }
+  std::sort(times_us.begin(), times_us.end());
+  const double n = static_cast<double>(times_us.size());
+  state.counters["median_us"] = times_us[times_us.size() / 2];
+  state.counters["p90_us"] = times_us[static_cast<std::size_t>(0.9 * (n - 1))];
+  state.counters["solved_pct"] = 100.0 * solved / n;
+  state.counters["iterations"] = iterations / n;
+  state.counters["edges"] = edges / n;
+  state.counters["length_rad"] = length / n;
+  state.counters["mean_tree_us"] = planning_us / n;  // until the trees connect
+  state.counters["motion_checks"] = static_cast<double>(checker.stats().motion_checks) / n;
+  state.SetLabel(std::to_string(goals.size()) + " goal configurations");
+}
+BENCHMARK(BM_RrtConnectShelf)->ArgsProduct({{0, 1, 2}, {0, 60}})->Iterations(201)->Unit(benchmark::kMicrosecond);
+}  // namespace
