@@ -52,11 +52,11 @@ ArmChecker::ArmChecker(const RobotModel& model, const Eigen::Isometry3d& base,
   for (const Obstacle& o : obstacles) obstacle_names_.push_back(o.name);
   poses_.resize(model.links().size());
   const int nc = kin_.capsule_count();
-  for (std::vector<double>* v : {&frame_.ax, &frame_.ay, &frame_.az, &frame_.bx, &frame_.by, &frame_.bz})
-    v->assign(nc, 0.0);
   stride_ = padded(nc);
   capsule_storage_.assign(8 * stride_, kFar);
   double* col = capsule_storage_.data();
+  // the kinematics writes the ends straight into the kernels' lanes
+  frame_ = {col, col + stride_, col + 2 * stride_, col + 3 * stride_, col + 4 * stride_, col + 5 * stride_};
   capsule_lanes_ = {col, col + stride_, col + 2 * stride_, col + 3 * stride_, col + 4 * stride_, col + 5 * stride_,
                     col + 6 * stride_, col + 7 * stride_, stride_};
   for (int c = 0; c < stride_; ++c) {
@@ -200,11 +200,10 @@ void ArmChecker::self_bounds(double loose_above) {
 void ArmChecker::place(const double* q) {
   ++stats_.configurations;
   kin_.capsule_ends(q, poses_, frame_);
-  const std::vector<double>* ends[6] = {&frame_.ax, &frame_.ay, &frame_.az, &frame_.bx, &frame_.by, &frame_.bz};
-  for (int f = 0; f < 6; ++f) std::copy(ends[f]->begin(), ends[f]->end(), capsule_storage_.begin() + f * stride_);
+  const double* ends[6] = {frame_.ax, frame_.ay, frame_.az, frame_.bx, frame_.by, frame_.bz};
   const int rows = static_cast<int>(self_rows_.size());
   for (int r = 0; r < rows; ++r)
-    for (int f = 0; f < 6; ++f) self_storage_[f * rows + r] = (*ends[f])[self_rows_[r]];
+    for (int f = 0; f < 6; ++f) self_storage_[f * rows + r] = ends[f][self_rows_[r]];
 }
 
 Capsule ArmChecker::capsule(int c) const {
@@ -305,7 +304,15 @@ bool ArmChecker::self_clear(double margin) {
   return true;
 }
 
+bool ArmChecker::finite(const double* q) const {
+  for (int i = 0; i < kin_.dof(); ++i)
+    if (!std::isfinite(q[i])) return false;
+  return true;
+}
+
 bool ArmChecker::config_free(const double* q, double margin) {
+  // a NaN compares false with every bound: it must never pass as clear
+  if (!finite(q) || std::isnan(margin)) return false;
   place(q);
   for (int c : check_order_)
     if (ground_checked_[c] && ground_distance(c) < margin) return false;
@@ -313,6 +320,7 @@ bool ArmChecker::config_free(const double* q, double margin) {
 }
 
 double ArmChecker::clearance(const double* q) {
+  if (!finite(q)) return std::numeric_limits<double>::quiet_NaN();
   if (items_.empty()) return kInf;
   place(q);
   bound_matrix(kInf);
@@ -377,6 +385,7 @@ double ArmChecker::certified_step(double margin, const double* dq_abs) {
 
 bool ArmChecker::motion_free(const double* qa, const double* qb, double margin) {
   ++stats_.motion_checks;
+  if (!finite(qa) || !finite(qb) || std::isnan(margin)) return false;
   const int n = kin_.dof();
   double dq[kMaxJoints], dq_abs[kMaxJoints], q[kMaxJoints] = {};
   for (int i = 0; i < n; ++i) dq[i] = qb[i] - qa[i], dq_abs[i] = std::abs(dq[i]);

@@ -93,11 +93,13 @@ class ArmChecker {
   int self_pair_count() const { return static_cast<int>(self_pairs_.size()); }
 
   /// Exact minimum signed distance [m] of the capsules to the obstacles (ground
-  /// excluded, as ClearanceMonitor); +inf without obstacles. q: dof() entries.
+  /// excluded, as ClearanceMonitor); +inf without obstacles, NaN for a q with
+  /// a non-finite entry. q: dof() entries.
   double clearance(const double* q);
   double clearance(const Eigen::VectorXd& q) { return clearance(q.data()); }
   /// True when every capsule keeps at least `margin` [m] from every obstacle,
   /// from the ground (when enabled) and from its self-collision partners.
+  /// False for a q (or margin) with a non-finite entry.
   bool config_free(const double* q, double margin);
   bool config_free(const Eigen::VectorXd& q, double margin) { return config_free(q.data(), margin); }
   /// True when config_free holds on the whole straight joint segment qa -> qb.
@@ -126,7 +128,8 @@ class ArmChecker {
 
   void build_obstacle_lanes(const std::vector<Obstacle>& obstacles);
   void build_self_pairs(const RobotModel& model);
-  void place(const double* q);  // forward kinematics into frame_ / capsules_
+  void place(const double* q);  // forward kinematics into the capsule lanes
+  bool finite(const double* q) const;
   Capsule capsule(int c) const;
   double exact(int c, int item) { ++stats_.exact_calls; return capsule_shape(capsule(c), items_[item].shape).distance; }
   double ground_distance(int c) const;

@@ -146,7 +146,7 @@ void ArmKinematics::link_poses(const double* q, Poses& poses) const {
   }
 }
 
-void ArmKinematics::capsule_ends(const double* q, Poses& poses, CapsuleFrame& out) const {
+void ArmKinematics::capsule_ends(const double* q, Poses& poses, const CapsuleFrame& out) const {
   link_poses(q, poses);
   for (std::size_t c = 0; c < capsules_.size(); ++c) {
     const LinkCapsule& cap = capsules_[c];

@@ -38,9 +38,10 @@ struct LinkCapsule {
   bool exact = true;                              // false: a containing capsule of a cylinder or box
 };
 
-/// World-frame capsule ends, structure of arrays (index = capsule).
+/// Where capsule_ends writes the world-frame ends (index = capsule): six
+/// caller-owned arrays of at least capsule_count() doubles each.
 struct CapsuleFrame {
-  std::vector<double> ax, ay, az, bx, by, bz;  // [m]
+  double *ax = nullptr, *ay = nullptr, *az = nullptr, *bx = nullptr, *by = nullptr, *bz = nullptr;  // [m]
 };
 
 class ArmKinematics {
@@ -58,7 +59,7 @@ class ArmKinematics {
   /// the model's link count; other entries are left as they are).
   void link_poses(const double* q, Poses& poses) const;
   /// World-frame ends of every capsule at q; `poses` is scratch (link_poses).
-  void capsule_ends(const double* q, Poses& poses, CapsuleFrame& out) const;
+  void capsule_ends(const double* q, Poses& poses, const CapsuleFrame& out) const;
 
   /// reach(i, c) [m], see the file comment; 0 when joint i does not move c.
   double reach(int joint, int capsule) const { return reach_[capsule * dof_ + joint]; }

@@ -137,13 +137,14 @@ BENCHMARK(BM_MotionFree05Rad)->Arg(0)->Arg(2);
 void BM_CapsuleForwardKinematics(benchmark::State& state) {
   vsnet::planning::ArmKinematics kin(panda(), Eigen::Isometry3d::Identity());
   vsnet::Poses poses(panda().links().size());
-  vsnet::planning::CapsuleFrame frame;
-  for (auto* v : {&frame.ax, &frame.ay, &frame.az, &frame.bx, &frame.by, &frame.bz}) v->resize(kin.capsule_count());
+  std::vector<double> ends(6 * kin.capsule_count());
+  const int n = kin.capsule_count();
+  const vsnet::planning::CapsuleFrame frame{&ends[0], &ends[n], &ends[2 * n], &ends[3 * n], &ends[4 * n], &ends[5 * n]};
   const auto qs = random_configurations(4096, 6);
   std::size_t k = 0;
   for (auto _ : state) {
     kin.capsule_ends(qs[k++ & 4095].data(), poses, frame);
-    benchmark::DoNotOptimize(frame.ax.data());
+    benchmark::DoNotOptimize(ends.data());
   }
 }
 BENCHMARK(BM_CapsuleForwardKinematics);

@@ -121,8 +121,9 @@ TEST(ArmKinematics, CapsulesFollowTheRobotModel) {
   const Eigen::Isometry3d base = random_base(rng);
   ArmKinematics kin(panda(), base);
   Poses poses(panda().links().size());
-  CapsuleFrame frame;
-  for (auto* v : {&frame.ax, &frame.ay, &frame.az, &frame.bx, &frame.by, &frame.bz}) v->resize(kin.capsule_count());
+  std::vector<double> ends(6 * kin.capsule_count());
+  const int n = kin.capsule_count();
+  const CapsuleFrame frame{&ends[0], &ends[n], &ends[2 * n], &ends[3 * n], &ends[4 * n], &ends[5 * n]};
   for (int trial = 0; trial < 100; ++trial) {
     const Eigen::VectorXd q = random_q(rng);
     kin.capsule_ends(q.data(), poses, frame);
@@ -455,6 +456,22 @@ TEST(ArmChecker, WithoutObstaclesTheClearanceIsInfiniteAndTheGroundStillCounts) 
   no_ground.ground = false;
   no_ground.self_collision = false;
   EXPECT_TRUE(ArmChecker(panda(), Eigen::Isometry3d::Identity(), {}, no_ground).config_free(down, 0.0));
+}
+
+TEST(ArmChecker, ANonFiniteConfigurationIsNeverFree) {
+  std::mt19937 rng(8);
+  ArmChecker checker(panda(), Eigen::Isometry3d::Identity(), random_scene(rng, 10));
+  Eigen::VectorXd q(7);
+  q << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+  Eigen::VectorXd bad = q;
+  bad[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(checker.config_free(bad, 0.0));
+  EXPECT_FALSE(checker.motion_free(q, bad, 0.0));
+  EXPECT_FALSE(checker.motion_free(bad, q, 0.0));
+  EXPECT_TRUE(std::isnan(checker.clearance(bad)));
+  bad[3] = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(checker.config_free(bad, 0.0));
+  EXPECT_FALSE(checker.config_free(q, std::numeric_limits<double>::quiet_NaN()));
 }
 
 }  // namespace
