@@ -30,6 +30,11 @@
 // (the base and links turned only about vertical axes, as SimWorld exempts
 // them); clearance() excludes it, as ClearanceMonitor does.
 //
+// Robot shapes: the Panda's are all capsules (the URDF's cylinder + two end
+// spheres). A robot cylinder or box is replaced by a capsule that contains it
+// (LinkCapsule), so the verdicts stay sound but its clearance reads lower
+// than ClearanceMonitor's GJK distance.
+//
 // Not thread-safe: a checker owns its scratch buffers (no allocation per
 // query); use one per thread.
 
