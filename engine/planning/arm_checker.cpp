@@ -58,7 +58,7 @@ ArmChecker::ArmChecker(const RobotModel& model, const Eigen::Isometry3d& base,
   // the kinematics writes the ends straight into the kernels' lanes
   frame_ = {col, col + stride_, col + 2 * stride_, col + 3 * stride_, col + 4 * stride_, col + 5 * stride_};
   capsule_lanes_ = {col, col + stride_, col + 2 * stride_, col + 3 * stride_, col + 4 * stride_, col + 5 * stride_,
-                    col + 6 * stride_, col + 7 * stride_, stride_};
+                    col + 6 * stride_, col + 7 * stride_, stride_, nc};
   for (int c = 0; c < stride_; ++c) {
     const bool real = c < nc;
     const LinkCapsule* cap = real ? &kin_.capsules()[c] : nullptr;
@@ -90,8 +90,9 @@ void ArmChecker::build_obstacle_lanes(const std::vector<Obstacle>& obstacles) {
   const int capsules = static_cast<int>(by_type[int(Shape::Type::Capsule)].size());
   const int boxes = static_cast<int>(by_type[int(Shape::Type::Box)].size());
   const int cylinders = static_cast<int>(by_type[int(Shape::Type::Cylinder)].size());
-  // columns: 4 sphere, 8 capsule, 15 box, 8 cylinder fields
-  lane_storage_.assign(4 * spheres + 8 * capsules + 15 * boxes + 8 * cylinders, 0.0);
+  // columns: 4 sphere, 8 capsule, 15 box, 8 cylinder fields, 6 of bounds
+  const int total = spheres + capsules + boxes + cylinders;
+  lane_storage_.assign(4 * spheres + 8 * capsules + 15 * boxes + 8 * cylinders + 6 * total, 0.0);
   double* next = lane_storage_.data();
   auto columns = [&next](int fields, int n, double** out) {
     for (int f = 0; f < fields; ++f, next += n) out[f] = next;
@@ -146,6 +147,14 @@ void ArmChecker::build_obstacle_lanes(const std::vector<Obstacle>& obstacles) {
     cyl[6][k] = 0.5 * s.length;
     cyl[7][k] = s.radius;
   }
+  double* bounds[6];
+  columns(6, total, bounds);
+  for (int k = 0; k < total; ++k)
+    for (int i = 0; i < 3; ++i) {
+      bounds[i][k] = items_[slot_item_[k]].box.min()[i];
+      bounds[3 + i][k] = items_[slot_item_[k]].box.max()[i];
+    }
+  for (int i = 0; i < 6; ++i) L.bounds[i] = bounds[i];
   matrix_.assign(static_cast<std::size_t>(L.total()) * stride_, 0.0);
 }
 
@@ -180,9 +189,9 @@ void ArmChecker::build_self_pairs(const RobotModel& model) {
     if (row == self_rows_.end()) self_rows_.push_back(p.first);
   }
   const int rows = static_cast<int>(self_rows_.size());
-  self_storage_.assign(8 * rows, 0.0);
+  self_storage_.assign(14 * rows, 0.0);  // 8 capsule fields, 6 of bounds (per configuration)
   double* col = self_storage_.data();
-  self_lanes_ = {};
+  for (int i = 0; i < 6; ++i) self_lanes_.bounds[i] = col + (8 + i) * rows;
   self_lanes_.cex = col, self_lanes_.cey = col + rows, self_lanes_.cez = col + 2 * rows;
   self_lanes_.cfx = col + 3 * rows, self_lanes_.cfy = col + 4 * rows, self_lanes_.cfz = col + 5 * rows;
   self_lanes_.cr = col + 6 * rows, self_lanes_.cinv = col + 7 * rows, self_lanes_.capsules = rows;
@@ -202,8 +211,15 @@ void ArmChecker::place(const double* q) {
   kin_.capsule_ends(q, poses_, frame_);
   const double* ends[6] = {frame_.ax, frame_.ay, frame_.az, frame_.bx, frame_.by, frame_.bz};
   const int rows = static_cast<int>(self_rows_.size());
-  for (int r = 0; r < rows; ++r)
-    for (int f = 0; f < 6; ++f) self_storage_[f * rows + r] = ends[f][self_rows_[r]];
+  for (int r = 0; r < rows; ++r) {
+    const int c = self_rows_[r];
+    const double radius = kin_.capsules()[c].radius;
+    for (int f = 0; f < 6; ++f) self_storage_[f * rows + r] = ends[f][c];
+    for (int i = 0; i < 3; ++i) {
+      self_storage_[(8 + i) * rows + r] = std::min(ends[i][c], ends[3 + i][c]) - radius;
+      self_storage_[(11 + i) * rows + r] = std::max(ends[i][c], ends[3 + i][c]) + radius;
+    }
+  }
 }
 
 Capsule ArmChecker::capsule(int c) const {

@@ -32,7 +32,13 @@ struct CapsuleLanes {
   const double *ax = nullptr, *ay = nullptr, *az = nullptr, *bx = nullptr, *by = nullptr, *bz = nullptr;
   const double *radius = nullptr, *inv_length2 = nullptr;
   int count = 0;
+  int used = 0;  // lanes holding capsules (the rest is padding)
 };
+
+/// Groups of kLaneBlock capsule lanes whose bounds the kernels compare with
+/// each obstacle's bounds first (a group clear of an obstacle by its bounds
+/// skips it): at most this many, more are not grouped.
+constexpr int kMaxLaneGroups = 4;
 
 /// How much of the bounds a caller needs. Box, cylinder (and sphere and
 /// capsule) lanes first take a cheap test (the gap of the segment's bounds in
@@ -66,6 +72,9 @@ struct ObstacleLanes {
   const double *yx = nullptr, *yy = nullptr, *yz = nullptr, *wx = nullptr, *wy = nullptr,
                *wz = nullptr, *yh = nullptr, *yr = nullptr;
   int cylinders = 0;
+  // world-frame bounds of every obstacle in slot order (lo x, y, z, hi x, y, z);
+  // null: no bounds test
+  const double* bounds[6] = {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr};
   int total() const { return spheres + capsules + boxes + cylinders; }
 };
 

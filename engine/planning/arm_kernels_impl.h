@@ -76,9 +76,14 @@ inline Mask clear_by_gap2(V g2, V reach) { return (reach <= splat(0.0)) | (g2 >=
 // below req.stop_below.
 inline bool below(V bound, const BoundRequest& req) { return any_of(bound < splat(req.stop_below)); }
 inline bool sphere_row(const CapsuleLanes& caps, const Vec3L& centre, double r_obstacle,
-                       const BoundRequest& req, double* out) {
+                       const BoundRequest& req, double* out, const bool* culled) {
   bool stop = false;
   for (int k = 0; k < caps.count; k += kWidth) {
+    if (culled[k / kLaneBlock]) {
+      store(out + k, splat(req.loose_above));
+      stop = stop || req.loose_above < req.stop_below;
+      continue;
+    }
     const CapsuleBlock c = load_capsules(caps, k);
     const V t = clamp01(dot(sub(centre, c.a), c.d) * c.inv_len2);
     const Vec3L w = sub(add_scaled(c.a, t, c.d), centre);
@@ -97,11 +102,16 @@ inline bool sphere_row(const CapsuleLanes& caps, const Vec3L& centre, double r_o
 }
 
 inline bool capsule_row(const CapsuleLanes& caps, const Vec3L& e, const Vec3L& f, double r_obstacle,
-                        double inv_e, const BoundRequest& req, double* out) {
+                        double inv_e, const BoundRequest& req, double* out, const bool* culled) {
   bool stop = false;
   const Vec3L d2 = sub(f, e);
   const V e2 = dot(d2, d2);
   for (int k = 0; k < caps.count; k += kWidth) {
+    if (culled[k / kLaneBlock]) {
+      store(out + k, splat(req.loose_above));
+      stop = stop || req.loose_above < req.stop_below;
+      continue;
+    }
     const CapsuleBlock c = load_capsules(caps, k);
     const V g2 = segment_gap2(c.a, c.d, c.len2, c.inv_len2, e, d2, e2, splat(inv_e));
     const V radii = c.radius + splat(r_obstacle);
@@ -162,9 +172,14 @@ struct BoxSplat {
   double min_half;
 };
 
-inline bool box_row(const CapsuleLanes& caps, const BoxSplat& box, const BoundRequest& req, double* out) {
+inline bool box_row(const CapsuleLanes& caps, const BoxSplat& box, const BoundRequest& req, double* out, const bool* culled) {
   bool stop = false;
   for (int k = 0; k < caps.count; k += kWidth) {
+    if (culled[k / kLaneBlock]) {
+      store(out + k, splat(req.loose_above));
+      stop = stop || req.loose_above < req.stop_below;
+      continue;
+    }
     const CapsuleBlock c = load_capsules(caps, k);
     const Vec3L rel = sub(c.a, box.centre);
     // into the box frame (a rotation: |d| and inv_len2 are unchanged)
@@ -229,9 +244,14 @@ inline V cylinder_bound(const Vec3L& a, const Vec3L& d, V inv_len2, const Vec3L&
 }
 
 inline bool cylinder_row(const CapsuleLanes& caps, const CylinderSplat& cyl, const BoundRequest& req,
-                         double* out) {
+                         double* out, const bool* culled) {
   bool stop = false;
   for (int k = 0; k < caps.count; k += kWidth) {
+    if (culled[k / kLaneBlock]) {
+      store(out + k, splat(req.loose_above));
+      stop = stop || req.loose_above < req.stop_below;
+      continue;
+    }
     const CapsuleBlock c = load_capsules(caps, k);
     // the capsule around the cylinder first (it contains the cylinder: a lower bound)
     const V g2 = segment_gap2(c.a, c.d, c.len2, c.inv_len2, cyl.axis_start, cyl.axis, splat(cyl.axis2),
@@ -250,19 +270,56 @@ inline bool cylinder_row(const CapsuleLanes& caps, const CylinderSplat& cyl, con
   return stop;
 }
 
+// Bounds [m] of each group of kLaneBlock capsule lanes, radii included;
+// false when there are too many groups to test.
+inline bool group_bounds(const CapsuleLanes& caps, double (*lo)[3], double (*hi)[3]) {
+  const int groups = caps.count / kLaneBlock;
+  if (groups > kMaxLaneGroups) return false;
+  const double* ends[2][3] = {{caps.ax, caps.ay, caps.az}, {caps.bx, caps.by, caps.bz}};
+  for (int g = 0; g < groups; ++g) {
+    for (int i = 0; i < 3; ++i) lo[g][i] = 1e300, hi[g][i] = -1e300;
+    for (int k = g * kLaneBlock; k < (g + 1) * kLaneBlock && k < caps.used; ++k)
+      for (int e = 0; e < 2; ++e)
+        for (int i = 0; i < 3; ++i) {
+          const double v = ends[e][i][k];
+          lo[g][i] = v - caps.radius[k] < lo[g][i] ? v - caps.radius[k] : lo[g][i];
+          hi[g][i] = v + caps.radius[k] > hi[g][i] ? v + caps.radius[k] : hi[g][i];
+        }
+  }
+  return true;
+}
+
+// Which groups obstacle i's bounds prove at least loose_above away.
+inline void cull_groups(const ObstacleLanes& o, int i, int groups, const double (*lo)[3], const double (*hi)[3],
+                        double loose_above, bool* culled) {
+  for (int g = 0; g < groups; ++g) {
+    double gap2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double below = o.bounds[a][i] - hi[g][a], above = lo[g][a] - o.bounds[3 + a][i];
+      const double gap = below > above ? below : above;
+      if (gap > 0.0) gap2 += gap * gap;
+    }
+    culled[g] = loose_above > 0.0 ? gap2 >= loose_above * loose_above : gap2 > 0.0;
+  }
+}
+
 inline int rows_impl(const CapsuleLanes& caps, const ObstacleLanes& o, const BoundRequest& req, int first,
                      double* out) {
   const int total = o.total();
   const int capsules_end = o.spheres + o.capsules, boxes_end = capsules_end + o.boxes;
+  double lo[kMaxLaneGroups][3], hi[kMaxLaneGroups][3];
+  bool culled[kMaxLaneGroups + 1] = {};  // one spare: the scalar kernel reads group k / kLaneBlock
+  const bool grouped = o.bounds[0] != nullptr && req.loose_above < 1e300 && group_bounds(caps, lo, hi);
   for (int i = first; i < total; ++i) {
     double* row = out + static_cast<long>(i) * caps.count;
+    if (grouped) cull_groups(o, i, caps.count / kLaneBlock, lo, hi, req.loose_above, culled);
     bool stop;
     if (i < o.spheres) {
-      stop = sphere_row(caps, splat3(o.sx[i], o.sy[i], o.sz[i]), o.sr[i], req, row);
+      stop = sphere_row(caps, splat3(o.sx[i], o.sy[i], o.sz[i]), o.sr[i], req, row, culled);
     } else if (i < capsules_end) {
       const int k = i - o.spheres;
       stop = capsule_row(caps, splat3(o.cex[k], o.cey[k], o.cez[k]), splat3(o.cfx[k], o.cfy[k], o.cfz[k]), o.cr[k],
-                        o.cinv[k], req, row);
+                        o.cinv[k], req, row, culled);
     } else if (i < boxes_end) {
       const int k = i - capsules_end;
       BoxSplat b;
@@ -272,7 +329,7 @@ inline int rows_impl(const CapsuleLanes& caps, const ObstacleLanes& o, const Bou
       b.u2 = splat3(o.u2x[k], o.u2y[k], o.u2z[k]);
       b.h = splat3(o.hx[k], o.hy[k], o.hz[k]);
       b.min_half = o.hx[k] < o.hy[k] ? (o.hx[k] < o.hz[k] ? o.hx[k] : o.hz[k]) : (o.hy[k] < o.hz[k] ? o.hy[k] : o.hz[k]);
-      stop = box_row(caps, b, req, row);
+      stop = box_row(caps, b, req, row, culled);
     } else {
       const int k = i - boxes_end;
       CylinderSplat c;
@@ -284,7 +341,7 @@ inline int rows_impl(const CapsuleLanes& caps, const ObstacleLanes& o, const Bou
       c.hl = hl, c.rc = o.yr[k];
       c.axis2 = 4 * hl * hl;
       c.inv_axis2 = c.axis2 > 1e-30 ? 1.0 / c.axis2 : 0.0;
-      stop = cylinder_row(caps, c, req, row);
+      stop = cylinder_row(caps, c, req, row, culled);
     }
     if (stop) return i + 1;
   }

@@ -226,6 +226,13 @@ struct TestLanes {
       for (int i = 0; i < 3; ++i) f[i][k] = s.pose.translation()[i], f[3 + i][k] = s.pose.linear()(i, 2);
       f[6][k] = 0.5 * s.length, f[7][k] = s.radius;
     }
+    // the obstacles' bounds: the kernels compare groups of capsules with them first
+    for (int i = 0; i < 6; ++i) lanes.bounds[i] = column(static_cast<int>(order.size()));
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const Eigen::AlignedBox3d box = world_aabb(order[k]);
+      for (int i = 0; i < 3; ++i)
+        const_cast<double*>(lanes.bounds[i])[k] = box.min()[i], const_cast<double*>(lanes.bounds[3 + i])[k] = box.max()[i];
+    }
   }
 };
 
@@ -252,7 +259,7 @@ TEST(ArmKernels, EveryKernelBoundsTheExactDistanceFromBelow) {
       col[7 * kCapsules + c] = len2 > 0 ? 1.0 / len2 : 0.0;
     }
     const double* p = col.data();
-    const CapsuleLanes lanes{p, p + 16, p + 32, p + 48, p + 64, p + 80, p + 96, p + 112, kCapsules};
+    const CapsuleLanes lanes{p, p + 16, p + 32, p + 48, p + 64, p + 80, p + 96, p + 112, kCapsules, kCapsules};
     const int total = obstacles.lanes.total();
     std::vector<double> tight_values;
     for (int k = 0; k < 3; ++k) {
