@@ -58,7 +58,10 @@ ArmChecker::ArmChecker(const RobotModel& model, const Eigen::Isometry3d& base,
   // the kinematics writes the ends straight into the kernels' lanes
   frame_ = {col, col + stride_, col + 2 * stride_, col + 3 * stride_, col + 4 * stride_, col + 5 * stride_};
   capsule_lanes_ = {col, col + stride_, col + 2 * stride_, col + 3 * stride_, col + 4 * stride_, col + 5 * stride_,
-                    col + 6 * stride_, col + 7 * stride_, stride_, nc};
+                    col + 6 * stride_, col + 7 * stride_, stride_};
+  group_bounds_.assign(6 * (stride_ / kLaneBlock), 0.0);
+  capsule_lanes_.group_lo = group_bounds_.data();
+  capsule_lanes_.group_hi = group_bounds_.data() + 3 * (stride_ / kLaneBlock);
   for (int c = 0; c < stride_; ++c) {
     const bool real = c < nc;
     const LinkCapsule* cap = real ? &kin_.capsules()[c] : nullptr;
@@ -210,6 +213,20 @@ void ArmChecker::place(const double* q) {
   ++stats_.configurations;
   kin_.capsule_ends(q, poses_, frame_);
   const double* ends[6] = {frame_.ax, frame_.ay, frame_.az, frame_.bx, frame_.by, frame_.bz};
+  // the bounds of each group of kLaneBlock capsules (the kernels' first test)
+  const int nc = kin_.capsule_count(), groups = stride_ / kLaneBlock;
+  double* lo = group_bounds_.data();
+  double* hi = lo + 3 * groups;
+  for (int g = 0; g < groups; ++g) {
+    for (int i = 0; i < 3; ++i) lo[3 * g + i] = kInf, hi[3 * g + i] = -kInf;
+    for (int c = g * kLaneBlock; c < std::min(nc, (g + 1) * kLaneBlock); ++c) {
+      const double radius = kin_.capsules()[c].radius;
+      for (int i = 0; i < 3; ++i) {
+        lo[3 * g + i] = std::min(lo[3 * g + i], std::min(ends[i][c], ends[3 + i][c]) - radius);
+        hi[3 * g + i] = std::max(hi[3 * g + i], std::max(ends[i][c], ends[3 + i][c]) + radius);
+      }
+    }
+  }
   const int rows = static_cast<int>(self_rows_.size());
   for (int r = 0; r < rows; ++r) {
     const int c = self_rows_[r];

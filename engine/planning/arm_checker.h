@@ -161,6 +161,7 @@ class ArmChecker {
   int stride_ = 0;                    // capsule lanes (capsule count, padded)
   std::vector<double> capsule_storage_;
   CapsuleLanes capsule_lanes_;
+  std::vector<double> group_bounds_;  // lo, then hi, x y z per group of kLaneBlock capsules
   std::vector<double> inv_length2_;   // per capsule, constant (rigid links)
   std::vector<char> ground_checked_;  // per capsule
   std::vector<int> check_order_;      // capsules, distal first (they collide most)

@@ -32,13 +32,13 @@ struct CapsuleLanes {
   const double *ax = nullptr, *ay = nullptr, *az = nullptr, *bx = nullptr, *by = nullptr, *bz = nullptr;
   const double *radius = nullptr, *inv_length2 = nullptr;
   int count = 0;
-  int used = 0;  // lanes holding capsules (the rest is padding)
+  // bounds [m] of each group of kLaneBlock lanes, radii included (count /
+  // kLaneBlock groups, x y z each): the kernels compare them with each
+  // obstacle's bounds first, and a group clear of an obstacle by its bounds
+  // skips it. Null: no such test.
+  const double* group_lo = nullptr;
+  const double* group_hi = nullptr;
 };
-
-/// Groups of kLaneBlock capsule lanes whose bounds the kernels compare with
-/// each obstacle's bounds first (a group clear of an obstacle by its bounds
-/// skips it): at most this many, more are not grouped.
-constexpr int kMaxLaneGroups = 4;
 
 /// How much of the bounds a caller needs. Box, cylinder (and sphere and
 /// capsule) lanes first take a cheap test (the gap of the segment's bounds in

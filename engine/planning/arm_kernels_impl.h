@@ -270,32 +270,13 @@ inline bool cylinder_row(const CapsuleLanes& caps, const CylinderSplat& cyl, con
   return stop;
 }
 
-// Bounds [m] of each group of kLaneBlock capsule lanes, radii included;
-// false when there are too many groups to test.
-inline bool group_bounds(const CapsuleLanes& caps, double (*lo)[3], double (*hi)[3]) {
-  const int groups = caps.count / kLaneBlock;
-  if (groups > kMaxLaneGroups) return false;
-  const double* ends[2][3] = {{caps.ax, caps.ay, caps.az}, {caps.bx, caps.by, caps.bz}};
-  for (int g = 0; g < groups; ++g) {
-    for (int i = 0; i < 3; ++i) lo[g][i] = 1e300, hi[g][i] = -1e300;
-    for (int k = g * kLaneBlock; k < (g + 1) * kLaneBlock && k < caps.used; ++k)
-      for (int e = 0; e < 2; ++e)
-        for (int i = 0; i < 3; ++i) {
-          const double v = ends[e][i][k];
-          lo[g][i] = v - caps.radius[k] < lo[g][i] ? v - caps.radius[k] : lo[g][i];
-          hi[g][i] = v + caps.radius[k] > hi[g][i] ? v + caps.radius[k] : hi[g][i];
-        }
-  }
-  return true;
-}
-
 // Which groups obstacle i's bounds prove at least loose_above away.
-inline void cull_groups(const ObstacleLanes& o, int i, int groups, const double (*lo)[3], const double (*hi)[3],
+inline void cull_groups(const ObstacleLanes& o, int i, int groups, const double* lo, const double* hi,
                         double loose_above, bool* culled) {
   for (int g = 0; g < groups; ++g) {
     double gap2 = 0.0;
     for (int a = 0; a < 3; ++a) {
-      const double below = o.bounds[a][i] - hi[g][a], above = lo[g][a] - o.bounds[3 + a][i];
+      const double below = o.bounds[a][i] - hi[3 * g + a], above = lo[3 * g + a] - o.bounds[3 + a][i];
       const double gap = below > above ? below : above;
       if (gap > 0.0) gap2 += gap * gap;
     }
@@ -307,12 +288,14 @@ inline int rows_impl(const CapsuleLanes& caps, const ObstacleLanes& o, const Bou
                      double* out) {
   const int total = o.total();
   const int capsules_end = o.spheres + o.capsules, boxes_end = capsules_end + o.boxes;
-  double lo[kMaxLaneGroups][3], hi[kMaxLaneGroups][3];
-  bool culled[kMaxLaneGroups + 1] = {};  // one spare: the scalar kernel reads group k / kLaneBlock
-  const bool grouped = o.bounds[0] != nullptr && req.loose_above < 1e300 && group_bounds(caps, lo, hi);
+  constexpr int kMaxGroups = 8;
+  bool culled[kMaxGroups] = {};
+  const int groups = caps.count / kLaneBlock;
+  const bool grouped = o.bounds[0] != nullptr && caps.group_lo != nullptr && groups <= kMaxGroups &&
+                       req.loose_above < 1e300;
   for (int i = first; i < total; ++i) {
     double* row = out + static_cast<long>(i) * caps.count;
-    if (grouped) cull_groups(o, i, caps.count / kLaneBlock, lo, hi, req.loose_above, culled);
+    if (grouped) cull_groups(o, i, groups, caps.group_lo, caps.group_hi, req.loose_above, culled);
     bool stop;
     if (i < o.spheres) {
       stop = sphere_row(caps, splat3(o.sx[i], o.sy[i], o.sz[i]), o.sr[i], req, row, culled);

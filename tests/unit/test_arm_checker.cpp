@@ -259,7 +259,16 @@ TEST(ArmKernels, EveryKernelBoundsTheExactDistanceFromBelow) {
       col[7 * kCapsules + c] = len2 > 0 ? 1.0 / len2 : 0.0;
     }
     const double* p = col.data();
-    const CapsuleLanes lanes{p, p + 16, p + 32, p + 48, p + 64, p + 80, p + 96, p + 112, kCapsules, kCapsules};
+    // the groups' bounds, as the checker computes them
+    double group[2][6];
+    for (int g = 0; g < 2; ++g) {
+      Eigen::AlignedBox3d box;
+      for (int c = 8 * g; c < 8 * (g + 1); ++c) box.extend(capsule_aabb(caps[c]));
+      for (int i = 0; i < 3; ++i) group[0][3 * g + i] = box.min()[i], group[1][3 * g + i] = box.max()[i];
+    }
+    CapsuleLanes lanes{p, p + 16, p + 32, p + 48, p + 64, p + 80, p + 96, p + 112, kCapsules};
+    lanes.group_lo = group[0];
+    lanes.group_hi = group[1];
     const int total = obstacles.lanes.total();
     std::vector<double> tight_values;
     for (int k = 0; k < 3; ++k) {
