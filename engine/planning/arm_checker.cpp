@@ -52,30 +52,60 @@ ArmChecker::ArmChecker(const RobotModel& model, const Eigen::Isometry3d& base,
   for (const Obstacle& o : obstacles) obstacle_names_.push_back(o.name);
   poses_.resize(model.links().size());
   const int nc = kin_.capsule_count();
-  stride_ = padded(nc);
+  for (int c = 0; c < nc; ++c) {
+    const LinkCapsule& cap = kin_.capsules()[c];
+    const double len2 = (cap.b - cap.a).squaredNorm();
+    inv_length2_.push_back(len2 > 1e-30 ? 1.0 / len2 : 0.0);
+  }
+  build_self_pairs(model);
+  layout_lanes();
+  const std::vector<char> exempt = ground_exempt_links(model, base);
+  ground_checked_.resize(nc);
+  for (int c = 0; c < nc; ++c) ground_checked_[c] = options_.ground && !exempt[kin_.capsules()[c].link];
+  for (int c = nc - 1; c >= 0; --c) check_order_.push_back(c);
+  build_obstacle_lanes(obstacles);
+  build_self_storage();
+}
+
+// Lanes: the capsules that are no self pair's second member first, then (from
+// a group boundary) those that are: the self rows then run over that last
+// part only, where every lane is some row's partner.
+void ArmChecker::layout_lanes() {
+  const int nc = kin_.capsule_count();
+  std::vector<char> partner(nc, 0);
+  for (const SelfPair& p : self_pairs_) partner[p.second] = 1;
+  lane_of_.assign(nc, 0);
+  int lane = 0;
+  for (int c = 0; c < nc; ++c)
+    if (!partner[c]) lane_of_[c] = lane++;
+  partner_start_ = padded(lane);
+  lane = partner_start_;
+  for (int c = 0; c < nc; ++c)
+    if (partner[c]) lane_of_[c] = lane++;
+  stride_ = padded(lane);
   capsule_storage_.assign(8 * stride_, kFar);
   double* col = capsule_storage_.data();
   // the kinematics writes the ends straight into the kernels' lanes
   frame_ = {col, col + stride_, col + 2 * stride_, col + 3 * stride_, col + 4 * stride_, col + 5 * stride_};
   capsule_lanes_ = {col, col + stride_, col + 2 * stride_, col + 3 * stride_, col + 4 * stride_, col + 5 * stride_,
                     col + 6 * stride_, col + 7 * stride_, stride_};
-  group_bounds_.assign(6 * (stride_ / kLaneBlock), 0.0);
-  capsule_lanes_.group_lo = group_bounds_.data();
-  capsule_lanes_.group_hi = group_bounds_.data() + 3 * (stride_ / kLaneBlock);
-  for (int c = 0; c < stride_; ++c) {
-    const bool real = c < nc;
-    const LinkCapsule* cap = real ? &kin_.capsules()[c] : nullptr;
-    col[6 * stride_ + c] = real ? cap->radius : 0.0;
-    const double len2 = real ? (cap->b - cap->a).squaredNorm() : 0.0;
-    col[7 * stride_ + c] = len2 > 1e-30 ? 1.0 / len2 : 0.0;
-    if (real) inv_length2_.push_back(col[7 * stride_ + c]);
+  std::fill(col + 6 * stride_, col + 8 * stride_, 0.0);  // padding: radius 0, a point
+  for (int c = 0; c < nc; ++c) {
+    col[6 * stride_ + lane_of_[c]] = kin_.capsules()[c].radius;
+    col[7 * stride_ + lane_of_[c]] = inv_length2_[c];
   }
-  const std::vector<char> exempt = ground_exempt_links(model, base);
-  ground_checked_.resize(nc);
-  for (int c = 0; c < nc; ++c) ground_checked_[c] = options_.ground && !exempt[kin_.capsules()[c].link];
-  for (int c = nc - 1; c >= 0; --c) check_order_.push_back(c);
-  build_obstacle_lanes(obstacles);
-  build_self_pairs(model);
+  const int groups = stride_ / kLaneBlock;
+  group_bounds_.assign(6 * groups, 0.0);
+  capsule_lanes_.group_lo = group_bounds_.data();
+  capsule_lanes_.group_hi = group_bounds_.data() + 3 * groups;
+  // the self rows' view: the partner lanes only
+  partner_lanes_ = capsule_lanes_;
+  for (const double** column : {&partner_lanes_.ax, &partner_lanes_.ay, &partner_lanes_.az, &partner_lanes_.bx,
+                                &partner_lanes_.by, &partner_lanes_.bz, &partner_lanes_.radius, &partner_lanes_.inv_length2})
+    *column += partner_start_;
+  partner_lanes_.count = stride_ - partner_start_;
+  partner_lanes_.group_lo += 3 * (partner_start_ / kLaneBlock);
+  partner_lanes_.group_hi += 3 * (partner_start_ / kLaneBlock);
 }
 
 void ArmChecker::build_obstacle_lanes(const std::vector<Obstacle>& obstacles) {
@@ -186,6 +216,10 @@ void ArmChecker::build_self_pairs(const RobotModel& model) {
       }
     }
   }
+}
+
+void ArmChecker::build_self_storage() {
+  const std::vector<LinkCapsule>& caps = kin_.capsules();
   for (SelfPair& p : self_pairs_) {
     auto row = std::find(self_rows_.begin(), self_rows_.end(), p.first);
     p.row = static_cast<int>(row - self_rows_.begin());
@@ -202,53 +236,55 @@ void ArmChecker::build_self_pairs(const RobotModel& model) {
     col[6 * rows + r] = caps[self_rows_[r]].radius;
     col[7 * rows + r] = inv_length2_[self_rows_[r]];
   }
-  self_matrix_.assign(static_cast<std::size_t>(rows) * stride_, 0.0);
+  self_matrix_.assign(static_cast<std::size_t>(rows) * partner_lanes_.count, 0.0);
 }
 
 void ArmChecker::self_bounds(double loose_above) {
-  if (!self_rows_.empty()) kernels_.row(capsule_lanes_, self_lanes_, {loose_above, -kInf}, 0, self_matrix_.data());
+  if (!self_rows_.empty()) kernels_.row(partner_lanes_, self_lanes_, {loose_above, -kInf}, 0, self_matrix_.data());
 }
 
 void ArmChecker::place(const double* q) {
   ++stats_.configurations;
-  kin_.capsule_ends(q, poses_, frame_);
+  kin_.capsule_ends(q, poses_, frame_, lane_of_.data());
   const double* ends[6] = {frame_.ax, frame_.ay, frame_.az, frame_.bx, frame_.by, frame_.bz};
-  // the bounds of each group of kLaneBlock capsules (the kernels' first test)
+  // the bounds of each group of kLaneBlock lanes (the kernels' first test)
   const int nc = kin_.capsule_count(), groups = stride_ / kLaneBlock;
   double* lo = group_bounds_.data();
   double* hi = lo + 3 * groups;
-  for (int g = 0; g < groups; ++g) {
-    for (int i = 0; i < 3; ++i) lo[3 * g + i] = kInf, hi[3 * g + i] = -kInf;
-    for (int c = g * kLaneBlock; c < std::min(nc, (g + 1) * kLaneBlock); ++c) {
-      const double radius = kin_.capsules()[c].radius;
-      for (int i = 0; i < 3; ++i) {
-        lo[3 * g + i] = std::min(lo[3 * g + i], std::min(ends[i][c], ends[3 + i][c]) - radius);
-        hi[3 * g + i] = std::max(hi[3 * g + i], std::max(ends[i][c], ends[3 + i][c]) + radius);
-      }
+  std::fill(lo, lo + 3 * groups, kInf);
+  std::fill(hi, hi + 3 * groups, -kInf);
+  for (int c = 0; c < nc; ++c) {
+    const int lane = lane_of_[c], g = lane / kLaneBlock;
+    const double radius = kin_.capsules()[c].radius;
+    for (int i = 0; i < 3; ++i) {
+      lo[3 * g + i] = std::min(lo[3 * g + i], std::min(ends[i][lane], ends[3 + i][lane]) - radius);
+      hi[3 * g + i] = std::max(hi[3 * g + i], std::max(ends[i][lane], ends[3 + i][lane]) + radius);
     }
   }
   const int rows = static_cast<int>(self_rows_.size());
   for (int r = 0; r < rows; ++r) {
-    const int c = self_rows_[r];
+    const int c = self_rows_[r], lane = lane_of_[c];
     const double radius = kin_.capsules()[c].radius;
-    for (int f = 0; f < 6; ++f) self_storage_[f * rows + r] = ends[f][c];
+    for (int f = 0; f < 6; ++f) self_storage_[f * rows + r] = ends[f][lane];
     for (int i = 0; i < 3; ++i) {
-      self_storage_[(8 + i) * rows + r] = std::min(ends[i][c], ends[3 + i][c]) - radius;
-      self_storage_[(11 + i) * rows + r] = std::max(ends[i][c], ends[3 + i][c]) + radius;
+      self_storage_[(8 + i) * rows + r] = std::min(ends[i][lane], ends[3 + i][lane]) - radius;
+      self_storage_[(11 + i) * rows + r] = std::max(ends[i][lane], ends[3 + i][lane]) + radius;
     }
   }
 }
 
 Capsule ArmChecker::capsule(int c) const {
   Capsule out;
-  out.a = Eigen::Vector3d(frame_.ax[c], frame_.ay[c], frame_.az[c]);
-  out.b = Eigen::Vector3d(frame_.bx[c], frame_.by[c], frame_.bz[c]);
+  const int lane = lane_of_[c];
+  out.a = Eigen::Vector3d(frame_.ax[lane], frame_.ay[lane], frame_.az[lane]);
+  out.b = Eigen::Vector3d(frame_.bx[lane], frame_.by[lane], frame_.bz[lane]);
   out.radius = kin_.capsules()[c].radius;
   return out;
 }
 
 double ArmChecker::ground_distance(int c) const {
-  return std::min(frame_.az[c], frame_.bz[c]) - kin_.capsules()[c].radius;
+  const int lane = lane_of_[c];
+  return std::min(frame_.az[lane], frame_.bz[lane]) - kin_.capsules()[c].radius;
 }
 
 void ArmChecker::bound_matrix(double loose_above) {
@@ -271,7 +307,8 @@ double ArmChecker::capsule_obstacle_distance(int c, double refine_below, bool ex
     return best;
   }
   const int total = lanes_.total();
-  auto bound_of = [&](int slot) { return matrix_[static_cast<std::size_t>(slot) * stride_ + c] - kBoundSlack; };
+  const int lane = lane_of_[c];
+  auto bound_of = [&](int slot) { return matrix_[static_cast<std::size_t>(slot) * stride_ + lane] - kBoundSlack; };
   int skip = -1;
   if (exact_min) {
     // the lowest bound first: its exact distance prunes most others
@@ -317,7 +354,7 @@ bool ArmChecker::obstacles_clear(double margin) {
     const int slot = next - 1;
     const double* row = matrix_.data() + static_cast<std::size_t>(slot) * stride_;
     for (int c = 0; c < nc; ++c)
-      if (row[c] - kBoundSlack < margin && exact(c, slot_item_[slot]) < margin) return false;
+      if (row[lane_of_[c]] - kBoundSlack < margin && exact(c, slot_item_[slot]) < margin) return false;
   }
   return true;
 }

@@ -133,6 +133,8 @@ class ArmChecker {
 
   void build_obstacle_lanes(const std::vector<Obstacle>& obstacles);
   void build_self_pairs(const RobotModel& model);
+  void layout_lanes();
+  void build_self_storage();
   void place(const double* q);  // forward kinematics into the capsule lanes
   bool finite(const double* q) const;
   Capsule capsule(int c) const;
@@ -159,6 +161,9 @@ class ArmChecker {
   Poses poses_;
   CapsuleFrame frame_;
   int stride_ = 0;                    // capsule lanes (capsule count, padded)
+  std::vector<int> lane_of_;          // capsule -> its lane
+  int partner_start_ = 0;             // first lane of the self pairs' second members
+  CapsuleLanes partner_lanes_;        // the lanes from partner_start_ (the self rows run over them)
   std::vector<double> capsule_storage_;
   CapsuleLanes capsule_lanes_;
   std::vector<double> group_bounds_;  // lo, then hi, x y z per group of kLaneBlock capsules
@@ -180,10 +185,11 @@ class ArmChecker {
   std::vector<int> self_rows_;         // capsule of each row
   std::vector<double> self_storage_;
   ObstacleLanes self_lanes_;
-  std::vector<double> self_matrix_;    // self_matrix_[row * stride_ + capsule]
+  std::vector<double> self_matrix_;    // self_matrix_[row * partner lanes + lane - partner_start_]
   void self_bounds(double loose_above);
   double self_bound(int p) const {
-    return self_matrix_[static_cast<std::size_t>(self_pairs_[p].row) * stride_ + self_pairs_[p].second];
+    return self_matrix_[static_cast<std::size_t>(self_pairs_[p].row) * partner_lanes_.count +
+                        lane_of_[self_pairs_[p].second] - partner_start_];
   }
   std::vector<std::pair<double, double>> intervals_;  // motion_free's uncovered parts (reused)
   CheckerStats stats_;

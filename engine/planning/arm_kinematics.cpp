@@ -146,14 +146,15 @@ void ArmKinematics::link_poses(const double* q, Poses& poses) const {
   }
 }
 
-void ArmKinematics::capsule_ends(const double* q, Poses& poses, const CapsuleFrame& out) const {
+void ArmKinematics::capsule_ends(const double* q, Poses& poses, const CapsuleFrame& out, const int* slot) const {
   link_poses(q, poses);
   for (std::size_t c = 0; c < capsules_.size(); ++c) {
     const LinkCapsule& cap = capsules_[c];
     const Eigen::Isometry3d& pose = poses[cap.link];
     const Vector3d a = pose * cap.a, b = pose * cap.b;
-    out.ax[c] = a.x(), out.ay[c] = a.y(), out.az[c] = a.z();
-    out.bx[c] = b.x(), out.by[c] = b.y(), out.bz[c] = b.z();
+    const std::size_t k = slot ? static_cast<std::size_t>(slot[c]) : c;
+    out.ax[k] = a.x(), out.ay[k] = a.y(), out.az[k] = a.z();
+    out.bx[k] = b.x(), out.by[k] = b.y(), out.bz[k] = b.z();
   }
 }
 

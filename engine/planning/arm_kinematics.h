@@ -59,7 +59,8 @@ class ArmKinematics {
   /// the model's link count; other entries are left as they are).
   void link_poses(const double* q, Poses& poses) const;
   /// World-frame ends of every capsule at q; `poses` is scratch (link_poses).
-  void capsule_ends(const double* q, Poses& poses, const CapsuleFrame& out) const;
+  /// Capsule c goes to index slot[c] of `out` (slot null: index c).
+  void capsule_ends(const double* q, Poses& poses, const CapsuleFrame& out, const int* slot = nullptr) const;
 
   /// reach(i, c) [m], see the file comment; 0 when joint i does not move c.
   double reach(int joint, int capsule) const { return reach_[capsule * dof_ + joint]; }

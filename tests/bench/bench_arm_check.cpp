@@ -100,6 +100,21 @@ void BM_ConfigFree10PrimitivesFreeOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_ConfigFree10PrimitivesFreeOnly)->Arg(0)->Arg(1)->Arg(2);
 
+// The same without the self-collision pairs (what they cost).
+void BM_ConfigFree10PrimitivesFreeOnlyNoSelf(benchmark::State& state) {
+  CheckerOptions options;
+  options.self_collision = false;
+  ArmChecker checker(panda(), Eigen::Isometry3d::Identity(), ten_primitives(), options);
+  ArmChecker reference = make_checker(ten_primitives(), 2);
+  std::vector<Eigen::VectorXd> free;
+  for (const auto& q : random_configurations(20000, 2))
+    if (reference.config_free(q, 0.01) && free.size() < 4096) free.push_back(q);
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(checker.config_free(free[k++ % free.size()], 0.01));
+  state.SetLabel(checker.kernel_name());
+}
+BENCHMARK(BM_ConfigFree10PrimitivesFreeOnlyNoSelf);
+
 void BM_Clearance10Primitives(benchmark::State& state) {
   ArmChecker checker = make_checker(ten_primitives(), static_cast<int>(state.range(0)));
   const auto qs = random_configurations(4096, 3);
