@@ -31,13 +31,16 @@ namespace vsnet::planning {
 
 struct RrtOptions {
   double margin = 0.0;               // [m] clearance every configuration of the path keeps
-  double step_rad = 0.6;             // [rad] longest extension (joint-space Euclidean)
+  // [rad] longest extension (joint-space Euclidean): on the shelf benchmark 1.5
+  // plans 1.3-2.3x faster than 0.6 (a long certified edge costs less than
+  // its parts), paths within +5 / -10 % of the length
+  double step_rad = 1.5;
   long long max_iterations = 20000;  // the budget: extensions of either tree
   double max_seconds = 30.0;         // [s] wall-clock cap (a guard, not the budget)
   unsigned long long seed = 1;
   double limit_margin = 0.0;         // [rad] samples keep this inside the joint limits
   // random shortcuts after the greedy pass: on the shelf benchmark 60 of them
-  // shorten paths by 4-12 % at 3-6 times the planning time, so none by default
+  // shorten paths by 11-24 % at 3-7 times the planning time, so none by default
   int shortcut_attempts = 0;
 };
 
