@@ -13,7 +13,8 @@ install(TARGETS vsnet_engine EXPORT vsnetTargets
 # The SDK's headers (kSdkHeaders in plugin_api.h; a plugin may include only
 # these) and, for tools that load plugins, the registry's.
 set(VSNET_SDK_HEADERS plugin/plugin_api.h plugin/plugin_kind.h model/robot_model.h geometry/shapes.h
-    geometry/rotation.h model/limit_shaping.h world/distance_field.h world/large_buffer.h qp/dense_qp.h)
+    geometry/rotation.h model/limit_shaping.h world/distance_field.h world/large_buffer.h qp/dense_qp.h
+    planning/panda_ik.h planning/rrt_connect.h)
 foreach(header ${VSNET_SDK_HEADERS} plugin/plugin_registry.h)
   get_filename_component(header_dir ${header} DIRECTORY)
   install(FILES ${CMAKE_SOURCE_DIR}/engine/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vsnet/${header_dir})

@@ -21,7 +21,7 @@ set_target_properties(vsnet_engine_objects PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON)
 # the implementation files of the SDK headers (plugin_api.h lists them)
 set(VSNET_SDK_SOURCES model/robot_model.cpp model/limit_shaping.cpp geometry/shapes.cpp
-    world/distance_field.cpp qp/dense_qp.cpp)
+    world/distance_field.cpp qp/dense_qp.cpp planning/panda_ik.cpp planning/rrt_connect.cpp)
 list(TRANSFORM VSNET_SDK_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set_source_files_properties(${VSNET_SDK_SOURCES} TARGET_DIRECTORY vsnet_engine_objects
   PROPERTIES COMPILE_OPTIONS "-fvisibility=default")

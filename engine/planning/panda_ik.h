@@ -17,6 +17,9 @@
 // gives q1..q3 as Z-Y-Z angles (two mirror branches) and q5, q6 follow.
 // Every candidate is verified by forward kinematics and kept only within the
 // joint limits less a margin.
+//
+// Part of the plugin SDK (plugin_api.h's kSdkHeaders): planner plugins ask it
+// for goal configurations.
 
 #include <vector>
 
@@ -24,6 +27,7 @@
 #include <Eigen/Geometry>
 
 #include "vsnet/model/robot_model.h"
+#include "vsnet/plugin/plugin_kind.h"
 
 namespace vsnet::planning {
 
@@ -36,7 +40,7 @@ struct IkOptions {
   double tolerance_rad = 1e-6;  // [rad]
 };
 
-class PandaIk {
+class VSNET_API PandaIk {
  public:
   /// `base`: world <- the model's root; `tool`: the controlled frame, on a
   /// link fixed to panda_link7 (the flange, the hand, the TCP). Throws

@@ -6,6 +6,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "vsnet/plugin/plugin_api.h"
+
 namespace vsnet::planning {
 namespace {
 
@@ -37,11 +39,10 @@ double path_length(const std::vector<Eigen::VectorXd>& path) {
   return length;
 }
 
-RrtConnect::RrtConnect(ArmChecker& checker, const std::vector<JointLimits>& limits)
-    : checker_(checker), limits_(limits), dof_(checker.dof()) {
-  if (static_cast<int>(limits_.size()) != dof_)
-    throw std::invalid_argument("RrtConnect: " + std::to_string(limits_.size()) + " joint limits for " +
-                                std::to_string(dof_) + " joints");
+RrtConnect::RrtConnect(const WorldQuery& world, const std::vector<JointLimits>& limits)
+    : world_(world), limits_(limits), dof_(static_cast<int>(limits.size())),
+      from_(dof_), to_(dof_), sample_(dof_) {
+  if (dof_ == 0) throw std::invalid_argument("RrtConnect: no joint limits");
 }
 
 int RrtConnect::nearest(const Tree& tree, const double* q) const {
@@ -64,10 +65,13 @@ RrtConnect::Extend RrtConnect::extend(Tree& tree, const double* target, const Rr
   const double distance = std::sqrt(d2);
   const bool reaches = distance <= options.step_rad;
   const double scale = reaches ? 1.0 : options.step_rad / distance;
-  for (int i = 0; i < dof_; ++i) scratch_[i] = reaches ? target[i] : from[i] + scale * (target[i] - from[i]);
-  if (!checker_.motion_free(from, scratch_, options.margin)) return Extend::Trapped;
+  for (int i = 0; i < dof_; ++i) {
+    from_[i] = from[i];
+    to_[i] = reaches ? target[i] : from[i] + scale * (target[i] - from[i]);
+  }
+  if (!world_.motion_free(from_, to_, options.margin)) return Extend::Trapped;
   const int root = tree.root[near];
-  tree.q.insert(tree.q.end(), scratch_, scratch_ + dof_);  // `from` is invalid from here
+  tree.q.insert(tree.q.end(), to_.data(), to_.data() + dof_);  // `from` is invalid from here
   tree.parent.push_back(near);
   tree.root.push_back(root);
   return reaches ? Extend::Reached : Extend::Advanced;
@@ -90,7 +94,7 @@ void RrtConnect::simplify(std::vector<Eigen::VectorXd>& path, const RrtOptions& 
   std::vector<Eigen::VectorXd> kept{path.front()};
   for (std::size_t i = 0; i + 1 < path.size();) {
     std::size_t j = path.size() - 1;
-    while (j > i + 1 && !checker_.motion_free(path[i], path[j], options.margin)) --j;
+    while (j > i + 1 && !world_.motion_free(path[i], path[j], options.margin)) --j;
     kept.push_back(path[j]);
     i = j;
   }
@@ -105,7 +109,7 @@ void RrtConnect::simplify(std::vector<Eigen::VectorXd>& path, const RrtOptions& 
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const Eigen::VectorXd p1 = path[e1] + u(rng) * (path[e1 + 1] - path[e1]);
     const Eigen::VectorXd p2 = path[e2] + u(rng) * (path[e2 + 1] - path[e2]);
-    if (!checker_.motion_free(p1, p2, options.margin)) continue;
+    if (!world_.motion_free(p1, p2, options.margin)) continue;
     // path[e1] -> p1 and p2 -> path[e2 + 1] lie on checked edges
     std::vector<Eigen::VectorXd> shorter(path.begin(), path.begin() + e1 + 1);
     shorter.push_back(p1);
@@ -120,18 +124,18 @@ RrtResult RrtConnect::plan(const Eigen::VectorXd& start, const std::vector<Eigen
   const Clock::time_point t0 = Clock::now();
   RrtResult result;
   if (start.size() != dof_) throw std::invalid_argument("RrtConnect: the start has the wrong size");
-  if (!checker_.config_free(start, options.margin)) {
+  if (!world_.config_free(start, options.margin)) {
     result.status = RrtResult::Status::StartInCollision;
-    result.message = "start in collision: " + checker_.closest_pair(start);
+    result.message = "start in collision: " + world_.closest_pair(start);
     return result;
   }
   std::vector<int> free_goals;
   for (std::size_t g = 0; g < goals.size(); ++g)
-    if (goals[g].size() == dof_ && checker_.config_free(goals[g], options.margin)) free_goals.push_back(static_cast<int>(g));
+    if (goals[g].size() == dof_ && world_.config_free(goals[g], options.margin)) free_goals.push_back(static_cast<int>(g));
   if (free_goals.empty()) {
     result.status = RrtResult::Status::NoFreeGoal;
     result.message = goals.empty() ? "no goal configuration"
-                                   : "every goal configuration collides: " + checker_.closest_pair(goals.front());
+                                   : "every goal configuration collides: " + world_.closest_pair(goals.front());
     return result;
   }
   // the nearest goals first, by a straight motion
@@ -139,7 +143,7 @@ RrtResult RrtConnect::plan(const Eigen::VectorXd& start, const std::vector<Eigen
                    [&](int a, int b) { return (goals[a] - start).norm() < (goals[b] - start).norm(); });
   std::vector<Eigen::VectorXd> raw;
   for (int k = 0; k < std::min<int>(kDirectGoals, static_cast<int>(free_goals.size())) && raw.empty(); ++k)
-    if (checker_.motion_free(start, goals[free_goals[k]], options.margin)) {
+    if (world_.motion_free(start, goals[free_goals[k]], options.margin)) {
       raw = {start, goals[free_goals[k]]};
       result.goal_index = free_goals[k];
     }
@@ -154,7 +158,6 @@ RrtResult RrtConnect::plan(const Eigen::VectorXd& start, const std::vector<Eigen
     goal_tree.root.push_back(g);
   }
   std::mt19937_64 rng(options.seed);
-  double sample[kMaxJoints];
   bool start_side = true;  // the tree `a` below is the start tree
   for (long long it = 0; raw.empty() && it < options.max_iterations; ++it) {
     result.iterations = it + 1;
@@ -164,11 +167,11 @@ RrtResult RrtConnect::plan(const Eigen::VectorXd& start, const std::vector<Eigen
       return result;
     }
     for (int i = 0; i < dof_; ++i)
-      sample[i] = std::uniform_real_distribution<double>(limits_[i].lower + options.limit_margin,
+      sample_[i] = std::uniform_real_distribution<double>(limits_[i].lower + options.limit_margin,
                                                          limits_[i].upper - options.limit_margin)(rng);
     Tree& a = start_side ? start_tree : goal_tree;
     Tree& b = start_side ? goal_tree : start_tree;
-    if (extend(a, sample, options) != Extend::Trapped) {
+    if (extend(a, sample_.data(), options) != Extend::Trapped) {
       const int fresh = a.size() - 1;
       const std::vector<double> target(a.q.begin() + static_cast<std::size_t>(fresh) * dof_,
                                        a.q.begin() + static_cast<std::size_t>(fresh + 1) * dof_);
@@ -194,7 +197,7 @@ RrtResult RrtConnect::plan(const Eigen::VectorXd& start, const std::vector<Eigen
   // every returned edge once more, as a configuration-space claim must be
   auto all_free = [&](const std::vector<Eigen::VectorXd>& p) {
     for (std::size_t i = 1; i < p.size(); ++i)
-      if (!checker_.motion_free(p[i - 1], p[i], options.margin)) return false;
+      if (!world_.motion_free(p[i - 1], p[i], options.margin)) return false;
     return true;
   };
   if (!all_free(path)) path = raw;

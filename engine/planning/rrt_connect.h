@@ -6,8 +6,9 @@
 // set of IK solutions, or one joint goal); each iteration extends one tree
 // by at most `step_rad` towards a uniform sample within the joint limits and
 // then pulls the other tree towards the new node until it connects or is
-// blocked. Every edge is a straight joint segment that ArmChecker::motion_free
-// certified at the margin, so the path is sound, not sampled.
+// blocked. Every edge is a straight joint segment that WorldQuery::motion_free
+// certified at the margin (the engine's is ArmChecker's sound check,
+// arm_world_query.h), so the path is as sound as that check.
 //
 // Deterministic: the sampler is a seeded std::mt19937_64 and the budget is a
 // number of iterations, so the outcome depends on the inputs only, never on
@@ -18,6 +19,9 @@
 // it sees directly), then random shortcuts between two points on the path.
 // The final path's edges are re-checked with motion_free before it is
 // returned.
+//
+// Part of the plugin SDK (plugin_api.h's kSdkHeaders): planner plugins run
+// it on the WorldQuery the engine gives them.
 
 #include <string>
 #include <vector>
@@ -25,7 +29,11 @@
 #include <Eigen/Core>
 
 #include "vsnet/model/robot_model.h"
-#include "vsnet/planning/arm_checker.h"
+#include "vsnet/plugin/plugin_kind.h"
+
+namespace vsnet {
+class WorldQuery;  // plugin_api.h (which includes this header for its layout hash)
+}
 
 namespace vsnet::planning {
 
@@ -57,12 +65,13 @@ struct RrtResult {
   std::string message;                // why it failed, e.g. "start in collision: panda_link5 / shelf_top"
 };
 
-const char* to_string(RrtResult::Status status);
+VSNET_API const char* to_string(RrtResult::Status status);
 
-class RrtConnect {
+class VSNET_API RrtConnect {
  public:
-  /// `limits`: one per joint of the checker's robot (the sampling box).
-  RrtConnect(ArmChecker& checker, const std::vector<JointLimits>& limits);
+  /// `limits`: one per joint of the robot `world` answers for (the sampling
+  /// box). `world` must outlive the planner.
+  RrtConnect(const WorldQuery& world, const std::vector<JointLimits>& limits);
 
   RrtResult plan(const Eigen::VectorXd& start, const std::vector<Eigen::VectorXd>& goals,
                  const RrtOptions& options = {});
@@ -81,13 +90,13 @@ class RrtConnect {
   std::vector<Eigen::VectorXd> join(const Tree& start_tree, int a, const Tree& goal_tree, int b) const;
   void simplify(std::vector<Eigen::VectorXd>& path, const RrtOptions& options);
 
-  ArmChecker& checker_;
+  const WorldQuery& world_;
   std::vector<JointLimits> limits_;
   int dof_;
-  double scratch_[kMaxJoints];
+  Eigen::VectorXd from_, to_, sample_;  // scratch: the queries take vectors, no allocation per call
 };
 
 /// Joint-space length [rad] of a path (sum of Euclidean edge lengths).
-double path_length(const std::vector<Eigen::VectorXd>& path);
+VSNET_API double path_length(const std::vector<Eigen::VectorXd>& path);
 
 }  // namespace vsnet::planning

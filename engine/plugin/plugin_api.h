@@ -14,6 +14,8 @@
 //   vsnet/world/distance_field.h   DistanceField, VoxelGrid: read-only views of the workspace EDT
 //   vsnet/world/large_buffer.h     the field's storage (included by distance_field.h)
 //   vsnet/qp/dense_qp.h            DenseQp, QpSolver: the dense active-set QP solver
+//   vsnet/planning/panda_ik.h      PandaIk: the Panda's analytic IK, q7 swept (goal configurations)
+//   vsnet/planning/rrt_connect.h   RrtConnect: joint-space RRT-Connect + shortcutting on a WorldQuery
 // The list is kSdkHeaders below; tests/unit/test_plugin_sdk_boundary.cpp fails
 // when a plugin under plugins/ includes any other engine header, and the
 // layout of every type these headers pass across the boundary is in
@@ -49,6 +51,8 @@
 
 #include "vsnet/model/limit_shaping.h"
 #include "vsnet/model/robot_model.h"
+#include "vsnet/planning/panda_ik.h"
+#include "vsnet/planning/rrt_connect.h"
 #include "vsnet/qp/dense_qp.h"
 #include "vsnet/world/distance_field.h"
 
@@ -67,7 +71,8 @@ inline constexpr int kPluginApiVersion = 5;  // 2: ControllerInput::proximity; 3
 inline constexpr const char* kSdkHeaders[] = {
     "vsnet/plugin/plugin_api.h",   "vsnet/plugin/plugin_kind.h",   "vsnet/model/robot_model.h",
     "vsnet/geometry/shapes.h",     "vsnet/geometry/rotation.h",    "vsnet/model/limit_shaping.h",
-    "vsnet/world/distance_field.h", "vsnet/world/large_buffer.h",  "vsnet/qp/dense_qp.h"};
+    "vsnet/world/distance_field.h", "vsnet/world/large_buffer.h",  "vsnet/qp/dense_qp.h",
+    "vsnet/planning/panda_ik.h",   "vsnet/planning/rrt_connect.h"};
 
 // ---------------------------------------------------------------------------
 // Parameters
@@ -202,9 +207,12 @@ VSNET_API ParamInput parse_param_text(const std::string& key, const std::string&
 // The world the stages see
 
 /// Whole-arm collision queries against the scenario's obstacles, for
-/// planners that search in joint space. The engine implements it exactly
-/// (the capsule-obstacle distances of the clearance monitor); not
-/// thread-safe: one query at a time per instance.
+/// planners that search in joint space. The engine implements it exactly on
+/// its whole-arm checker (planning/arm_world_query.h: the capsule-obstacle
+/// distances of the clearance monitor, vectorised), where config_free and
+/// motion_free also keep the moving links above the ground (when the
+/// scenario has one) and apart from each other (the simulator's
+/// self-collision pairs); not thread-safe: one query at a time per instance.
 class WorldQuery {
  public:
   virtual ~WorldQuery() = default;
@@ -212,7 +220,8 @@ class WorldQuery {
   /// obstacle (the ground excluded, as in the clearance monitor) at q [rad];
   /// +inf with no obstacles.
   virtual double clearance(const Eigen::VectorXd& q) const = 0;
-  /// clearance(q) >= margin [m].
+  /// clearance(q) >= margin [m], and the same margin from the ground and
+  /// between self-collision pairs (the engine's implementation).
   virtual bool config_free(const Eigen::VectorXd& q, double margin) const = 0;
   /// Every q on the straight joint segment qa -> qb has clearance >= margin
   /// [m]. SOUND, not sampled at a fixed resolution: from a configuration with
@@ -222,7 +231,8 @@ class WorldQuery {
   /// it. False when that cannot be certified (also at a contact).
   virtual bool motion_free(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double margin) const = 0;
   /// The nearest (link, obstacle) pair at q, "panda_link5 / shelf_top", for
-  /// failure reasons; "" with no obstacles.
+  /// failure reasons ("panda_hand / ground", "panda_link7 / panda_link3"
+  /// where config_free's ground or self pairs are nearer); "" with nothing near.
   virtual std::string closest_pair(const Eigen::VectorXd& q) const = 0;
 };
 
@@ -266,6 +276,10 @@ struct TaskSpec {
   std::vector<Eigen::Vector3d> via;                        // [m] intermediate goals, in order
   Eigen::Vector3d approach_direction = -Eigen::Vector3d::UnitZ();  // unit; the tool moves along it into the goal
   double approach_distance = 0.0;      // [m] point A = goal - distance * direction
+  /// The scenario wrote task.approach itself (not its default): planners that
+  /// invent no approach (rrt_connect) use one only then; the thesis's A* keeps
+  /// the default approach of 0.1 m downwards.
+  bool approach_given = false;
   double position_tolerance = 0.001;   // [m]
   double orientation_tolerance = 0.02; // [rad]
 };
@@ -518,6 +532,9 @@ constexpr std::uint64_t plugin_layout_hash() {
   mix(sizeof(VoxelGrid)); mix(sizeof(DistanceField)); mix(alignof(DistanceField));
   mix(sizeof(CommandInterval)); mix(sizeof(JointBox));
   mix(sizeof(qp::DenseQp)); mix(sizeof(qp::QpSolver));
+  // the planning services: IK and RRT-Connect
+  mix(sizeof(planning::IkOptions)); mix(sizeof(planning::PandaIk)); mix(alignof(planning::PandaIk));
+  mix(sizeof(planning::RrtOptions)); mix(sizeof(planning::RrtResult)); mix(sizeof(planning::RrtConnect));
   return h;
 }
 

@@ -13,7 +13,7 @@
 #include "vsnet/runner/setup.h"
 #include "vsnet/runner/trace_writer.h"
 #include "vsnet/runner/world_setup.h"
-#include "vsnet/runner/world_query.h"
+#include "vsnet/planning/arm_world_query.h"
 #include "vsnet/sim/proximity.h"
 #include "vsnet/sim/sim_world.h"
 
@@ -73,7 +73,7 @@ struct Simulation::Impl {
         clearance_monitor(model, base, obstacles),
         limit_monitor(model.limits(), s.sim.dt),
         proximity(model, base, obstacles, s.world.ground),
-        world_query(model, base, obstacles),
+        world_query(model, base, obstacles, checker_options(s)),
         poses_of_obstacles(obstacle_poses(obstacles)),
         world{world_query, poses_of_obstacles},
         robot{model, base, tool_frame} {
@@ -151,6 +151,23 @@ struct Simulation::Impl {
     return o;
   }
 
+  // True when the file (or a variant, or --set) wrote block.key itself: the
+  // reader marks a key left to its default with its enclosing block's mark.
+  static bool written_in_file(const Scenario& s, const std::string& block, const std::string& key) {
+    const auto inner = s.marks.find(block + "." + key), outer = s.marks.find(block);
+    if (inner == s.marks.end()) return false;
+    if (outer == s.marks.end()) return true;
+    const SourceMark &a = inner->second, &b = outer->second;
+    return a.line != b.line || a.column != b.column || a.set_arg != b.set_arg || a.variant != b.variant;
+  }
+
+  // the planners' checker keeps the links off the ground exactly when the simulator has one
+  static planning::CheckerOptions checker_options(const Scenario& s) {
+    planning::CheckerOptions o;
+    o.ground = s.world.ground;
+    return o;
+  }
+
   void update_kinematics() {
     model.forward_kinematics(state.q, root_poses);
     model.jacobian(root_poses, tool_frame.link, tool_frame.offset.translation(), J);
@@ -216,6 +233,7 @@ struct Simulation::Impl {
     for (const auto& v : task.via) spec.via.push_back(to_vector(v));
     spec.approach_direction = to_vector(task.approach.direction);
     spec.approach_distance = task.approach.distance;
+    spec.approach_given = written_in_file(scenario, "tasks[" + std::to_string(&task - scenario.tasks.data()) + "]", "approach");
     spec.position_tolerance = task.tolerance.position;
     spec.orientation_tolerance = task.tolerance.orientation;
     return spec;
@@ -243,6 +261,10 @@ struct Simulation::Impl {
       end({RunStatus::PlanningFailed, "planner " + name + ": " + e.what(), true});
       return false;
     }
+    if (std::string edge = uncertified_edge(); !edge.empty()) {
+      end({RunStatus::PlanningFailed, "planner " + name + ": " + edge});
+      return false;
+    }
     // the planner's output is the trajectory's input: its contract is checked here
     const TrajectoryInput next{path, robot, world};
     if (std::string breach = check_input(next); !breach.empty()) {
@@ -251,6 +273,23 @@ struct Simulation::Impl {
       return false;
     }
     return true;
+  }
+
+  // The engine's own check of a joint-space plan before it runs: every
+  // edge, from the measured start on, certified contact-free (margin 0) by
+  // the sound motion check. "" when it holds.
+  std::string uncertified_edge() {
+    const std::vector<Eigen::VectorXd>& joints = path.joint_waypoints;
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      if (joints[i].size() != model.dof()) return "";  // check_input of the trajectory's input names it
+      const Eigen::VectorXd& from = i == 0 ? state.q : joints[i - 1];
+      if (i == 0 && (joints[0] - state.q).norm() > 1e-6)
+        return "engine: the joint path does not start at the measured configuration";
+      if (!world_query.motion_free(from, joints[i], 0.0))
+        return "engine: joint path edge " + std::to_string(i) + " is not certified free (nearest " +
+               world_query.closest_pair(joints[i]) + ")";
+    }
+    return "";
   }
 
   bool run_trajectory() {
@@ -529,7 +568,7 @@ struct Simulation::Impl {
   ClearanceMonitor clearance_monitor;
   LimitMonitor limit_monitor;
   ProximityQuery proximity;
-  ClearanceWorldQuery world_query;
+  planning::ArmWorldQuery world_query;  // the planners' whole-arm queries (the fast checker)
   const std::vector<ObstaclePose> poses_of_obstacles;
   WorldView world;  // what the stages see; field set when the pipeline needs one
   const RobotView robot;

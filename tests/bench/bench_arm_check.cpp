@@ -237,9 +237,11 @@ BENCHMARK(BM_PandaIkOneQ7);
 #include <algorithm>
 #include <chrono>
 
+#include "vsnet/planning/arm_world_query.h"
 #include "vsnet/planning/rrt_connect.h"
 
 namespace {
+using vsnet::planning::ArmWorldQuery;
 using vsnet::planning::RrtConnect;
 using vsnet::planning::RrtOptions;
 using vsnet::planning::RrtResult;
@@ -281,7 +283,8 @@ void BM_RrtConnectShelf(benchmark::State& state) {
   const int problem = static_cast<int>(state.range(0));
   const Eigen::VectorXd start = problem == 2 ? lower.front() : ready;
   const auto& goals = problem == 0 ? lower : upper;
-  RrtConnect planner(checker, panda().limits());
+  ArmWorldQuery planner_world(checker);
+  RrtConnect planner(planner_world, panda().limits());
   std::vector<double> times_us;
   long long solved = 0, iterations = 0, edges = 0, motions = 0;
   double planning_us = 0.0, length = 0.0;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "stage_harness.h"
@@ -25,6 +27,18 @@ const PluginRegistry& registry() {
 std::vector<std::string> names_of(PluginKind kind) {
   std::vector<std::string> names;
   for (const LoadedPlugin* plugin : registry().of_kind(kind)) names.emplace_back(plugin->info->name);
+  return names;
+}
+
+// The stages of the tool-space problems below: every discovered one but the
+// joint-space stages of the whole-arm pipeline, whose inputs are a Panda
+// configuration, a joint path and a joint reference (tests/unit/test_whole_arm.cpp
+// runs them as the engine does).
+std::vector<std::string> tool_space_names_of(PluginKind kind) {
+  static const std::set<std::string> joint_space = {"rrt_connect", "joint_profile", "joint_track"};
+  std::vector<std::string> names;
+  for (const std::string& name : names_of(kind))
+    if (!joint_space.count(name)) names.push_back(name);
   return names;
 }
 
@@ -429,11 +443,11 @@ TEST_P(ControllerConformance, RespectsEveryLimitOnRandomInputs) {
 
 // one test per discovered plugin, named after it
 INSTANTIATE_TEST_SUITE_P(Discovered, PlannerConformance,
-                         ::testing::ValuesIn(names_of(PluginKind::Planner)), param_name);
+                         ::testing::ValuesIn(tool_space_names_of(PluginKind::Planner)), param_name);
 INSTANTIATE_TEST_SUITE_P(Discovered, TrajectoryConformance,
-                         ::testing::ValuesIn(names_of(PluginKind::Trajectory)), param_name);
+                         ::testing::ValuesIn(tool_space_names_of(PluginKind::Trajectory)), param_name);
 INSTANTIATE_TEST_SUITE_P(Discovered, GuidanceConformance,
-                         ::testing::ValuesIn(names_of(PluginKind::Guidance)), param_name);
+                         ::testing::ValuesIn(tool_space_names_of(PluginKind::Guidance)), param_name);
 INSTANTIATE_TEST_SUITE_P(Discovered, ControllerConformance,
                          ::testing::ValuesIn(names_of(PluginKind::Controller)), param_name);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(PlannerConformance);

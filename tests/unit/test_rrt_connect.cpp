@@ -11,6 +11,7 @@
 #include "vsnet/model/robot_model.h"
 #include "vsnet/planning/arm_checker.h"
 #include "vsnet/planning/panda_ik.h"
+#include "vsnet/planning/arm_world_query.h"
 #include "vsnet/planning/rrt_connect.h"
 #include "vsnet/sim/monitors.h"
 
@@ -90,7 +91,8 @@ TEST(RrtConnect, ReachesIntoAShelfCompartmentOnFreeEdges) {
   const double margin = 0.005;
   const std::vector<Eigen::VectorXd> goals = goals_at(checker, Eigen::Vector3d(0.6, 0.0, 0.47), margin);
   ASSERT_FALSE(goals.empty());
-  RrtConnect planner(checker, panda().limits());
+  ArmWorldQuery planner_world(checker);
+  RrtConnect planner(planner_world, panda().limits());
   for (unsigned long long seed = 1; seed <= 5; ++seed) {
     RrtOptions options;
     options.margin = margin;
@@ -117,7 +119,8 @@ TEST(RrtConnect, GoesAroundAnArmTrapTheStraightMotionHits) {
   ASSERT_TRUE(checker.config_free(start, 0.01)) << checker.closest_pair(start) << " " << checker.nearest(start).distance;
   ASSERT_TRUE(checker.config_free(goal, 0.01));
   ASSERT_FALSE(checker.motion_free(start, goal, 0.01));
-  RrtConnect planner(checker, panda().limits());
+  ArmWorldQuery planner_world(checker);
+  RrtConnect planner(planner_world, panda().limits());
   RrtOptions options;
   options.margin = 0.01;
   const RrtResult result = planner.plan(start, {goal}, options);
@@ -133,7 +136,8 @@ TEST(RrtConnect, TheSameSeedGivesTheSamePath) {
   ASSERT_FALSE(goals.empty());
   RrtOptions options;
   options.seed = 42;
-  RrtConnect a(first, panda().limits()), b(second, panda().limits());
+  ArmWorldQuery first_world(first), second_world(second);
+  RrtConnect a(first_world, panda().limits()), b(second_world, panda().limits());
   const RrtResult ra = a.plan(ready(), goals, options), rb = b.plan(ready(), goals, options);
   ASSERT_EQ(ra.status, RrtResult::Status::Solved);
   ASSERT_EQ(ra.path.size(), rb.path.size());
@@ -144,7 +148,8 @@ TEST(RrtConnect, TheSameSeedGivesTheSamePath) {
 TEST(RrtConnect, AStartInCollisionIsNamed) {
   const std::vector<Obstacle> scene = {{"block", {Shape::box({0.2, 0.2, 0.2}, at(0.3, 0.0, 0.5))}}};
   ArmChecker checker(panda(), Eigen::Isometry3d::Identity(), scene);
-  RrtConnect planner(checker, panda().limits());
+  ArmWorldQuery planner_world(checker);
+  RrtConnect planner(planner_world, panda().limits());
   const RrtResult result = planner.plan(ready(), {ready()});
   EXPECT_EQ(result.status, RrtResult::Status::StartInCollision);
   EXPECT_EQ(result.message.rfind("start in collision: panda_", 0), 0u) << result.message;
@@ -158,7 +163,8 @@ TEST(RrtConnect, GoalsThatAllCollideAreRefusedBeforePlanning) {
   into[1] = 0.6;  // the hand down into the block
   into[3] = -1.6;
   ASSERT_FALSE(checker.config_free(into, 0.0));
-  RrtConnect planner(checker, panda().limits());
+  ArmWorldQuery planner_world(checker);
+  RrtConnect planner(planner_world, panda().limits());
   const RrtResult result = planner.plan(ready(), {into});
   EXPECT_EQ(result.status, RrtResult::Status::NoFreeGoal);
   EXPECT_EQ(result.message.rfind("every goal configuration collides: panda_", 0), 0u) << result.message;

@@ -58,6 +58,11 @@ constexpr ParamSpec kParams[] = {
      .min = 1e-6, .max = kInf, .doc = "damper gain: allowed approach speed xi (d - d_s) / (d_i - d_s)"},
     {.name = "max_pairs", .type = ParamType::Integer, .default_value = "32", .unit = "",
      .min = 1, .max = 1000, .doc = "damper rows in the QP: the nearest pairs inside d_i"},
+    {.name = "joint_weight", .type = ParamType::Number, .default_value = "10", .unit = "s^2/rad^2",
+     .min = 0.0, .max = kInf,
+     .doc = "weight of |qdot - dq_ref - joint_gain (q_ref - q)|^2 when the guidance gives a joint reference"},
+    {.name = "joint_gain", .type = ParamType::Number, .default_value = "5", .unit = "1/s",
+     .min = 0.0, .max = 1000.0, .doc = "position feedback of the joint reference term"},
     {.name = "slack_weight", .type = ParamType::Number, .default_value = "10000", .unit = "s/m",
      .min = 1e-6, .max = kInf, .doc = "w of the damper slack's penalty w (delta + delta^2): above every multiplier, so delta is 0 when feasible"},
 };
@@ -84,7 +89,9 @@ QpSoft::QpSoft(const Params& params)
       d_s_(params.number("d_s")),
       xi_(params.number("xi")),
       max_pairs_(params.integer("max_pairs")),
-      slack_weight_(params.number("slack_weight")) {
+      slack_weight_(params.number("slack_weight")),
+      joint_weight_(params.number("joint_weight")),
+      joint_gain_(params.number("joint_gain")) {
   if (collision_avoidance_ == CollisionAvoidance::VelocityDamper && !(d_s_ < d_i_)) {
     throw ParamError("d_s", "must be smaller than d_i (" + params.text("d_i") + " m), got " +
                                 params.text("d_s") + " m");
@@ -233,6 +240,8 @@ ControlStatus QpSoft::update(const ControllerInput& in, ControllerOutput& out) {
 
   if (collision_avoidance_ == CollisionAvoidance::VelocityDamper) fill_dampers(in.proximity);
 
+  // the engine guarantees q_ref and dq_ref empty or n entries each
+  const bool tracks_joints = ref.q_ref.size() == n && ref.dq_ref.size() == n && joint_weight_ > 0.0;
   bool box_empty = false;
   for (int i = 0; i < n; ++i) {
     const JointLimits& lim = limits[i];
@@ -252,8 +261,15 @@ ControlStatus QpSoft::update(const ControllerInput& in, ControllerOutput& out) {
       h += 2.0 * chi * dt * dt;
       g = 2.0 * dt * (q - mid);
     }
+    double f = chi * g;
+    if (tracks_joints) {
+      // the joint reference (whole-arm plans): rho |qdot - dq_des|^2
+      const double dq_des = ref.dq_ref[i] + joint_gain_ * (ref.q_ref[i] - q);
+      h += 2.0 * joint_weight_;
+      f -= 2.0 * joint_weight_ * dq_des;
+    }
     qp_.H(6 + i, 6 + i) = h;
-    qp_.f[6 + i] = chi * g;
+    qp_.f[6 + i] = f;
     const Interval b = box(lim, q, prev(i), prevprev(i), dt);
     box_empty = box_empty || !(b.lo <= b.hi) || b.lo == kInf || b.hi == -kInf;  // NaN too
     qp_.lb[6 + i] = b.lo;

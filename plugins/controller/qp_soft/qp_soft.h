@@ -22,6 +22,13 @@
 // delta^2) in the cost: delta stays 0 whenever the dampers can be met, so
 // the QP is always feasible and never trades a damper for tracking.
 // `collision_avoidance: none` is the thesis's QP, unchanged.
+//
+// Joint reference (issue 15): when the guidance gives q_ref and dq_ref (the
+// joint_track guidance of a whole-arm plan), the cost also holds
+// joint_weight |qdot - dq_ref - joint_gain (q_ref - q)|^2, so the arm
+// follows the planned configurations, not only the tool; the dampers stay
+// constraints, the reactive layer for what the plan did not know. Without a
+// joint reference nothing changes.
 
 #include <string>
 
@@ -72,6 +79,8 @@ class QpSoft : public Controller {
   double d_i_, d_s_, xi_;   // [m] influence and stopping distances, [-] gain
   int max_pairs_;           // damper rows of the QP: the nearest pairs
   double slack_weight_;     // w of the slack's penalty w (delta + delta^2)
+  double joint_weight_;     // [s^2/rad^2] rho of the joint reference term (issue 15)
+  double joint_gain_;       // [1/s] its position feedback
   int active_pairs_ = 0;    // rows filled this tick
   Eigen::RowVectorXd row_;  // scratch: one damper row over qdot
 

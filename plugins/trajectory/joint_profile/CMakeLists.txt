@@ -1,0 +1,1 @@
+vsnet_add_plugin(joint_profile KIND trajectory SOURCES joint_profile.cpp)
