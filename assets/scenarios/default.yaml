@@ -2,7 +2,9 @@ name: default
 description: >
   From the Panda's ready pose to a goal about 40 cm away, tool pointing down,
   with the ground and one box off to the side of the path, through the
-  default pipeline (the thesis's security net).
+  thesis's security net (named below; before issue 15 it was the default).
+  Without the pipeline block the same task runs the default pipeline of
+  today (rrt_connect, joint_profile, joint_track, qp_soft).
 robot:
   initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]
 world:
@@ -14,4 +16,8 @@ task:
   approach: {direction: [0, 0, -1], distance: 0.10}
   tolerance: {position: 0.001, orientation: 0.02}
   timeout: 20
-# no pipeline block: the defaults, the thesis's edt_astar, relaxed_bspline, los, qp_soft
+pipeline:
+  planner: {plugin: edt_astar}
+  trajectory: {plugin: relaxed_bspline}
+  guidance: {plugin: los}
+  controller: {plugin: qp_soft}

@@ -151,16 +151,6 @@ struct Simulation::Impl {
     return o;
   }
 
-  // True when the file (or a variant, or --set) wrote block.key itself: the
-  // reader marks a key left to its default with its enclosing block's mark.
-  static bool written_in_file(const Scenario& s, const std::string& block, const std::string& key) {
-    const auto inner = s.marks.find(block + "." + key), outer = s.marks.find(block);
-    if (inner == s.marks.end()) return false;
-    if (outer == s.marks.end()) return true;
-    const SourceMark &a = inner->second, &b = outer->second;
-    return a.line != b.line || a.column != b.column || a.set_arg != b.set_arg || a.variant != b.variant;
-  }
-
   // the planners' checker keeps the links off the ground exactly when the simulator has one
   static planning::CheckerOptions checker_options(const Scenario& s) {
     planning::CheckerOptions o;
@@ -233,7 +223,7 @@ struct Simulation::Impl {
     for (const auto& v : task.via) spec.via.push_back(to_vector(v));
     spec.approach_direction = to_vector(task.approach.direction);
     spec.approach_distance = task.approach.distance;
-    spec.approach_given = written_in_file(scenario, "tasks[" + std::to_string(&task - scenario.tasks.data()) + "]", "approach");
+    spec.approach_given = task.approach_given;
     spec.position_tolerance = task.tolerance.position;
     spec.orientation_tolerance = task.tolerance.orientation;
     return spec;

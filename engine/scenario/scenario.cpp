@@ -24,9 +24,12 @@ std::string bundled_urdf_path() { return VSNET_ASSET_DIR "/robots/panda.urdf"; }
 // relaxed B-spline, line-of-sight guidance, the soft QP controller).
 const char* default_plugin(Stage stage) {
   switch (stage) {
-    case Stage::Planner: return "edt_astar";
-    case Stage::Trajectory: return "relaxed_bspline";
-    case Stage::Guidance: return "los";
+    // the whole-arm pipeline (issue 15): on unseen scenes (scripts/random_clutter,
+    // assets/scenarios/whole_arm/) it reaches more goals than the thesis's, without
+    // contact; the thesis pipeline is one pipeline block away (README)
+    case Stage::Planner: return "rrt_connect";
+    case Stage::Trajectory: return "joint_profile";
+    case Stage::Guidance: return "joint_track";
     case Stage::Controller: return "qp_soft";
   }
   return "?";
@@ -183,6 +186,18 @@ void tag_variant(YamlNode& node, const std::string& variant) {
   }
 }
 
+// TaskConfig::approach_given: which tasks write their approach block (after
+// variants and --set), so that planners which invent no approach use one
+// only where it was asked for.
+void note_written_approaches(const YamlNode& root, Scenario& s) {
+  std::vector<const YamlNode*> tasks;
+  if (const YamlEntry* one = root.find("task")) tasks.push_back(&one->value);
+  if (const YamlEntry* many = root.find("tasks"))
+    for (const YamlNode& item : many->value.items) tasks.push_back(&item);
+  for (std::size_t i = 0; i < tasks.size() && i < s.tasks.size(); ++i)
+    s.tasks[i].approach_given = tasks[i]->kind == YamlNode::Kind::Map && tasks[i]->find("approach") != nullptr;
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
@@ -221,6 +236,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source_path,
              "expected variants only at the top level of the file, got them inside an override");
 
   BlockReader::read(&root, "", ctx, root.mark, false, s);
+  note_written_approaches(root, s);
   return s;
 }
 

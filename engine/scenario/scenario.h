@@ -221,6 +221,11 @@ struct TaskConfig {
   Pose goal;
   std::vector<Vec3> via;
   Approach approach;
+  /// The file (a variant, a --set) wrote `approach` itself; not a key. The
+  /// thesis's A* uses the default approach either way; rrt_connect only a
+  /// written one. effective_scenario.yaml writes the block only then (or
+  /// when it differs from the default), so a rerun of it plans the same.
+  bool approach_given = false;
   Tolerance tolerance;
   double timeout = 30.0;
 
@@ -230,7 +235,15 @@ struct TaskConfig {
     a("goal", goal, field::required("a pose {xyz, rpy}"));
     // [m] intermediate goals, in order
     a("via", via, field::list("a list of [x, y, z]"));
-    a("approach", approach);
+    if constexpr (requires { Archive::kWrites; }) {
+      // the writer: a written approach, or one edited in memory (GUI)
+      const Approach schema_default;
+      if (approach_given || approach.distance != schema_default.distance ||
+          approach.direction != schema_default.direction)
+        a("approach", approach);
+    } else {
+      a("approach", approach);
+    }
     a("tolerance", tolerance);
     // [s] of simulated time
     a("timeout", timeout, field::positive("[s]"));

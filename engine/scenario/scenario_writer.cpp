@@ -78,6 +78,7 @@ concept Plain = requires(const T& value) { text(value); };
 // A block in flow style: {key: value, ...}.
 class FlowWriter {
  public:
+  static constexpr bool kWrites = true;  // visit() may leave out what was never written (approach)
   template <class T>
   void operator()(std::string_view key, const T& value, const Field& = {}) {
     add(key, flow(value));
@@ -121,6 +122,7 @@ class FlowWriter {
 // level (depth 0) and the items of its lists are block mappings too.
 class BlockWriter {
  public:
+  static constexpr bool kWrites = true;
   BlockWriter(std::ostringstream& out, int depth, std::string indent, std::string first_prefix)
       : out_(out), depth_(depth), indent_(std::move(indent)), prefix_(std::move(first_prefix)) {}
 

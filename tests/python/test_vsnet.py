@@ -122,8 +122,8 @@ class CliParity(Tmp):
         self.assertIn(("controller", "dls"), names)
 
     def test_bad_input_raises_the_cli_message(self):
-        # the default scenario with an explicit controller stage to break
-        good = read(DEFAULT) + "pipeline:\n  controller: {plugin: dls}\n"
+        # the default scenario with its controller stage made dls, to break
+        good = read(DEFAULT).replace("controller: {plugin: qp_soft}", "controller: {plugin: dls}", 1)
         cases = {
             "bad_param.yaml": good.replace("controller: {plugin: dls}", "controller: {plugin: dls, params: {lambda: fast}}"),
             "bad_key.yaml": good.replace("ground: true", "ground: true\n  gravel: 3"),

@@ -141,3 +141,27 @@ TEST(RrtConnectPlanner, NamesWhyItCannotPlan) {
 }
 
 }  // namespace
+
+namespace {
+
+// The approach is used only where a file writes one, and the effective
+// scenario keeps that: it writes no approach block for a task without one,
+// so its rerun plans the same joint path; a written approach survives.
+TEST(WholeArmScenario, TheEffectiveScenarioPlansTheSame) {
+  const Scenario scenario = load_scenario(suite().front(), "whole_arm");
+  ASSERT_FALSE(scenario.tasks.front().approach_given);
+  const Scenario again = parse_scenario(to_yaml(scenario), kSuite + "/again.yaml");
+  EXPECT_FALSE(again.tasks.front().approach_given);
+  Simulation first(scenario, registry()), second(again, registry());
+  ASSERT_TRUE(first.plan()) << first.result().message;
+  ASSERT_TRUE(second.plan()) << second.result().message;
+  ASSERT_EQ(first.path().joint_waypoints.size(), second.path().joint_waypoints.size());
+  for (std::size_t i = 0; i < first.path().joint_waypoints.size(); ++i)
+    EXPECT_EQ(first.path().joint_waypoints[i], second.path().joint_waypoints[i]) << "waypoint " << i;
+
+  const Scenario written = load_scenario(suite().front(), "whole_arm", {"task.approach.distance=0.05"});
+  EXPECT_TRUE(written.tasks.front().approach_given);
+  EXPECT_TRUE(parse_scenario(to_yaml(written), kSuite + "/again.yaml").tasks.front().approach_given);
+}
+
+}  // namespace

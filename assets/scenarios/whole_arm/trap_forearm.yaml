@@ -20,7 +20,7 @@ pipeline:
   planner: {plugin: rrt_connect}
   trajectory: {plugin: joint_profile}
   guidance: {plugin: joint_track}
-  controller: {plugin: qp_soft, params: {d_i: 0.1, d_s: 0.001}}
+  controller: {plugin: qp_soft}
 variants:
   whole_arm: {}
   thesis:
@@ -28,4 +28,4 @@ variants:
       planner: {plugin: edt_astar}
       trajectory: {plugin: relaxed_bspline}
       guidance: {plugin: los}
-      controller: {plugin: qp_soft, params: {d_i: 0.3, d_s: 0.05}}
+      controller: {plugin: qp_soft}

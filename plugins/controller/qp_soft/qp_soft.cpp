@@ -54,6 +54,12 @@ constexpr ParamSpec kParams[] = {
      .min = 1e-3, .max = 0.5, .doc = "influence distance: pairs nearer than this get a damper (at most the engine's 0.5 m cutoff)"},
     {.name = "d_s", .type = ParamType::Number, .default_value = "0.05", .unit = "m",
      .min = 0.0, .max = 0.5, .doc = "stopping distance: a link never approaches an obstacle nearer than this"},
+    {.name = "d_i_planned", .type = ParamType::Number, .default_value = "0.1", .unit = "m",
+     .min = 1e-3, .max = 0.5,
+     .doc = "influence distance while the guidance gives a joint reference (a plan certified for the whole arm)"},
+    {.name = "d_s_planned", .type = ParamType::Number, .default_value = "0.001", .unit = "m",
+     .min = 0.0, .max = 0.5,
+     .doc = "stopping distance while tracking such a plan: below the plan's own certified margin, so it is let through"},
     {.name = "xi", .type = ParamType::Number, .default_value = "1", .unit = "",
      .min = 1e-6, .max = kInf, .doc = "damper gain: allowed approach speed xi (d - d_s) / (d_i - d_s)"},
     {.name = "max_pairs", .type = ParamType::Integer, .default_value = "32", .unit = "",
@@ -87,6 +93,8 @@ QpSoft::QpSoft(const Params& params)
                                : CollisionAvoidance::VelocityDamper),
       d_i_(params.number("d_i")),
       d_s_(params.number("d_s")),
+      d_i_planned_(params.number("d_i_planned")),
+      d_s_planned_(params.number("d_s_planned")),
       xi_(params.number("xi")),
       max_pairs_(params.integer("max_pairs")),
       slack_weight_(params.number("slack_weight")),
@@ -95,6 +103,10 @@ QpSoft::QpSoft(const Params& params)
   if (collision_avoidance_ == CollisionAvoidance::VelocityDamper && !(d_s_ < d_i_)) {
     throw ParamError("d_s", "must be smaller than d_i (" + params.text("d_i") + " m), got " +
                                 params.text("d_s") + " m");
+  }
+  if (collision_avoidance_ == CollisionAvoidance::VelocityDamper && !(d_s_planned_ < d_i_planned_)) {
+    throw ParamError("d_s_planned", "must be smaller than d_i_planned (" + params.text("d_i_planned") +
+                                        " m), got " + params.text("d_s_planned") + " m");
   }
   const std::string& term = params.string("joint_term");
   joint_term_ = term == "quadratic" ? JointTerm::Quadratic
@@ -134,13 +146,13 @@ void QpSoft::resize(int n) {
   solver_.clear_warm_start();
 }
 
-void QpSoft::fill_dampers(const std::vector<ProximityPair>& pairs) {
+void QpSoft::fill_dampers(const std::vector<ProximityPair>& pairs, double d_i, double d_s) {
   const int n = n_;
   int k = 0;
   for (const ProximityPair& p : pairs) {
     if (k == max_pairs_) break;
     // nearest first; a malformed pair (wrong size, NaN) is skipped, not trusted
-    if (!(p.distance < d_i_)) continue;
+    if (!(p.distance < d_i)) continue;
     if (p.J_point.cols() != n || !p.J_point.allFinite() || !p.normal.allFinite() ||
         !std::isfinite(p.distance)) {
       continue;
@@ -153,7 +165,7 @@ void QpSoft::fill_dampers(const std::vector<ProximityPair>& pairs) {
     if (row_.lpNorm<Eigen::Infinity>() < kStaticRow) continue;
     qp_.A_in.block(k, 6, 1, n) = row_;
     qp_.A_in(k, 6 + n) = -1.0;
-    qp_.b_in[k] = xi_ * (p.distance - d_s_) / (d_i_ - d_s_);
+    qp_.b_in[k] = xi_ * (p.distance - d_s) / (d_i - d_s);
     ++k;
   }
   // rows that were used last tick and are not now go back to 0 <= 1
@@ -238,10 +250,14 @@ ControlStatus QpSoft::update(const ControllerInput& in, ControllerOutput& out) {
   }
   qp_.A_eq.middleCols(6, n) = -J;
 
-  if (collision_avoidance_ == CollisionAvoidance::VelocityDamper) fill_dampers(in.proximity);
-
   // the engine guarantees q_ref and dq_ref empty or n entries each
   const bool tracks_joints = ref.q_ref.size() == n && ref.dq_ref.size() == n && joint_weight_ > 0.0;
+  // a plan certified for the whole arm passes the dampers at its own small
+  // distances; a tool-only path gets the full stopping distance
+  if (collision_avoidance_ == CollisionAvoidance::VelocityDamper) {
+    if (tracks_joints) fill_dampers(in.proximity, d_i_planned_, d_s_planned_);
+    else fill_dampers(in.proximity, d_i_, d_s_);
+  }
   bool box_empty = false;
   for (int i = 0; i < n; ++i) {
     const JointLimits& lim = limits[i];

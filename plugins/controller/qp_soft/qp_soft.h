@@ -30,6 +30,7 @@
 // constraints, the reactive layer for what the plan did not know. Without a
 // joint reference nothing changes.
 
+#include <algorithm>
 #include <string>
 
 #include "vsnet/model/limit_shaping.h"
@@ -49,9 +50,10 @@ class QpSoft : public Controller {
   explicit QpSoft(const Params& params);
   void reset() override;
   ControlStatus update(const ControllerInput& input, ControllerOutput& out) override;
-  /// d_i with the dampers (pairs farther away get no row), 0 with `none`.
+  /// The larger of d_i and d_i_planned with the dampers (pairs farther away
+  /// get no row), 0 with `none`.
   double proximity_cutoff() const override {
-    return collision_avoidance_ == CollisionAvoidance::VelocityDamper ? d_i_ : 0.0;
+    return collision_avoidance_ == CollisionAvoidance::VelocityDamper ? std::max(d_i_, d_i_planned_) : 0.0;
   }
 
  private:
@@ -63,7 +65,7 @@ class QpSoft : public Controller {
   double brake(const JointLimits& lim, double prev, double prevprev, double dt) const;
   void resize(int n);
   // Fills the damper rows from the pairs nearer than d_i; the rest stay 0 <= 1.
-  void fill_dampers(const std::vector<ProximityPair>& pairs);
+  void fill_dampers(const std::vector<ProximityPair>& pairs, double d_i, double d_s);
 
   double gamma_, kappa_, kappa_min_, mu_;
   std::vector<double> mu_joints_;  // per joint, overrides mu_ when given
@@ -77,6 +79,7 @@ class QpSoft : public Controller {
   int failure_ticks_;       // consecutive braking ticks before Failed
   CollisionAvoidance collision_avoidance_;
   double d_i_, d_s_, xi_;   // [m] influence and stopping distances, [-] gain
+  double d_i_planned_, d_s_planned_;  // [m] the same while tracking a joint reference
   int max_pairs_;           // damper rows of the QP: the nearest pairs
   double slack_weight_;     // w of the slack's penalty w (delta + delta^2)
   double joint_weight_;     // [s^2/rad^2] rho of the joint reference term (issue 15)
