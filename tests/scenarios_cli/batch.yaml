@@ -8,6 +8,8 @@ world:
 task:
   goal: {xyz: [0.5, -0.3, 0.3], rpy: [3.14159265, 0, 0]}
   timeout: 20
+# the thesis pipeline, named: the speed variants set the los guidance's v_max
+pipeline: {planner: {plugin: edt_astar}, trajectory: {plugin: relaxed_bspline}, guidance: {plugin: los}, controller: {plugin: qp_soft}}
 variants:
   fast: {pipeline: {guidance: {params: {v_max: 0.3}}}}
   slow: {pipeline: {guidance: {params: {v_max: 0.08}}}}

@@ -217,19 +217,34 @@ PlanStatus RrtConnectPlanner::plan(const PlannerInput& input, Path& out) {
     out.reason = "start in collision: " + world.closest_pair(input.start_q);
     return PlanStatus::NoPath;
   }
-  // the legs' targets: via points (the goal's orientation), then A or the goal
-  std::vector<Eigen::Isometry3d> targets;
-  for (const Eigen::Vector3d& via : task.via) targets.push_back(with_position(task.goal, via));
-  const bool approach = task.approach_given && task.approach_distance > 0.0;  // none invented
-  targets.push_back(approach ? with_position(task.goal, task.goal.translation() - task.approach_distance *
-                                                                                     task.approach_direction /
-                                                                                     approach_norm)
-                             : task.goal);
+  // via points first (the goal's orientation), one leg each
   std::vector<Eigen::VectorXd> path{input.start_q};
-  for (std::size_t leg = 0; leg < targets.size(); ++leg) {
-    const bool last = leg + 1 == targets.size();
-    const std::string what = !last ? "via point " + std::to_string(leg + 1) : approach ? "approach point" : "goal";
-    if (!plan_leg(input, *ik, targets[leg], what, last && approach, path, out.reason)) return PlanStatus::NoPath;
+  for (std::size_t k = 0; k < task.via.size(); ++k)
+    if (!plan_leg(input, *ik, with_position(task.goal, task.via[k]), "via point " + std::to_string(k + 1), false,
+                  path, out.reason))
+      return PlanStatus::NoPath;
+  // then the goal: through the written approach point A; where the arm
+  // cannot be at A (the tool point's clearance says nothing of the arm's)
+  // or move straight from it, A moves halfway in, twice, then the goal is
+  // planned to directly; the first reason is the one reported
+  const bool approach = task.approach_given && task.approach_distance > 0.0;  // none invented
+  std::string first_reason;
+  for (const double fraction : {1.0, 0.5, 0.25, 0.0}) {
+    if (!approach && fraction > 0.0) continue;
+    const double distance = fraction * task.approach_distance;
+    const Eigen::Isometry3d target =
+        distance > 0.0 ? with_position(task.goal, task.goal.translation() - distance * task.approach_direction / approach_norm)
+                       : task.goal;
+    std::string reason;
+    if (plan_leg(input, *ik, target, distance > 0.0 ? "approach point" : "goal", distance > 0.0, path, reason)) {
+      first_reason.clear();
+      break;
+    }
+    if (first_reason.empty()) first_reason = reason;
+  }
+  if (!first_reason.empty()) {
+    out.reason = first_reason;
+    return PlanStatus::NoPath;
   }
   out.joint_waypoints = std::move(path);
   out.goal_orientation = Eigen::Quaterniond(task.goal.rotation()).normalized();
