@@ -273,6 +273,9 @@ struct WorldView {
 
 struct TaskSpec {
   Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();  // tool pose, world
+  /// [rad] a joint-space goal (the scenario's task.goal_q), dof() entries, or
+  /// empty; when set, `goal` is its tool pose (forward kinematics).
+  Eigen::VectorXd goal_q;
   std::vector<Eigen::Vector3d> via;                        // [m] intermediate goals, in order
   Eigen::Vector3d approach_direction = -Eigen::Vector3d::UnitZ();  // unit; the tool moves along it into the goal
   double approach_distance = 0.0;      // [m] point A = goal - distance * direction

@@ -220,6 +220,10 @@ struct Simulation::Impl {
   TaskSpec task_spec(const TaskConfig& task) const {
     TaskSpec spec;
     spec.goal = to_isometry(task.goal);
+    if (task.goal_kind == TaskConfig::GoalKind::Joints) {  // its tool pose, for every planner and the end check
+      spec.goal_q = Eigen::Map<const Eigen::VectorXd>(task.goal_q.data(), static_cast<Eigen::Index>(task.goal_q.size()));
+      spec.goal = base * model.frame_pose(model.forward_kinematics(spec.goal_q), tool_frame);
+    }
     for (const auto& v : task.via) spec.via.push_back(to_vector(v));
     spec.approach_direction = to_vector(task.approach.direction);
     spec.approach_distance = task.approach.distance;

@@ -218,7 +218,10 @@ struct TaskConfig {
       a("orientation", orientation, field::positive("[rad]"));
     }
   };
-  Pose goal;
+  enum class GoalKind { Pose, Joints };
+  GoalKind goal_kind = GoalKind::Pose;
+  Pose goal;                   // GoalKind::Pose
+  std::vector<double> goal_q;  // [rad] GoalKind::Joints, one per joint, within the limits
   std::vector<Vec3> via;
   Approach approach;
   /// The file (a variant, a --set) wrote `approach` itself; not a key. The
@@ -231,8 +234,11 @@ struct TaskConfig {
 
   template <class Archive>
   void visit(Archive& a) {
-    // the tool pose in the world frame
-    a("goal", goal, field::required("a pose {xyz, rpy}"));
+    // the goal: exactly one of a tool pose in the world frame (`goal`) or a
+    // joint configuration [rad] (`goal_q`, checked against the robot)
+    a.choice(goal_kind, {{"goal", GoalKind::Pose}, {"goal_q", GoalKind::Joints}});
+    if (goal_kind == GoalKind::Pose) a("goal", goal, field::required("a pose {xyz, rpy}"));
+    else a("goal_q", goal_q, field::required("a list of joint positions [rad]"));
     // [m] intermediate goals, in order
     a("via", via, field::list("a list of [x, y, z]"));
     if constexpr (requires { Archive::kWrites; }) {

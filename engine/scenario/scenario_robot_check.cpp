@@ -8,21 +8,33 @@
 
 namespace vsnet {
 
-void check_against_robot(const Scenario& s, const RobotModel& robot) {
+namespace {
+
+// One number per joint, each within its position limits; `key` names it in errors.
+void check_joint_positions(const Scenario& s, const RobotModel& robot, const std::vector<double>& q,
+                           const std::string& key) {
   using scenario_detail::index_path;
-  const std::vector<double>& q = s.robot.initial_q;
   if (static_cast<int>(q.size()) != robot.dof())
-    throw error_at(s, s.mark("robot.initial_q"), "robot.initial_q",
+    throw error_at(s, s.mark(key), key,
                    "expected " + std::to_string(robot.dof()) + " numbers (one per joint of " +
                        robot.name() + "), got " + std::to_string(q.size()));
   for (std::size_t i = 0; i < q.size(); ++i) {
     const JointLimits& l = robot.limits()[i];
     if (q[i] >= l.lower && q[i] <= l.upper) continue;
-    const std::string path = index_path("robot.initial_q", i);
+    const std::string path = index_path(key, i);
     throw error_at(s, s.mark(path), path,
                    "expected " + robot.joint_names()[i] + " within [" + format_double(l.lower) +
                        ", " + format_double(l.upper) + "] rad, got " + format_double(q[i]));
   }
+}
+
+}  // namespace
+
+void check_against_robot(const Scenario& s, const RobotModel& robot) {
+  check_joint_positions(s, robot, s.robot.initial_q, "robot.initial_q");
+  for (std::size_t t = 0; t < s.tasks.size(); ++t)
+    if (s.tasks[t].goal_kind == TaskConfig::GoalKind::Joints)
+      check_joint_positions(s, robot, s.tasks[t].goal_q, "tasks[" + std::to_string(t) + "].goal_q");
 
   std::string links;
   for (const Link& link : robot.links()) {

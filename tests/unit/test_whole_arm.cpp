@@ -165,3 +165,26 @@ TEST(WholeArmScenario, TheEffectiveScenarioPlansTheSame) {
 }
 
 }  // namespace
+
+namespace {
+
+// task.goal_q: exactly one of goal / goal_q, one number per joint, within the limits.
+TEST(WholeArmScenario, AJointGoalIsCheckedAgainstTheRobot) {
+  const std::string head = "name: probe\nrobot: {initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]}\n";
+  auto message = [&](const std::string& task) {
+    try {
+      const Scenario s = parse_scenario(head + "task: " + task + "\n", kSuite + "/probe.yaml");
+      Simulation sim(s, registry());
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message("{goal: {xyz: [0.5, 0, 0.3], rpy: [3.14159265, 0, 0]}, goal_q: [0, 0, 0, -1, 0, 1, 0]}")
+                .find("exactly one of goal, goal_q"), std::string::npos);
+  EXPECT_NE(message("{goal_q: [0, 0, 0, -1, 0, 1]}").find("expected 7 numbers"), std::string::npos);
+  EXPECT_NE(message("{goal_q: [0, 0, 0, 1, 0, 1, 0]}").find("tasks[0].goal_q[3]"), std::string::npos);
+  EXPECT_EQ(message("{goal_q: [0, 0, 0, -1.5, 0, 1.5, 0.7]}"), "");
+}
+
+}  // namespace

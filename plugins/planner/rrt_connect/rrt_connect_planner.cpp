@@ -152,15 +152,21 @@ bool RrtConnectPlanner::connect(const PlannerInput& input, const Eigen::VectorXd
 
 bool RrtConnectPlanner::plan_leg(const PlannerInput& input, const planning::PandaIk& ik,
                                  const Eigen::Isometry3d& target, const std::string& what, bool approach,
-                                 std::vector<Eigen::VectorXd>& path, std::string& reason) {
+                                 std::vector<Eigen::VectorXd>& path, std::string& reason,
+                                 const Eigen::VectorXd* joint_goal) {
   const WorldQuery& world = input.world.query;
-  const std::vector<planning::JointVector7> solved = ik.solve(target, ik_);
-  if (solved.empty()) {
-    reason = what + " pose out of reach: no IK solution for " + point_text(target.translation()) +
-             " within the joint limits less " + std::to_string(ik_.limit_margin) + " rad";
-    return false;
+  std::vector<Eigen::VectorXd> solutions;
+  if (joint_goal != nullptr) {
+    solutions.push_back(*joint_goal);  // the task's goal_q: the one goal configuration
+  } else {
+    const std::vector<planning::JointVector7> solved = ik.solve(target, ik_);
+    if (solved.empty()) {
+      reason = what + " pose out of reach: no IK solution for " + point_text(target.translation()) +
+               " within the joint limits less " + std::to_string(ik_.limit_margin) + " rad";
+      return false;
+    }
+    solutions.assign(solved.begin(), solved.end());
   }
-  const std::vector<Eigen::VectorXd> solutions(solved.begin(), solved.end());
   const Eigen::VectorXd start = path.back();
   // the largest margin the start and some goal configuration keep (a goal
   // among shelf boards or cage bars may have only millimetres)
@@ -170,6 +176,8 @@ bool RrtConnectPlanner::plan_leg(const PlannerInput& input, const planning::Pand
       continue;
     }
     std::vector<Eigen::VectorXd> goals = free_configurations(world, solutions, start, margin, what, reason);
+    if (goals.empty() && joint_goal != nullptr)
+      reason = "the goal configuration (goal_q) collides: " + world.closest_pair(*joint_goal);
     std::vector<std::vector<Eigen::VectorXd>> approaches;
     if (approach) {  // keep the configurations at A from which the tool moves straight into the goal
       std::vector<Eigen::VectorXd> kept;
@@ -227,7 +235,9 @@ PlanStatus RrtConnectPlanner::plan(const PlannerInput& input, Path& out) {
   // cannot be at A (the tool point's clearance says nothing of the arm's)
   // or move straight from it, A moves halfway in, twice, then the goal is
   // planned to directly; the first reason is the one reported
-  const bool approach = task.approach_given && task.approach_distance > 0.0;  // none invented
+  // none invented; a joint goal (goal_q) is planned to directly
+  const bool approach = task.approach_given && task.approach_distance > 0.0 && task.goal_q.size() == 0;
+  const Eigen::VectorXd* joint_goal = task.goal_q.size() > 0 ? &task.goal_q : nullptr;
   std::string first_reason;
   for (const double fraction : {1.0, 0.5, 0.25, 0.0}) {
     if (!approach && fraction > 0.0) continue;
@@ -236,7 +246,8 @@ PlanStatus RrtConnectPlanner::plan(const PlannerInput& input, Path& out) {
         distance > 0.0 ? with_position(task.goal, task.goal.translation() - distance * task.approach_direction / approach_norm)
                        : task.goal;
     std::string reason;
-    if (plan_leg(input, *ik, target, distance > 0.0 ? "approach point" : "goal", distance > 0.0, path, reason)) {
+    if (plan_leg(input, *ik, target, distance > 0.0 ? "approach point" : "goal", distance > 0.0, path, reason,
+                 distance > 0.0 ? nullptr : joint_goal)) {
       first_reason.clear();
       break;
     }

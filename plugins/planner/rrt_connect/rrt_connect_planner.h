@@ -26,9 +26,11 @@ class RrtConnectPlanner : public Planner {
  private:
   // One leg from path.back() to a configuration at `target` (then, with
   // `approach`, straight into the task's goal), appended to `path`; false
-  // with `reason` set. `what` names the target in reasons.
+  // with `reason` set. `what` names the target in reasons; `joint_goal`
+  // (the task's goal_q) replaces the IK solutions of the target.
   bool plan_leg(const PlannerInput& input, const planning::PandaIk& ik, const Eigen::Isometry3d& target,
-                const std::string& what, bool approach, std::vector<Eigen::VectorXd>& path, std::string& reason);
+                const std::string& what, bool approach, std::vector<Eigen::VectorXd>& path, std::string& reason,
+                const Eigen::VectorXd* joint_goal = nullptr);
   // The IK solutions free at `margin`, nearest to `from` first, at most
   // max_goals; empty with `reason` naming what blocks the least blocked one.
   std::vector<Eigen::VectorXd> free_configurations(const WorldQuery& world,

@@ -1,0 +1,32 @@
+name: trap_elbow_joint_goal
+description: >
+  Whole-arm suite (issue 15): trap_elbow with its goal given as a joint
+  configuration (task.goal_q; the tool pose of trap_elbow's goal). An arm trap: the tool swings from the right of the robot to its left, 0.31 m above the floor; a ball hangs where the elbow passes when the arm turns about joint 1 alone. The tool's own path is
+  clear of it; the arm's is not. Layout is ours.
+robot:
+  initial_q: [-1.2, 0.1, 0, -2.0, 0, 2.1, 0.785]
+world:
+  ground: true
+  obstacles:
+    - {name: ball, sphere: 0.07, pose: {xyz: [0.114, 0.0, 0.749]}}
+map:
+  voxel_size: 0.02
+  bounds: {min: [-1.0, -1.0, 0.0], max: [1.2, 1.0, 1.3]}
+  robot_base_as_obstacle: true
+task:
+  goal_q: [1.2, 0.1, 0, -2.0, 0, 2.1, 0.785]
+  tolerance: {position: 0.001, orientation: 0.02}
+  timeout: 20
+pipeline:
+  planner: {plugin: rrt_connect}
+  trajectory: {plugin: joint_profile}
+  guidance: {plugin: joint_track}
+  controller: {plugin: qp_soft}
+variants:
+  whole_arm: {}
+  thesis:
+    pipeline:
+      planner: {plugin: edt_astar}
+      trajectory: {plugin: relaxed_bspline}
+      guidance: {plugin: los}
+      controller: {plugin: qp_soft}
