@@ -15,8 +15,9 @@
 #include "vsnet/runner/map_setup.h"
 #include "vsnet/runner/setup.h"
 #include "vsnet/runner/trace_writer.h"
-#include "vsnet/runner/world_setup.h"
 #include "vsnet/runner/world_query.h"
+#include "vsnet/runner/world_setup.h"
+#include "vsnet/planning/arm_world_query.h"
 #include "vsnet/sim/proximity.h"
 #include "vsnet/sim/sim_world.h"
 
@@ -77,10 +78,11 @@ struct Simulation::Impl {
         clearance_monitor(model, base, obstacles),
         limit_monitor(model.limits(), s.sim.dt),
         proximity(model, base, obstacles, s.world.ground),
-        world_query(model, base, obstacles),
+        arm_query(model, base, obstacles, checker_options(s)),
+        moving_query(model, base, obstacles),
         dynamic(s, model, base, obstacles),
         poses_of_obstacles(obstacle_poses(obstacles)),
-        world{world_query, poses_of_obstacles},
+        world{world_query(), poses_of_obstacles},
         robot{model, base, tool_frame} {
     result.scenario = s.name;
     result.variant = s.variant;
@@ -159,6 +161,17 @@ struct Simulation::Impl {
     return o;
   }
 
+  // the planners' checker keeps the links off the ground exactly when the simulator has one
+  const WorldQuery& world_query() const {
+    return dynamic.active() ? static_cast<const WorldQuery&>(moving_query) : arm_query;
+  }
+
+  static planning::CheckerOptions checker_options(const Scenario& s) {
+    planning::CheckerOptions o;
+    o.ground = s.world.ground;
+    return o;
+  }
+
   void update_kinematics() {
     model.forward_kinematics(state.q, root_poses);
     model.jacobian(root_poses, tool_frame.link, tool_frame.offset.translation(), J);
@@ -221,9 +234,14 @@ struct Simulation::Impl {
   TaskSpec task_spec(const TaskConfig& task) const {
     TaskSpec spec;
     spec.goal = to_isometry(task.goal);
+    if (task.goal_kind == TaskConfig::GoalKind::Joints) {  // its tool pose, for every planner and the end check
+      spec.goal_q = Eigen::Map<const Eigen::VectorXd>(task.goal_q.data(), static_cast<Eigen::Index>(task.goal_q.size()));
+      spec.goal = base * model.frame_pose(model.forward_kinematics(spec.goal_q), tool_frame);
+    }
     for (const auto& v : task.via) spec.via.push_back(to_vector(v));
     spec.approach_direction = to_vector(task.approach.direction);
     spec.approach_distance = task.approach.distance;
+    spec.approach_given = task.approach_given;
     spec.position_tolerance = task.tolerance.position;
     spec.orientation_tolerance = task.tolerance.orientation;
     return spec;
@@ -251,6 +269,10 @@ struct Simulation::Impl {
       end({RunStatus::PlanningFailed, "planner " + name + ": " + e.what(), true});
       return false;
     }
+    if (std::string edge = uncertified_edge(); !edge.empty()) {
+      end({RunStatus::PlanningFailed, "planner " + name + ": " + edge});
+      return false;
+    }
     // the planner's output is the trajectory's input: its contract is checked here
     const TrajectoryInput next{path, robot, world};
     if (std::string breach = check_input(next); !breach.empty()) {
@@ -259,6 +281,23 @@ struct Simulation::Impl {
       return false;
     }
     return true;
+  }
+
+  // The engine's own check of a joint-space plan before it runs: every
+  // edge, from the measured start on, certified contact-free (margin 0) by
+  // the sound motion check. "" when it holds.
+  std::string uncertified_edge() {
+    const std::vector<Eigen::VectorXd>& joints = path.joint_waypoints;
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      if (joints[i].size() != model.dof()) return "";  // check_input of the trajectory's input names it
+      const Eigen::VectorXd& from = i == 0 ? state.q : joints[i - 1];
+      if (i == 0 && (joints[0] - state.q).norm() > 1e-6)
+        return "engine: the joint path does not start at the measured configuration";
+      if (!world_query().motion_free(from, joints[i], 0.0))
+        return "engine: joint path edge " + std::to_string(i) + " is not certified free (nearest " +
+               world_query().closest_pair(joints[i]) + ")";
+    }
+    return "";
   }
 
   bool run_trajectory() {
@@ -375,7 +414,7 @@ struct Simulation::Impl {
     ++result.dynamic.world_updates;
     for (int index : dynamic.world().moving()) {
       proximity.set_obstacle_pose(index, poses_of_obstacles[index].pose);
-      world_query.set_obstacle_pose(index, poses_of_obstacles[index].pose);
+      moving_query.set_obstacle_pose(index, poses_of_obstacles[index].pose);
     }
     if (world.field != nullptr)
       field_storage = build_distance_field(scenario, dynamic.world().placed(obstacles, poses_of_obstacles));
@@ -587,7 +626,11 @@ struct Simulation::Impl {
   ClearanceMonitor clearance_monitor;
   LimitMonitor limit_monitor;
   ProximityQuery proximity;
-  ClearanceWorldQuery world_query;
+  // The planners' whole-arm queries: the fast checker in a static world; the
+  // clearance monitor's exact distances when obstacles move (the checker
+  // cannot move its obstacles yet), placed where the net sees them.
+  planning::ArmWorldQuery arm_query;
+  ClearanceWorldQuery moving_query;
   DynamicRun dynamic;  // moving obstacles: truth, the net's view, SSM
   std::vector<ObstaclePose> poses_of_obstacles;  // the net's view (WorldView::obstacles)
   WorldView world;  // what the stages see; field set when the pipeline needs one
@@ -684,7 +727,7 @@ const JointReference* Simulation::joint_reference() const { return impl_->joint_
 const Poses& Simulation::link_poses() const { return impl_->world_poses; }
 long long Simulation::ticks() const { return impl_->ticks; }
 const TraceRow& Simulation::last_row() const { return impl_->row; }
-const WorldQuery& Simulation::world_query() const { return impl_->world_query; }
+const WorldQuery& Simulation::world_query() const { return impl_->world_query(); }
 const WorldView& Simulation::world() const { return impl_->world; }
 const Clearance& Simulation::clearance() const { return impl_->clearance_monitor.minimum(); }
 const std::vector<Contact>& Simulation::contacts() const { return impl_->tick_contacts; }

@@ -280,19 +280,38 @@ struct TaskConfig {
       a("orientation", orientation, field::positive("[rad]"));
     }
   };
-  Pose goal;
+  enum class GoalKind { Pose, Joints };
+  GoalKind goal_kind = GoalKind::Pose;
+  Pose goal;                   // GoalKind::Pose
+  std::vector<double> goal_q;  // [rad] GoalKind::Joints, one per joint, within the limits
   std::vector<Vec3> via;
   Approach approach;
+  /// The file (a variant, a --set) wrote `approach` itself; not a key. The
+  /// thesis's A* uses the default approach either way; rrt_connect only a
+  /// written one. effective_scenario.yaml writes the block only then (or
+  /// when it differs from the default), so a rerun of it plans the same.
+  bool approach_given = false;
   Tolerance tolerance;
   double timeout = 30.0;
 
   template <class Archive>
   void visit(Archive& a) {
-    // the tool pose in the world frame
-    a("goal", goal, field::required("a pose {xyz, rpy}"));
+    // the goal: exactly one of a tool pose in the world frame (`goal`) or a
+    // joint configuration [rad] (`goal_q`, checked against the robot)
+    a.choice(goal_kind, {{"goal", GoalKind::Pose}, {"goal_q", GoalKind::Joints}});
+    if (goal_kind == GoalKind::Pose) a("goal", goal, field::required("a pose {xyz, rpy}"));
+    else a("goal_q", goal_q, field::required("a list of joint positions [rad]"));
     // [m] intermediate goals, in order
     a("via", via, field::list("a list of [x, y, z]"));
-    a("approach", approach);
+    if constexpr (requires { Archive::kWrites; }) {
+      // the writer: a written approach, or one edited in memory (GUI)
+      const Approach schema_default;
+      if (approach_given || approach.distance != schema_default.distance ||
+          approach.direction != schema_default.direction)
+        a("approach", approach);
+    } else {
+      a("approach", approach);
+    }
     a("tolerance", tolerance);
     // [s] of simulated time
     a("timeout", timeout, field::positive("[s]"));

@@ -100,6 +100,7 @@ std::string field_text(const T& value, const Field& field) {
 // A block in flow style: {key: value, ...}.
 class FlowWriter {
  public:
+  static constexpr bool kWrites = true;  // visit() may leave out what was never written (approach)
   template <class T>
   void operator()(std::string_view key, const T& value, const Field& field = {}) {
     if (omitted(value, field)) return;
@@ -147,6 +148,7 @@ class FlowWriter {
 // level (depth 0) and the items of its lists are block mappings too.
 class BlockWriter {
  public:
+  static constexpr bool kWrites = true;
   BlockWriter(std::ostringstream& out, int depth, std::string indent, std::string first_prefix)
       : out_(out), depth_(depth), indent_(std::move(indent)), prefix_(std::move(first_prefix)) {}
 
