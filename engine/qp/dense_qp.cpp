@@ -302,31 +302,30 @@ void QpSolver::write_multipliers(const DenseQp& p) {
   objective_ = obj;
 }
 
-QpStatus QpSolver::solve(const DenseQp& p) {
+// Sizes agree, every number is finite, and each bound pair is an interval
+// that is not empty or infinite on the wrong side.
+static bool well_formed(const DenseQp& p) {
   const int n = p.n(), n_eq = p.n_eq(), n_in = p.n_in();
-  iterations_ = 0;
   if (n <= 0 || p.H.rows() != n || p.H.cols() != n || p.A_eq.rows() != n_eq ||
       (n_eq > 0 && p.A_eq.cols() != n) || p.lb.size() != n || p.ub.size() != n ||
       p.A_in.rows() != n_in || (n_in > 0 && p.A_in.cols() != n)) {
-    return QpStatus::InvalidInput;
+    return false;
   }
   if (!all_finite(p.H) || !p.f.allFinite() || !all_finite(p.A_eq) || !p.b_eq.allFinite() ||
       !all_finite(p.A_in) || !p.b_in.allFinite()) {
-    return QpStatus::InvalidInput;
+    return false;
   }
   for (int i = 0; i < n; ++i) {
     if (std::isnan(p.lb[i]) || std::isnan(p.ub[i]) || p.lb[i] > p.ub[i] || p.lb[i] == kInf ||
         p.ub[i] == -kInf) {
-      return QpStatus::InvalidInput;
+      return false;
     }
   }
-  if (n != n_ || n_eq != n_eq_ || n_in != n_in_) reserve(n, n_eq, n_in);
-  q_ = 0;
-  std::fill(is_active_.begin(), is_active_.end(), 0);
-  if (!factorize(p)) return QpStatus::InvalidInput;
-  for (int c = 0; c < m_; ++c) norms_[c] = row_norm(p, c);
+  return true;
+}
 
-  // unconstrained minimum x = -H^-1 f = -J J' f
+void QpSolver::start_at_unconstrained_minimum(const DenseQp& p) {
+  const int n = p.n();
   for (int j = 0; j < n; ++j) {
     double s = 0.0;
     for (int i = 0; i < n; ++i) s += J_(i, j) * p.f[i];
@@ -337,13 +336,23 @@ QpStatus QpSolver::solve(const DenseQp& p) {
     for (int j = 0; j < n; ++j) s += J_(i, j) * d_[j];
     x_[i] = -s;
   }
+}
 
+void QpSolver::remember_active_set() {
+  std::fill(is_warm_.begin(), is_warm_.end(), 0);
+  warm_count_ = 0;
+  for (int j = 0; j < q_; ++j) {
+    if (active_[j] >= n_eq_) {
+      warm_[warm_count_++] = active_[j];
+      is_warm_[active_[j]] = 1;
+    }
+  }
+}
+
+QpStatus QpSolver::activate_equalities(const DenseQp& p) {
+  const int n = p.n(), n_eq = p.n_eq();
   const double dep_tol = options_.dependence_tol;
-  QpStatus status = QpStatus::Optimal;
-
-  // Equalities first, each with a full step: they are never dropped, and their
-  // multipliers may take either sign.
-  for (int k = 0; k < n_eq && status == QpStatus::Optimal; ++k) {
+  for (int k = 0; k < n_eq; ++k) {
     const double raw = slack(p, k);
     const double sign = raw > 0.0 ? -1.0 : 1.0;  // orient so that the slack is <= 0
     const double s = sign * raw;
@@ -355,7 +364,7 @@ QpStatus QpSolver::solve(const DenseQp& p) {
     if (d2 <= dep_tol * dep_tol * std::max(dn, 1.0) || q_ >= n) {
       // dependent on the equalities already active: consistent or not
       if (std::abs(s) > options_.feasibility_tol * std::max(1.0, norms_[k])) {
-        status = QpStatus::Infeasible;
+        return QpStatus::Infeasible;
       }
       continue;
     }
@@ -363,15 +372,32 @@ QpStatus QpSolver::solve(const DenseQp& p) {
     for (int i = 0; i < n; ++i) x_[i] += t * z_[i];
     for (int j = 0; j < q_; ++j) u_[j] -= t * r_[j];
     u_[q_] = t;
-    if (!add_constraint()) {
-      status = QpStatus::Infeasible;
-      break;
-    }
+    if (!add_constraint()) return QpStatus::Infeasible;
     active_[q_] = k;
     sign_[q_] = sign;
     is_active_[k] = 1;
     ++q_;
   }
+
+  return QpStatus::Optimal;
+}
+
+QpStatus QpSolver::solve(const DenseQp& p) {
+  const int n = p.n(), n_eq = p.n_eq(), n_in = p.n_in();
+  iterations_ = 0;
+  if (!well_formed(p)) return QpStatus::InvalidInput;
+  if (n != n_ || n_eq != n_eq_ || n_in != n_in_) reserve(n, n_eq, n_in);
+  q_ = 0;
+  std::fill(is_active_.begin(), is_active_.end(), 0);
+  if (!factorize(p)) return QpStatus::InvalidInput;
+  for (int c = 0; c < m_; ++c) norms_[c] = row_norm(p, c);
+
+  start_at_unconstrained_minimum(p);
+
+  const double dep_tol = options_.dependence_tol;
+  // Equalities first, each with a full step: they are never dropped, and their
+  // multipliers may take either sign.
+  QpStatus status = activate_equalities(p);
 
   while (status == QpStatus::Optimal) {
     double s = 0.0;
@@ -430,16 +456,7 @@ QpStatus QpSolver::solve(const DenseQp& p) {
   }
 
   write_multipliers(p);
-  if (status == QpStatus::Optimal) {
-    std::fill(is_warm_.begin(), is_warm_.end(), 0);
-    warm_count_ = 0;
-    for (int j = 0; j < q_; ++j) {
-      if (active_[j] >= n_eq_) {
-        warm_[warm_count_++] = active_[j];
-        is_warm_[active_[j]] = 1;
-      }
-    }
-  }
+  if (status == QpStatus::Optimal) remember_active_set();
   return status;
 }
 

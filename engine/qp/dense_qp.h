@@ -118,6 +118,12 @@ class QpSolver {
   void compute_step(int q);        // z_ = J2 d2, r_ = R^-1 d1
   int choose_violated(const DenseQp& p, double& s_out);
   void write_multipliers(const DenseQp& p);
+  // solve()'s steps: x at H's unconstrained minimum (x = -H^-1 f = -J J' f),
+  // and the active inequalities kept as the next solve's warm start
+  void start_at_unconstrained_minimum(const DenseQp& p);
+  void remember_active_set();
+  // the equality constraints made active, in order; Infeasible when inconsistent
+  QpStatus activate_equalities(const DenseQp& p);
 
   QpOptions options_;
   int n_ = -1, n_eq_ = -1, n_in_ = -1, m_ = 0;  // m_ = all constraints

@@ -28,3 +28,10 @@ sim:
   stop_on_contact: false
 variants:
   ssm: {ssm: {speed_scaling: true}}
+# the thesis pipeline, named: these scenes were designed and measured with it
+# (the tool-space plan and the whole-arm dampers as the reactive layer)
+pipeline:
+  planner: {plugin: edt_astar}
+  trajectory: {plugin: relaxed_bspline}
+  guidance: {plugin: los}
+  controller: {plugin: qp_soft}
