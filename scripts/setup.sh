@@ -6,7 +6,7 @@ VSNET_BUILD="${VSNET_BUILD:-$VSNET_ROOT/build}"
 VSNET_PACKAGES=(
   cmake g++ make pkg-config
   libbullet-dev libbullet-extras-dev libeigen3-dev liburdfdom-dev liboctomap-dev libyaml-cpp-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libompl-dev
   libalglib-dev libdynamicedt3d-dev libmujoco-dev
   libglfw3-dev libimgui-dev libgl-dev xvfb xauth libgl1-mesa-dri xdotool
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-yaml python3-pytest python3-scipy libstb-dev

@@ -1,10 +1,14 @@
-// The whole-arm planner plugin (rrt_connect) on the suite under
+// The whole-arm planner plugins (rrt_connect, and ompl: OMPL's RRTConnect on
+// the same checker and goal sets, the field's standard library beside ours)
+// on the suite under
 // assets/scenarios/whole_arm/, called as the engine calls it: the engine's
 // WorldQuery (the fast checker), the scenario's robot and task, from the
 // scenario's start. One benchmark per scenario, a new seed every iteration
 // (16 seeds, cycled); counters: the median and p90 (thread CPU time) of planning +
-// simplification (IK goal set, RRT-Connect, shortcuts) and the success rate.
+// simplification (IK goal set, RRT-Connect, shortcuts), the success rate and
+// vs_peer, the median over the peer planner's 0.2 ms (issue 15).
 //   build/bench/bench_whole_arm --benchmark_counters_tabular=true
+//   build/bench/bench_whole_arm --benchmark_filter=ompl   (one planner)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -43,7 +47,10 @@ double thread_cpu_us() {
   return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
 }
 
-void BM_RrtConnectPlugin(benchmark::State& state, const std::string& file) {
+// [us] the peer's median planning + simplification time (issue 15)
+constexpr double kPeerMedianUs = 200.0;
+
+void BM_PlannerPlugin(benchmark::State& state, const std::string& planner, const std::string& file) {
   const Scenario scenario = load_scenario(file, "whole_arm");
   Simulation sim(scenario, registry());  // the engine's world query and start state
   const Eigen::Isometry3d base = to_isometry(scenario.robot.base);
@@ -57,11 +64,11 @@ void BM_RrtConnectPlugin(benchmark::State& state, const std::string& file) {
   spec.orientation_tolerance = task.tolerance.orientation;
   const Eigen::AlignedBox3d bounds;
   const PlannerInput input{sim.state().tool, sim.state().q, robot, spec, bounds, sim.world()};
-  const LoadedPlugin& plugin = registry().find_plugin(PluginKind::Planner, "rrt_connect");
+  const LoadedPlugin& plugin = registry().find_plugin(PluginKind::Planner, planner);
   std::vector<PluginInstance<Planner>> planners;
   for (int seed = 1; seed <= 16; ++seed)
     planners.push_back(registry().create_planner(
-        "rrt_connect", make_params(*plugin.info, {{"seed", std::to_string(seed)}})));
+        planner, make_params(*plugin.info, {{"seed", std::to_string(seed)}})));
   std::vector<double> times_us;
   long long solved = 0, waypoints = 0;
   std::size_t k = 0;
@@ -80,14 +87,16 @@ void BM_RrtConnectPlugin(benchmark::State& state, const std::string& file) {
   state.counters["p90_us"] = times_us[static_cast<std::size_t>(0.9 * (n - 1))];
   state.counters["solved_pct"] = 100.0 * solved / n;
   state.counters["waypoints"] = waypoints / n;
+  state.counters["vs_peer"] = times_us[times_us.size() / 2] / kPeerMedianUs;
 }
 
 const bool registered = [] {
-  for (const std::string& file : suite())
-    benchmark::RegisterBenchmark(("BM_RrtConnectPlugin/" + std::filesystem::path(file).stem().string()).c_str(),
-                                 BM_RrtConnectPlugin, file)
-        ->Iterations(160)
-        ->Unit(benchmark::kMicrosecond);
+  for (const std::string planner : {"rrt_connect", "ompl"})
+    for (const std::string& file : suite())
+      benchmark::RegisterBenchmark(("BM_Planner/" + planner + "/" + std::filesystem::path(file).stem().string()).c_str(),
+                                   BM_PlannerPlugin, planner, file)
+          ->Iterations(160)
+          ->Unit(benchmark::kMicrosecond);
   return true;
 }();
 

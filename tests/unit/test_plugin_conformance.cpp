@@ -35,7 +35,7 @@ std::vector<std::string> names_of(PluginKind kind) {
 // configuration, a joint path and a joint reference (tests/unit/test_whole_arm.cpp
 // runs them as the engine does).
 std::vector<std::string> tool_space_names_of(PluginKind kind) {
-  static const std::set<std::string> joint_space = {"rrt_connect", "joint_profile", "joint_track"};
+  static const std::set<std::string> joint_space = {"rrt_connect", "ompl", "joint_profile", "joint_track"};
   std::vector<std::string> names;
   for (const std::string& name : names_of(kind))
     if (!joint_space.count(name)) names.push_back(name);

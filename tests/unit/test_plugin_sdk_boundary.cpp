@@ -2,6 +2,13 @@
 // engine but the SDK headers (kSdkHeaders, plugin_api.h), and the SDK is
 // closed: its headers include only each other. Fails with the file, the
 // line and the header that crosses the boundary.
+//
+// The boundary is vsnet's engine: a third-party library a plugin links
+// itself (the ompl planner's <ompl/...>, installed by scripts/setup.sh) is
+// the plugin's own dependency, not the engine's, and is not checked here;
+// a quoted include must name a file that exists relative to the including
+// file (the ompl planner reuses ../rrt_connect/rrt_connect_planner.h, a
+// plugin's source, never an engine header).
 #include <filesystem>
 #include <fstream>
 #include <regex>

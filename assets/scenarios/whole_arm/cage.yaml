@@ -34,6 +34,9 @@ pipeline:
   controller: {plugin: qp_soft}
 variants:
   whole_arm: {}
+  ompl:  # the same whole-arm pipeline, OMPL's RRTConnect as the planner (second opinion)
+    pipeline:
+      planner: {plugin: ompl}
   thesis:
     pipeline:
       planner: {plugin: edt_astar}

@@ -13,31 +13,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-constexpr ParamSpec kParams[] = {
-    {.name = "margin", .type = ParamType::Number, .default_value = "0.01", .unit = "m", .min = 0.0, .max = 0.2,
-     .doc = "clearance every configuration of the path keeps (lowered towards goal_margin when the start or the "
-            "goal is nearer)"},
-    {.name = "goal_margin", .type = ParamType::Number, .default_value = "0.002", .unit = "m", .min = 0.0,
-     .max = 0.2, .doc = "the least clearance: goal configurations, the approach, a start near an obstacle"},
-    {.name = "step", .type = ParamType::Number, .default_value = "1.5", .unit = "rad", .min = 0.01, .max = 10.0,
-     .doc = "longest RRT extension (joint-space Euclidean)"},
-    {.name = "max_iterations", .type = ParamType::Integer, .default_value = "20000", .unit = "", .min = 1,
-     .max = 1e8, .doc = "the planning budget per leg: extensions of either tree (deterministic)"},
-    {.name = "max_seconds", .type = ParamType::Number, .default_value = "10", .unit = "s", .min = 0.001,
-     .max = 3600.0, .doc = "wall-clock cap per leg, a guard against runaway inputs (not the budget)"},
-    {.name = "seed", .type = ParamType::Integer, .default_value = "1", .unit = "", .min = 0, .max = 2147483647,
-     .doc = "the sampler's seed: the same seed, the same path"},
-    {.name = "shortcut_attempts", .type = ParamType::Integer, .default_value = "20", .unit = "", .min = 0,
-     .max = 100000, .doc = "random shortcuts after the greedy simplification"},
-    {.name = "q7_samples", .type = ParamType::Integer, .default_value = "32", .unit = "", .min = 1, .max = 4096,
-     .doc = "values of the free joint q7 the IK sweeps for goal configurations"},
-    {.name = "ik_limit_margin", .type = ParamType::Number, .default_value = "0.02", .unit = "rad", .min = 0.0,
-     .max = 0.5, .doc = "goal configurations keep this far inside every joint limit"},
-    {.name = "max_goals", .type = ParamType::Integer, .default_value = "32", .unit = "", .min = 1, .max = 4096,
-     .doc = "free IK configurations (nearest to the start first) the RRT may reach"},
-    {.name = "approach_step", .type = ParamType::Number, .default_value = "0.01", .unit = "m", .min = 1e-4,
-     .max = 0.1, .doc = "tool step of the straight approach A -> goal (an IK solution per step)"},
-};
 
 // [rad] the most any joint may move between two steps of the straight
 // approach: more means the IK jumped to another branch.
@@ -263,13 +238,3 @@ PlanStatus RrtConnectPlanner::plan(const PlannerInput& input, Path& out) {
 }
 
 }  // namespace vsnet::plugins
-
-namespace vsnet::plugins {
-namespace {
-constexpr PluginInfo kInfo = make_plugin_info<RrtConnectPlanner>(
-    "rrt_connect", "1.0.0",
-    "whole-arm joint-space RRT-Connect to collision-free IK goals, shortcut; joint-space path", kParams);
-}  // namespace
-}  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)
