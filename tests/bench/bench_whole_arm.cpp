@@ -62,6 +62,8 @@ void BM_PlannerPlugin(benchmark::State& state, const std::string& planner, const
   spec.goal = to_isometry(task.goal);
   spec.position_tolerance = task.tolerance.position;
   spec.orientation_tolerance = task.tolerance.orientation;
+  if (task.goal_kind == TaskConfig::GoalKind::Joints)  // the joint goal (trap_elbow_joint_goal)
+    spec.goal_q = Eigen::Map<const Eigen::VectorXd>(task.goal_q.data(), static_cast<Eigen::Index>(task.goal_q.size()));
   const Eigen::AlignedBox3d bounds;
   const PlannerInput input{sim.state().tool, sim.state().q, robot, spec, bounds, sim.world()};
   const LoadedPlugin& plugin = registry().find_plugin(PluginKind::Planner, planner);
