@@ -63,6 +63,8 @@ ArmChecker::ArmChecker(const RobotModel& model, const Eigen::Isometry3d& base,
   ground_checked_.resize(nc);
   for (int c = 0; c < nc; ++c) ground_checked_[c] = options_.ground && !exempt[kin_.capsules()[c].link];
   for (int c = nc - 1; c >= 0; --c) check_order_.push_back(c);
+  for (int c : check_order_)
+    if (ground_checked_[c]) ground_order_.push_back(c);
   build_obstacle_lanes(obstacles);
   build_self_storage();
 }
@@ -96,6 +98,17 @@ void ArmChecker::layout_lanes() {
   }
   const int groups = stride_ / kLaneBlock;
   group_bounds_.assign(6 * groups, 0.0);
+  // the real lanes of a group come first in it (lanes are handed out in
+  // order from 0 and from partner_start_, the rest is padding)
+  group_real_lanes_.assign(groups, 0);
+  for (int c = 0; c < nc; ++c) {
+    const int g = lane_of_[c] / kLaneBlock;
+    group_real_lanes_[g] = std::max(group_real_lanes_[g], lane_of_[c] - g * kLaneBlock + 1);
+  }
+  for (int g = 0; g < groups; ++g)
+    for (int lane = g * kLaneBlock; lane < g * kLaneBlock + group_real_lanes_[g]; ++lane)
+      if (std::find(lane_of_.begin(), lane_of_.end(), lane) == lane_of_.end())
+        throw std::logic_error("ArmChecker: a padding lane inside a group's real lanes");
   capsule_lanes_.group_lo = group_bounds_.data();
   capsule_lanes_.group_hi = group_bounds_.data() + 3 * groups;
   // the self rows' view: the partner lanes only
@@ -248,17 +261,24 @@ void ArmChecker::place(const double* q) {
   kin_.capsule_ends(q, poses_, frame_, lane_of_.data());
   const double* ends[6] = {frame_.ax, frame_.ay, frame_.az, frame_.bx, frame_.by, frame_.bz};
   // the bounds of each group of kLaneBlock lanes (the kernels' first test)
-  const int nc = kin_.capsule_count(), groups = stride_ / kLaneBlock;
+  // over each group's real lanes, which run from its first lane (contiguous
+  // columns, no per-capsule indirection)
+  const int groups = stride_ / kLaneBlock;
   double* lo = group_bounds_.data();
   double* hi = lo + 3 * groups;
-  std::fill(lo, lo + 3 * groups, kInf);
-  std::fill(hi, hi + 3 * groups, -kInf);
-  for (int c = 0; c < nc; ++c) {
-    const int lane = lane_of_[c], g = lane / kLaneBlock;
-    const double radius = kin_.capsules()[c].radius;
+  const double* radii = capsule_lanes_.radius;
+  for (int g = 0; g < groups; ++g) {
+    const int first = g * kLaneBlock, end = first + group_real_lanes_[g];
     for (int i = 0; i < 3; ++i) {
-      lo[3 * g + i] = std::min(lo[3 * g + i], std::min(ends[i][lane], ends[3 + i][lane]) - radius);
-      hi[3 * g + i] = std::max(hi[3 * g + i], std::max(ends[i][lane], ends[3 + i][lane]) + radius);
+      const double* a = ends[i];
+      const double* b = ends[3 + i];
+      double group_lo = kInf, group_hi = -kInf;
+      for (int lane = first; lane < end; ++lane) {
+        group_lo = std::min(group_lo, std::min(a[lane], b[lane]) - radii[lane]);
+        group_hi = std::max(group_hi, std::max(a[lane], b[lane]) + radii[lane]);
+      }
+      lo[3 * g + i] = group_lo;
+      hi[3 * g + i] = group_hi;
     }
   }
   const int rows = static_cast<int>(self_rows_.size());
@@ -384,8 +404,8 @@ bool ArmChecker::config_free(const double* q, double margin) {
   // a NaN compares false with every bound: it must never pass as clear
   if (!finite(q) || std::isnan(margin)) return false;
   place(q);
-  for (int c : check_order_)
-    if (ground_checked_[c] && ground_distance(c) < margin) return false;
+  for (int c : ground_order_)
+    if (ground_distance(c) < margin) return false;
   return obstacles_clear(margin) && self_clear(margin);
 }
 

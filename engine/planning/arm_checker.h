@@ -167,9 +167,11 @@ class ArmChecker {
   std::vector<double> capsule_storage_;
   CapsuleLanes capsule_lanes_;
   std::vector<double> group_bounds_;  // lo, then hi, x y z per group of kLaneBlock capsules
+  std::vector<int> group_real_lanes_; // per group: its lanes [first, first + n) are capsules
   std::vector<double> inv_length2_;   // per capsule, constant (rigid links)
   std::vector<char> ground_checked_;  // per capsule
   std::vector<int> check_order_;      // capsules, distal first (they collide most)
+  std::vector<int> ground_order_;     // the ground-checked ones of check_order_
 
   std::vector<Item> items_;
   bool dense_ = true;

@@ -270,16 +270,28 @@ inline bool cylinder_row(const CapsuleLanes& caps, const CylinderSplat& cyl, con
   return stop;
 }
 
-// Which groups obstacle i's bounds prove at least loose_above away.
+// Which groups obstacle i's bounds prove at least loose_above away. Without
+// branches (they were mispredicted, a third of the kernel's time): the
+// per-axis gaps max(below, above, 0) in a 4-double GCC vector (SSE2 or wider
+// in every kernel file), summed as the branchy loop summed them; a zero gap
+// adds +0.0, so gap2 is bit for bit the same. A padding group (lo +inf, hi
+// -inf) has infinite gaps: culled.
+typedef double Gap4 __attribute__((vector_size(4 * sizeof(double))));
 inline void cull_groups(const ObstacleLanes& o, int i, int groups, const double* lo, const double* hi,
                         double loose_above, bool* culled) {
+  const Gap4 obstacle_lo = {o.bounds[0][i], o.bounds[1][i], o.bounds[2][i], 0.0};
+  const Gap4 obstacle_hi = {o.bounds[3][i], o.bounds[4][i], o.bounds[5][i], 0.0};
+  const Gap4 zero = {0.0, 0.0, 0.0, 0.0};
   for (int g = 0; g < groups; ++g) {
+    const Gap4 group_lo = {lo[3 * g], lo[3 * g + 1], lo[3 * g + 2], 0.0};
+    const Gap4 group_hi = {hi[3 * g], hi[3 * g + 1], hi[3 * g + 2], 0.0};
+    const Gap4 below = obstacle_lo - group_hi, above = group_lo - obstacle_hi;
+    const Gap4 larger = below > above ? below : above;
+    const Gap4 gap = larger > zero ? larger : zero;
     double gap2 = 0.0;
-    for (int a = 0; a < 3; ++a) {
-      const double below = o.bounds[a][i] - hi[3 * g + a], above = lo[3 * g + a] - o.bounds[3 + a][i];
-      const double gap = below > above ? below : above;
-      if (gap > 0.0) gap2 += gap * gap;
-    }
+    gap2 += gap[0] * gap[0];
+    gap2 += gap[1] * gap[1];
+    gap2 += gap[2] * gap[2];
     culled[g] = loose_above > 0.0 ? gap2 >= loose_above * loose_above : gap2 > 0.0;
   }
 }
