@@ -269,17 +269,17 @@ void ArmChecker::place(const double* q) {
   const double* radii = capsule_lanes_.radius;
   for (int g = 0; g < groups; ++g) {
     const int first = g * kLaneBlock, end = first + group_real_lanes_[g];
-    for (int i = 0; i < 3; ++i) {
-      const double* a = ends[i];
-      const double* b = ends[3 + i];
-      double group_lo = kInf, group_hi = -kInf;
-      for (int lane = first; lane < end; ++lane) {
-        group_lo = std::min(group_lo, std::min(a[lane], b[lane]) - radii[lane]);
-        group_hi = std::max(group_hi, std::max(a[lane], b[lane]) + radii[lane]);
+    // the three axes in one pass: six independent min / max chains
+    double group_lo[3] = {kInf, kInf, kInf}, group_hi[3] = {-kInf, -kInf, -kInf};
+    for (int lane = first; lane < end; ++lane) {
+      const double r = radii[lane];
+      for (int i = 0; i < 3; ++i) {
+        const double a = ends[i][lane], b = ends[3 + i][lane];
+        group_lo[i] = std::min(group_lo[i], std::min(a, b) - r);
+        group_hi[i] = std::max(group_hi[i], std::max(a, b) + r);
       }
-      lo[3 * g + i] = group_lo;
-      hi[3 * g + i] = group_hi;
     }
+    for (int i = 0; i < 3; ++i) lo[3 * g + i] = group_lo[i], hi[3 * g + i] = group_hi[i];
   }
   const int rows = static_cast<int>(self_rows_.size());
   for (int r = 0; r < rows; ++r) {
