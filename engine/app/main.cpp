@@ -17,6 +17,7 @@
 #include "vsnet/app/cli_args.h"
 #include "vsnet/app/compare.h"
 #include "vsnet/app/gui.h"
+#include "vsnet/app/reach.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/runner/map_setup.h"
@@ -48,6 +49,9 @@ const char* kUsage =
     "  check SCENARIO.yaml --trace trace.csv [--substeps N]\n"
     "                                 re-check a recorded joint trajectory for contacts\n"
     "  map SCENARIO.yaml --out map.bt the occupancy map the planner sees, for OctoMap tools\n"
+    "  reach [SCENARIO.yaml] [--pose X,Y,Z,ROLL,PITCH,YAW] [--margin M] [--json]\n"
+    "                                 is each goal reachable: its IK solutions, which collide\n"
+    "                                 with what, the whole-arm clearance of each\n"
     "  gui [SCENARIO.yaml] [--frames N --screenshot FILE.png]\n"
     "                                 the interactive desktop simulator (see vsnet gui --help)\n"
     "\n"
@@ -95,6 +99,7 @@ const std::map<std::string, const char*> kCommandHelp = {
      "map.voxel_size over map.bounds, the robot base column, the ground) as a binary OctoMap,\n"
      "for octovis and other OctoMap tools.\n"},
     {"gui", kGuiHelp},
+    {"reach", kReachHelp},
     {"check",
      "usage: vsnet check SCENARIO.yaml --trace trace.csv [--substeps N] [--plugin-path DIR]...\n"
      "Replays a recorded joint trajectory (columns t, q1..qn) through the contact monitor,\n"
@@ -202,7 +207,7 @@ int main(int argc, char** argv) {
   const std::map<std::string, std::function<int(int, char**)>> commands = {
       {"run", cmd_run},         {"validate", cmd_validate},     {"plugins", cmd_plugins},
       {"check", cmd_check},     {"compare", compare_command}, {"merge", merge_command},
-      {"map", cmd_map},         {"gui", gui_command}};
+      {"map", cmd_map},         {"gui", gui_command},         {"reach", reach_command}};
   auto it = commands.find(command);
   if (it == commands.end()) {
     std::fprintf(stderr, "error: unknown command '%s'\n%s", command.c_str(), kUsage);
