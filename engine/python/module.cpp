@@ -16,6 +16,7 @@
 #include "py_simulation.h"
 #include "py_stages.h"
 #include "vsnet/model/robot_model.h"
+#include "vsnet/planning/reach.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/runner/setup.h"
 #include "vsnet/runner/trace_writer.h"
@@ -262,6 +263,96 @@ struct ModelView {
     return names;
   }
 };
+
+// ---------------------------------------------------------- model.ik (issue 15)
+// The Panda's analytic IK (engine/planning/panda_ik.h) and the reachability
+// report (engine/planning/reach.h) of a world-frame tool pose, for the
+// simulation's robot, tool and obstacles (at their t = 0 poses).
+
+// A pose as a 4x4 homogeneous matrix or as [x, y, z, roll, pitch, yaw] ([m], [rad]).
+Eigen::Isometry3d pose_argument(const Array& pose) {
+  if (pose.ndim() == 2 && pose.shape(0) == 4 && pose.shape(1) == 4) {
+    const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> m(pose.data());
+    Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+    out.linear() = m.topLeftCorner<3, 3>();
+    out.translation() = m.topRightCorner<3, 1>();
+    const double orthogonality = (out.linear().transpose() * out.linear() - Eigen::Matrix3d::Identity()).norm();
+    if (!m.allFinite() || !(orthogonality < 1e-6) || out.linear().determinant() < 0.0)
+      throw py::value_error("pose: the 4x4 matrix's rotation is not a rotation (or a value is not finite)");
+    return out;
+  }
+  if (pose.ndim() == 1 && pose.shape(0) == 6) {
+    const double* v = pose.data();
+    for (int i = 0; i < 6; ++i)
+      if (!std::isfinite(v[i])) throw py::value_error("pose: not finite");
+    return make_pose(Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Vector3d(v[3], v[4], v[5]));
+  }
+  throw py::value_error("pose: expected a 4x4 matrix or [x, y, z, roll, pitch, yaw], got shape " + shape_text(pose));
+}
+
+planning::IkOptions ik_options(int q7_samples, double limit_margin) {
+  if (q7_samples < 1) throw py::value_error("q7_samples: expected at least 1");
+  if (!(limit_margin >= 0.0) || !std::isfinite(limit_margin)) throw py::value_error("limit_margin: expected >= 0 [rad]");
+  planning::IkOptions options;
+  options.q7_samples = q7_samples;
+  options.limit_margin = limit_margin;
+  return options;
+}
+
+planning::CheckerOptions checker_options(const ModelView& v) {
+  planning::CheckerOptions options;
+  options.ground = v.sim->scenario().world.ground;
+  return options;
+}
+
+// model.ik(pose, q7_samples, limit_margin, margin): (N, 7) solutions; with a
+// margin, only those collision-free at it.
+py::array_t<double> model_ik(const ModelView& v, const Array& pose, int q7_samples, double limit_margin,
+                             const py::object& margin) {
+  const Eigen::Isometry3d goal = pose_argument(pose);
+  const planning::IkOptions options = ik_options(q7_samples, limit_margin);
+  std::vector<planning::JointVector7> solutions;
+  try {
+    solutions = planning::PandaIk(v.model(), v.base, v.tool).solve(goal, options);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string("ik: ") + e.what());
+  }
+  if (!margin.is_none()) {
+    const double m = margin.cast<double>();
+    if (!(m >= 0.0) || !std::isfinite(m)) throw py::value_error("margin: expected a clearance >= 0 [m]");
+    planning::ArmChecker checker(v.model(), v.base, v.sim->obstacles(), checker_options(v));
+    std::vector<planning::JointVector7> free;
+    for (const planning::JointVector7& q : solutions)
+      if (checker.config_free(Eigen::VectorXd(q), m)) free.push_back(q);
+    solutions = std::move(free);
+  }
+  py::array_t<double> out({static_cast<py::ssize_t>(solutions.size()), py::ssize_t{7}});
+  double* o = out.mutable_data();
+  for (const planning::JointVector7& q : solutions) o = std::copy(q.data(), q.data() + 7, o);
+  return out;
+}
+
+// model.reach(pose, margin, q7_samples, limit_margin): what `vsnet reach` prints, as a dict.
+py::dict model_reach(const ModelView& v, const Array& pose, double margin, int q7_samples, double limit_margin) {
+  if (!(margin >= 0.0) || !std::isfinite(margin)) throw py::value_error("margin: expected a clearance >= 0 [m]");
+  planning::ReachOptions options;
+  options.ik = ik_options(q7_samples, limit_margin);
+  options.margin = margin;
+  options.checker = checker_options(v);
+  planning::ReachReport report;
+  try {
+    report = planning::reach(v.model(), v.base, v.tool, v.sim->obstacles(), pose_argument(pose), options);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string("reach: ") + e.what());
+  }
+  py::list solutions;
+  for (const planning::ReachSolution& s : report.solutions)
+    solutions.append(py::dict("q"_a = Eigen::VectorXd(s.q), "free"_a = s.free, "clearance_m"_a = s.clearance_m,
+                              "nearest"_a = s.nearest));
+  return py::dict("reachable"_a = report.reachable(), "collision_free"_a = report.collision_free(),
+                  "free_count"_a = report.free_count, "margin_m"_a = report.margin,
+                  "verdict"_a = report.verdict(options.ik), "solutions"_a = solutions);
+}
 
 // points as rows of 3: (3,) -> 1 row, (N, 3) -> N rows
 Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> points(const Array& p, const char* what) {
@@ -554,7 +645,15 @@ void bind_views(py::module_& m) {
       .def_property_readonly("limits", [](const ModelView& v) { return make_limits(v.model().limits()); })
       .def("fk", &ModelView::fk, "q"_a, "tool pose 4x4 [m]: q (n,) -> (4, 4), (N, n) -> (N, 4, 4)")
       .def("jacobian", &ModelView::jacobian, "q"_a, "tool Jacobian: q (n,) -> (6, n), (N, n) -> (N, 6, n)")
-      .def("link_poses", &ModelView::link_poses, "q"_a, "every link's pose, (L, 4, 4), order of link_names");
+      .def("link_poses", &ModelView::link_poses, "q"_a, "every link's pose, (L, 4, 4), order of link_names")
+      // model.ik / model.reach (issue 15)
+      .def("ik", &model_ik, "pose"_a, "q7_samples"_a = 32, "limit_margin"_a = 0.02, "margin"_a = py::none(),
+           "the Panda's IK of a world tool pose (4x4, or [x, y, z, roll, pitch, yaw]): every solution, q7 swept "
+           "over q7_samples values, within the joint limits less limit_margin [rad], as (N, 7); with margin [m], "
+           "only those collision-free at it (obstacles at t = 0, ground, self pairs)")
+      .def("reach", &model_reach, "pose"_a, "margin"_a = 0.002, "q7_samples"_a = 32, "limit_margin"_a = 0.02,
+           "`vsnet reach` for one pose: {reachable, collision_free, free_count, margin_m, verdict, solutions: "
+           "[{q, free, clearance_m, nearest}]}, free solutions first, then by clearance");
 
 }
 
