@@ -5,8 +5,8 @@
 //    2 mrad, keeps goal_margin under the clearance monitor's exact capsule
 //    distances and under a scalar-kernel checker (ground, self pairs);
 //  - other OMPL planners by name on a shelf scene, the same checks;
-//  - a start in collision refused with the pair named; the same seed gives
-//    the same path.
+//  - a start in collision refused with the pair named, a budget too small
+//    named; the same seed gives the same path.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -107,6 +107,15 @@ TEST(OmplPlanner, OtherPlannersByNameGiveCertifiedPaths) {
     ASSERT_TRUE(sim.plan()) << sim.result().message;
     expect_path_free(sim, sim.path().joint_waypoints, kGoalMargin);
   }
+}
+
+TEST(OmplPlanner, ABudgetTooSmallIsNamed) {
+  // the cage needs a search (no IK goal is a straight motion away); one iteration is not enough
+  Simulation sim(suite_scene("cage", {"pipeline.planner.params.max_iterations=1"}), registry());
+  EXPECT_FALSE(sim.plan());
+  EXPECT_EQ(sim.result().status, RunStatus::PlanningFailed);
+  EXPECT_NE(sim.result().message.find("no path within 1 iterations (OMPL RRTConnect"), std::string::npos)
+      << sim.result().message;
 }
 
 TEST(OmplPlanner, AnUnknownPlannerIsRefused) {
