@@ -666,7 +666,16 @@ constexpr PluginInfo make_plugin_info(const char* name, const char* version,
 ///   static constexpr vsnet::PluginInfo kInfo = vsnet::make_plugin_info<Dls>(...);
 ///   VSNET_PLUGIN(kInfo)
 #define VSNET_PLUGIN(info)                                                            \
-  extern "C" __attribute__((visibility("default"))) const vsnet::PluginInfo*          \
+  extern "C" __attribute__((visibility("default"))) const ::vsnet::PluginInfo*        \
   vsnet_plugin_info() {                                                               \
     return &(info);                                                                   \
   }
+
+/// The usual plugin in one statement: the constant `kInfo` built by
+/// make_plugin_info<Impl>(the other arguments) and the entry point returning
+/// it. Usable inside the plugin's namespace (the entry point has C linkage
+/// wherever it is declared):
+///   VSNET_DEFINE_PLUGIN(Dls, "dls", "1.0.0", "damped least squares", kParams)
+#define VSNET_DEFINE_PLUGIN(Impl, ...)                                                    \
+  static constexpr ::vsnet::PluginInfo kInfo = ::vsnet::make_plugin_info<Impl>(__VA_ARGS__); \
+  VSNET_PLUGIN(kInfo)

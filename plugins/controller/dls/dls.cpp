@@ -87,11 +87,8 @@ ControlStatus Dls::update(const ControllerInput& in, ControllerOutput& out) {
   return status;
 }
 
-static constexpr PluginInfo kInfo = make_plugin_info<Dls>(
-    "dls", "1.0.0",
+VSNET_DEFINE_PLUGIN(Dls, "dls", "1.0.0",
     "damped-least-squares resolved rate, shaped to the velocity, acceleration, jerk and position limits",
-    kParams);
+    kParams)
 
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

@@ -64,11 +64,8 @@ ControlStatus JacobianTranspose::update(const ControllerInput& in, ControllerOut
   return status;
 }
 
-static constexpr PluginInfo kInfo = make_plugin_info<JacobianTranspose>(
-    "jacobian_transpose", "1.0.0",
+VSNET_DEFINE_PLUGIN(JacobianTranspose, "jacobian_transpose", "1.0.0",
     "Jacobian-transpose control dq = K J^T [v_ref; w_ref] (eq. 1.5), shaped to the joint limits",
-    kParams);
+    kParams)
 
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

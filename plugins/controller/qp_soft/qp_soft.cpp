@@ -313,12 +313,9 @@ ControlStatus QpSoft::update(const ControllerInput& in, ControllerOutput& out) {
   return ControlStatus::Degraded;
 }
 
-static constexpr PluginInfo kInfo = make_plugin_info<QpSoft>(
-    "qp_soft", "1.2.0",
+VSNET_DEFINE_PLUGIN(QpSoft, "qp_soft", "1.2.0",
     "the thesis's soft QP motion controller: velocity tracking, joint-limit term, boxed limits, "
     "whole-arm velocity dampers",
-    kParams);
+    kParams)
 
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

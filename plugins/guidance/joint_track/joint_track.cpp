@@ -70,12 +70,9 @@ GuidanceStatus JointTrack::update(const GuidanceInput& in, GuidanceOutput& out) 
   return GuidanceStatus::Ok;
 }
 
-static constexpr PluginInfo kInfo = make_plugin_info<JointTrack>(
-    "joint_track", "1.0.0",
+VSNET_DEFINE_PLUGIN(JointTrack, "joint_track", "1.0.0",
     "follows a trajectory's joint reference q(t) on a clock that waits for a lagging arm; joint reference and "
     "tool twist out",
-    kParams);
+    kParams)
 
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

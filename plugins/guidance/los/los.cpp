@@ -199,11 +199,8 @@ GuidanceStatus Los::update(const GuidanceInput& in, GuidanceOutput& out) {
   return GuidanceStatus::Ok;
 }
 
-static constexpr PluginInfo kInfo = make_plugin_info<Los>(
-    "los", "1.0.0",
+VSNET_DEFINE_PLUGIN(Los, "los", "1.0.0",
     "line-of-sight guidance onto the curve (thesis 4.3): field-scaled speed, kappa(s) orientation",
-    kParams, /*needs_distance_field=*/true);
+    kParams, /*needs_distance_field=*/true)
 
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

@@ -69,11 +69,8 @@ GuidanceStatus Pursuit::update(const GuidanceInput& in, GuidanceOutput& out) {
   return GuidanceStatus::Ok;
 }
 
-static constexpr PluginInfo kInfo = make_plugin_info<Pursuit>(
-    "pursuit", "1.0.0",
+VSNET_DEFINE_PLUGIN(Pursuit, "pursuit", "1.0.0",
     "pure pursuit of the point a lookahead ahead on the curve; speed-capped, linear stop at the end",
-    kParams);
+    kParams)
 
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

@@ -150,11 +150,8 @@ GuidanceStatus WaypointLos::update(const GuidanceInput& in, GuidanceOutput& out)
   return GuidanceStatus::Ok;
 }
 
-static constexpr PluginInfo kInfo = make_plugin_info<WaypointLos>(
-    "waypoint_los", "1.0.0",
+VSNET_DEFINE_PLUGIN(WaypointLos, "waypoint_los", "1.0.0",
     "the thesis's obsolete appendix-A guidance: discrete waypoints (A.1.1), yaw atan2(y, x) (A.2.2)",
-    kParams, /*needs_distance_field=*/true);
+    kParams, /*needs_distance_field=*/true)
 
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

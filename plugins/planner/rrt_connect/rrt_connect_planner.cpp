@@ -262,14 +262,7 @@ PlanStatus RrtConnectPlanner::plan(const PlannerInput& input, Path& out) {
   return PlanStatus::Ok;
 }
 
-}  // namespace vsnet::plugins
+VSNET_DEFINE_PLUGIN(RrtConnectPlanner, "rrt_connect", "1.0.0",
+    "whole-arm joint-space RRT-Connect to collision-free IK goals, shortcut; joint-space path", kParams)
 
-namespace vsnet::plugins {
-namespace {
-constexpr PluginInfo kInfo = make_plugin_info<RrtConnectPlanner>(
-    "rrt_connect", "1.0.0",
-    "whole-arm joint-space RRT-Connect to collision-free IK goals, shortcut; joint-space path", kParams);
-}  // namespace
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

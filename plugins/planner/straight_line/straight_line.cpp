@@ -66,11 +66,8 @@ PlanStatus StraightLine::plan(const PlannerInput& input, Path& out) {
   return PlanStatus::Ok;
 }
 
-static constexpr PluginInfo kInfo = make_plugin_info<StraightLine>(
-    "straight_line", "1.0.0",
+VSNET_DEFINE_PLUGIN(StraightLine, "straight_line", "1.0.0",
     "straight legs: tool start -> via points -> approach point -> goal; no obstacle avoidance",
-    kParams);
+    kParams)
 
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

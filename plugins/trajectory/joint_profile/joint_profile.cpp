@@ -228,12 +228,9 @@ PlanStatus JointProfile::build(const TrajectoryInput& input, TrajectoryOutput& o
   return PlanStatus::Ok;
 }
 
-static constexpr PluginInfo kInfo = make_plugin_info<JointProfile>(
-    "joint_profile", "1.0.0",
+VSNET_DEFINE_PLUGIN(JointProfile, "joint_profile", "1.0.0",
     "times a joint-space path within the velocity, acceleration and jerk limits (rest-to-rest double-S per "
     "segment); joint reference q(t) and the tool curve it traces",
-    kParams);
+    kParams)
 
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

@@ -98,11 +98,8 @@ PlanStatus Polyline::build(const TrajectoryInput& input, TrajectoryOutput& out) 
   return build_from_tool_waypoints(curve_, input, out);
 }
 
-static constexpr PluginInfo kInfo = make_plugin_info<Polyline>(
-    "polyline", "1.0.0",
+VSNET_DEFINE_PLUGIN(Polyline, "polyline", "1.0.0",
     "arc-length polyline through the waypoints; exact closest point, windowed around the hint",
-    kParams);
+    kParams)
 
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

@@ -27,11 +27,8 @@ PlanStatus RelaxedBSpline::build(const TrajectoryInput& input, TrajectoryOutput&
   return build_from_tool_waypoints(curve_, input, out);
 }
 
-static constexpr PluginInfo kInfo = make_plugin_info<RelaxedBSpline>(
-    "relaxed_bspline", "1.0.0",
+VSNET_DEFINE_PLUGIN(RelaxedBSpline, "relaxed_bspline", "1.0.0",
     "relaxed cubic B-spline over the waypoints (C2, arc length); warm-started closest point",
-    kParams);
+    kParams)
 
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

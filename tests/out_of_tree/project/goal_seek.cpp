@@ -49,9 +49,7 @@ class GoalSeek : public vsnet::Guidance {
   double s_star_ = 0.0;
 };
 
-constexpr vsnet::PluginInfo kInfo = vsnet::make_plugin_info<GoalSeek>(
-    "goal_seek", "0.1.0", "out-of-tree example: straight for the end of the path", kParams);
+VSNET_DEFINE_PLUGIN(GoalSeek, "goal_seek", "0.1.0", "out-of-tree example: straight for the end of the path",
+                    kParams)
 
 }  // namespace
-
-VSNET_PLUGIN(kInfo)
