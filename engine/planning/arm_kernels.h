@@ -104,12 +104,10 @@ struct Kernels {
 /// the next narrower.
 Kernels pick_kernels(std::string_view forced = "");
 
-// One set per instruction set (arm_kernels_<isa>.cpp).
-int rows_scalar(const CapsuleLanes&, const ObstacleLanes&, const BoundRequest&, int, double*);
-void sincos_scalar(const double*, double*, double*);
-int rows_avx2(const CapsuleLanes&, const ObstacleLanes&, const BoundRequest&, int, double*);
-void sincos_avx2(const double*, double*, double*);
-int rows_avx512(const CapsuleLanes&, const ObstacleLanes&, const BoundRequest&, int, double*);
-void sincos_avx512(const double*, double*, double*);
+// One set per instruction set (arm_kernels_<isa>.cpp); the AVX2 and AVX-512
+// ones exist only where GCC targets x86-64 (pick_kernels asks for them there).
+Kernels scalar_kernels();
+Kernels avx2_kernels();
+Kernels avx512_kernels();
 
 }  // namespace vsnet::planning

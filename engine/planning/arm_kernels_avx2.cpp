@@ -12,16 +12,11 @@
 namespace vsnet::planning {
 namespace {
 
-typedef double V __attribute__((vector_size(4 * sizeof(double))));
 constexpr int kWidth = 4;
+typedef double V __attribute__((vector_size(kWidth * sizeof(double))));
 inline V splat(double x) { return V{} + x; }
-inline V load(const double* p) { return (V)_mm256_loadu_pd(p); }
-inline void store(double* p, V v) { _mm256_storeu_pd(p, (__m256d)v); }
 inline V vsqrt(V x) { return (V)_mm256_sqrt_pd((__m256d)x); }
-inline V vmin(V a, V b) { return a < b ? a : b; }
-inline V vmax(V a, V b) { return a > b ? a : b; }
-template <class Mask>
-inline V vsel(Mask m, V a, V b) { return m ? a : b; }
+// a mask is 4 lanes of all-ones or zero: the sign bits say which
 template <class Mask>
 inline bool all_of(Mask m) { return _mm256_movemask_pd((__m256d)m) == 0xF; }
 template <class Mask>
@@ -31,20 +26,9 @@ inline bool any_of(Mask m) { return _mm256_movemask_pd((__m256d)m) != 0; }
 
 }  // namespace
 
-int rows_avx2(const CapsuleLanes& c, const ObstacleLanes& o, const BoundRequest& r, int first, double* out) {
-  return rows_impl(c, o, r, first, out);
-}
-
-void sincos_avx2(const double* x, double* s, double* c) { sincos_impl(x, s, c); }
+Kernels avx2_kernels() { return kernels_here("avx2"); }
 
 }  // namespace vsnet::planning
 
 #pragma GCC pop_options
-#else
-namespace vsnet::planning {
-int rows_avx2(const CapsuleLanes& c, const ObstacleLanes& o, const BoundRequest& r, int first, double* out) {
-  return rows_scalar(c, o, r, first, out);
-}
-void sincos_avx2(const double* x, double* s, double* c) { sincos_scalar(x, s, c); }
-}  // namespace vsnet::planning
 #endif

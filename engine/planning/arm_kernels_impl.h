@@ -1,15 +1,27 @@
 // The kernel bodies of arm_kernels.h, written once over a lane type. Included
 // only by arm_kernels_<isa>.cpp, inside an anonymous namespace, after the
-// file has defined:
+// file has defined what differs between instruction sets:
 //   V                 the lane type (double, or a GCC vector of doubles)
 //   kWidth            lanes in V
-//   V splat(double); V load(const double*); void store(double*, V);
-//   V vsqrt(V); V vmin(V, V); V vmax(V, V); V vsel(mask, V if_true, V if_false)
-//   bool all_of(mask); bool any_of(mask)
+//   V splat(double); V vsqrt(V); bool all_of(mask); bool any_of(mask)
+// (a mask is what comparing two V gives). The rest of the lane operations
+// are the same for every lane type and are defined here.
 // No standard-library template may be used here: in the SIMD files this code
 // is compiled for another instruction set, and an instantiation shared with
 // the rest of the program would break the one-definition rule.
 // (No include guard: each kernel file includes it once.)
+
+// Unaligned loads and stores of kWidth doubles (one instruction where V is a vector).
+inline V load(const double* p) {
+  V v;
+  __builtin_memcpy(&v, p, sizeof(V));
+  return v;
+}
+inline void store(double* p, V v) { __builtin_memcpy(p, &v, sizeof(V)); }
+inline V vmin(V a, V b) { return a < b ? a : b; }
+inline V vmax(V a, V b) { return a > b ? a : b; }
+template <class Mask>
+inline V vsel(Mask m, V if_true, V if_false) { return m ? if_true : if_false; }
 
 struct Vec3L {
   V x, y, z;
@@ -75,56 +87,51 @@ inline Mask clear_by_gap2(V g2, V reach) { return (reach <= splat(0.0)) | (g2 >=
 // Each row function writes one obstacle's row and returns whether a lane fell
 // below req.stop_below.
 inline bool below(V bound, const BoundRequest& req) { return any_of(bound < splat(req.stop_below)); }
-inline bool sphere_row(const CapsuleLanes& caps, const Vec3L& centre, double r_obstacle,
-                       const BoundRequest& req, double* out, const bool* culled) {
+
+// The row loop every obstacle type shares. A block culled by the bounds test,
+// or one that tight(c, bound) proves entirely at least loose_above away (it
+// returns false), stores loose_above; otherwise tight has set `bound`.
+template <class Tight>
+inline bool obstacle_row(const CapsuleLanes& caps, const BoundRequest& req, double* out, const bool* culled,
+                         Tight tight) {
   bool stop = false;
   for (int k = 0; k < caps.count; k += kWidth) {
-    if (culled[k / kLaneBlock]) {
+    V bound;
+    if (culled[k / kLaneBlock] || !tight(load_capsules(caps, k), bound)) {
       store(out + k, splat(req.loose_above));
       stop = stop || req.loose_above < req.stop_below;
       continue;
     }
-    const CapsuleBlock c = load_capsules(caps, k);
-    const V t = clamp01(dot(sub(centre, c.a), c.d) * c.inv_len2);
-    const Vec3L w = sub(add_scaled(c.a, t, c.d), centre);
-    const V g2 = dot(w, w);
-    const V radii = c.radius + splat(r_obstacle);
-    if (all_of(clear_by_gap2(g2, splat(req.loose_above) + radii))) {
-      store(out + k, splat(req.loose_above));
-      stop = stop || req.loose_above < req.stop_below;
-      continue;
-    }
-    const V bound = vsqrt(g2) - radii;
     store(out + k, bound);
     stop = stop || below(bound, req);
   }
   return stop;
 }
 
+inline bool sphere_row(const CapsuleLanes& caps, const Vec3L& centre, double r_obstacle,
+                       const BoundRequest& req, double* out, const bool* culled) {
+  return obstacle_row(caps, req, out, culled, [&](const CapsuleBlock& c, V& bound) {
+    const V t = clamp01(dot(sub(centre, c.a), c.d) * c.inv_len2);
+    const Vec3L w = sub(add_scaled(c.a, t, c.d), centre);
+    const V g2 = dot(w, w);
+    const V radii = c.radius + splat(r_obstacle);
+    if (all_of(clear_by_gap2(g2, splat(req.loose_above) + radii))) return false;
+    bound = vsqrt(g2) - radii;
+    return true;
+  });
+}
+
 inline bool capsule_row(const CapsuleLanes& caps, const Vec3L& e, const Vec3L& f, double r_obstacle,
                         double inv_e, const BoundRequest& req, double* out, const bool* culled) {
-  bool stop = false;
   const Vec3L d2 = sub(f, e);
   const V e2 = dot(d2, d2);
-  for (int k = 0; k < caps.count; k += kWidth) {
-    if (culled[k / kLaneBlock]) {
-      store(out + k, splat(req.loose_above));
-      stop = stop || req.loose_above < req.stop_below;
-      continue;
-    }
-    const CapsuleBlock c = load_capsules(caps, k);
+  return obstacle_row(caps, req, out, culled, [&](const CapsuleBlock& c, V& bound) {
     const V g2 = segment_gap2(c.a, c.d, c.len2, c.inv_len2, e, d2, e2, splat(inv_e));
     const V radii = c.radius + splat(r_obstacle);
-    if (all_of(clear_by_gap2(g2, splat(req.loose_above) + radii))) {
-      store(out + k, splat(req.loose_above));
-      stop = stop || req.loose_above < req.stop_below;
-      continue;
-    }
-    const V bound = vsqrt(g2) - radii;
-    store(out + k, bound);
-    stop = stop || below(bound, req);
-  }
-  return stop;
+    if (all_of(clear_by_gap2(g2, splat(req.loose_above) + radii))) return false;
+    bound = vsqrt(g2) - radii;
+    return true;
+  });
 }
 
 constexpr int kProjections = 3;  // alternating projections before the separating axis
@@ -173,14 +180,7 @@ struct BoxSplat {
 };
 
 inline bool box_row(const CapsuleLanes& caps, const BoxSplat& box, const BoundRequest& req, double* out, const bool* culled) {
-  bool stop = false;
-  for (int k = 0; k < caps.count; k += kWidth) {
-    if (culled[k / kLaneBlock]) {
-      store(out + k, splat(req.loose_above));
-      stop = stop || req.loose_above < req.stop_below;
-      continue;
-    }
-    const CapsuleBlock c = load_capsules(caps, k);
+  return obstacle_row(caps, req, out, culled, [&](const CapsuleBlock& c, V& bound) {
     const Vec3L rel = sub(c.a, box.centre);
     // into the box frame (a rotation: |d| and inv_len2 are unchanged)
     const Vec3L la = {dot(box.u0, rel), dot(box.u1, rel), dot(box.u2, rel)};
@@ -193,16 +193,10 @@ inline bool box_row(const CapsuleLanes& caps, const BoxSplat& box, const BoundRe
     const V reach = splat(req.loose_above) + c.radius;
     const Mask clear = ((reach > splat(0.0)) & (g2 >= reach * reach)) |
                        ((reach <= splat(0.0)) & ((g2 > splat(0.0)) | (splat(-box.min_half) >= reach)));
-    if (all_of(clear)) {
-      store(out + k, splat(req.loose_above));
-      stop = stop || req.loose_above < req.stop_below;
-      continue;
-    }
-    const V bound = box_bound(la, ld, c.inv_len2, box.h) - c.radius;
-    store(out + k, bound);
-    stop = stop || below(bound, req);
-  }
-  return stop;
+    if (all_of(clear)) return false;
+    bound = box_bound(la, ld, c.inv_len2, box.h) - c.radius;
+    return true;
+  });
 }
 
 // Nearest point of the solid cylinder (centre 0, unit axis w, half length hl, radius rc) to p.
@@ -245,29 +239,16 @@ inline V cylinder_bound(const Vec3L& a, const Vec3L& d, V inv_len2, const Vec3L&
 
 inline bool cylinder_row(const CapsuleLanes& caps, const CylinderSplat& cyl, const BoundRequest& req,
                          double* out, const bool* culled) {
-  bool stop = false;
-  for (int k = 0; k < caps.count; k += kWidth) {
-    if (culled[k / kLaneBlock]) {
-      store(out + k, splat(req.loose_above));
-      stop = stop || req.loose_above < req.stop_below;
-      continue;
-    }
-    const CapsuleBlock c = load_capsules(caps, k);
+  return obstacle_row(caps, req, out, culled, [&](const CapsuleBlock& c, V& bound) {
     // the capsule around the cylinder first (it contains the cylinder: a lower bound)
     const V g2 = segment_gap2(c.a, c.d, c.len2, c.inv_len2, cyl.axis_start, cyl.axis, splat(cyl.axis2),
                               splat(cyl.inv_axis2));
     const V radii = c.radius + splat(cyl.rc);
-    if (all_of(clear_by_gap2(g2, splat(req.loose_above) + radii))) {
-      store(out + k, splat(req.loose_above));
-      stop = stop || req.loose_above < req.stop_below;
-      continue;
-    }
-    const V bound =
+    if (all_of(clear_by_gap2(g2, splat(req.loose_above) + radii))) return false;
+    bound =
         cylinder_bound(sub(c.a, cyl.centre), c.d, c.inv_len2, cyl.w, splat(cyl.hl), splat(cyl.rc)) - c.radius;
-    store(out + k, bound);
-    stop = stop || below(bound, req);
-  }
-  return stop;
+    return true;
+  });
 }
 
 // Which groups obstacle i's bounds prove at least loose_above away.
@@ -358,3 +339,6 @@ inline void sincos_impl(const double* x, double* s, double* c) {
     store(c + i, vsel(cos_negative, -cv, cv));
   }
 }
+
+// This file's kernels, as pick_kernels hands them out.
+inline Kernels kernels_here(const char* name) { return {rows_impl, sincos_impl, name, kWidth}; }

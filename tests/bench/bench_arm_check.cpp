@@ -12,6 +12,9 @@
 #include "vsnet/model/robot_model.h"
 #include "vsnet/planning/arm_checker.h"
 
+#include "../unit/panda_fixture.h"
+#include "../unit/scene_fixture.h"
+
 namespace {
 
 using vsnet::Obstacle;
@@ -21,27 +24,17 @@ using vsnet::planning::ArmChecker;
 using vsnet::planning::CheckerOptions;
 
 const RobotModel& panda() {
-  static const RobotModel model = RobotModel::load_urdf(std::string(VSNET_SOURCE_DIR) + "/assets/robots/panda.urdf");
+  static const RobotModel model = panda_fixture::panda();
   return model;
 }
 
-Eigen::Isometry3d at(double x, double y, double z) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = Eigen::Vector3d(x, y, z);
-  return pose;
-}
+using scene_fixture::at;
 
 // A shelf in front of the robot (two sides, three boards, a back), two
 // posts and two balls: 10 primitives of three types.
 std::vector<Obstacle> ten_primitives() {
-  std::vector<Obstacle> scene;
+  std::vector<Obstacle> scene = scene_fixture::shelf({0.9, 0.2, 0.5, 0.9});
   auto add = [&](const std::string& name, const Shape& shape) { scene.push_back({name, {shape}}); };
-  add("shelf_left", Shape::box({0.3, 0.02, 0.9}, at(0.65, 0.4, 0.45)));
-  add("shelf_right", Shape::box({0.3, 0.02, 0.9}, at(0.65, -0.4, 0.45)));
-  add("shelf_bottom", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 0.2)));
-  add("shelf_middle", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 0.5)));
-  add("shelf_top", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 0.9)));
-  add("shelf_back", Shape::box({0.02, 0.8, 0.9}, at(0.81, 0.0, 0.45)));
   add("post_a", Shape::cylinder(0.04, 1.2, at(-0.4, 0.5, 0.6)));
   add("post_b", Shape::cylinder(0.04, 1.2, at(-0.4, -0.5, 0.6)));
   add("ball_a", Shape::sphere(0.08, at(0.2, 0.6, 1.0)));
@@ -196,12 +189,7 @@ namespace {
 using vsnet::planning::JointVector7;
 using vsnet::planning::PandaIk;
 
-vsnet::Frame tcp() {
-  vsnet::Frame tool;
-  tool.link = panda().link_index("panda_link8");
-  tool.offset = vsnet::make_pose(Eigen::Vector3d(0, 0, 0.1034), Eigen::Vector3d(0, 0, -0.7854));
-  return tool;
-}
+vsnet::Frame tcp() { return scene_fixture::hand_tcp(panda()); }
 
 std::vector<Eigen::Isometry3d> reachable_poses(const PandaIk& ik) {
   std::vector<Eigen::Isometry3d> poses;
@@ -246,39 +234,22 @@ using vsnet::planning::RrtConnect;
 using vsnet::planning::RrtOptions;
 using vsnet::planning::RrtResult;
 
-// The shelf of test_rrt_connect: compartments 0.26-0.69 m and 0.71-1.04 m.
-std::vector<Obstacle> rrt_shelf() {
-  std::vector<Obstacle> scene;
-  auto add = [&](const std::string& name, const Shape& shape) { scene.push_back({name, {shape}}); };
-  add("shelf_left", Shape::box({0.3, 0.02, 1.1}, at(0.65, 0.4, 0.55)));
-  add("shelf_right", Shape::box({0.3, 0.02, 1.1}, at(0.65, -0.4, 0.55)));
-  add("shelf_bottom", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 0.25)));
-  add("shelf_middle", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 0.7)));
-  add("shelf_top", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 1.05)));
-  add("shelf_back", Shape::box({0.02, 0.8, 1.1}, at(0.81, 0.0, 0.55)));
-  return scene;
-}
-
 // Plan from the ready pose (or the other compartment) to the free IK goals of
 // a horizontal tool pose in a compartment; a new seed every iteration; the
 // median of planning + simplification over the iterations, and the success rate.
 void BM_RrtConnectShelf(benchmark::State& state) {
-  const std::vector<Obstacle> scene = rrt_shelf();
+  const std::vector<Obstacle> scene = scene_fixture::planner_shelf();  // test_rrt_connect's
   ArmChecker checker = make_checker(scene, 2);
   const PandaIk ik(panda(), Eigen::Isometry3d::Identity(), tcp());
   const double margin = 0.005;
   auto goals_at = [&](double x, double y, double z) {
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    pose.translation() = Eigen::Vector3d(x, y, z);
     std::vector<Eigen::VectorXd> goals;
-    for (const JointVector7& q : ik.solve(pose))
+    for (const JointVector7& q : ik.solve(scene_fixture::facing_shelf(Eigen::Vector3d(x, y, z))))
       if (checker.config_free(Eigen::VectorXd(q), margin)) goals.emplace_back(q);
     return goals;
   };
   const auto lower = goals_at(0.6, 0.0, 0.47), upper = goals_at(0.55, 0.1, 0.85);
-  Eigen::VectorXd ready(7);
-  ready << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+  const Eigen::VectorXd ready = panda_fixture::ready();
   // problem 0: ready -> lower compartment; 1: ready -> upper; 2: lower -> upper (board in between)
   const int problem = static_cast<int>(state.range(0));
   const Eigen::VectorXd start = problem == 2 ? lower.front() : ready;

@@ -1,7 +1,7 @@
 #pragma once
-// The Panda fixtures shared by the monitor and SimWorld tests and the sim
-// benchmark (tests/unit/test_monitor.cpp, test_sim_world.cpp,
-// tests/bench/bench_sim.cpp): the robot, and the ready configuration.
+// The Panda fixtures shared by the tests and benchmarks (the monitors,
+// SimWorld, the whole-arm checker, IK, RRT-Connect): the robot, and the ready
+// configuration.
 #include <cmath>
 #include <string>
 

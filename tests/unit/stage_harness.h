@@ -5,6 +5,7 @@
 // checked against their contract (check_input) before the call, so a test
 // can only ever give a stage an input the engine could give it (a breach
 // throws, which fails the test). No gtest here: benchmarks use it too.
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,6 +14,24 @@
 #include "vsnet/plugin/plugin_registry.h"
 
 namespace vsnet::test {
+
+/// A straight curve from a to b [m] parametrised by arc length (by default
+/// 1 m along +x from the origin): guidance tested without any trajectory plugin.
+class LineCurve : public Curve {
+ public:
+  explicit LineCurve(Eigen::Vector3d a = Eigen::Vector3d::Zero(), Eigen::Vector3d b = Eigen::Vector3d::UnitX())
+      : a_(a), b_(b) {}
+  double length() const override { return (b_ - a_).norm(); }
+  Eigen::Vector3d position(double s) const override { return a_ + std::clamp(s, 0.0, length()) * tangent(s); }
+  Eigen::Vector3d tangent(double) const override { return (b_ - a_).normalized(); }
+  Eigen::Vector3d second_derivative(double) const override { return Eigen::Vector3d::Zero(); }
+  double closest(const Eigen::Vector3d& p, double) const override {
+    return std::clamp((p - a_).dot(tangent(0)), 0.0, length());
+  }
+
+ private:
+  Eigen::Vector3d a_, b_;
+};
 
 inline void require_contract(const std::string& breach) {
   if (!breach.empty()) throw std::logic_error("a test gave a stage an input the engine never gives: " + breach);

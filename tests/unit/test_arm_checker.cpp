@@ -16,11 +16,13 @@
 #include "vsnet/sim/monitors.h"
 #include "vsnet/sim/sim_world.h"
 
+#include "panda_fixture.h"
+
 namespace vsnet::planning {
 namespace {
 
 const RobotModel& panda() {
-  static const RobotModel model = RobotModel::load_urdf(std::string(VSNET_SOURCE_DIR) + "/assets/robots/panda.urdf");
+  static const RobotModel model = panda_fixture::panda();
   return model;
 }
 

@@ -10,21 +10,19 @@
 #include "vsnet/model/robot_model.h"
 #include "vsnet/planning/panda_ik.h"
 
+#include "panda_fixture.h"
+#include "scene_fixture.h"
+
 namespace vsnet::planning {
 namespace {
 
 const RobotModel& panda() {
-  static const RobotModel model = RobotModel::load_urdf(std::string(VSNET_SOURCE_DIR) + "/assets/robots/panda.urdf");
+  static const RobotModel model = panda_fixture::panda();
   return model;
 }
 
 // The scenarios' default tool: panda_hand_tcp as an offset of panda_link8.
-Frame default_tool() {
-  Frame tool;
-  tool.link = panda().link_index("panda_link8");
-  tool.offset = make_pose(Eigen::Vector3d(0, 0, 0.1034), Eigen::Vector3d(0, 0, -0.7854));
-  return tool;
-}
+Frame default_tool() { return scene_fixture::hand_tcp(panda()); }
 
 Eigen::Isometry3d some_base() {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();

@@ -86,23 +86,7 @@ Path trajectory_problem() {
   return path;
 }
 
-// A straight curve from a to b: guidance is tested without any trajectory plugin.
-class LineCurve : public Curve {
- public:
-  LineCurve(Eigen::Vector3d a, Eigen::Vector3d b) : a_(a), b_(b) {}
-  double length() const override { return (b_ - a_).norm(); }
-  Eigen::Vector3d position(double s) const override {
-    return a_ + std::clamp(s, 0.0, length()) * tangent(s);
-  }
-  Eigen::Vector3d tangent(double) const override { return (b_ - a_).normalized(); }
-  Eigen::Vector3d second_derivative(double) const override { return Eigen::Vector3d::Zero(); }
-  double closest(const Eigen::Vector3d& p, double) const override {
-    return std::clamp((p - a_).dot(tangent(0)), 0.0, length());
-  }
-
- private:
-  Eigen::Vector3d a_, b_;
-};
+using test::LineCurve;
 
 double angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return a.angularDistance(b);

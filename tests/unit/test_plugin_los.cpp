@@ -19,15 +19,7 @@ using V3 = Eigen::Vector3d;
 using Raw = std::vector<std::pair<std::string, std::string>>;
 constexpr double kPi = 3.14159265358979323846;
 
-// Straight curve along +x from the origin, 1 m long (no trajectory plugin).
-class XCurve : public Curve {
- public:
-  double length() const override { return 1.0; }
-  V3 position(double s) const override { return {std::clamp(s, 0.0, 1.0), 0, 0}; }
-  V3 tangent(double) const override { return V3::UnitX(); }
-  V3 second_derivative(double) const override { return V3::Zero(); }
-  double closest(const V3& p, double) const override { return std::clamp(p.x(), 0.0, 1.0); }
-};
+using XCurve = test::LineCurve;  // 1 m along +x from the origin
 
 Eigen::Quaterniond rpy(double roll, double pitch, double yaw) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, V3::UnitZ()) * Eigen::AngleAxisd(pitch, V3::UnitY()) *

@@ -10,15 +10,7 @@
 namespace vsnet {
 namespace {
 
-// Straight curve along +x from the origin, 1 m long.
-class XCurve : public Curve {
- public:
-  double length() const override { return 1.0; }
-  Eigen::Vector3d position(double s) const override { return {std::clamp(s, 0.0, 1.0), 0, 0}; }
-  Eigen::Vector3d tangent(double) const override { return Eigen::Vector3d::UnitX(); }
-  Eigen::Vector3d second_derivative(double) const override { return Eigen::Vector3d::Zero(); }
-  double closest(const Eigen::Vector3d& p, double) const override { return std::clamp(p.x(), 0.0, 1.0); }
-};
+using XCurve = test::LineCurve;  // 1 m along +x from the origin
 
 class PursuitTest : public ::testing::Test {
  protected:

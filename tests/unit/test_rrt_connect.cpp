@@ -15,50 +15,27 @@
 #include "vsnet/planning/rrt_connect.h"
 #include "vsnet/sim/monitors.h"
 
+#include "panda_fixture.h"
+#include "scene_fixture.h"
+
 namespace vsnet::planning {
 namespace {
 
+using panda_fixture::ready;
+using scene_fixture::at;
+
 const RobotModel& panda() {
-  static const RobotModel model = RobotModel::load_urdf(std::string(VSNET_SOURCE_DIR) + "/assets/robots/panda.urdf");
+  static const RobotModel model = panda_fixture::panda();
   return model;
 }
 
-Eigen::Isometry3d at(double x, double y, double z) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = Eigen::Vector3d(x, y, z);
-  return pose;
-}
-
-Eigen::VectorXd ready() {
-  Eigen::VectorXd q(7);
-  q << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
-  return q;
-}
-
-// A shelf in front of the robot: two sides, three boards, a back.
-std::vector<Obstacle> shelf() {
-  std::vector<Obstacle> scene;
-  auto add = [&](const std::string& name, const Shape& shape) { scene.push_back({name, {shape}}); };
-  add("shelf_left", Shape::box({0.3, 0.02, 1.1}, at(0.65, 0.4, 0.55)));
-  add("shelf_right", Shape::box({0.3, 0.02, 1.1}, at(0.65, -0.4, 0.55)));
-  add("shelf_bottom", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 0.25)));
-  add("shelf_middle", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 0.7)));
-  add("shelf_top", Shape::box({0.3, 0.8, 0.02}, at(0.65, 0.0, 1.05)));
-  add("shelf_back", Shape::box({0.02, 0.8, 1.1}, at(0.81, 0.0, 0.55)));
-  return scene;
-}
+std::vector<Obstacle> shelf() { return scene_fixture::planner_shelf(); }
 
 // Free IK solutions of a horizontal tool pose (z forward) at `position`.
 std::vector<Eigen::VectorXd> goals_at(ArmChecker& checker, const Eigen::Vector3d& position, double margin) {
-  Frame tool;
-  tool.link = panda().link_index("panda_link8");
-  tool.offset = make_pose(Eigen::Vector3d(0, 0, 0.1034), Eigen::Vector3d(0, 0, -0.7854));
-  const PandaIk ik(panda(), Eigen::Isometry3d::Identity(), tool);
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // tool z along +x
-  pose.translation() = position;
+  const PandaIk ik(panda(), Eigen::Isometry3d::Identity(), scene_fixture::hand_tcp(panda()));
   std::vector<Eigen::VectorXd> goals;
-  const std::vector<JointVector7> solutions = ik.solve(pose);
+  const std::vector<JointVector7> solutions = ik.solve(scene_fixture::facing_shelf(position));
   for (const JointVector7& q : solutions)
     if (checker.config_free(Eigen::VectorXd(q), margin)) goals.emplace_back(q);
   if (goals.empty() && !solutions.empty())

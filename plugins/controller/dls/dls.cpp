@@ -88,7 +88,6 @@ ControlStatus Dls::update(const ControllerInput& in, ControllerOutput& out) {
 }
 
 VSNET_DEFINE_PLUGIN(Dls, "dls", "1.0.0",
-    "damped-least-squares resolved rate, shaped to the velocity, acceleration, jerk and position limits",
-    kParams)
+    "damped-least-squares resolved rate, shaped to the velocity, acceleration, jerk and position limits", kParams)
 
 }  // namespace vsnet::plugins

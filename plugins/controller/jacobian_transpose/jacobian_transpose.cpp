@@ -65,7 +65,6 @@ ControlStatus JacobianTranspose::update(const ControllerInput& in, ControllerOut
 }
 
 VSNET_DEFINE_PLUGIN(JacobianTranspose, "jacobian_transpose", "1.0.0",
-    "Jacobian-transpose control dq = K J^T [v_ref; w_ref] (eq. 1.5), shaped to the joint limits",
-    kParams)
+    "Jacobian-transpose control dq = K J^T [v_ref; w_ref] (eq. 1.5), shaped to the joint limits", kParams)
 
 }  // namespace vsnet::plugins

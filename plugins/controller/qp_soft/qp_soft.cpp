@@ -315,7 +315,6 @@ ControlStatus QpSoft::update(const ControllerInput& in, ControllerOutput& out) {
 
 VSNET_DEFINE_PLUGIN(QpSoft, "qp_soft", "1.2.0",
     "the thesis's soft QP motion controller: velocity tracking, joint-limit term, boxed limits, "
-    "whole-arm velocity dampers",
-    kParams)
+    "whole-arm velocity dampers", kParams)
 
 }  // namespace vsnet::plugins

@@ -72,7 +72,6 @@ GuidanceStatus JointTrack::update(const GuidanceInput& in, GuidanceOutput& out) 
 
 VSNET_DEFINE_PLUGIN(JointTrack, "joint_track", "1.0.0",
     "follows a trajectory's joint reference q(t) on a clock that waits for a lagging arm; joint reference and "
-    "tool twist out",
-    kParams)
+    "tool twist out", kParams)
 
 }  // namespace vsnet::plugins

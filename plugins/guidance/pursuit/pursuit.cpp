@@ -70,7 +70,6 @@ GuidanceStatus Pursuit::update(const GuidanceInput& in, GuidanceOutput& out) {
 }
 
 VSNET_DEFINE_PLUGIN(Pursuit, "pursuit", "1.0.0",
-    "pure pursuit of the point a lookahead ahead on the curve; speed-capped, linear stop at the end",
-    kParams)
+    "pure pursuit of the point a lookahead ahead on the curve; speed-capped, linear stop at the end", kParams)
 
 }  // namespace vsnet::plugins

@@ -325,7 +325,6 @@ PlanStatus EdtAstar::plan_impl(const PlannerInput& input, Path& out) {
 
 VSNET_DEFINE_PLUGIN(EdtAstar, "edt_astar", "1.0.0",
     "A* on the distance field with the thesis's time cost (eq. 4.1-4.2), via points, approach point, "
-    "line-of-sight simplification",
-    kParams, /*needs_distance_field=*/true)
+    "line-of-sight simplification", kParams, /*needs_distance_field=*/true)
 
 }  // namespace vsnet::plugins

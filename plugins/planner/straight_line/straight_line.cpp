@@ -67,7 +67,6 @@ PlanStatus StraightLine::plan(const PlannerInput& input, Path& out) {
 }
 
 VSNET_DEFINE_PLUGIN(StraightLine, "straight_line", "1.0.0",
-    "straight legs: tool start -> via points -> approach point -> goal; no obstacle avoidance",
-    kParams)
+    "straight legs: tool start -> via points -> approach point -> goal; no obstacle avoidance", kParams)
 
 }  // namespace vsnet::plugins

@@ -230,7 +230,6 @@ PlanStatus JointProfile::build(const TrajectoryInput& input, TrajectoryOutput& o
 
 VSNET_DEFINE_PLUGIN(JointProfile, "joint_profile", "1.0.0",
     "times a joint-space path within the velocity, acceleration and jerk limits (rest-to-rest double-S per "
-    "segment); joint reference q(t) and the tool curve it traces",
-    kParams)
+    "segment); joint reference q(t) and the tool curve it traces", kParams)
 
 }  // namespace vsnet::plugins

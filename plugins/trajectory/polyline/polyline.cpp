@@ -99,7 +99,6 @@ PlanStatus Polyline::build(const TrajectoryInput& input, TrajectoryOutput& out) 
 }
 
 VSNET_DEFINE_PLUGIN(Polyline, "polyline", "1.0.0",
-    "arc-length polyline through the waypoints; exact closest point, windowed around the hint",
-    kParams)
+    "arc-length polyline through the waypoints; exact closest point, windowed around the hint", kParams)
 
 }  // namespace vsnet::plugins

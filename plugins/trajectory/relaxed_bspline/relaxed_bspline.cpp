@@ -28,7 +28,6 @@ PlanStatus RelaxedBSpline::build(const TrajectoryInput& input, TrajectoryOutput&
 }
 
 VSNET_DEFINE_PLUGIN(RelaxedBSpline, "relaxed_bspline", "1.0.0",
-    "relaxed cubic B-spline over the waypoints (C2, arc length); warm-started closest point",
-    kParams)
+    "relaxed cubic B-spline over the waypoints (C2, arc length); warm-started closest point", kParams)
 
 }  // namespace vsnet::plugins
