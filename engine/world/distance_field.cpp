@@ -270,235 +270,142 @@ void envelope_block(std::int32_t* first, int x0, int w, std::ptrdiff_t stride, i
 }
 
 #if defined(__GNUC__) && defined(__x86_64__)
-// the lockstep kernels (AVX-512 and AVX2), each compiled for its own ISA and
-// picked at run time by pick_kernel()
+// the lockstep kernels (AVX-512 and AVX2): one scan (edt_lockstep_scan.h)
+// over each instruction set's lanes, compiled for that set and picked at run
+// time by pick_kernel()
 #define VSNET_EDT_SIMD_KERNELS 1
-// Lanes in m step down their stacks (see envelope_tiles_avx512): the record
-// at the row of the current apex holds the parabola under it. One 64-bit
-// record per lane halves the gathered elements against separate link and
-// height arrays (the gathers are what this scan spends its time on).
-__attribute__((target("avx512f"), always_inline)) inline void pop_lanes(__m512i& s, __m512i& f, __m512i& t,
-                                                                        __mmask16 m, const std::int64_t* rec) {
-  const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  const __m512i at = _mm512_add_epi32(_mm512_slli_epi32(_mm512_add_epi32(s, _mm512_set1_epi32(1)), 4), lane);
-  const __m512i zero = _mm512_setzero_si512();
-  const __m512i r0 = _mm512_mask_i32gather_epi64(zero, __mmask8(m), _mm512_castsi512_si256(at), rec, 8);
-  const __m512i r1 = _mm512_mask_i32gather_epi64(zero, __mmask8(m >> 8), _mm512_extracti64x4_epi64(at, 1), rec, 8);
+#pragma GCC push_options
+#pragma GCC target("avx512f")
+namespace avx512 {
+
+// 16 lanes a tile, lane masks in k-registers
+constexpr int kWidth = kLanes;
+using I = __m512i;
+using M = __mmask16;
+inline I set1(int x) { return _mm512_set1_epi32(x); }
+inline I zero() { return _mm512_setzero_si512(); }
+inline I add(I a, I b) { return _mm512_add_epi32(a, b); }
+inline I sub(I a, I b) { return _mm512_sub_epi32(a, b); }
+inline I mul(I a, I b) { return _mm512_mullo_epi32(a, b); }
+inline I bit_or(I a, I b) { return _mm512_or_si512(a, b); }
+template <int N>
+inline I shl(I a) { return _mm512_slli_epi32(a, N); }
+inline M gt(I a, I b) { return _mm512_cmpgt_epi32_mask(a, b); }
+inline M both(M a, M b) { return a & b; }
+inline M either(M a, M b) { return a | b; }
+inline M no_lanes() { return 0; }
+inline bool any(M m) { return m != 0; }
+inline I select(M m, I if_true, I if_false) { return _mm512_mask_mov_epi32(if_false, m, if_true); }
+inline I keep(M m, I v) { return _mm512_maskz_mov_epi32(m, v); }
+inline I load(const std::int32_t* p, M lanes, I fill) { return _mm512_mask_loadu_epi32(fill, lanes, p); }
+inline void store(std::int32_t* p, M lanes, I v) { _mm512_mask_storeu_epi32(p, lanes, v); }
+
+// floor(num / den) by a float division corrected to the exact floor
+inline I floor_div(I num, I den) {
+  const I one = set1(1);
+  I w = _mm512_cvttps_epi32(_mm512_div_ps(_mm512_cvtepi32_ps(num), _mm512_cvtepi32_ps(den)));
+  w = _mm512_mask_sub_epi32(w, _mm512_cmpgt_epi32_mask(mul(w, den), num), w, one);
+  return _mm512_mask_add_epi32(w, _mm512_cmple_epi32_mask(mul(add(w, one), den), num), w, one);
+}
+
+// Lanes in m step down their stacks: the record at the row of the current
+// apex holds the parabola under it. One 64-bit record per lane halves the
+// gathered elements against separate link and height arrays (the gathers
+// are what this scan spends its time on).
+inline void pop_lanes(I& s, I& f, I& t, M m, const std::int64_t* rec) {
+  const I lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const I at = add(shl<4>(add(s, set1(1))), lane);
+  const I r0 = _mm512_mask_i32gather_epi64(zero(), __mmask8(m), _mm512_castsi512_si256(at), rec, 8);
+  const I r1 = _mm512_mask_i32gather_epi64(zero(), __mmask8(m >> 8), _mm512_extracti64x4_epi64(at, 1), rec, 8);
   // dwords of r0, r1: link, height of lanes 0-7, then of lanes 8-15
-  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-  const __m512i l = _mm512_permutex2var_epi32(r0, even, r1);
-  f = _mm512_mask_mov_epi32(f, m, _mm512_permutex2var_epi32(r0, _mm512_add_epi32(even, _mm512_set1_epi32(1)), r1));
-  s = _mm512_mask_sub_epi32(s, m, _mm512_srli_epi32(l, 16), _mm512_set1_epi32(2));
-  t = _mm512_mask_and_epi32(t, m, l, _mm512_set1_epi32(0xFFFF));
+  const I even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  const I l = _mm512_permutex2var_epi32(r0, even, r1);
+  f = _mm512_mask_mov_epi32(f, m, _mm512_permutex2var_epi32(r0, add(even, set1(1)), r1));
+  s = _mm512_mask_sub_epi32(s, m, _mm512_srli_epi32(l, 16), set1(2));
+  t = _mm512_mask_and_epi32(t, m, l, set1(0xFFFF));
 }
 
 // Stores the records of 16 lanes (link, height) at rec.
-__attribute__((target("avx512f"), always_inline)) inline void store_records(std::int64_t* rec, __m512i link,
-                                                                            __m512i height) {
-  const __m512i lo = _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
-  const __m512i hi = _mm512_add_epi32(lo, _mm512_set1_epi32(8));
+inline void store_records(std::int64_t* rec, I link, I height) {
+  const I lo = _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
+  const I hi = add(lo, set1(8));
   _mm512_storeu_si512(rec, _mm512_permutex2var_epi32(link, lo, height));
   _mm512_storeu_si512(rec + 8, _mm512_permutex2var_epi32(link, hi, height));
 }
 
-// The lockstep scan over T <= kTiles groups of 16 columns, in place. Tile k starts
-// at col[k] (row u at col[k] + u * stride) and covers the lanes in mask[k]
-// (0: no such tile; col[k] must still be a valid address). `rec` is scratch of
-// T * (n + 1) * 16 records: row r = apex + 1 of tile k holds, for the
-// parabola with apex r - 1, the one under it on the lane's stack: (its apex +
-// 2) << 16 | its region start in the low 32 bits, its height in the high 32.
-// The stack top (apex s, height f, region start t) stays in registers; s = -2
-// is an empty stack, s = -1 the floor.
-template <int T>
-__attribute__((target("avx512f"))) void envelope_tiles_avx512(std::int32_t* const* col, const __mmask16* mask,
-                                                              std::ptrdiff_t stride, int n, LineKind kind,
-                                                              std::int64_t* rec) {
-  const __m512i none = _mm512_set1_epi32(kNone), minus1 = _mm512_set1_epi32(-1);
-  const __m512i one = _mm512_set1_epi32(1), two = _mm512_set1_epi32(2);
-  const __m512i vn = _mm512_set1_epi32(n);
-  const std::ptrdiff_t tile_rows = std::ptrdiff_t(n + 1) * kLanes;
-  __m512i s[T], f[T], t[T];
-  for (int k = 0; k < T; ++k) {
-    s[k] = _mm512_set1_epi32(kind.floor ? -1 : -2);
-    f[k] = _mm512_setzero_si512();
-    t[k] = _mm512_setzero_si512();
-    // under the floor (or an empty stack): nothing
-    std::fill(rec + k * tile_rows, rec + k * tile_rows + kLanes, 0);
-  }
-  const int ahead = 8;  // rows prefetched ahead: the z pass strides by a whole plane
-  for (int u = 0; u < n; ++u) {
-    const __m512i vu = _mm512_set1_epi32(u);
-    __m512i fu[T];
-    __mmask16 valid[T];
-    for (int k = 0; k < T; ++k) {
-      if (u + ahead < n) _mm_prefetch(reinterpret_cast<const char*>(col[k] + (u + ahead) * stride), _MM_HINT_T0);
-      fu[k] = _mm512_mask_loadu_epi32(none, mask[k], col[k] + u * stride);
-      valid[k] = _mm512_cmplt_epi32_mask(fu[k], none);
-    }
-    // drop the parabolas that u is below at the start of their own region
-    for (;;) {
-      __mmask16 drop[T];
-      __mmask16 any = 0;
-      for (int k = 0; k < T; ++k) {
-        const __mmask16 has = _mm512_mask_cmpge_epi32_mask(valid[k], s[k], minus1);
-        const __m512i a = _mm512_sub_epi32(t[k], s[k]), b = _mm512_sub_epi32(t[k], vu);
-        const __m512i above = _mm512_add_epi32(_mm512_mullo_epi32(a, a), f[k]);
-        const __m512i under = _mm512_add_epi32(_mm512_mullo_epi32(b, b), fu[k]);
-        drop[k] = _mm512_mask_cmpgt_epi32_mask(has, above, under);
-        any |= drop[k];
-      }
-      if (!any) break;
-      for (int k = 0; k < T; ++k) pop_lanes(s[k], f[k], t[k], drop[k], rec + k * tile_rows);
-    }
-    // push u where its region starts inside the line: at Meijster's Sep + 1,
-    // floor(num / den) by a float division corrected to the exact floor
-    for (int k = 0; k < T; ++k) {
-      const __mmask16 has = _mm512_mask_cmpge_epi32_mask(valid[k], s[k], minus1);
-      const __m512i num = _mm512_sub_epi32(
-          _mm512_add_epi32(_mm512_sub_epi32(_mm512_mullo_epi32(vu, vu), _mm512_mullo_epi32(s[k], s[k])), fu[k]), f[k]);
-      const __m512i den = _mm512_slli_epi32(_mm512_sub_epi32(vu, s[k]), 1);
-      __m512i w = _mm512_cvttps_epi32(_mm512_div_ps(_mm512_cvtepi32_ps(num), _mm512_cvtepi32_ps(den)));
-      w = _mm512_mask_sub_epi32(w, _mm512_cmpgt_epi32_mask(_mm512_mullo_epi32(w, den), num), w, one);
-      w = _mm512_mask_add_epi32(w, _mm512_cmple_epi32_mask(_mm512_mullo_epi32(_mm512_add_epi32(w, one), den), num),
-                                w, one);
-      w = _mm512_maskz_add_epi32(has, w, one);  // an empty stack: u rules from 0
-      const __mmask16 push = _mm512_mask_cmplt_epi32_mask(valid[k], w, vn);
-      const std::ptrdiff_t row = k * tile_rows + std::ptrdiff_t(u + 1) * kLanes;
-      store_records(rec + row, _mm512_or_si512(_mm512_slli_epi32(_mm512_add_epi32(s[k], two), 16), t[k]), f[k]);
-      s[k] = _mm512_mask_mov_epi32(s[k], push, vu);
-      f[k] = _mm512_mask_mov_epi32(f[k], push, fu[k]);
-      t[k] = _mm512_mask_mov_epi32(t[k], push, w);
-    }
-  }
-  // fill from the end: a lane pops while u lies before its top's region
-  const __m512i empty = _mm512_set1_epi32(kind.final ? kFar : kNone);
-  for (int u = n - 1; u >= 0; --u) {
-    const __m512i vu = _mm512_set1_epi32(u);
-    for (;;) {
-      __mmask16 drop[T];
-      __mmask16 any = 0;
-      for (int k = 0; k < T; ++k) {
-        drop[k] = _mm512_cmpgt_epi32_mask(t[k], vu);
-        any |= drop[k];
-      }
-      if (!any) break;
-      for (int k = 0; k < T; ++k) pop_lanes(s[k], f[k], t[k], drop[k], rec + k * tile_rows);
-    }
-    for (int k = 0; k < T; ++k) {
-      const __m512i d = _mm512_sub_epi32(vu, s[k]);
-      const __m512i v = _mm512_add_epi32(_mm512_mullo_epi32(d, d), f[k]);
-      const __mmask16 has = _mm512_cmpge_epi32_mask(s[k], minus1);
-      _mm512_mask_storeu_epi32(col[k] + u * stride, mask[k], _mm512_mask_mov_epi32(empty, has, v));
-    }
-  }
-}
-// The same scan in AVX2 for CPUs without AVX-512: 8 lanes a tile, lane masks
-// as vectors. Tile k covers the lanes set in mask[k] (all-zero: no such tile).
-constexpr int kLanesAvx2 = 8;
-// measured at 256^3 on one thread (VSNET_EDT_KERNEL=avx2 on this Zen 4): 1 tile
-// 126 ms, 2 tiles 75, 3 tiles 63, 4 tiles 56, 6 tiles 67, 8 tiles 63
-constexpr int kTilesAvx2 = 4;
+#include "vsnet/world/edt_lockstep_scan.h"
 
-__attribute__((target("avx2"), always_inline)) inline void pop_lanes_avx2(__m256i& s, __m256i& f, __m256i& t,
-                                                                         __m256i m, const std::int64_t* rec) {
-  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  const __m256i at = _mm256_add_epi32(_mm256_slli_epi32(_mm256_add_epi32(s, _mm256_set1_epi32(1)), 3), lane);
-  const __m256i zero = _mm256_setzero_si256();
+}  // namespace avx512
+#pragma GCC pop_options
+
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2 {
+
+// For CPUs without AVX-512: 8 lanes a tile, lane masks as vectors (all ones
+// or zero per lane); measured at 256^3 on one thread (VSNET_EDT_KERNEL=avx2
+// on this Zen 4): 1 tile 126 ms, 2 tiles 75, 3 tiles 63, 4 tiles 56, 6 tiles
+// 67, 8 tiles 63
+constexpr int kWidth = 8;
+constexpr int kTiles = 4;
+using I = __m256i;
+using M = __m256i;
+inline I set1(int x) { return _mm256_set1_epi32(x); }
+inline I zero() { return _mm256_setzero_si256(); }
+inline I add(I a, I b) { return _mm256_add_epi32(a, b); }
+inline I sub(I a, I b) { return _mm256_sub_epi32(a, b); }
+inline I mul(I a, I b) { return _mm256_mullo_epi32(a, b); }
+inline I bit_or(I a, I b) { return _mm256_or_si256(a, b); }
+template <int N>
+inline I shl(I a) { return _mm256_slli_epi32(a, N); }
+inline M gt(I a, I b) { return _mm256_cmpgt_epi32(a, b); }
+inline M both(M a, M b) { return _mm256_and_si256(a, b); }
+inline M either(M a, M b) { return _mm256_or_si256(a, b); }
+inline M no_lanes() { return _mm256_setzero_si256(); }
+inline bool any(M m) { return !_mm256_testz_si256(m, m); }
+inline I select(M m, I if_true, I if_false) { return _mm256_blendv_epi8(if_false, if_true, m); }
+inline I keep(M m, I v) { return _mm256_and_si256(v, m); }
+inline I load(const std::int32_t* p, M lanes, I fill) {
+  return _mm256_blendv_epi8(fill, _mm256_maskload_epi32(p, lanes), lanes);
+}
+inline void store(std::int32_t* p, M lanes, I v) { _mm256_maskstore_epi32(p, lanes, v); }
+
+// the exact floor of the float quotient: a comparison is -1 where true
+inline I floor_div(I num, I den) {
+  I w = _mm256_cvttps_epi32(_mm256_div_ps(_mm256_cvtepi32_ps(num), _mm256_cvtepi32_ps(den)));
+  w = add(w, gt(mul(w, den), num));
+  return sub(w, _mm256_andnot_si256(gt(mul(add(w, set1(1)), den), num), set1(-1)));
+}
+
+// as avx512::pop_lanes, 8 lanes
+inline void pop_lanes(I& s, I& f, I& t, M m, const std::int64_t* rec) {
+  const I lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const I at = add(shl<3>(add(s, set1(1))), lane);
   const auto base = reinterpret_cast<const long long*>(rec);
-  const __m256i r0 = _mm256_mask_i32gather_epi64(zero, base, _mm256_castsi256_si128(at),
-                                                 _mm256_cvtepi32_epi64(_mm256_castsi256_si128(m)), 8);
-  const __m256i r1 = _mm256_mask_i32gather_epi64(zero, base, _mm256_extracti128_si256(at, 1),
-                                                 _mm256_cvtepi32_epi64(_mm256_extracti128_si256(m, 1)), 8);
+  const I r0 = _mm256_mask_i32gather_epi64(zero(), base, _mm256_castsi256_si128(at),
+                                           _mm256_cvtepi32_epi64(_mm256_castsi256_si128(m)), 8);
+  const I r1 = _mm256_mask_i32gather_epi64(zero(), base, _mm256_extracti128_si256(at, 1),
+                                           _mm256_cvtepi32_epi64(_mm256_extracti128_si256(m, 1)), 8);
   // [l0 f0 .. l3 f3], [l4 f4 .. l7 f7] -> links and heights of lanes 0-7
-  const __m256i split = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
-  const __m256i p0 = _mm256_permutevar8x32_epi32(r0, split), p1 = _mm256_permutevar8x32_epi32(r1, split);
-  const __m256i l = _mm256_permute2x128_si256(p0, p1, 0x20);
-  f = _mm256_blendv_epi8(f, _mm256_permute2x128_si256(p0, p1, 0x31), m);
-  s = _mm256_blendv_epi8(s, _mm256_sub_epi32(_mm256_srli_epi32(l, 16), _mm256_set1_epi32(2)), m);
-  t = _mm256_blendv_epi8(t, _mm256_and_si256(l, _mm256_set1_epi32(0xFFFF)), m);
+  const I split = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+  const I p0 = _mm256_permutevar8x32_epi32(r0, split), p1 = _mm256_permutevar8x32_epi32(r1, split);
+  const I l = _mm256_permute2x128_si256(p0, p1, 0x20);
+  f = select(m, _mm256_permute2x128_si256(p0, p1, 0x31), f);
+  s = select(m, sub(_mm256_srli_epi32(l, 16), set1(2)), s);
+  t = select(m, _mm256_and_si256(l, set1(0xFFFF)), t);
 }
 
-__attribute__((target("avx2"))) void envelope_tiles_avx2(std::int32_t* const* col, const __m256i* mask,
-                                                         std::ptrdiff_t stride, int n, LineKind kind,
-                                                         std::int64_t* rec) {
-  const __m256i none = _mm256_set1_epi32(kNone), minus2 = _mm256_set1_epi32(-2);
-  const __m256i one = _mm256_set1_epi32(1), two = _mm256_set1_epi32(2);
-  const __m256i vn = _mm256_set1_epi32(n);
-  const std::ptrdiff_t tile_rows = std::ptrdiff_t(n + 1) * kLanesAvx2;
-  __m256i s[kTilesAvx2], f[kTilesAvx2], t[kTilesAvx2];
-  for (int k = 0; k < kTilesAvx2; ++k) {
-    s[k] = _mm256_set1_epi32(kind.floor ? -1 : -2);
-    f[k] = _mm256_setzero_si256();
-    t[k] = _mm256_setzero_si256();
-    std::fill(rec + k * tile_rows, rec + k * tile_rows + kLanesAvx2, 0);
-  }
-  const int ahead = 8;
-  for (int u = 0; u < n; ++u) {
-    const __m256i vu = _mm256_set1_epi32(u);
-    __m256i fu[kTilesAvx2], valid[kTilesAvx2];
-    for (int k = 0; k < kTilesAvx2; ++k) {
-      if (u + ahead < n) _mm_prefetch(reinterpret_cast<const char*>(col[k] + (u + ahead) * stride), _MM_HINT_T0);
-      fu[k] = _mm256_blendv_epi8(none, _mm256_maskload_epi32(col[k] + u * stride, mask[k]), mask[k]);
-      valid[k] = _mm256_cmpgt_epi32(none, fu[k]);
-    }
-    for (;;) {
-      __m256i drop[kTilesAvx2];
-      __m256i any = _mm256_setzero_si256();
-      for (int k = 0; k < kTilesAvx2; ++k) {
-        const __m256i has = _mm256_and_si256(valid[k], _mm256_cmpgt_epi32(s[k], minus2));
-        const __m256i a = _mm256_sub_epi32(t[k], s[k]), b = _mm256_sub_epi32(t[k], vu);
-        const __m256i above = _mm256_add_epi32(_mm256_mullo_epi32(a, a), f[k]);
-        const __m256i under = _mm256_add_epi32(_mm256_mullo_epi32(b, b), fu[k]);
-        drop[k] = _mm256_and_si256(has, _mm256_cmpgt_epi32(above, under));
-        any = _mm256_or_si256(any, drop[k]);
-      }
-      if (_mm256_testz_si256(any, any)) break;
-      for (int k = 0; k < kTilesAvx2; ++k) pop_lanes_avx2(s[k], f[k], t[k], drop[k], rec + k * tile_rows);
-    }
-    for (int k = 0; k < kTilesAvx2; ++k) {
-      const __m256i has = _mm256_and_si256(valid[k], _mm256_cmpgt_epi32(s[k], minus2));
-      const __m256i num = _mm256_sub_epi32(
-          _mm256_add_epi32(_mm256_sub_epi32(_mm256_mullo_epi32(vu, vu), _mm256_mullo_epi32(s[k], s[k])), fu[k]), f[k]);
-      const __m256i den = _mm256_slli_epi32(_mm256_sub_epi32(vu, s[k]), 1);
-      __m256i w = _mm256_cvttps_epi32(_mm256_div_ps(_mm256_cvtepi32_ps(num), _mm256_cvtepi32_ps(den)));
-      // the exact floor: a comparison is -1 where true
-      w = _mm256_add_epi32(w, _mm256_cmpgt_epi32(_mm256_mullo_epi32(w, den), num));
-      w = _mm256_sub_epi32(w, _mm256_andnot_si256(
-                                  _mm256_cmpgt_epi32(_mm256_mullo_epi32(_mm256_add_epi32(w, one), den), num),
-                                  _mm256_set1_epi32(-1)));
-      w = _mm256_and_si256(_mm256_add_epi32(w, one), has);  // an empty stack: u rules from 0
-      const __m256i push = _mm256_and_si256(valid[k], _mm256_cmpgt_epi32(vn, w));
-      const __m256i link = _mm256_or_si256(_mm256_slli_epi32(_mm256_add_epi32(s[k], two), 16), t[k]);
-      const __m256i lo = _mm256_unpacklo_epi32(link, f[k]), hi = _mm256_unpackhi_epi32(link, f[k]);
-      std::int64_t* row = rec + k * tile_rows + std::ptrdiff_t(u + 1) * kLanesAvx2;
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(row), _mm256_permute2x128_si256(lo, hi, 0x20));
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(row + 4), _mm256_permute2x128_si256(lo, hi, 0x31));
-      s[k] = _mm256_blendv_epi8(s[k], vu, push);
-      f[k] = _mm256_blendv_epi8(f[k], fu[k], push);
-      t[k] = _mm256_blendv_epi8(t[k], w, push);
-    }
-  }
-  const __m256i empty = _mm256_set1_epi32(kind.final ? kFar : kNone);
-  for (int u = n - 1; u >= 0; --u) {
-    const __m256i vu = _mm256_set1_epi32(u);
-    for (;;) {
-      __m256i drop[kTilesAvx2];
-      __m256i any = _mm256_setzero_si256();
-      for (int k = 0; k < kTilesAvx2; ++k) {
-        drop[k] = _mm256_cmpgt_epi32(t[k], vu);
-        any = _mm256_or_si256(any, drop[k]);
-      }
-      if (_mm256_testz_si256(any, any)) break;
-      for (int k = 0; k < kTilesAvx2; ++k) pop_lanes_avx2(s[k], f[k], t[k], drop[k], rec + k * tile_rows);
-    }
-    for (int k = 0; k < kTilesAvx2; ++k) {
-      const __m256i d = _mm256_sub_epi32(vu, s[k]);
-      const __m256i v = _mm256_add_epi32(_mm256_mullo_epi32(d, d), f[k]);
-      const __m256i has = _mm256_cmpgt_epi32(s[k], minus2);
-      _mm256_maskstore_epi32(col[k] + u * stride, mask[k], _mm256_blendv_epi8(empty, v, has));
-    }
-  }
+// Stores the records of 8 lanes (link, height) at rec.
+inline void store_records(std::int64_t* rec, I link, I height) {
+  const I lo = _mm256_unpacklo_epi32(link, height), hi = _mm256_unpackhi_epi32(link, height);
+  _mm256_storeu_si256(reinterpret_cast<I*>(rec), _mm256_permute2x128_si256(lo, hi, 0x20));
+  _mm256_storeu_si256(reinterpret_cast<I*>(rec + 4), _mm256_permute2x128_si256(lo, hi, 0x31));
 }
+
+#include "vsnet/world/edt_lockstep_scan.h"
+
+}  // namespace avx2
+#pragma GCC pop_options
 #endif
 
 // Per-thread scratch of an envelope pass.
@@ -551,27 +458,27 @@ void envelope_columns(std::int32_t* first, int nx, std::ptrdiff_t stride, int n,
       static_assert(kTiles == 4, "one instantiation per tile count");
       std::int64_t* rec = scratch.rec.data();
       switch (tiles) {
-        case 1: envelope_tiles_avx512<1>(col, mask, stride, n, kind, rec); break;
-        case 2: envelope_tiles_avx512<2>(col, mask, stride, n, kind, rec); break;
-        case 3: envelope_tiles_avx512<3>(col, mask, stride, n, kind, rec); break;
-        default: envelope_tiles_avx512<4>(col, mask, stride, n, kind, rec); break;
+        case 1: avx512::envelope_tiles<1>(col, mask, stride, n, kind, rec); break;
+        case 2: avx512::envelope_tiles<2>(col, mask, stride, n, kind, rec); break;
+        case 3: avx512::envelope_tiles<3>(col, mask, stride, n, kind, rec); break;
+        default: avx512::envelope_tiles<4>(col, mask, stride, n, kind, rec); break;
       }
     }
     return;
   }
   if (kernel == Kernel::Avx2) {
-    constexpr int kGroup = kTilesAvx2 * kLanesAvx2;
+    constexpr int kGroup = avx2::kTiles * avx2::kWidth;
     for (int x0 = 0; x0 < nx; x0 += kGroup) {
-      std::int32_t* col[kTilesAvx2];
-      alignas(32) std::int32_t lanes[kTilesAvx2][kLanesAvx2];
-      __m256i mask[kTilesAvx2];
-      for (int k = 0; k < kTilesAvx2; ++k) {
-        const int left = nx - (x0 + k * kLanesAvx2);
-        col[k] = left > 0 ? first + x0 + k * kLanesAvx2 : first;
-        for (int L = 0; L < kLanesAvx2; ++L) lanes[k][L] = L < left ? -1 : 0;
+      std::int32_t* col[avx2::kTiles];
+      alignas(32) std::int32_t lanes[avx2::kTiles][avx2::kWidth];
+      __m256i mask[avx2::kTiles];
+      for (int k = 0; k < avx2::kTiles; ++k) {
+        const int left = nx - (x0 + k * avx2::kWidth);
+        col[k] = left > 0 ? first + x0 + k * avx2::kWidth : first;
+        for (int L = 0; L < avx2::kWidth; ++L) lanes[k][L] = L < left ? -1 : 0;
         std::memcpy(&mask[k], lanes[k], sizeof(mask[k]));
       }
-      envelope_tiles_avx2(col, mask, stride, n, kind, scratch.rec.data());
+      avx2::envelope_tiles<avx2::kTiles>(col, mask, stride, n, kind, scratch.rec.data());
     }
     return;
   }
