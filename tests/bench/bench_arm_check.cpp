@@ -14,6 +14,7 @@
 
 #include "../unit/panda_fixture.h"
 #include "../unit/scene_fixture.h"
+#include "bench_percentiles.h"
 
 namespace {
 
@@ -64,15 +65,20 @@ ArmChecker make_checker(const std::vector<Obstacle>& scene, int kernel) {
   return ArmChecker(panda(), Eigen::Isometry3d::Identity(), scene, options);
 }
 
+// The timed loop: config_free at 1 cm over 4096 random configurations
+// (`seed`), as they come; returns how many were free.
+long long time_config_free(benchmark::State& state, ArmChecker& checker, unsigned seed) {
+  const auto qs = random_configurations(4096, seed);
+  std::size_t k = 0;
+  long long free = 0;
+  for (auto _ : state) free += checker.config_free(qs[k++ & 4095], 0.01);
+  return free;
+}
+
 // Random configurations as they come (about half collide: the early exits count).
 void BM_ConfigFree10Primitives(benchmark::State& state) {
   ArmChecker checker = make_checker(ten_primitives(), static_cast<int>(state.range(0)));
-  const auto qs = random_configurations(4096, 1);
-  std::size_t k = 0;
-  long long free = 0;
-  for (auto _ : state) {
-    free += checker.config_free(qs[k++ & 4095], 0.01);
-  }
+  const long long free = time_config_free(state, checker, 1);
   state.SetLabel(std::string(checker.kernel_name()) + ", free " +
                  std::to_string(100 * free / std::max<long long>(1, state.iterations())) + " %");
 }
@@ -164,9 +170,7 @@ void BM_ConfigFreeVoxelWorld(benchmark::State& state) {
     for (int j = 0; j < 100; ++j)
       voxels.shapes.push_back(Shape::box({0.02, 0.02, 0.02}, at(0.3 + 0.02 * i, -1.0 + 0.02 * j, 0.1)));
   ArmChecker checker = make_checker({voxels}, 2);
-  const auto qs = random_configurations(4096, 7);
-  std::size_t k = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(checker.config_free(qs[k++ & 4095], 0.01));
+  time_config_free(state, checker, 7);
 }
 BENCHMARK(BM_ConfigFreeVoxelWorld);
 
@@ -176,9 +180,7 @@ namespace {
 // What the robot costs without a world: kinematics, ground, the self pairs.
 void BM_ConfigFreeNoObstacles(benchmark::State& state) {
   ArmChecker checker = make_checker({}, 2);
-  const auto qs = random_configurations(4096, 8);
-  std::size_t k = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(checker.config_free(qs[k++ & 4095], 0.01));
+  time_config_free(state, checker, 8);
 }
 BENCHMARK(BM_ConfigFreeNoObstacles);
 }  // namespace
@@ -274,10 +276,8 @@ void BM_RrtConnectShelf(benchmark::State& state) {
     iterations += result.iterations;
     edges += static_cast<long long>(result.path.size()) - 1;
   }
-  std::sort(times_us.begin(), times_us.end());
+  bench::set_percentile_counters(state, times_us);
   const double n = static_cast<double>(times_us.size());
-  state.counters["median_us"] = times_us[times_us.size() / 2];
-  state.counters["p90_us"] = times_us[static_cast<std::size_t>(0.9 * (n - 1))];
   state.counters["solved_pct"] = 100.0 * solved / n;
   state.counters["iterations"] = iterations / n;
   state.counters["edges"] = edges / n;

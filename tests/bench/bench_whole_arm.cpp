@@ -18,6 +18,8 @@
 #include "vsnet/runner/simulation.h"
 #include "vsnet/scenario/scenario.h"
 
+#include "bench_percentiles.h"
+
 namespace {
 
 using namespace vsnet;
@@ -74,10 +76,8 @@ void BM_RrtConnectPlugin(benchmark::State& state, const std::string& file) {
     waypoints += static_cast<long long>(path.joint_waypoints.size());
     benchmark::DoNotOptimize(path);
   }
-  std::sort(times_us.begin(), times_us.end());
+  bench::set_percentile_counters(state, times_us);
   const double n = static_cast<double>(times_us.size());
-  state.counters["median_us"] = times_us[times_us.size() / 2];
-  state.counters["p90_us"] = times_us[static_cast<std::size_t>(0.9 * (n - 1))];
   state.counters["solved_pct"] = 100.0 * solved / n;
   state.counters["waypoints"] = waypoints / n;
 }

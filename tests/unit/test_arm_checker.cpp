@@ -321,16 +321,22 @@ TEST(ArmKernels, TheWidestIsPickedAndScalarCanBeForced) {
   EXPECT_STREQ(pick_kernels("avx2").name, __builtin_cpu_supports("avx2") ? "avx2" : "scalar");
 }
 
-class ArmCheckerScenes : public ::testing::TestWithParam<const char*> {};
+// The scenes run with every kernel (the parameter: its name).
+class ArmCheckerScenes : public ::testing::TestWithParam<const char*> {
+ protected:
+  static ArmChecker checker_for(const Eigen::Isometry3d& base, const std::vector<Obstacle>& scene) {
+    CheckerOptions options;
+    options.kernel = GetParam();
+    return ArmChecker(panda(), base, scene, options);
+  }
+};
 
 TEST_P(ArmCheckerScenes, ClearanceIsTheMonitorsExactDistance) {
   std::mt19937 rng(4);
   for (int scene_index = 0; scene_index < 20; ++scene_index) {
     const Eigen::Isometry3d base = random_base(rng);
     const std::vector<Obstacle> scene = random_scene(rng, 10);
-    CheckerOptions options;
-    options.kernel = GetParam();
-    ArmChecker checker(panda(), base, scene, options);
+    ArmChecker checker = checker_for(base, scene);
     ASSERT_STREQ(checker.kernel_name(), GetParam());
     Oracle oracle(base, scene);
     for (int trial = 0; trial < 100; ++trial) {
@@ -346,9 +352,7 @@ TEST_P(ArmCheckerScenes, ConfigFreeIsExactlyTheMarginTestOfTheExactDistances) {
   for (int scene_index = 0; scene_index < 30; ++scene_index) {
     const Eigen::Isometry3d base = random_base(rng);
     const std::vector<Obstacle> scene = random_scene(rng, 4 + scene_index % 12);
-    CheckerOptions options;
-    options.kernel = GetParam();
-    ArmChecker checker(panda(), base, scene, options);
+    ArmChecker checker = checker_for(base, scene);
     Oracle oracle(base, scene);
     for (int trial = 0; trial < 100; ++trial) {
       const Eigen::VectorXd q = random_q(rng);
@@ -373,9 +377,7 @@ TEST_P(ArmCheckerScenes, MotionFreeHoldsOnDenseSamplesOfTheSegment) {
   for (int scene_index = 0; scene_index < 12; ++scene_index) {
     const Eigen::Isometry3d base = random_base(rng);
     const std::vector<Obstacle> scene = random_scene(rng, 10);
-    CheckerOptions options;
-    options.kernel = GetParam();
-    ArmChecker checker(panda(), base, scene, options);
+    ArmChecker checker = checker_for(base, scene);
     Oracle oracle(base, scene);
     for (int trial = 0; trial < 40; ++trial) {
       const double margin = trial % 2 ? 0.01 : 0.0;
