@@ -118,6 +118,14 @@ inline constexpr ParamSpec kWindow = {
 inline constexpr ParamSpec kRelockDistance = {
     .name = "relock_distance", .type = ParamType::Number, .default_value = "0.05", .unit = "m",
     .min = 0.0, .doc = "jump to a point outside the window only when it is closer by this much"};
+/// Guidance: [m] within this distance of the path's end the speed falls linearly to zero.
+inline constexpr ParamSpec kApproachRadius = {
+    .name = "approach_radius", .type = ParamType::Number, .default_value = "0.05", .unit = "m", .min = 1e-4,
+    .doc = "within this distance of the end the speed falls linearly to zero"};
+/// Guidance: [rad/s] the cap on the angular speed of w_ref.
+inline constexpr ParamSpec kWMax = {
+    .name = "w_max", .type = ParamType::Number, .default_value = "1", .unit = "rad/s", .min = 0.0,
+    .doc = "cap on the angular speed"};
 }  // namespace params
 
 /// One parameter value as the scenario reader typed it (never re-parsed from

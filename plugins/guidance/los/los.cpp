@@ -31,8 +31,7 @@ constexpr ParamSpec kParams[] = {
      .choices = "linear|exponential", .doc = "how the speed falls inside d_safe (4.3.1.3)"},
     {.name = "exponential_rate", .type = ParamType::Number, .default_value = "3", .unit = "",
      .min = 1e-3, .max = 100.0, .doc = "shape k of the exponential profile: larger keeps speed longer"},
-    {.name = "approach_radius", .type = ParamType::Number, .default_value = "0.05", .unit = "m",
-     .min = 1e-4, .max = kInf, .doc = "within this distance of the end the speed falls linearly to zero"},
+    params::kApproachRadius,
     {.name = "max_lateral_accel", .type = ParamType::Number, .default_value = "0", .unit = "m/s^2",
      .min = 0.0, .max = kInf, .doc = "speed <= sqrt(a / curvature) ahead; 0 turns the bound off"},
     {.name = "curvature_preview", .type = ParamType::Number, .default_value = "0.05", .unit = "m",
@@ -45,8 +44,7 @@ constexpr ParamSpec kParams[] = {
      .doc = "kappa(s) = k_w sqrt(s*/L) (eq. 4.13) or k_w"},
     {.name = "k_w", .type = ParamType::Number, .default_value = "1", .unit = "1/s", .min = 0.0,
      .max = kInf, .doc = "orientation gain: w_ref = kappa(s) * orientation error"},
-    {.name = "w_max", .type = ParamType::Number, .default_value = "1", .unit = "rad/s", .min = 0.0,
-     .max = kInf, .doc = "cap on the angular speed"},
+    params::kWMax,
     {.name = "s_star", .type = ParamType::String, .default_value = "search", .unit = "",
      .choices = "search|brute_force",
      .doc = "closest point: the curve's warm-started search, or dense sampling (validation)"},
@@ -60,13 +58,6 @@ Eigen::Vector3d normalized_or(const Eigen::Vector3d& v, const Eigen::Vector3d& f
 }
 
 }  // namespace
-
-Eigen::Vector3d roll_pitch_yaw(const Eigen::Matrix3d& R) {
-  const double roll = std::atan2(R(2, 1), R(2, 2));
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  const double yaw = std::atan2(R(1, 0), R(0, 0));
-  return {roll, pitch, yaw};
-}
 
 Los::Los(const Params& params)
     : lookahead_(params.number("lookahead")),

@@ -48,9 +48,4 @@ class Los : public Guidance {
   double s_star_ = 0.0;       // [m] the warm start of the next search
 };
 
-/// Roll, pitch, yaw [rad] of R = Rz(yaw) Ry(pitch) Rx(roll); roll and yaw in
-/// (-pi, pi], pitch in [-pi/2, pi/2]: the representation whose wrap the
-/// thesis's Euler error inherits.
-Eigen::Vector3d roll_pitch_yaw(const Eigen::Matrix3d& R);
-
 }  // namespace vsnet::plugins

@@ -16,13 +16,10 @@ constexpr ParamSpec kParams[] = {
      .min = 0.0, .max = kInf, .doc = "aim at the curve point this far ahead of the closest point"},
     {.name = "v_max", .type = ParamType::Number, .default_value = "0.15", .unit = "m/s",
      .min = 0.0, .max = kInf, .doc = "cruise speed of the tool"},
-    {.name = "approach_radius", .type = ParamType::Number, .default_value = "0.05", .unit = "m",
-     .min = 1e-4, .max = kInf,
-     .doc = "within this distance of the end the speed falls linearly to zero"},
+    params::kApproachRadius,
     {.name = "k_w", .type = ParamType::Number, .default_value = "1.0", .unit = "1/s",
      .min = 0.0, .max = kInf, .doc = "orientation gain: w_ref = k_w * rotation error"},
-    {.name = "w_max", .type = ParamType::Number, .default_value = "1.0", .unit = "rad/s",
-     .min = 0.0, .max = kInf, .doc = "cap on the angular speed"},
+    params::kWMax,
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "waypoint_los.h"
 
+#include "vsnet/geometry/rotation.h"
 #include "vsnet/world/distance_field.h"
 
 #include <algorithm>
@@ -23,8 +24,7 @@ constexpr ParamSpec kParams[] = {
      .max = kInf, .doc = "tool speed at an obstacle, <= v_max (4.3.1.3, linear in between)"},
     {.name = "d_safe", .type = ParamType::Number, .default_value = "0.1", .unit = "m", .min = 1e-4,
      .max = kInf, .doc = "closer than this to an obstacle the speed falls towards v_min"},
-    {.name = "approach_radius", .type = ParamType::Number, .default_value = "0.05", .unit = "m",
-     .min = 1e-4, .max = kInf, .doc = "within this distance of the end the speed falls linearly to zero"},
+    params::kApproachRadius,
     {.name = "fine_distance", .type = ParamType::Number, .default_value = "0.1", .unit = "m",
      .min = 0.0, .max = kInf,
      .doc = "the last this much of the path is the fine path: rotate towards the goal (A.2.2)"},
@@ -33,19 +33,13 @@ constexpr ParamSpec kParams[] = {
      .doc = "gain on the fine path: k_w (A.2.2's constant) or k_w sqrt(s*/L) (eq. 4.13)"},
     {.name = "k_w", .type = ParamType::Number, .default_value = "1", .unit = "1/s", .min = 0.0,
      .max = kInf, .doc = "orientation gain: w_ref = k_w (Theta_d - Theta)"},
-    {.name = "w_max", .type = ParamType::Number, .default_value = "1", .unit = "rad/s", .min = 0.0,
-     .max = kInf, .doc = "cap on the angular speed"},
+    params::kWMax,
     {.name = "euler_difference", .type = ParamType::String, .default_value = "wrapped", .unit = "",
      .choices = "wrapped|raw",
      .doc = "each angle difference brought into (-pi, pi], or raw: the thesis's, jumps by 2 pi at a wrap"},
 };
 
 }  // namespace
-
-Eigen::Vector3d euler_roll_pitch_yaw(const Eigen::Matrix3d& R) {
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
-          std::atan2(R(1, 0), R(0, 0))};
-}
 
 WaypointLos::WaypointLos(const Params& params)
     : waypoint_spacing_(params.number("waypoint_spacing")),
@@ -134,10 +128,10 @@ GuidanceStatus WaypointLos::update(const GuidanceInput& in, GuidanceOutput& out)
   // A.2.2: on the rough path roll 0, pitch 0 and yaw atan2(y, x) (the tool
   // faces away from the base); on the fine path the goal's angles (eq. 4.12).
   // The difference of principal-range angles wraps by 2 pi, as the thesis's did.
-  const Eigen::Vector3d theta = euler_roll_pitch_yaw(in.state.tool.rotation());
+  const Eigen::Vector3d theta = roll_pitch_yaw(in.state.tool.rotation());
   const bool fine = to_go <= fine_distance_;
   const Eigen::Vector3d theta_d =
-      fine ? euler_roll_pitch_yaw(in.goal_orientation.normalized().toRotationMatrix())
+      fine ? roll_pitch_yaw(in.goal_orientation.normalized().toRotationMatrix())
                               : Eigen::Vector3d(0.0, 0.0, std::atan2(p.y(), p.x()));
   const double gain = fine && gain_sqrt_progress_ ? k_w_ * std::sqrt(ref.progress) : k_w_;
   Eigen::Vector3d difference = theta_d - theta;

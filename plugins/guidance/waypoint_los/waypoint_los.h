@@ -39,8 +39,4 @@ class WaypointLos : public Guidance {
   const Curve* curve_ = nullptr;            // that curve (a replan may give another)
 };
 
-/// Roll, pitch, yaw [rad] of R = Rz(yaw) Ry(pitch) Rx(roll), each in its
-/// principal range (roll, yaw in (-pi, pi], pitch in [-pi/2, pi/2]).
-Eigen::Vector3d euler_roll_pitch_yaw(const Eigen::Matrix3d& R);
-
 }  // namespace vsnet::plugins
