@@ -285,12 +285,7 @@ bool OmplPlanner::connect(const PlannerInput& input, const Eigen::VectorXd& star
 }  // namespace vsnet::plugins
 
 namespace vsnet::plugins {
-namespace {
-constexpr PluginInfo kInfo = make_plugin_info<OmplPlanner>(
-    "ompl", "1.0.0",
+VSNET_DEFINE_PLUGIN(OmplPlanner, "ompl", "1.0.0",
     "whole-arm joint-space planning with an OMPL geometric planner on vsnet's checker, IK goals; joint-space path",
-    kParams.list);
-}  // namespace
+    kParams.list)
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)

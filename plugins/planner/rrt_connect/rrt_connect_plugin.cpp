@@ -3,11 +3,6 @@
 #include "rrt_connect_planner.h"
 
 namespace vsnet::plugins {
-namespace {
-constexpr PluginInfo kInfo = make_plugin_info<RrtConnectPlanner>(
-    "rrt_connect", "1.0.0",
-    "whole-arm joint-space RRT-Connect to collision-free IK goals, shortcut; joint-space path", kRrtConnectParams);
-}  // namespace
+VSNET_DEFINE_PLUGIN(RrtConnectPlanner, "rrt_connect", "1.0.0",
+    "whole-arm joint-space RRT-Connect to collision-free IK goals, shortcut; joint-space path", kRrtConnectParams)
 }  // namespace vsnet::plugins
-
-VSNET_PLUGIN(vsnet::plugins::kInfo)
