@@ -1,5 +1,7 @@
 #include "vsnet/model/robot_model.h"
 
+#include "vsnet/common/format_double.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -393,6 +395,46 @@ YAML::Node load_limits_file(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// One entry of a limits file's `joints:` map, read into `lim` (the URDF's
+// limits of that joint, or what an earlier entry set). Velocity, acceleration
+// and jerk are positive; the optional position rows `lower` and `upper` [rad]
+// are any finite numbers that keep lower < upper.
+void read_joint_limits(const std::string& path, const std::string& name, const YAML::Node& row, JointLimits& lim) {
+  const YAML::Node* lower_node = nullptr;
+  const YAML::Node* upper_node = nullptr;
+  for (const auto& field : row) {
+    const std::string key = field.first.IsScalar() ? field.first.Scalar() : "?";
+    const std::string where = at_line(path, field.second) + "joints." + name + "." + key;
+    double value = 0.0;
+    try {
+      value = field.second.as<double>();
+    } catch (const YAML::Exception&) {
+      throw ModelError(where + ": expected a number");
+    }
+    const bool position_row = key == "lower" || key == "upper";
+    if (position_row && !std::isfinite(value)) throw ModelError(where + ": expected a finite number");
+    if (!position_row && (!(value > 0.0) || !std::isfinite(value)))
+      throw ModelError(where + ": expected a positive number");
+    if (key == "acceleration") lim.acceleration = value;
+    else if (key == "jerk") lim.jerk = value;
+    else if (key == "velocity") lim.velocity = value;
+    else if (key == "lower") lim.lower = value, lower_node = &field.second;
+    else if (key == "upper") lim.upper = value, upper_node = &field.second;
+    else throw ModelError(where + ": unknown key (expected acceleration, jerk, lower, upper or velocity)");
+  }
+  if ((lower_node != nullptr || upper_node != nullptr) && !(lim.lower < lim.upper)) {
+    // name the row the file gave; a lone row is checked against the URDF's other bound
+    const YAML::Node& at = upper_node != nullptr ? *upper_node : *lower_node;
+    throw ModelError(at_line(path, at) + "joints." + name + ": expected lower < upper, got lower " +
+                     format_double(lim.lower) + " and upper " + format_double(lim.upper) + " rad" +
+                     (lower_node == nullptr || upper_node == nullptr ? " (the other bound is the URDF's)" : ""));
+  }
+}
+
+}  // namespace
+
 void RobotModel::load_limits_yaml(const std::string& path) {
   const YAML::Node root = load_limits_file(path);
   // yaml-cpp throws on operator[] of a scalar: check each level's type first
@@ -400,6 +442,7 @@ void RobotModel::load_limits_yaml(const std::string& path) {
   const YAML::Node joints = root["joints"];
   if (!joints || !joints.IsMap())
     throw ModelError(at_line(path, joints ? joints : root) + "joints: expected a mapping of joint name -> limits");
+  std::vector<JointLimits> next = limits_;  // all or nothing: a refused file leaves the model as it was
   for (const auto& entry : joints) {
     if (!entry.first.IsScalar()) throw ModelError(at_line(path, entry.first) + "joints: expected joint names");
     const std::string name = entry.first.Scalar();
@@ -409,23 +452,10 @@ void RobotModel::load_limits_yaml(const std::string& path) {
     if (j < 0) throw ModelError(at_line(path, entry.first) + "joints." + name + ": no such actuated joint in the URDF");
     if (!entry.second.IsMap())
       throw ModelError(at_line(path, entry.second) + "joints." + name +
-                       ": expected a mapping {acceleration, jerk, velocity}");
-    for (const auto& field : entry.second) {
-      const std::string key = field.first.IsScalar() ? field.first.Scalar() : "?";
-      const std::string where = at_line(path, field.second) + "joints." + name + "." + key;
-      double value = 0.0;
-      try {
-        value = field.second.as<double>();
-      } catch (const YAML::Exception&) {
-        throw ModelError(where + ": expected a number");
-      }
-      if (!(value > 0.0) || !std::isfinite(value)) throw ModelError(where + ": expected a positive number");
-      if (key == "acceleration") limits_[j].acceleration = value;
-      else if (key == "jerk") limits_[j].jerk = value;
-      else if (key == "velocity") limits_[j].velocity = value;
-      else throw ModelError(where + ": unknown key (expected acceleration, jerk or velocity)");
-    }
+                       ": expected a mapping {acceleration, jerk, velocity, lower, upper}");
+    read_joint_limits(path, name, entry.second, next[j]);
   }
+  limits_ = std::move(next);
 }
 
 int RobotModel::link_index(std::string_view name) const {

@@ -88,9 +88,39 @@ TEST(UrdfBounds, LimitsFileOfTheWrongShapeNamesFileAndLine) {
   };
   EXPECT_EQ(error_of("just a scalar\n"), ":1: expected a mapping with key 'joints'");
   EXPECT_EQ(error_of("joints: 5\n"), ":1: joints: expected a mapping of joint name -> limits");
-  EXPECT_EQ(error_of("joints:\n  j: 7\n"), ":2: joints.j: expected a mapping {acceleration, jerk, velocity}");
+  EXPECT_EQ(error_of("joints:\n  j: 7\n"), ":2: joints.j: expected a mapping {acceleration, jerk, velocity, lower, upper}");
   EXPECT_EQ(error_of("joints:\n  j: {jerk: [1]}\n"), ":2: joints.j.jerk: expected a number");
   EXPECT_EQ(error_of("joints:\n  j: {jerk: 100}\n"), "(no error)");
+  // the optional position rows [rad]: any finite numbers, lower < upper (a lone row
+  // against the URDF's other bound, here [-1, 1])
+  EXPECT_EQ(error_of("joints:\n  j: {lower: 0.5, upper: 0.25}\n"),
+            ":2: joints.j: expected lower < upper, got lower 0.5 and upper 0.25 rad");
+  EXPECT_EQ(error_of("joints:\n  j:\n    lower: 2\n"),
+            ":3: joints.j: expected lower < upper, got lower 2 and upper 1 rad (the other bound is the URDF's)");
+  EXPECT_EQ(error_of("joints:\n  j: {upper: .nan}\n"), ":2: joints.j.upper: expected a finite number");
+  EXPECT_EQ(error_of("joints:\n  j: {lower: [0]}\n"), ":2: joints.j.lower: expected a number");
+  EXPECT_EQ(error_of("joints:\n  j: {velocity: -1}\n"), ":2: joints.j.velocity: expected a positive number");
+  EXPECT_EQ(error_of("joints:\n  j: {position: 1}\n"),
+            ":2: joints.j.position: unknown key (expected acceleration, jerk, lower, upper or velocity)");
+  fs::remove_all(dir);
+}
+
+TEST(UrdfBounds, LimitsFilePositionRowsReplaceTheUrdfsAndKeepTheOtherRows) {
+  const fs::path dir = fs::temp_directory_path() / ("vsnet_limits_pos_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  RobotModel m = RobotModel::parse_urdf(tiny_urdf("<limit lower='-1' upper='1' effort='1' velocity='1'/>"), "r.urdf");
+  const std::string path = (dir / "l.yaml").string();
+  // a negative upper bound and a lower bound below the URDF's: both are rows of their own
+  std::ofstream(path) << "joints:\n  j: {upper: -0.0698, jerk: 50000}\n";
+  m.load_limits_yaml(path);
+  EXPECT_EQ(m.limits()[0].lower, -1.0) << "no lower row: the URDF's";
+  EXPECT_EQ(m.limits()[0].upper, -0.0698);
+  EXPECT_EQ(m.limits()[0].velocity, 1.0);
+  EXPECT_EQ(m.limits()[0].jerk, 50000.0);
+  std::ofstream(path) << "joints:\n  j: {lower: -3.0718, upper: 0.0175}\n";
+  m.load_limits_yaml(path);
+  EXPECT_EQ(m.limits()[0].lower, -3.0718);
+  EXPECT_EQ(m.limits()[0].upper, 0.0175) << "wider than the URDF's: the file is the model's truth";
   fs::remove_all(dir);
 }
 

@@ -16,8 +16,8 @@ description: >
   eq. 4.12 (los orientation_error: euler, which wraps at +-pi, section 6.3), the goal in
   the thesis's convention, Theta_goal = [0, 0, 0] for tool down (robot.tool turned pi
   about the TCP's x axis, so the wrap sits at tool up, not at the goal), and Table 1.1's
-  velocity, acceleration and jerk limits (panda_limits_thesis.yaml; position limits stay
-  the URDF's).
+  joint limits (panda_limits_thesis.yaml: its soft position rows, joint 4's upper 0.0175 rad
+  against the URDF's -0.0698, and its velocity, acceleration and jerk rows).
 robot:
   initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]
 world:

@@ -21,8 +21,8 @@ description: >
   roll-pitch-yaw difference of eq. 4.12 (los orientation_error: euler, which wraps at
   +-pi, section 6.3), the goal in the thesis's convention, Theta_goal = [0, 0, 0] for
   tool down (robot.tool turned pi about the TCP's x axis, so the wrap sits at tool up,
-  not at the goal), and Table 1.1's velocity, acceleration and jerk limits
-  (panda_limits_thesis.yaml; position limits stay the URDF's). Measured: the thesis
+  not at the goal), and Table 1.1's joint limits (panda_limits_thesis.yaml:
+  its soft position rows, joint 4's upper 0.0175 rad against the URDF's -0.0698, and its velocity, acceleration and jerk rows). Measured: the thesis
   variant reaches like the base (peak 86 mm): with the goal at [0, 0, 0] and the error's
   sign that shrinks it, roll never nears +-pi here, so the thesis's second peak (about 6
   cm at about 4 s, from the roll wrap) does not appear.

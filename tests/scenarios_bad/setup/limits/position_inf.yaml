@@ -1,0 +1,3 @@
+joints:
+  panda_joint2:
+    lower: -.inf
