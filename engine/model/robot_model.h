@@ -83,8 +83,10 @@ class RobotModel {
   static RobotModel load_urdf(const std::string& path);
   /// Parses URDF text; `source` names it in error messages.
   static RobotModel parse_urdf(const std::string& xml, const std::string& source);
-  /// Reads acceleration / jerk (and optionally tighter) limits from YAML:
-  /// `joints: {panda_joint1: {acceleration: 15, jerk: 7500}, ...}`.
+  /// Reads acceleration / jerk (and optionally velocity) limits from YAML:
+  /// `joints: {panda_joint1: {acceleration: 15, jerk: 7500}, ...}`, and the
+  /// optional position rows `lower` / `upper` [rad], which replace the URDF's.
+  /// All or nothing: a refused file (ModelError, file:line:key) changes no limit.
   void load_limits_yaml(const std::string& path);
 
   const std::string& name() const { return name_; }

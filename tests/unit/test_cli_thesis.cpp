@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli_harness.h"
+#include "vsnet/model/robot_model.h"
 #include "vsnet/runner/json_reader.h"
 #include "vsnet/runner/map_setup.h"
 #include "vsnet/runner/world_setup.h"
@@ -261,4 +262,115 @@ TEST(ThesisMode, S6_3_TheEulerWrapStepsWrefWhereTheBearingCrossesPiIn5_4_1) {
   for (std::size_t i = step > 50 ? step - 50 : 1; i < std::min(step + 50, tt.at("t").size()); ++i)
     if (std::abs(bearing(i)) > 2.5 && bearing(i) * bearing(i - 1) < 0) crossed = true;
   EXPECT_TRUE(crossed) << "the bearing crosses +-pi within 50 ms of the step at t = " << tt.at("t")[step];
+}
+
+namespace {
+
+using Csv = std::map<std::string, std::vector<double>>;
+
+/// Each rise of the cross-track error by more than rise_m above the valley before it:
+/// (index of the valley, index of the top).
+std::vector<std::pair<std::size_t, std::size_t>> cross_track_rises(const std::vector<double>& ct, double rise_m) {
+  std::vector<std::pair<std::size_t, std::size_t>> rises;
+  std::size_t valley = 0, top = 0;
+  bool rising = false;
+  for (std::size_t i = 0; i < ct.size(); ++i) {
+    if (!rising) {
+      if (ct[i] < ct[valley]) valley = i;
+      if (ct[i] > ct[valley] + rise_m) rising = true, top = i;
+    } else if (ct[i] > ct[top]) {
+      top = i;
+    } else if (ct[i] < ct[top] - rise_m) {
+      rises.emplace_back(valley, top);
+      rising = false, valley = i;
+    }
+  }
+  if (rising) rises.emplace_back(valley, top);
+  return rises;
+}
+
+/// Roll of the tool frame (ZYX Euler angles, the thesis's and los's roll_pitch_yaw) per tick.
+std::vector<double> tool_roll(const Csv& tr) {
+  std::vector<double> roll;
+  for (std::size_t i = 0; i < tr.at("t").size(); ++i) {
+    const Eigen::Matrix3d R =
+        Eigen::Quaterniond(tr.at("tool_qw")[i], tr.at("tool_qx")[i], tr.at("tool_qy")[i], tr.at("tool_qz")[i])
+            .normalized()
+            .toRotationMatrix();
+    roll.push_back(std::atan2(R(2, 1), R(2, 2)));
+  }
+  return roll;
+}
+
+/// The largest exponential joint-limit term |g_j| (eq. 4.42, lambda 8) over the ticks [from, to],
+/// in units of c dt: exp(-lambda (q_max - q)) - exp(-lambda (q - q_min)).
+double joint_term_max(const Csv& tr, const vsnet::RobotModel& model, std::size_t from, std::size_t to) {
+  constexpr double kLambda = 8.0;
+  double best = 0.0;
+  for (std::size_t i = from; i <= to; ++i)
+    for (int j = 0; j < 7; ++j) {
+      const double q = tr.at("q" + std::to_string(j + 1))[i];
+      const auto& lim = model.limits()[static_cast<std::size_t>(j)];
+      best = std::max(best, std::abs(std::exp(-kLambda * (lim.upper - q)) - std::exp(-kLambda * (q - lim.lower))));
+    }
+  return best;
+}
+
+}  // namespace
+
+// 5.2 in thesis mode (section 6.3): two cross-track deviations, the second
+// from the Euler wrap. The start's yaw in the thesis frame is beyond pi/2, so
+// the roll error, used as an angular velocity, turns roll the wrong way until
+// it wraps at +-pi: w_ref_x then steps by more than 1 rad/s (its largest
+// one-tick change of the run) and the cross-track error rises again from its
+// valley as the step comes. The second rise is not the joint term's: every
+// joint is far from its limits then (the thesis: "the second deviation is
+// not"). Without the joint term joint 5 runs into its limit (the thesis: joints
+// 5 and 2 are at risk); in the x-turned frame roll takes the short way: one
+// deviation, no wrap.
+TEST(ThesisMode, S5_2_TwoDeviationsTheSecondStartsAtTheRollWrapNotFromTheJointTerm) {
+  const fs::path out =
+      compare("mode_5_2", kThesis + "5_2_cumbersome_start.yaml", "thesis,thesis_no_joint_term,thesis_tool_x");
+  const fs::path dir = out / "thesis_5_2_cumbersome_start";
+  expect_clean_success(result(dir / "thesis"), "5.2 thesis");
+  const Csv tr = read_csv(dir / "thesis" / "trace.csv");
+  const auto& t = tr.at("t");
+  const auto rises = cross_track_rises(tr.at("cross_track_m"), 0.01);
+  ASSERT_EQ(rises.size(), 2u) << "two deviations (thesis: almost 14 cm and almost 6 cm)";
+  const auto [valley2, top2] = rises[1];
+  const auto [valley1, top1] = rises[0];
+
+  // the ticks where roll wraps (it may chatter across +-pi a few times before
+  // pitch passes pi/2 and the angles switch branch)
+  const std::vector<double> roll = tool_roll(tr);
+  std::vector<std::size_t> wraps;
+  for (std::size_t i = 1; i < roll.size(); ++i)
+    if (std::abs(roll[i] - roll[i - 1]) > 3.0) wraps.push_back(i);
+  ASSERT_FALSE(wraps.empty()) << "roll wraps at +-pi";
+  const std::size_t wrap = wraps.front();
+  const auto& wx = tr.at("w_ref_x");
+  std::size_t step = 1;
+  for (std::size_t i = 1; i < wx.size(); ++i)
+    if (std::abs(wx[i] - wx[i - 1]) > std::abs(wx[step] - wx[step - 1])) step = i;
+  EXPECT_GT(std::abs(wx[wrap] - wx[wrap - 1]), 1.0) << "w_ref_x steps at the first wrap";
+  EXPECT_TRUE(std::any_of(wraps.begin(), wraps.end(), [&](std::size_t w) { return w == step || w + 1 == step; }))
+      << "the largest one-tick change of w_ref_x (at " << t[step] << " s) is a wrap's";
+  EXPECT_LT(std::abs(t[wrap] - t[valley2]), 0.05)
+      << "the second rise starts at the wrap: wrap " << t[wrap] << " s, valley " << t[valley2] << " s";
+  EXPECT_LT(t[wrap], t[top2]);
+
+  vsnet::RobotModel model = vsnet::RobotModel::load_urdf(kSource + "/assets/robots/panda.urdf");
+  model.load_limits_yaml(kSource + "/assets/robots/panda_limits_thesis.yaml");
+  EXPECT_LT(joint_term_max(tr, model, valley2, top2), joint_term_max(tr, model, valley1, top1) / 10)
+      << "the first deviation is the joint term's, the second is not";
+
+  const auto without = result(dir / "thesis_no_joint_term");
+  EXPECT_EQ(text(without, "status"), "limit_violation");
+  EXPECT_NE(text(without, "message").find("joint 5 "), std::string::npos) << text(without, "message");
+
+  const Csv tx = read_csv(dir / "thesis_tool_x" / "trace.csv");
+  expect_clean_success(result(dir / "thesis_tool_x"), "5.2 thesis_tool_x");
+  EXPECT_EQ(cross_track_rises(tx.at("cross_track_m"), 0.01).size(), 1u);
+  const std::vector<double> roll_x = tool_roll(tx);
+  for (std::size_t i = 1; i < roll_x.size(); ++i) ASSERT_LT(std::abs(roll_x[i] - roll_x[i - 1]), 3.0) << "no wrap";
 }

@@ -19,13 +19,21 @@ description: >
   TCP's convention (tool down = roll pi) and today's FCI limits (panda_limits.yaml).
   Variants thesis and thesis_no_joint_term are the thesis as its text allows: the Euler
   roll-pitch-yaw difference of eq. 4.12 (los orientation_error: euler, which wraps at
-  +-pi, section 6.3), the goal in the thesis's convention, Theta_goal = [0, 0, 0] for
-  tool down (robot.tool turned pi about the TCP's x axis, so the wrap sits at tool up,
-  not at the goal), and Table 1.1's joint limits (panda_limits_thesis.yaml:
-  its soft position rows, joint 4's upper 0.0175 rad against the URDF's -0.0698, and its velocity, acceleration and jerk rows). Measured: the thesis
-  variant reaches like the base (peak 86 mm): with the goal at [0, 0, 0] and the error's
-  sign that shrinks it, roll never nears +-pi here, so the thesis's second peak (about 6
-  cm at about 4 s, from the roll wrap) does not appear.
+  +-pi, section 6.3) without a cap on the angular reference (w_max 100 rad/s: eq. 4.12 has
+  none, vsnet's default caps at 1), the goal in the thesis's convention, Theta_goal =
+  [0, 0, 0] for tool down, and Table 1.1's joint limits (panda_limits_thesis.yaml: its soft
+  position rows, joint 4's upper 0.0175 rad against the URDF's -0.0698, and its velocity,
+  acceleration and jerk rows). The thesis does not say which frame makes tool down [0, 0, 0];
+  two do: the TCP turned pi about its x axis (Franka's home orientation, used by the other
+  thesis variants) or about its y axis (the same tool-down pick, the gripper turned pi about
+  the vertical). Here the y one: the start's yaw is then 2.70 rad, beyond pi/2, where the
+  Euler difference used as an angular velocity turns roll the wrong way, towards the wrap,
+  and roll does wrap (at about 1.6 s, w_ref_x steps by about -1.7 rad/s) while the error is
+  still large: a second cross-track rise follows the first peak (about 32 mm at 1.7 s against
+  the thesis's 6 cm at about 4 s), then pitch passes pi/2 and the angles switch branch.
+  Without the joint term joint 5 runs into its limit at 0.4 s (the thesis: joints 5 and 2
+  are the ones at risk). Variant thesis_tool_x is the x frame: roll starts 0.21 rad below pi,
+  the error takes it the short way, no wrap and one peak, as the improved default.
 robot:
   initial_q: [0, -1.6, 0, -2.0, 2.6, 2.5, 0.785398]
 world:
@@ -55,10 +63,14 @@ pipeline:   # the chapter 5 parameters
 variants:
   no_joint_term: {pipeline: {controller: {params: {joint_term: none}}}}
   thesis:
-    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [0, 3.14159265, 0]}}
     task: {goal: {rpy: [0, 0, 0]}}
-    pipeline: {guidance: {params: {orientation_error: euler}}}
+    pipeline: {guidance: {params: {orientation_error: euler, w_max: 100}}}
   thesis_no_joint_term:
+    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [0, 3.14159265, 0]}}
+    task: {goal: {rpy: [0, 0, 0]}}
+    pipeline: {guidance: {params: {orientation_error: euler, w_max: 100}}, controller: {params: {joint_term: none}}}
+  thesis_tool_x:
     robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
     task: {goal: {rpy: [0, 0, 0]}}
-    pipeline: {guidance: {params: {orientation_error: euler}}, controller: {params: {joint_term: none}}}
+    pipeline: {guidance: {params: {orientation_error: euler, w_max: 100}}}
