@@ -374,3 +374,59 @@ TEST(ThesisMode, S5_2_TwoDeviationsTheSecondStartsAtTheRollWrapNotFromTheJointTe
   const std::vector<double> roll_x = tool_roll(tx);
   for (std::size_t i = 1; i < roll_x.size(); ++i) ASSERT_LT(std::abs(roll_x[i] - roll_x[i - 1]), 3.0) << "no wrap";
 }
+
+namespace {
+
+/// Per joint, the largest |q_a - q_b| over the two runs' common ticks [rad].
+std::vector<double> joint_departures(const Csv& a, const Csv& b) {
+  const std::size_t n = std::min(a.at("t").size(), b.at("t").size());
+  std::vector<double> dev(7, 0.0);
+  for (int j = 0; j < 7; ++j)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string q = "q" + std::to_string(j + 1);
+      dev[static_cast<std::size_t>(j)] = std::max(dev[static_cast<std::size_t>(j)], std::abs(a.at(q)[i] - b.at(q)[i]));
+    }
+  return dev;
+}
+
+/// The joint (1-7) other than `except` that departs most.
+int largest_other(const std::vector<double>& dev, int except) {
+  int best = except == 1 ? 2 : 1;
+  for (int j = 1; j <= 7; ++j)
+    if (j != except && dev[static_cast<std::size_t>(j - 1)] > dev[static_cast<std::size_t>(best - 1)]) best = j;
+  return best;
+}
+
+double max_abs_joint_speed(const Csv& tr) {
+  double best = 0.0;
+  for (int j = 1; j <= 7; ++j)
+    for (double v : tr.at("dq" + std::to_string(j))) best = std::max(best, std::abs(v));
+  return best;
+}
+
+}  // namespace
+
+// 5.4.2 in thesis mode, its own experiment (not 5.4.1's mirror): from a wound
+// start (joint 1 0.6 rad from its positive limit, joint 3 turned back, their
+// axes aligned) to a goal further round. Without the term joint 1 reaches its
+// limit; with it joint 1 turns away from its limit, joint 3 is the joint that
+// compensates most (the thesis: "joints 3 and 4 perform the largest
+// adjustments"), and the joint speeds rise markedly (the thesis: "somewhat
+// large increases in joint velocities").
+TEST(ThesisMode, S5_4_2_OwnExperimentJoint3CompensatesForJoint1WithFasterJoints) {
+  const fs::path out =
+      compare("mode_5_4_2", kThesis + "5_4_2_j1_positive.yaml", "thesis_with_joint_term,thesis_no_joint_term");
+  const fs::path dir = out / "thesis_5_4_2_j1_positive";
+  const auto without = result(dir / "thesis_no_joint_term");
+  EXPECT_EQ(text(without, "status"), "limit_violation");
+  EXPECT_NE(text(without, "message").find("joint 1 position"), std::string::npos) << text(without, "message");
+  expect_clean_success(result(dir / "thesis_with_joint_term"), "5.4.2 thesis with the term");
+
+  const Csv tw = read_csv(dir / "thesis_with_joint_term" / "trace.csv");
+  const Csv tn = read_csv(dir / "thesis_no_joint_term" / "trace.csv");
+  const auto& q1 = tw.at("q1");
+  EXPECT_LE(*std::max_element(q1.begin(), q1.end()), q1.front() + 0.01) << "joint 1 never turns towards its limit";
+  const std::vector<double> dev = joint_departures(tw, tn);
+  EXPECT_EQ(largest_other(dev, 1), 3) << "joint 3 compensates most; departures 1-7: " << ::testing::PrintToString(dev);
+  EXPECT_GT(max_abs_joint_speed(tw), 1.5 * max_abs_joint_speed(tn)) << "markedly faster joints with the term";
+}

@@ -7,7 +7,8 @@ description: >
   run ends there (limit_violation, joint 1); with the exponential term
   (eq. 4.42) joints 2, 3 and 5 take over the turn and the goal is reached.
   In the full chapter 5 cell with the 5.4 parameters (v_max 0.3, kappa 1).
-  The start pose and goal are ours: the thesis does not list its pairs.
+  The start pose and goal are ours: the thesis does not list its pairs. This
+  pair mirrors 5.4.1; the thesis variants are 5.4.2's own experiment (below).
 
   Thesis's and vsnet's: the task, the chapter 5 parameters and the pipeline (A*, relaxed
   B-spline, LOS, soft QP) are the thesis's; the cell's geometry, start and goal are
@@ -21,9 +22,20 @@ description: >
   atan2(y, x) on the rough path, the goal's angles on the last 0.1 m, Euler differences
   that wrap), qp_soft kappa 2 > gamma 1 (A.2.2), the goal in the thesis's convention
   (tool down = [0, 0, psi], robot.tool turned pi about the TCP's x axis) and Table 1.1's
-  limits (panda_limits_thesis.yaml). Measured: without the term the run ends at joint 7's
-  limit; with it the tool, turned the wrong way by the yaw wrap at -pi, hits the control
-  box (collision): this pair crosses the robot's back as 5.4.1 does.
+  joint limits (panda_limits_thesis.yaml). They are 5.4.2's own experiment, not the mirror
+  of 5.4.1: the thesis says only that the robot was put in a start configuration paired
+  with a goal position so that joint 1 reaches its positive limit without the term, and that
+  with it "joints 3 and 4 perform the largest adjustments" with "somewhat large increases in
+  joint velocities". The start is wound: joint 1 at 2.3 rad (0.6 from its limit) with joint 3
+  turned back to -2.0 and joint 2 at 0, so that the two axes line up and the tool is in
+  front of the robot (bearing 0.3 rad, 0.55 m out, yaw below pi/2: no Euler wrap); the goal
+  is 0.6 rad further round and farther out (bearing 0.9 rad, 0.65 m, 0.30 m high). Measured:
+  without the term the least-norm motion shares the turn between joints 1 and 3 and joint 1
+  reaches its limit at about 1.0 s (limit_violation); with it joint 3 unwinds (-2.0 to
+  -0.93 rad), joint 1 turns away from its limit (2.30 to 1.67 rad) and the goal is reached;
+  joint 3 departs most from the run without the term and its speed rises from about 0.3 to
+  2.07 rad/s. Joint 4 departs by about 0.01 rad only: along the same tool path the
+  shoulder-wrist distance fixes it (the thesis's joint 4 is not reproduced).
 robot:
   initial_q: [2.2, 0.2, 0, -1.9, 0, 2.1, 0.785398]
 world:
@@ -53,15 +65,15 @@ variants:
   with_joint_term: {}
   no_joint_term: {pipeline: {controller: {params: {joint_term: none}}}}
   thesis_with_joint_term:
-    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
-    task: {goal: {rpy: [0, 0, -2.3832]}}
+    robot: {initial_q: [2.3, 0.0, -2.0, -2.0, 0.0, 2.0, 0.785398], limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {xyz: [0.404, 0.509, 0.30], rpy: [0, 0, 0.9]}}
     pipeline:
       trajectory: {plugin: polyline}
       guidance: {plugin: waypoint_los, params: {euler_difference: raw}}
       controller: {params: {kappa: 2}}
   thesis_no_joint_term:
-    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
-    task: {goal: {rpy: [0, 0, -2.3832]}}
+    robot: {initial_q: [2.3, 0.0, -2.0, -2.0, 0.0, 2.0, 0.785398], limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {xyz: [0.404, 0.509, 0.30], rpy: [0, 0, 0.9]}}
     pipeline:
       trajectory: {plugin: polyline}
       guidance: {plugin: waypoint_los, params: {euler_difference: raw}}
