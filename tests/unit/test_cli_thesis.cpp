@@ -430,3 +430,59 @@ TEST(ThesisMode, S5_4_2_OwnExperimentJoint3CompensatesForJoint1WithFasterJoints)
   EXPECT_EQ(largest_other(dev, 1), 3) << "joint 3 compensates most; departures 1-7: " << ::testing::PrintToString(dev);
   EXPECT_GT(max_abs_joint_speed(tw), 1.5 * max_abs_joint_speed(tn)) << "markedly faster joints with the term";
 }
+
+// B.2 in thesis mode, at joint 4 (the base pair is at joint 7): joint 4 sets
+// the shoulder-wrist distance, largest at about -0.45 rad; an arm started on
+// the straight side of that maximum straightens further as the wrist comes
+// closer. Without the term joint 4 reaches Table 1.1's upper limit (0.0175 rad,
+// the thesis limits file's position row, not the URDF's -0.0698); with it
+// joint 4 folds the other way and the goal is reached. Joint 5 departs least
+// (the thesis: "all joints except joint 5 are adjusted to compensate") and the
+// fastest joint is about as fast as without (the thesis: "only minor velocity
+// adjustments are required in terms of magnitude").
+TEST(ThesisMode, B_2_Joint4ReachesTable1_1sLimitWithoutTheTermAndFoldsAwayWithItJoint5Still) {
+  const fs::path out =
+      compare("mode_b_2", kThesis + "b_2_j7_positive.yaml", "thesis_with_joint_term,thesis_no_joint_term");
+  const fs::path dir = out / "thesis_b_2_j7_positive";
+  const auto without = result(dir / "thesis_no_joint_term");
+  EXPECT_EQ(text(without, "status"), "limit_violation");
+  EXPECT_NE(text(without, "message").find("joint 4 position"), std::string::npos) << text(without, "message");
+  EXPECT_NE(text(without, "message").find("> 0.0175 rad"), std::string::npos) << "Table 1.1's soft upper limit";
+  expect_clean_success(result(dir / "thesis_with_joint_term"), "B.2 thesis with the term");
+
+  const Csv tw = read_csv(dir / "thesis_with_joint_term" / "trace.csv");
+  const Csv tn = read_csv(dir / "thesis_no_joint_term" / "trace.csv");
+  const auto& q4 = tw.at("q4");
+  EXPECT_LE(*std::max_element(q4.begin(), q4.end()), q4.front() + 0.01) << "joint 4 never straightens further";
+  EXPECT_LT(q4.back(), -0.45) << "it folds through the shoulder-wrist maximum";
+  const std::vector<double> dev = joint_departures(tw, tn);
+  EXPECT_EQ(std::min_element(dev.begin(), dev.end()) - dev.begin(), 4) << "joint 5 departs least: "
+                                                                        << ::testing::PrintToString(dev);
+  EXPECT_LT(max_abs_joint_speed(tw), 1.2 * max_abs_joint_speed(tn)) << "minor velocity adjustments";
+}
+
+// 5.4/B with vsnet's guidance (the base pairs): which joints compensate, where
+// the thesis names them. 5.4.1: "joints 3, 5, and 2 correct for most of the
+// necessary adjustment" -- here joints 2 and 5 are the two compensating
+// joints that depart most (joint 3 comes after joint 7); B.1: "joint 5 might
+// be compensating for joint 3" -- here joint 5 departs more than every joint
+// but joint 1 (which turns the arm) and joint 3 itself. Joint 4 departs least
+// in both (the reach along the same path fixes it).
+TEST(Thesis, S5_4_1_AndB_1_TheCompensatingJointsTheThesisNames) {
+  const fs::path out = compare("compensate", kThesis + "5_4_1_j1_negative.yaml " + kThesis + "b_1_j3_positive.yaml",
+                               "with_joint_term,no_joint_term");
+  const auto departures = [&](const std::string& scenario) {
+    const fs::path dir = out / scenario;
+    return joint_departures(read_csv(dir / "with_joint_term" / "trace.csv"), read_csv(dir / "no_joint_term" / "trace.csv"));
+  };
+  const std::vector<double> d541 = departures("thesis_5_4_1_j1_negative");
+  std::vector<int> others = {2, 3, 4, 5, 6, 7};
+  std::sort(others.begin(), others.end(), [&](int a, int b) { return d541[a - 1] > d541[b - 1]; });
+  EXPECT_EQ(std::vector<int>(others.begin(), others.begin() + 2), (std::vector<int>{2, 5}))
+      << "5.4.1 departures 1-7: " << ::testing::PrintToString(d541);
+  EXPECT_EQ(std::min_element(d541.begin(), d541.end()) - d541.begin(), 3) << "joint 4 departs least";
+
+  const std::vector<double> db1 = departures("thesis_b_1_j3_positive");
+  for (int j : {2, 4, 6, 7}) EXPECT_GT(db1[4], db1[j - 1]) << "B.1: joint 5 over joint " << j;
+  EXPECT_EQ(std::min_element(db1.begin(), db1.end()) - db1.begin(), 3) << "joint 4 departs least";
+}

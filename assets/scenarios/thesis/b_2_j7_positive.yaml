@@ -1,9 +1,8 @@
 name: thesis_b_2_j7_positive
 description: >
-  In place of the thesis's appendix B.2 (joint 4, Figures B.5-B.8), for
-  which no honest pair came out here (joint 4's value is nearly fixed by
-  the shoulder-wrist distance, so the goal either needs the limit or not),
-  a fourth pair at joint 7's positive limit: from the ready pose with joint
+  In place of the thesis's appendix B.2 (joint 4, Figures B.5-B.8), the base
+  pair is a fourth pair at joint 7's positive limit (B.2's own joint-4 pair is
+  the thesis variants, below): from the ready pose with joint
   7 at 2.3 rad to a goal 0.27 m to the left whose tool yaw the natural
   motion (joint 1 turning 0.5 rad towards the goal) can only reach with
   joint 7 at 3.15 rad, 0.25 rad past its limit. Without the joint term the
@@ -28,9 +27,18 @@ description: >
   atan2(y, x) on the rough path, the goal's angles on the last 0.1 m, Euler differences
   that wrap), qp_soft kappa 2 > gamma 1 (A.2.2), the goal in the thesis's convention
   (tool down = [0, 0, psi], robot.tool turned pi about the TCP's x axis) and Table 1.1's
-  limits (panda_limits_thesis.yaml). Measured: both thesis variants end at joint 7's
-  limit (the yaw target atan2(y, x) = 0 at the start pulls joint 7 further round; w_ref_z
-  flips at 0.9 s where the yaw difference wraps).
+  joint limits (panda_limits_thesis.yaml: joint 4's upper limit 0.0175 rad). They are
+  B.2's own experiment, at joint 4, which a pair can make the joint at risk after all: joint 4
+  sets the shoulder-wrist distance, which is largest at joint 4 = -0.45 rad (0.719 m) and
+  shrinks on both sides, so an arm started on the straight side of that maximum (joint 4 at
+  -0.3 rad, stretched forwards and down, the tool 0.72 m out) straightens further, joint 4
+  rising, as the wrist comes closer. The goal is closer in and to the left (0.55, 0.15,
+  0.45). Measured: without the term joint 4 reaches its upper limit at 0.25 s
+  (limit_violation); with it joint 4 folds the other way, through the maximum (-0.3 to -1.73
+  rad), and the goal is reached; joint 5 departs least from the run without the term (the
+  thesis: "all joints except joint 5 are adjusted"); the fastest joint turns at 2.07 rad/s
+  with the term and 1.98 without (the thesis: "only minor velocity adjustments"). The base
+  pair stays at joint 7 (the scenario's name).
 robot:
   initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 2.3]
 world:
@@ -60,15 +68,15 @@ variants:
   with_joint_term: {}
   no_joint_term: {pipeline: {controller: {params: {joint_term: none}}}}
   thesis_with_joint_term:
-    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
-    task: {goal: {rpy: [0.03507, 0.03564, -1.86397]}}
+    robot: {initial_q: [0, 0.9, 0, -0.3, 0, 1.2, 0.785398], limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {xyz: [0.55, 0.15, 0.45], rpy: [0, 0, 0.266]}}
     pipeline:
       trajectory: {plugin: polyline}
       guidance: {plugin: waypoint_los, params: {euler_difference: raw}}
       controller: {params: {kappa: 2}}
   thesis_no_joint_term:
-    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
-    task: {goal: {rpy: [0.03507, 0.03564, -1.86397]}}
+    robot: {initial_q: [0, 0.9, 0, -0.3, 0, 1.2, 0.785398], limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {xyz: [0.55, 0.15, 0.45], rpy: [0, 0, 0.266]}}
     pipeline:
       trajectory: {plugin: polyline}
       guidance: {plugin: waypoint_los, params: {euler_difference: raw}}
