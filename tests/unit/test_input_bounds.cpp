@@ -121,6 +121,11 @@ TEST(UrdfBounds, LimitsFilePositionRowsReplaceTheUrdfsAndKeepTheOtherRows) {
   m.load_limits_yaml(path);
   EXPECT_EQ(m.limits()[0].lower, -3.0718);
   EXPECT_EQ(m.limits()[0].upper, 0.0175) << "wider than the URDF's: the file is the model's truth";
+  // all or nothing: a file refused at its last row changes none of the rows before it
+  std::ofstream(path) << "joints:\n  j: {upper: 0.5, velocity: 3}\n  k: {jerk: 1}\n";
+  EXPECT_THROW(m.load_limits_yaml(path), ModelError);
+  EXPECT_EQ(m.limits()[0].upper, 0.0175);
+  EXPECT_EQ(m.limits()[0].velocity, 1.0);
   fs::remove_all(dir);
 }
 
