@@ -28,7 +28,7 @@ description: >
   thesis variants) or about its y axis (the same tool-down pick, the gripper turned pi about
   the vertical). Here the y one: the start's yaw is then 2.70 rad, beyond pi/2, where the
   Euler difference used as an angular velocity turns roll the wrong way, towards the wrap,
-  and roll does wrap (at about 1.6 s, w_ref_x steps by about -1.7 rad/s) while the error is
+  and roll does wrap (at about 1.6 s, w_ref_x steps by about -1.9 rad/s) while the error is
   still large: a second cross-track rise follows the first peak (about 32 mm at 1.7 s against
   the thesis's 6 cm at about 4 s), then pitch passes pi/2 and the angles switch branch.
   Without the joint term joint 5 runs into its limit at 0.4 s (the thesis: joints 5 and 2
