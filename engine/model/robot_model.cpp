@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -377,7 +378,10 @@ namespace {
 // "PATH:LINE: " for a node of the limits file (a line is what an editor needs).
 std::string at_line(const std::string& path, const YAML::Node& node) {
   const YAML::Mark m = node.Mark();
-  return path + (m.is_null() ? std::string() : ":" + std::to_string(m.line + 1)) + ": ";
+  std::string at = path;  // appended piecewise: GCC 12 misreads the one-expression form (-Wrestrict)
+  if (!m.is_null()) (at += ':') += std::to_string(m.line + 1);
+  at += ": ";
+  return at;
 }
 
 YAML::Node load_limits_file(const std::string& path) {
@@ -393,17 +397,13 @@ YAML::Node load_limits_file(const std::string& path) {
   }
 }
 
-}  // namespace
-
-namespace {
-
 // One entry of a limits file's `joints:` map, read into `lim` (the URDF's
 // limits of that joint, or what an earlier entry set). Velocity, acceleration
 // and jerk are positive; the optional position rows `lower` and `upper` [rad]
 // are any finite numbers that keep lower < upper.
 void read_joint_limits(const std::string& path, const std::string& name, const YAML::Node& row, JointLimits& lim) {
-  const YAML::Node* lower_node = nullptr;
-  const YAML::Node* upper_node = nullptr;
+  // copies (YAML::Node is a handle): the loop's pair does not outlive its iteration
+  std::optional<YAML::Node> lower_node, upper_node;
   for (const auto& field : row) {
     const std::string key = field.first.IsScalar() ? field.first.Scalar() : "?";
     const std::string where = at_line(path, field.second) + "joints." + name + "." + key;
@@ -420,16 +420,20 @@ void read_joint_limits(const std::string& path, const std::string& name, const Y
     if (key == "acceleration") lim.acceleration = value;
     else if (key == "jerk") lim.jerk = value;
     else if (key == "velocity") lim.velocity = value;
-    else if (key == "lower") lim.lower = value, lower_node = &field.second;
-    else if (key == "upper") lim.upper = value, upper_node = &field.second;
-    else throw ModelError(where + ": unknown key (expected acceleration, jerk, lower, upper or velocity)");
+    else if (key == "lower") {
+      lim.lower = value;
+      lower_node.emplace(field.second);  // emplace: Node::operator= would write through the handle
+    } else if (key == "upper") {
+      lim.upper = value;
+      upper_node.emplace(field.second);
+    } else throw ModelError(where + ": unknown key (expected acceleration, jerk, lower, upper or velocity)");
   }
-  if ((lower_node != nullptr || upper_node != nullptr) && !(lim.lower < lim.upper)) {
+  if ((lower_node || upper_node) && !(lim.lower < lim.upper)) {
     // name the row the file gave; a lone row is checked against the URDF's other bound
-    const YAML::Node& at = upper_node != nullptr ? *upper_node : *lower_node;
+    const YAML::Node& at = upper_node ? *upper_node : *lower_node;
     throw ModelError(at_line(path, at) + "joints." + name + ": expected lower < upper, got lower " +
                      format_double(lim.lower) + " and upper " + format_double(lim.upper) + " rad" +
-                     (lower_node == nullptr || upper_node == nullptr ? " (the other bound is the URDF's)" : ""));
+                     (!lower_node || !upper_node ? " (the other bound is the URDF's)" : ""));
   }
 }
 
