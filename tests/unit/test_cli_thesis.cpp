@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli_harness.h"
+#include "vsnet/model/robot_model.h"
 #include "vsnet/runner/json_reader.h"
 #include "vsnet/runner/map_setup.h"
 #include "vsnet/runner/world_setup.h"
@@ -261,4 +262,227 @@ TEST(ThesisMode, S6_3_TheEulerWrapStepsWrefWhereTheBearingCrossesPiIn5_4_1) {
   for (std::size_t i = step > 50 ? step - 50 : 1; i < std::min(step + 50, tt.at("t").size()); ++i)
     if (std::abs(bearing(i)) > 2.5 && bearing(i) * bearing(i - 1) < 0) crossed = true;
   EXPECT_TRUE(crossed) << "the bearing crosses +-pi within 50 ms of the step at t = " << tt.at("t")[step];
+}
+
+namespace {
+
+using Csv = std::map<std::string, std::vector<double>>;
+
+/// Each rise of the cross-track error by more than rise_m above the valley before it:
+/// (index of the valley, index of the top).
+std::vector<std::pair<std::size_t, std::size_t>> cross_track_rises(const std::vector<double>& ct, double rise_m) {
+  std::vector<std::pair<std::size_t, std::size_t>> rises;
+  std::size_t valley = 0, top = 0;
+  bool rising = false;
+  for (std::size_t i = 0; i < ct.size(); ++i) {
+    if (!rising) {
+      if (ct[i] < ct[valley]) valley = i;
+      if (ct[i] > ct[valley] + rise_m) rising = true, top = i;
+    } else if (ct[i] > ct[top]) {
+      top = i;
+    } else if (ct[i] < ct[top] - rise_m) {
+      rises.emplace_back(valley, top);
+      rising = false, valley = i;
+    }
+  }
+  if (rising) rises.emplace_back(valley, top);
+  return rises;
+}
+
+/// Roll of the tool frame (ZYX Euler angles, the thesis's and los's roll_pitch_yaw) per tick.
+std::vector<double> tool_roll(const Csv& tr) {
+  std::vector<double> roll;
+  for (std::size_t i = 0; i < tr.at("t").size(); ++i) {
+    const Eigen::Matrix3d R =
+        Eigen::Quaterniond(tr.at("tool_qw")[i], tr.at("tool_qx")[i], tr.at("tool_qy")[i], tr.at("tool_qz")[i])
+            .normalized()
+            .toRotationMatrix();
+    roll.push_back(std::atan2(R(2, 1), R(2, 2)));
+  }
+  return roll;
+}
+
+/// The largest exponential joint-limit term |g_j| (eq. 4.42, lambda 8) over the ticks [from, to],
+/// in units of c dt: exp(-lambda (q_max - q)) - exp(-lambda (q - q_min)).
+double joint_term_max(const Csv& tr, const vsnet::RobotModel& model, std::size_t from, std::size_t to) {
+  constexpr double kLambda = 8.0;
+  double best = 0.0;
+  for (std::size_t i = from; i <= to; ++i)
+    for (int j = 0; j < 7; ++j) {
+      const double q = tr.at("q" + std::to_string(j + 1))[i];
+      const auto& lim = model.limits()[static_cast<std::size_t>(j)];
+      best = std::max(best, std::abs(std::exp(-kLambda * (lim.upper - q)) - std::exp(-kLambda * (q - lim.lower))));
+    }
+  return best;
+}
+
+}  // namespace
+
+// 5.2 in thesis mode (section 6.3): two cross-track deviations, the second
+// from the Euler wrap. The start's yaw in the thesis frame is beyond pi/2, so
+// the roll error, used as an angular velocity, turns roll the wrong way until
+// it wraps at +-pi: w_ref_x then steps by more than 1 rad/s (its largest
+// one-tick change of the run) and the cross-track error rises again from its
+// valley as the step comes. The second rise is not the joint term's: every
+// joint is far from its limits then (the thesis: "the second deviation is
+// not"). Without the joint term joint 5 runs into its limit (the thesis: joints
+// 5 and 2 are at risk); in the x-turned frame roll takes the short way: one
+// deviation, no wrap.
+TEST(ThesisMode, S5_2_TwoDeviationsTheSecondStartsAtTheRollWrapNotFromTheJointTerm) {
+  const fs::path out =
+      compare("mode_5_2", kThesis + "5_2_cumbersome_start.yaml", "thesis,thesis_no_joint_term,thesis_tool_x");
+  const fs::path dir = out / "thesis_5_2_cumbersome_start";
+  expect_clean_success(result(dir / "thesis"), "5.2 thesis");
+  const Csv tr = read_csv(dir / "thesis" / "trace.csv");
+  const auto& t = tr.at("t");
+  const auto rises = cross_track_rises(tr.at("cross_track_m"), 0.01);
+  ASSERT_EQ(rises.size(), 2u) << "two deviations (thesis: almost 14 cm and almost 6 cm)";
+  const auto [valley2, top2] = rises[1];
+  const auto [valley1, top1] = rises[0];
+
+  // the ticks where roll wraps (it may chatter across +-pi a few times before
+  // pitch passes pi/2 and the angles switch branch)
+  const std::vector<double> roll = tool_roll(tr);
+  std::vector<std::size_t> wraps;
+  for (std::size_t i = 1; i < roll.size(); ++i)
+    if (std::abs(roll[i] - roll[i - 1]) > 3.0) wraps.push_back(i);
+  ASSERT_FALSE(wraps.empty()) << "roll wraps at +-pi";
+  const std::size_t wrap = wraps.front();
+  const auto& wx = tr.at("w_ref_x");
+  std::size_t step = 1;
+  for (std::size_t i = 1; i < wx.size(); ++i)
+    if (std::abs(wx[i] - wx[i - 1]) > std::abs(wx[step] - wx[step - 1])) step = i;
+  EXPECT_GT(std::abs(wx[wrap] - wx[wrap - 1]), 1.0) << "w_ref_x steps at the first wrap";
+  EXPECT_TRUE(std::any_of(wraps.begin(), wraps.end(), [&](std::size_t w) { return w == step || w + 1 == step; }))
+      << "the largest one-tick change of w_ref_x (at " << t[step] << " s) is a wrap's";
+  EXPECT_LT(std::abs(t[wrap] - t[valley2]), 0.05)
+      << "the second rise starts at the wrap: wrap " << t[wrap] << " s, valley " << t[valley2] << " s";
+  EXPECT_LT(t[wrap], t[top2]);
+
+  vsnet::RobotModel model = vsnet::RobotModel::load_urdf(kSource + "/assets/robots/panda.urdf");
+  model.load_limits_yaml(kSource + "/assets/robots/panda_limits_thesis.yaml");
+  EXPECT_LT(joint_term_max(tr, model, valley2, top2), joint_term_max(tr, model, valley1, top1) / 10)
+      << "the first deviation is the joint term's, the second is not";
+
+  const auto without = result(dir / "thesis_no_joint_term");
+  EXPECT_EQ(text(without, "status"), "limit_violation");
+  EXPECT_NE(text(without, "message").find("joint 5 "), std::string::npos) << text(without, "message");
+
+  const Csv tx = read_csv(dir / "thesis_tool_x" / "trace.csv");
+  expect_clean_success(result(dir / "thesis_tool_x"), "5.2 thesis_tool_x");
+  EXPECT_EQ(cross_track_rises(tx.at("cross_track_m"), 0.01).size(), 1u);
+  const std::vector<double> roll_x = tool_roll(tx);
+  for (std::size_t i = 1; i < roll_x.size(); ++i) ASSERT_LT(std::abs(roll_x[i] - roll_x[i - 1]), 3.0) << "no wrap";
+}
+
+namespace {
+
+/// Per joint, the largest |q_a - q_b| over the two runs' common ticks [rad].
+std::vector<double> joint_departures(const Csv& a, const Csv& b) {
+  const std::size_t n = std::min(a.at("t").size(), b.at("t").size());
+  std::vector<double> dev(7, 0.0);
+  for (int j = 0; j < 7; ++j)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string q = "q" + std::to_string(j + 1);
+      dev[static_cast<std::size_t>(j)] = std::max(dev[static_cast<std::size_t>(j)], std::abs(a.at(q)[i] - b.at(q)[i]));
+    }
+  return dev;
+}
+
+/// The joint (1-7) other than `except` that departs most.
+int largest_other(const std::vector<double>& dev, int except) {
+  int best = except == 1 ? 2 : 1;
+  for (int j = 1; j <= 7; ++j)
+    if (j != except && dev[static_cast<std::size_t>(j - 1)] > dev[static_cast<std::size_t>(best - 1)]) best = j;
+  return best;
+}
+
+double max_abs_joint_speed(const Csv& tr) {
+  double best = 0.0;
+  for (int j = 1; j <= 7; ++j)
+    for (double v : tr.at("dq" + std::to_string(j))) best = std::max(best, std::abs(v));
+  return best;
+}
+
+}  // namespace
+
+// 5.4.2 in thesis mode, its own experiment (not 5.4.1's mirror): from a wound
+// start (joint 1 0.6 rad from its positive limit, joint 3 turned back, their
+// axes aligned) to a goal further round. Without the term joint 1 reaches its
+// limit; with it joint 1 turns away from its limit, joint 3 is the joint that
+// compensates most (the thesis: "joints 3 and 4 perform the largest
+// adjustments"), and the joint speeds rise markedly (the thesis: "somewhat
+// large increases in joint velocities").
+TEST(ThesisMode, S5_4_2_OwnExperimentJoint3CompensatesForJoint1WithFasterJoints) {
+  const fs::path out =
+      compare("mode_5_4_2", kThesis + "5_4_2_j1_positive.yaml", "thesis_with_joint_term,thesis_no_joint_term");
+  const fs::path dir = out / "thesis_5_4_2_j1_positive";
+  const auto without = result(dir / "thesis_no_joint_term");
+  EXPECT_EQ(text(without, "status"), "limit_violation");
+  EXPECT_NE(text(without, "message").find("joint 1 position"), std::string::npos) << text(without, "message");
+  expect_clean_success(result(dir / "thesis_with_joint_term"), "5.4.2 thesis with the term");
+
+  const Csv tw = read_csv(dir / "thesis_with_joint_term" / "trace.csv");
+  const Csv tn = read_csv(dir / "thesis_no_joint_term" / "trace.csv");
+  const auto& q1 = tw.at("q1");
+  EXPECT_LE(*std::max_element(q1.begin(), q1.end()), q1.front() + 0.01) << "joint 1 never turns towards its limit";
+  const std::vector<double> dev = joint_departures(tw, tn);
+  EXPECT_EQ(largest_other(dev, 1), 3) << "joint 3 compensates most; departures 1-7: " << ::testing::PrintToString(dev);
+  EXPECT_GT(max_abs_joint_speed(tw), 1.5 * max_abs_joint_speed(tn)) << "markedly faster joints with the term";
+}
+
+// B.2 in thesis mode, at joint 4 (the base pair is at joint 7): joint 4 sets
+// the shoulder-wrist distance, largest at about -0.45 rad; an arm started on
+// the straight side of that maximum straightens further as the wrist comes
+// closer. Without the term joint 4 reaches Table 1.1's upper limit (0.0175 rad,
+// the thesis limits file's position row, not the URDF's -0.0698); with it
+// joint 4 folds the other way and the goal is reached. Joint 5 departs least
+// (the thesis: "all joints except joint 5 are adjusted to compensate") and the
+// fastest joint is about as fast as without (the thesis: "only minor velocity
+// adjustments are required in terms of magnitude").
+TEST(ThesisMode, B_2_Joint4ReachesTable1_1sLimitWithoutTheTermAndFoldsAwayWithItJoint5Still) {
+  const fs::path out =
+      compare("mode_b_2", kThesis + "b_2_j7_positive.yaml", "thesis_with_joint_term,thesis_no_joint_term");
+  const fs::path dir = out / "thesis_b_2_j7_positive";
+  const auto without = result(dir / "thesis_no_joint_term");
+  EXPECT_EQ(text(without, "status"), "limit_violation");
+  EXPECT_NE(text(without, "message").find("joint 4 position"), std::string::npos) << text(without, "message");
+  EXPECT_NE(text(without, "message").find("> 0.0175 rad"), std::string::npos) << "Table 1.1's soft upper limit";
+  expect_clean_success(result(dir / "thesis_with_joint_term"), "B.2 thesis with the term");
+
+  const Csv tw = read_csv(dir / "thesis_with_joint_term" / "trace.csv");
+  const Csv tn = read_csv(dir / "thesis_no_joint_term" / "trace.csv");
+  const auto& q4 = tw.at("q4");
+  EXPECT_LE(*std::max_element(q4.begin(), q4.end()), q4.front() + 0.01) << "joint 4 never straightens further";
+  EXPECT_LT(q4.back(), -0.45) << "it folds through the shoulder-wrist maximum";
+  const std::vector<double> dev = joint_departures(tw, tn);
+  EXPECT_EQ(std::min_element(dev.begin(), dev.end()) - dev.begin(), 4) << "joint 5 departs least: "
+                                                                        << ::testing::PrintToString(dev);
+  EXPECT_LT(max_abs_joint_speed(tw), 1.2 * max_abs_joint_speed(tn)) << "minor velocity adjustments";
+}
+
+// 5.4/B with vsnet's guidance (the base pairs): which joints compensate, where
+// the thesis names them. 5.4.1: "joints 3, 5, and 2 correct for most of the
+// necessary adjustment" -- here joints 2 and 5 are the two compensating
+// joints that depart most (joint 3 comes after joint 7); B.1: "joint 5 might
+// be compensating for joint 3" -- here joint 5 departs more than every joint
+// but joint 1 (which turns the arm) and joint 3 itself. Joint 4 departs least
+// in both (the reach along the same path fixes it).
+TEST(Thesis, S5_4_1_AndB_1_TheCompensatingJointsTheThesisNames) {
+  const fs::path out = compare("compensate", kThesis + "5_4_1_j1_negative.yaml " + kThesis + "b_1_j3_positive.yaml",
+                               "with_joint_term,no_joint_term");
+  const auto departures = [&](const std::string& scenario) {
+    const fs::path dir = out / scenario;
+    return joint_departures(read_csv(dir / "with_joint_term" / "trace.csv"), read_csv(dir / "no_joint_term" / "trace.csv"));
+  };
+  const std::vector<double> d541 = departures("thesis_5_4_1_j1_negative");
+  std::vector<int> others = {2, 3, 4, 5, 6, 7};
+  std::sort(others.begin(), others.end(), [&](int a, int b) { return d541[a - 1] > d541[b - 1]; });
+  EXPECT_EQ(std::vector<int>(others.begin(), others.begin() + 2), (std::vector<int>{2, 5}))
+      << "5.4.1 departures 1-7: " << ::testing::PrintToString(d541);
+  EXPECT_EQ(std::min_element(d541.begin(), d541.end()) - d541.begin(), 3) << "joint 4 departs least";
+
+  const std::vector<double> db1 = departures("thesis_b_1_j3_positive");
+  for (int j : {2, 4, 6, 7}) EXPECT_GT(db1[4], db1[j - 1]) << "B.1: joint 5 over joint " << j;
+  EXPECT_EQ(std::min_element(db1.begin(), db1.end()) - db1.begin(), 3) << "joint 4 departs least";
 }
