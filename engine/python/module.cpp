@@ -13,6 +13,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "py_limit_shaping.h"
 #include "py_simulation.h"
 #include "py_stages.h"
 #include "vsnet/model/robot_model.h"
@@ -415,7 +416,7 @@ void bind_stage_data(py::module_& m) {
   py::class_<Reference>(m, "Reference", "What guidance gives the controller: the tool's reference twist.")
       .def(py::init([](const Eigen::Vector3d& v_ref, const Eigen::Vector3d& w_ref, double s_star, double progress,
                        const Eigen::Vector3d& cross_track) {
-             return Reference{v_ref, w_ref, s_star, progress, cross_track};
+             return Reference{v_ref, w_ref, s_star, progress, cross_track, {}, {}};
            }),
            "v_ref"_a = Eigen::Vector3d::Zero(), "w_ref"_a = Eigen::Vector3d::Zero(), "s_star"_a = 0.0,
            "progress"_a = 0.0, "cross_track"_a = Eigen::Vector3d::Zero())
@@ -619,6 +620,7 @@ void bind(py::module_& m) {
   bind_scenario(m);
   bind_plugins(m);
   bind_stage_data(m);
+  bind_limit_shaping(m);
   bind_monitors(m);
   bind_views(m);
   bind_simulation(m);

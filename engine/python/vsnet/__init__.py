@@ -43,11 +43,13 @@ from ._vsnet import (  # noqa: F401  (the public API)
     State,
     TraceError,
     __version__,
+    joint_boxes,
+    shape_command,
 )
 
 __all__ = [
     "Scenario", "Simulation", "World", "Controller", "Guidance", "Reference", "RobotState", "State",
-    "Trace", "RunOutput", "Registry", "run", "plugins", "read_trace",
+    "Trace", "RunOutput", "Registry", "run", "plugins", "read_trace", "shape_command", "joint_boxes",
     "ScenarioError", "PluginError", "ParamError", "ModelError", "TraceError",
 ]
 
@@ -63,6 +65,9 @@ class Controller:
     command [rad/s], one per joint. The engine then applies the same limit
     monitor and reflex as to a C++ plugin: a command over a limit ends the run
     with limit_violation, and an exception or a NaN with controller_failed.
+    ``vsnet.shape_command(dq, state)`` shapes a command to the robot's
+    velocity, acceleration, jerk and position limits with the engine's own
+    limit shaping (the box the C++ ``dls`` plugin uses), so return that.
     ``reset()`` is called whenever a task is planned. In result.json the
     controller is ``python:<name>`` (``name``, else the class name).
     """
