@@ -92,8 +92,10 @@ const std::map<std::string, const char*> kCommandHelp = {
     {"map",
      "usage: vsnet map SCENARIO.yaml --out map.bt [--variant V] [--set KEY=VALUE]...\n"
      "Writes the occupancy map the planner sees (obstacles rasterised conservatively at\n"
-     "map.voxel_size over map.bounds, the robot base column, the ground) as a binary OctoMap,\n"
-     "for octovis and other OctoMap tools.\n"},
+     "map.voxel_size over map.bounds, the ground) as a binary OctoMap, for octovis and other\n"
+     "OctoMap tools and for a scenario's `octomap:` obstacle. The robot's base column is left\n"
+     "out (it is the robot, not an obstacle): the scenario that loads the map adds it again\n"
+     "(map.robot_base_as_obstacle), so its planner sees the same grid.\n"},
     {"gui", kGuiHelp},
     {"check",
      "usage: vsnet check SCENARIO.yaml --trace trace.csv [--substeps N] [--plugin-path DIR]...\n"

@@ -30,7 +30,16 @@ DistanceField build_distance_field(const Scenario& scenario, const std::vector<O
 
 void write_octomap(const Scenario& scenario, const std::vector<Obstacle>& obstacles,
                    const std::string& out_bt) {
-  write_octree(build_occupancy_grid(scenario, obstacles), out_bt);
+  // The base column is the planner's model of the robot's own base, not an
+  // obstacle: written out, the map would hold panda_link0 inside itself and
+  // collide with it at the first tick when loaded back as an `octomap:`
+  // obstacle. The scenario that loads the map adds the column again
+  // (map.robot_base_as_obstacle), so its planner sees the same grid. Only
+  // the column is left out: every obstacle's voxels are written, also those
+  // inside the column.
+  OccupancySpec spec = occupancy_spec(scenario);
+  spec.robot_base.reset();
+  write_octree(build_occupancy(spec, obstacles), out_bt);
 }
 
 }  // namespace vsnet

@@ -23,8 +23,11 @@ VoxelGrid build_occupancy_grid(const Scenario& scenario, const std::vector<Obsta
 /// runner's timing.edt_ms measures this call).
 DistanceField build_distance_field(const Scenario& scenario, const std::vector<Obstacle>& obstacles);
 
-/// `vsnet map`: the occupancy grid as a binary OctoMap at `out_bt`. Throws
-/// std::runtime_error naming the file when it cannot be written.
+/// `vsnet map`: the occupancy grid as a binary OctoMap at `out_bt`, without
+/// the robot's base column (the planner adds it again when the map is loaded
+/// as an `octomap:` obstacle; written out, it would collide with the robot's
+/// first link). Throws std::runtime_error naming the file when it cannot be
+/// written.
 void write_octomap(const Scenario& scenario, const std::vector<Obstacle>& obstacles,
                    const std::string& out_bt);
 

@@ -13,6 +13,8 @@
 
 #include <octomap/OcTree.h>
 
+#include "vsnet/world/octomap_quiet.h"
+
 namespace vsnet {
 namespace {
 
@@ -184,12 +186,9 @@ std::vector<Shape> load_octomap_boxes(const std::string& bt_path) {
   std::istringstream in(bytes);
   bool tree_read = false;
   {
-    // OctoMap narrates its reads on std::cerr ("Reading binary octree type
-    // OcTree"); the bytes are checked already, so its chatter is noise
-    std::ostringstream chatter;
-    std::streambuf* const cerr_buffer = std::cerr.rdbuf(chatter.rdbuf());
+    // the bytes are checked already, so what OctoMap narrates is noise
+    const OctomapQuiet quiet;
     tree_read = tree->readBinary(in);
-    std::cerr.rdbuf(cerr_buffer);
   }
   if (!tree_read) throw std::runtime_error(bt_path + ": not a valid binary OctoMap (.bt) file");
   std::vector<Shape> boxes;

@@ -7,6 +7,8 @@
 
 #include <octomap/OcTree.h>
 
+#include "vsnet/world/octomap_quiet.h"
+
 #include "vsnet/geometry/distance.h"
 #include "vsnet/geometry/gjk.h"
 
@@ -205,7 +207,12 @@ std::unique_ptr<octomap::OcTree> to_octree(const VoxelGrid& grid) {
 void write_octree(const VoxelGrid& grid, const std::string& bt_path) {
   const auto tree = to_octree(grid);
   std::ofstream file(bt_path, std::ios::binary);
-  if (!file || !tree->writeBinary(file) || !file.flush())
+  bool written = false;
+  if (file) {
+    const OctomapQuiet quiet;  // "Writing N nodes to output stream... done."
+    written = tree->writeBinary(file) && file.flush();
+  }
+  if (!written)
     throw std::runtime_error(bt_path + ": cannot write the OctoMap file");
 }
 
