@@ -82,23 +82,66 @@ void GuiApp::set_playing(bool playing) {
   tick_budget_ = 0.0;
 }
 
-// The default camera when every handle is in its view; otherwise one that
-// looks at the box around the robot and the handles (the pole of
-// whole_arm_pole.yaml started off-screen).
+namespace {
+
+// Whether the segment a -> b passes through `box` (slab test).
+bool segment_hits(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::AlignedBox3f& box) {
+  float enter = 0.0f, leave = 1.0f;
+  const Eigen::Vector3f d = b - a;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-9f) {
+      if (a[k] < box.min()[k] || a[k] > box.max()[k]) return false;
+      continue;
+    }
+    float t0 = (box.min()[k] - a[k]) / d[k], t1 = (box.max()[k] - a[k]) / d[k];
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0), leave = std::min(leave, t1);
+    if (enter > leave) return false;
+  }
+  return true;
+}
+
+// How many of the robot's links an obstacle hides from `eye` (a link inside
+// an obstacle's box counts for every eye alike).
+int hidden_links(const std::vector<Eigen::Vector3f>& links, const std::vector<ObstacleMark>& marks,
+                 const Eigen::Vector3f& eye) {
+  int hidden = 0;
+  for (const Eigen::Vector3f& link : links) {
+    bool behind = false;
+    for (const ObstacleMark& m : marks)
+      for (const Eigen::AlignedBox3f& part : m.parts)
+        if (!behind && !part.contains(link) && segment_hits(eye, link, part)) behind = true;
+    hidden += behind;
+  }
+  return hidden;
+}
+
+}  // namespace
+
+// The default camera frames the scene: it looks at the centre of the box
+// around the robot and the obstacles (clipped to the map) from far enough
+// that the box's bounding sphere fits the view's height, and from the side
+// (of eight around it, the usual one first) where the fewest of the robot's
+// links are behind an obstacle (a shelf in front hid the robot).
 void GuiApp::fit_camera() {
   camera_ = Camera();
-  const float half_view = std::sin(0.5f * camera_.fov_y) / 1.1f;  // radius seen per metre of distance
-  Eigen::AlignedBox3f box(Eigen::Vector3f(0.0f, 0.0f, 0.0f));     // the robot's base ...
-  box.extend(Eigen::Vector3f(0.3f, 0.0f, 0.8f));                  // ... and its ready pose
-  float reach = 0.0f;  // [m] from the default target, with a margin for the handle's object
-  for (const Handle& h : Renderer::handles(session_)) {
-    reach = std::max(reach, (h.position - camera_.target).norm() + 0.15f);
-    box.extend(h.position);
-  }
-  if (reach <= camera_.distance * half_view) return;
+  const Eigen::AlignedBox3f box = Renderer::scene_box(session_);
+  if (box.isEmpty() || !session_.sim()) return;
   camera_.target = box.center();
-  // 1.4: room for the perspective (near points spread out) and the objects around the handles
-  camera_.distance = std::clamp(1.4f * 0.5f * box.diagonal().norm() / half_view, camera_.distance, 6.0f);
+  const float radius = std::max(0.3f, 0.5f * box.diagonal().norm());
+  camera_.distance = std::clamp(1.08f * radius / std::sin(0.5f * camera_.fov_y), 1.0f, 12.0f);
+  std::vector<Eigen::Vector3f> links;
+  for (const Eigen::Isometry3d& pose : session_.sim()->link_poses()) links.push_back(pose.translation().cast<float>());
+  const std::vector<ObstacleMark> marks = Renderer::obstacle_marks(session_, /*with_parts=*/true);
+  const float usual = camera_.yaw;
+  int best = -1;
+  for (int k = 0; k < 8 && best != 0; ++k) {
+    Camera c = camera_;
+    // the usual side, then the others nearest to it first
+    c.yaw = usual + static_cast<float>((k + 1) / 2) * (k % 2 ? 0.7853982f : -0.7853982f);
+    const int hidden = hidden_links(links, marks, c.eye());
+    if (best < 0 || hidden < best) best = hidden, camera_.yaw = c.yaw;
+  }
 }
 
 bool GuiApp::run(const std::vector<std::string>& words, std::string& error) {
@@ -285,7 +328,7 @@ void GuiApp::draw_and_swap() {
   PanelStatus status{playing_, speed_, edits_pending_, confirm_open_,
                    confirm_command_.empty() ? "" : (confirm_command_[0] == "quit" ? "quitting" : confirm_command_[0] + "ing")};
   draw_panel(session_, status, panel_, view_, commands_, probe_, h, kStatusHeight);
-  draw_plots(session_, kPanelWidth, h - kStatusHeight - kPlotsHeight, w - kPanelWidth, kPlotsHeight);
+  draw_plots(session_, probe_, kPanelWidth, h - kStatusHeight - kPlotsHeight, w - kPanelWidth, kPlotsHeight);
   draw_status();
   // the log in the view's top right corner, under the rates
   draw_log(session_, panel_, probe_, w - 470.0f, 34.0f, 460.0f, 210.0f);

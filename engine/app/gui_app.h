@@ -30,6 +30,14 @@ struct GuiOptions {
   bool persist_recent = false;
 };
 
+/// The view's label of the closest link-obstacle pair of this tick ("" when
+/// there is none): "clearance now 332.2 mm  panda_link2 / side_box".
+std::string view_clearance_label(const Clearance& now);
+/// The status bar's clearance: this tick's and the least of every tick so
+/// far, each named ("clearance now 332.2 mm, min so far 259.4 mm (panda_hand
+/// / side_box)"; "clearance: no obstacles" in an empty world).
+std::string status_clearance_text(const GuiSession& session);
+
 class GuiApp : public GuiWindow {
  public:
   GuiApp(GLFWwindow* window, std::vector<std::string> plugin_path, GuiOptions options);
@@ -79,7 +87,8 @@ class GuiApp : public GuiWindow {
   void drag_handle(const ImVec2& mouse);
   bool mouse_ray(float mx, float my, Eigen::Vector3f& origin, Eigen::Vector3f& dir) const;
   void draw_status();
-  void draw_overlay() const;
+  void draw_overlay();
+  void draw_slice_scale();
   void draw_help() const;
   void draw_rates() const;
   void fit_camera();

@@ -3,6 +3,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -36,7 +37,33 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
+std::string millimetres(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f mm", 1000.0 * metres);
+  return text;
+}
+
 }  // namespace
+
+std::string view_clearance_label(const Clearance& now) {
+  if (!std::isfinite(now.distance) || now.link_index < 0) return "";
+  return "clearance now " + millimetres(now.distance) + "  " + now.link + " / " + now.obstacle;
+}
+
+std::string status_clearance_text(const GuiSession& session) {
+  const Simulation* sim = session.sim();
+  if (!sim) return "";
+  const Clearance& now = sim->clearance();
+  const PlotHistory& hist = session.history();
+  if (sim->obstacles().empty()) return "clearance: no obstacles";
+  std::string text = std::isfinite(now.distance) && now.link_index >= 0
+                         ? "clearance now " + millimetres(now.distance)
+                         : std::string("clearance now: none in range");
+  if (std::isfinite(hist.min_clearance_m))
+    text += ", min so far " + millimetres(hist.min_clearance_m) + " (" + hist.min_clearance_link + " / " +
+            hist.min_clearance_obstacle + ")";
+  return text;
+}
 
 void GuiApp::draw_status() {
   const float w = static_cast<float>(win_w_), h = static_cast<float>(win_h_);
@@ -55,15 +82,13 @@ void GuiApp::draw_status() {
     ImGui::TextColored(colour, "%s", done ? to_string(status_result_->status) : (playing_ ? "running" : "paused"));
     ImGui::SameLine();
     const PlotHistory& hist = session_.history();
-    const Clearance& now = sim->clearance();
-    const bool any = std::isfinite(hist.min_clearance_m);
-    const double min_m = any ? hist.min_clearance_m : now.distance;
-    const std::string& link = any ? hist.min_clearance_link : now.link;
-    const std::string& obstacle = any ? hist.min_clearance_obstacle : now.obstacle;
-    ImGui::Text("t %.3f s   contacts %zu   clearance %.1f mm, min %.1f mm (%s / %s)   cross-track max %.1f mm",
-                session_.time(), done ? status_result_->contacts.size() : sim->contacts().size(),
-                std::isfinite(now.distance) ? 1000.0 * now.distance : 0.0, std::isfinite(min_m) ? 1000.0 * min_m : 0.0,
-                link.c_str(), obstacle.c_str(), 1000.0 * hist.cross_track_max_m);
+    // the clearance of this tick and the least of every tick so far, each named
+    ImGui::Text("t %.3f s   contacts %zu   %s   cross-track max %.1f mm", session_.time(),
+                done ? status_result_->contacts.size() : sim->contacts().size(),
+                status_clearance_text(session_).c_str(), 1000.0 * hist.cross_track_max_m);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("clearance now: the closest link-obstacle pair of this tick (drawn in the view)\n"
+                        "min so far: the least clearance of every tick since the reset");
   } else {
     ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "open a scenario");
   }
@@ -98,7 +123,7 @@ void GuiApp::draw_rates() const {
 }
 
 // Labels in the 3D view: the clearance of the closest pair, handle names, contacts, hints.
-void GuiApp::draw_overlay() const {
+void GuiApp::draw_overlay() {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const ImVec2 corner(static_cast<float>(viewport_.x) / scale_ + 10.0f, 10.0f);
   dl->AddText(corner, rgba(0.62f, 0.65f, 0.7f), "space: play/pause   r: reset   p: replan   h: all shortcuts");
@@ -115,10 +140,17 @@ void GuiApp::draw_overlay() const {
   };
   char text[160];
   const Clearance& cl = sim->clearance();
-  if (view_.clearance && std::isfinite(cl.distance) && cl.link_index >= 0) {
-    std::snprintf(text, sizeof text, "%.1f mm  %s / %s", cl.distance * 1000.0, cl.link.c_str(), cl.obstacle.c_str());
-    label((0.5 * (cl.point_robot + cl.point_obstacle)).cast<float>(), 8.0f, -8.0f, rgba(0.95f, 0.95f, 0.95f), text, true);
-  }
+  if (view_.clearance && std::isfinite(cl.distance) && cl.link_index >= 0)
+    label((0.5 * (cl.point_robot + cl.point_obstacle)).cast<float>(), 8.0f, -8.0f, rgba(0.95f, 0.95f, 0.95f),
+          view_clearance_label(cl).c_str(), true);
+  // each obstacle's name in its colour, on top of it where it is now
+  if (view_.obstacles)
+    for (const ObstacleMark& m : Renderer::obstacle_marks(session_)) {
+      if (m.box.isEmpty()) continue;
+      const Eigen::Vector3f top(m.box.center().x(), m.box.center().y(), m.box.max().z());
+      label(top, -4.0f, -18.0f, rgba(m.colour.x(), m.colour.y(), m.colour.z()), m.name.c_str(), false);
+    }
+  if (view_.heat_map && sim->field() && !sim->field()->empty()) draw_slice_scale();
   const bool ring = drag_ ? drag_->turning : hovered_.find("@ring") != std::string::npos;
   const std::string name = drag_ ? drag_->name : hovered_.substr(0, hovered_.find("@ring"));
   for (const Handle& h : Renderer::handles(session_)) {
@@ -133,6 +165,33 @@ void GuiApp::draw_overlay() const {
     std::snprintf(text, sizeof text, "contact %s / %s", c.link.c_str(), c.obstacle.c_str());
     label(c.position.cast<float>(), 10.0f, 0.0f, rgba(1.0f, 0.35f, 0.3f), text, false);
   }
+}
+
+// The distance slice's colour scale: the heat colours from an obstacle (0)
+// to view_.heat_max and beyond, in the view's bottom right corner.
+void GuiApp::draw_slice_scale() {
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const float right = static_cast<float>(win_w_) - 16.0f;
+  const float bottom = static_cast<float>(win_h_) - kStatusHeight - kPlotsHeight - 14.0f;
+  char text[96];
+  std::snprintf(text, sizeof text, "distance to the nearest obstacle, z = %.2f m", double(view_.heat_z));
+  const float w = std::max(220.0f, ImGui::CalcTextSize(text).x), h = 12.0f, x0 = right - w, y0 = bottom - h - 16.0f;
+  dl->AddRectFilled(ImVec2(x0 - 8, y0 - 22), ImVec2(right + 8, bottom + 4), rgba(0, 0, 0, 0.55f), 3.0f);
+  dl->AddText(ImVec2(x0, y0 - 19), rgba(0.85f, 0.87f, 0.9f), text);
+  constexpr int kSteps = 44;
+  for (int i = 0; i < kSteps; ++i) {
+    const Eigen::Vector3f c = heat_colour(static_cast<float>(i) / (kSteps - 1));
+    const float a = x0 + w * static_cast<float>(i) / kSteps, b = x0 + w * static_cast<float>(i + 1) / kSteps;
+    dl->AddRectFilled(ImVec2(a, y0), ImVec2(b, y0 + h), rgba(c.x(), c.y(), c.z()));
+  }
+  for (int i = 0; i <= 2; ++i) {
+    const float x = x0 + w * static_cast<float>(i) / 2.0f;
+    std::snprintf(text, sizeof text, i == 2 ? ">= %.0f mm" : "%.0f mm", 1000.0 * view_.heat_max * i / 2.0);
+    const float tw = ImGui::CalcTextSize(text).x;
+    dl->AddLine(ImVec2(x, y0 + h), ImVec2(x, y0 + h + 3), rgba(0.85f, 0.87f, 0.9f));
+    dl->AddText(ImVec2(std::clamp(x - 0.5f * tw, x0 - 6.0f, right + 6.0f - tw), y0 + h + 2), rgba(0.75f, 0.77f, 0.8f), text);
+  }
+  probe_.note_rect("view.slice_scale", ImVec2(x0, y0), ImVec2(right, y0 + h));
 }
 
 void GuiApp::draw_help() const {
@@ -181,6 +240,32 @@ bool GuiApp::write_probe(std::string& error) const {
     const auto& r = session_.edited().tasks[session_.current_task()].goal.rpy;
     out << ", \"goal\": [" << format_double(g[0]) << ", " << format_double(g[1]) << ", " << format_double(g[2]) << "]";
     out << ", \"goal_rpy\": [" << format_double(r[0]) << ", " << format_double(r[1]) << ", " << format_double(r[2]) << "]";
+    // what the panel, the status bar and the view say, as drawn
+    out << ", \"task_label\": " << json_string(task_progress(session_))
+        << ", \"status_clearance\": " << json_string(status_clearance_text(session_))
+        << ", \"view_clearance\": " << json_string(view_clearance_label(sim->clearance()));
+    // the default camera's scene and every obstacle where it is now, with its colour
+    const Eigen::AlignedBox3f scene = Renderer::scene_box(session_);
+    auto box_json = [&](const Eigen::AlignedBox3f& b) {
+      std::ostringstream j;
+      j << "{\"min\": [" << format_double(b.min().x()) << ", " << format_double(b.min().y()) << ", "
+        << format_double(b.min().z()) << "], \"max\": [" << format_double(b.max().x()) << ", "
+        << format_double(b.max().y()) << ", " << format_double(b.max().z()) << "]}";
+      return j.str();
+    };
+    if (!scene.isEmpty()) out << ", \"scene\": " << box_json(scene);
+    out << ", \"camera\": {\"yaw\": " << format_double(camera_.yaw) << ", \"pitch\": " << format_double(camera_.pitch)
+        << ", \"distance\": " << format_double(camera_.distance) << ", \"eye\": [" << format_double(camera_.eye().x())
+        << ", " << format_double(camera_.eye().y()) << ", " << format_double(camera_.eye().z()) << "]}";
+    out << ", \"obstacles\": {";
+    bool first_mark = true;
+    for (const ObstacleMark& m : Renderer::obstacle_marks(session_)) {
+      out << (first_mark ? "" : ", ") << json_string(m.name) << ": {\"colour\": [" << format_double(m.colour.x()) << ", "
+          << format_double(m.colour.y()) << ", " << format_double(m.colour.z()) << "], \"box\": " << box_json(m.box)
+          << ", \"moving\": " << (m.moving ? "true" : "false") << "}";
+      first_mark = false;
+    }
+    out << "}";
   }
   out << ", \"widgets\": {";
   bool first = true;

@@ -15,6 +15,21 @@
 
 namespace vsnet {
 
+std::string task_progress(const GuiSession& session) {
+  const Simulation* sim = session.sim();
+  if (!sim) return "";
+  // the run's own tasks: a replan after a reached task runs the rest (or the
+  // last one again), counted from first_task() of the edited scenario's list
+  const std::size_t tasks = session.edited().tasks.size();
+  const std::size_t run_tasks = sim->scenario().tasks.size();
+  // task_index() is past the last task once every one is reached
+  const std::size_t in_run = std::min(sim->task_index(), run_tasks == 0 ? 0 : run_tasks - 1);
+  const std::size_t task = std::min(session.first_task() + in_run + 1, tasks);
+  std::string text = "task " + std::to_string(task) + "/" + std::to_string(tasks);
+  if (sim->done()) text += std::string(" ") + to_string(sim->result().status);
+  return text;
+}
+
 void WidgetProbe::note(const std::string& name) { note_rect(name, ImGui::GetItemRectMin(), ImGui::GetItemRectMax()); }
 
 void WidgetProbe::note_rect(const std::string& name, const ImVec2& a, const ImVec2& b) {
@@ -193,10 +208,9 @@ void draw_run_section(Ctx& c) {
   ImGui::Checkbox("live replan on edits", &c.state.live_replan);
   c.probe.note("run.live_replan");
   if (const Simulation* sim = c.session.sim()) {
-    const std::size_t tasks = c.session.edited().tasks.size();
-    const std::size_t task = std::min(c.session.first_task() + sim->task_index() + 1, tasks);
-    ImGui::TextDisabled("t = %.3f s   task %zu/%zu   path %zu waypoints", c.session.time(), task, tasks,
+    ImGui::TextDisabled("t = %.3f s   %s   path %zu waypoints", c.session.time(), task_progress(c.session).c_str(),
                         sim->path().waypoints.size());
+    c.probe.note("run.task");
   }
 }
 
@@ -334,8 +348,16 @@ void draw_obstacle(Ctx& c, std::size_t i, const ObstacleConfig& o) {
       ImGui::SetNextItemWidth(-60);
       number_fields(c, "length m", key + ".cylinder.length", {o.length}, "%.3f");
       break;
+    case ObstacleConfig::Kind::Capsule:
+      number_fields(c, "radius m", key + ".capsule.radius", {o.radius}, "%.3f");
+      ImGui::SetNextItemWidth(-60);
+      number_fields(c, "length m", key + ".capsule.length", {o.length}, "%.3f");
+      break;
     case ObstacleConfig::Kind::Octomap: ImGui::TextDisabled("octomap %s", o.octomap.c_str()); break;
   }
+  if (o.moves())
+    ImGui::TextDisabled("moves: %zu keyframes to t = %.2f s (the pose above is at t = 0)",
+                        o.motion.keyframes.size(), o.motion.keyframes.back().t);
 }
 
 void draw_world_section(Ctx& c) {
@@ -354,6 +376,12 @@ void draw_world_section(Ctx& c) {
   }
   for (std::size_t i = 0; i < s.world.obstacles.size(); ++i) {
     ImGui::PushID(static_cast<int>(100 + i));
+    // its colour in the view, so a name finds its obstacle
+    const Eigen::Vector3f colour = obstacle_colour(i);
+    ImGui::ColorButton("##colour", ImVec4(colour.x(), colour.y(), colour.z(), 1.0f),
+                       ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoDragDrop, ImVec2(12, 12));
+    c.probe.note("colour." + s.world.obstacles[i].name);
+    ImGui::SameLine();
     if (ImGui::TreeNode(s.world.obstacles[i].name.c_str())) {
       draw_obstacle(c, i, s.world.obstacles[i]);
       ImGui::TreePop();

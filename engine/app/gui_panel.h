@@ -74,6 +74,10 @@ struct PanelState {
 constexpr float kPanelWidth = 410.0f;  // [px] control panel on the left
 constexpr double kMaxSpeed = 1e9;      // the "max" speed: as fast as the frame allows
 
+/// The run's progress through its tasks as the panel shows it: "task 1/2"
+/// while running, "task 2/2 reached" (or the failure) once done.
+std::string task_progress(const GuiSession& session);
+
 /// Draws the panel (full height minus `bottom` px) and the prompt.
 void draw_panel(const GuiSession& session, const PanelStatus& status, PanelState& state, ViewOptions& view,
                 CommandQueue& commands, WidgetProbe& probe, float window_height, float bottom);

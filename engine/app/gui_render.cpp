@@ -9,8 +9,10 @@
 
 #include "vsnet/app/gui_gl.h"
 #include "vsnet/app/gui_session.h"
+#include "vsnet/geometry/distance.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/runner/setup.h"
+#include "vsnet/runner/world_setup.h"
 #include "vsnet/world/distance_field.h"
 
 namespace vsnet {
@@ -28,7 +30,10 @@ using gl::Mesh;
 const Vector3f kRobotWhite{0.90f, 0.90f, 0.88f};
 const Vector3f kRobotDark{0.26f, 0.27f, 0.30f};
 const Vector3f kContactRed{0.95f, 0.12f, 0.10f};
-const Vector3f kObstacle{0.78f, 0.44f, 0.24f};
+// Translucent enough that the robot shows through an obstacle in front of it.
+constexpr float kObstacleAlpha = 0.5f;
+// OctoMap leaves draw only their nearest faces (depth writes on): a little more opaque.
+constexpr float kOctomapAlpha = 0.7f;
 const Vector3f kVoxel{0.30f, 0.52f, 0.80f};
 const Vector3f kGround{0.20f, 0.21f, 0.23f};
 const Vector4f kWaypoint{1.00f, 0.78f, 0.20f, 1.0f};
@@ -49,6 +54,14 @@ Matrix4f look_at(const Vector3f& eye, const Vector3f& target, const Vector3f& up
   return m;
 }
 
+// Each obstacle's shapes where they are at time t [s] of the run, as the
+// engine places them (MovingWorld::displacement of the same motions).
+Eigen::Isometry3d obstacle_displacement(const std::vector<ObstacleMotion>& motions, std::size_t index, double t) {
+  return index < motions.size() ? motions[index].displacement(t) : Eigen::Isometry3d::Identity();
+}
+
+}  // namespace
+
 Vector3f heat_colour(float x) {
   // dark red (at an obstacle) -> orange -> yellow -> teal -> deep blue (far)
   static const std::array<Vector3f, 5> stops{Vector3f(0.55f, 0.03f, 0.05f), Vector3f(0.93f, 0.36f, 0.10f),
@@ -59,7 +72,14 @@ Vector3f heat_colour(float x) {
   return stops[i] + (stops[i + 1] - stops[i]) * (x - static_cast<float>(i));
 }
 
-}  // namespace
+Vector3f obstacle_colour(std::size_t index) {
+  // hues apart from the robot's off-white and the handles' blue
+  static const std::array<Vector3f, 8> palette{
+      Vector3f(0.88f, 0.48f, 0.22f), Vector3f(0.18f, 0.70f, 0.62f), Vector3f(0.62f, 0.42f, 0.86f),
+      Vector3f(0.55f, 0.76f, 0.22f), Vector3f(0.90f, 0.34f, 0.52f), Vector3f(0.90f, 0.74f, 0.16f),
+      Vector3f(0.80f, 0.28f, 0.22f), Vector3f(0.30f, 0.62f, 0.34f)};
+  return palette[index % palette.size()];
+}
 
 // ---------------------------------------------------------------- camera
 
@@ -111,6 +131,7 @@ struct Renderer::Impl {
   int generation = -1;
   std::size_t task = 0;
   std::vector<BoxInstances> obstacle_boxes;  // per obstacle (OctoMap ones only)
+  std::vector<ObstacleMotion> motions;       // of the running scenario, per obstacle
   BoxInstances voxels;
   bool voxels_built = false;
   float heat_z = -1.0f, heat_max = -1.0f;
@@ -205,9 +226,10 @@ struct Renderer::Impl {
     glUniform1i(glGetUniformLocation(lit, "instanced"), 0);
   }
 
-  void rebuild(const Simulation& sim, int new_generation) {
+  void rebuild(const GuiSession& session, const Simulation& sim, int new_generation) {
     for (auto& b : obstacle_boxes) b.release();
     obstacle_boxes.clear();
+    motions = build_motions(session.running());
     // OctoMap obstacles have thousands of leaf boxes: one instanced call each
     for (const Obstacle& o : sim.obstacles()) {
       std::vector<float> data;
@@ -286,6 +308,7 @@ struct Renderer::Impl {
   void draw_ground();
   void draw_robot(const Simulation& sim, double clock);
   void draw_obstacles(const GuiSession& session, const std::optional<Handle>& drag);
+  void draw_motion_paths(const GuiSession& session);
   void draw_paths(const GuiSession& session, const ViewOptions& opt);
   void draw_frames(const GuiSession& session, const std::optional<Handle>& drag);
   void draw_clearance(const Clearance& cl);
@@ -373,6 +396,51 @@ std::optional<Handle> Renderer::handle(const GuiSession& session, const std::str
   return std::nullopt;
 }
 
+std::vector<ObstacleMark> Renderer::obstacle_marks(const GuiSession& session, bool with_parts) {
+  std::vector<ObstacleMark> out;
+  const Simulation* sim = session.sim();
+  if (!sim) return out;
+  const std::vector<ObstacleMotion> motions = build_motions(session.running());
+  const auto& obstacles = sim->obstacles();
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    ObstacleMark mark;
+    mark.name = obstacles[i].name;
+    mark.colour = obstacle_colour(i);
+    mark.moving = obstacles[i].movable;
+    const Eigen::Isometry3d moved = obstacle_displacement(motions, i, sim->time());
+    for (const Shape& s : obstacles[i].shapes) {
+      Shape placed = s;
+      placed.pose = moved * s.pose;
+      const Eigen::AlignedBox3d b = world_aabb(placed);
+      const Eigen::AlignedBox3f part(b.min().cast<float>(), b.max().cast<float>());
+      mark.box.extend(part);
+      if (with_parts) mark.parts.push_back(part);
+    }
+    out.push_back(mark);
+  }
+  return out;
+}
+
+Eigen::AlignedBox3f Renderer::scene_box(const GuiSession& session) {
+  Eigen::AlignedBox3f box;
+  const Simulation* sim = session.sim();
+  if (!sim) return box;
+  const Poses& poses = sim->link_poses();
+  for (const Eigen::Isometry3d& pose : poses) box.extend(pose.translation().cast<float>());
+  box.extend(Vector3f(box.min().x(), box.min().y(), 0.0f));  // the base stands on the ground
+  const Scenario& s = session.running();
+  const Eigen::AlignedBox3f map(Vector3f(float(s.map.bounds.min[0]), float(s.map.bounds.min[1]), float(s.map.bounds.min[2])),
+                               Vector3f(float(s.map.bounds.max[0]), float(s.map.bounds.max[1]), float(s.map.bounds.max[2])));
+  for (const ObstacleMark& m : obstacle_marks(session))
+    if (!m.box.isEmpty()) {
+      // a wall or table larger than the robot's workspace: only its part inside the map
+      const Eigen::AlignedBox3f inside = m.box.intersection(map);
+      if (!inside.isEmpty()) box.extend(inside);
+    }
+  for (const Handle& h : handles(session)) box.extend(h.position);
+  return box;
+}
+
 std::vector<Vector3f> Handle::ring() const {
   constexpr int kPoints = 48;
   std::vector<Vector3f> points;
@@ -453,15 +521,23 @@ void Renderer::Impl::draw_robot(const Simulation& sim, double clock) {
   }
 }
 
-// The obstacles, and a ghost of the one being dragged where it will go.
+// The obstacles, each in its colour and translucent (the robot shows through
+// one in front of it), moving ones where they are at the run's time, and a
+// ghost of the one being dragged where it will go.
 void Renderer::Impl::draw_obstacles(const GuiSession& session, const std::optional<Handle>& drag) {
-  const auto& obstacles = session.sim()->obstacles();
+  const Simulation& sim = *session.sim();
+  const auto& obstacles = sim.obstacles();
+  use_lit();
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     if (i < obstacle_boxes.size() && obstacle_boxes[i].count > 0) {
-      draw_instances(obstacle_boxes[i], kObstacle);
+      draw_instances(obstacle_boxes[i], obstacle_colour(i), kOctomapAlpha);
       continue;
     }
-    for (const Shape& s : obstacles[i].shapes) shape(s, Eigen::Isometry3d::Identity(), kObstacle);
+    const Eigen::Isometry3d moved = obstacle_displacement(motions, i, sim.time());
+    // no depth writes: what lies behind (robot, path, other obstacles) stays visible
+    glDepthMask(GL_FALSE);
+    for (const Shape& s : obstacles[i].shapes) shape(s, moved, obstacle_colour(i), Vector3f::Zero(), kObstacleAlpha);
+    glDepthMask(GL_TRUE);
   }
   if (!drag || drag->name == "goal") return;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -476,6 +552,27 @@ void Renderer::Impl::draw_obstacles(const GuiSession& session, const std::option
       for (const Shape& s : obstacles[i].shapes) shape(s, ghost, Vector3f(0.95f, 0.75f, 0.45f), Vector3f::Zero(), 0.45f);
     }
   }
+}
+
+// A moving obstacle's keyframe positions joined by a dotted line in its
+// colour, from its start pose: where it is going.
+void Renderer::Impl::draw_motion_paths(const GuiSession& session) {
+  const auto& configs = session.running().world.obstacles;
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    if (!configs[i].moves()) continue;
+    const Vector3f c = obstacle_colour(i);
+    Vector3f from(float(configs[i].pose.xyz[0]), float(configs[i].pose.xyz[1]), float(configs[i].pose.xyz[2]));
+    for (const Keyframe& k : configs[i].motion.keyframes) {
+      const Vector3f to(float(k.xyz[0]), float(k.xyz[1]), float(k.xyz[2]));
+      const int dashes = std::max(1, static_cast<int>((to - from).norm() / 0.02f));
+      for (int d = 0; d < dashes; d += 2)
+        segment(from + (to - from) * (float(d) / float(dashes)), from + (to - from) * (float(d + 1) / float(dashes)),
+                Vector4f(c.x(), c.y(), c.z(), 0.9f));
+      ball(to, 0.006f, c);
+      from = to;
+    }
+  }
+  flush_lines(1.5f);
 }
 
 // Waypoints, the spline and the tool trace.
@@ -582,9 +679,8 @@ void Renderer::draw(const GuiSession& session, const Camera& camera, const ViewO
   if (opt.grid) r.draw_ground();
   const Simulation* sim = session.sim();
   if (sim) {
-    if (r.generation != session.generation()) r.rebuild(*sim, session.generation());
+    if (r.generation != session.generation()) r.rebuild(session, *sim, session.generation());
     r.draw_robot(*sim, clock);
-    if (opt.obstacles) r.draw_obstacles(session, drag);
     const DistanceField* field = sim->field();
     if (opt.voxels && field && !field->empty()) {
       if (!r.voxels_built) r.build_voxels(*field);
@@ -593,6 +689,11 @@ void Renderer::draw(const GuiSession& session, const Camera& camera, const ViewO
     }
     r.draw_paths(session, opt);
     if (opt.frames) r.draw_frames(session, drag);
+    // the translucent obstacles after everything opaque they may cover
+    if (opt.obstacles) {
+      r.draw_obstacles(session, drag);
+      r.draw_motion_paths(session);
+    }
     if (opt.clearance) r.draw_clearance(sim->clearance());
     if (opt.handles) r.draw_handles(session, drag, hovered);
     // the distance-field slice last: it is translucent

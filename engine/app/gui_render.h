@@ -69,6 +69,25 @@ struct Handle {
 
 constexpr float kRingRadius = 0.08f;  // [m]
 
+/// The colour of obstacle `index` (scenario order): neighbours differ, none
+/// is the robot's off-white or the handles' blue. The panel shows the same
+/// colour beside each obstacle's name.
+Eigen::Vector3f obstacle_colour(std::size_t index);
+
+/// The distance slice's colour at `fraction` of its top distance (0: at an
+/// obstacle, dark red; 1 and beyond: far, deep blue).
+Eigen::Vector3f heat_colour(float fraction);
+
+/// An obstacle as the view shows it now: moving obstacles at their pose at
+/// the simulation's current time, as the engine moves them in Bullet.
+struct ObstacleMark {
+  std::string name;
+  Eigen::Vector3f colour;
+  Eigen::AlignedBox3f box;  // [m] world, around its shapes now
+  std::vector<Eigen::AlignedBox3f> parts;  // [m] around each shape (with_parts only)
+  bool moving = false;
+};
+
 class Renderer {
  public:
   Renderer();
@@ -93,6 +112,11 @@ class Renderer {
   /// false when behind the camera.
   bool project(const Eigen::Vector3f& world, const Viewport& viewport, int window_height,
                Eigen::Vector2f& pixel) const;
+  /// Every obstacle of the current run where it is at the run's time.
+  static std::vector<ObstacleMark> obstacle_marks(const GuiSession& session, bool with_parts = false);
+  /// The box around the robot (its links at the current q) and every
+  /// obstacle, clipped to the map's bounds: what the default camera frames.
+  static Eigen::AlignedBox3f scene_box(const GuiSession& session);
   /// The goal of the current task and every primitive obstacle, for picking.
   static std::vector<Handle> handles(const GuiSession& session);
   /// The handle `name` (nullopt when there is none).
