@@ -119,8 +119,8 @@ int hidden_links(const std::vector<Eigen::Vector3f>& links, const std::vector<Ob
 }  // namespace
 
 // The default camera frames the scene: it looks at the centre of the box
-// around the robot and the obstacles (clipped to the map) from far enough
-// that the box's bounding sphere fits the view's height, and from the side
+// around the robot and the obstacles (clipped to the map) from just far
+// enough that every corner of the box is in the view, and from the side
 // (of eight around it, the usual one first) where the fewest of the robot's
 // links are behind an obstacle (a shelf in front hid the robot).
 void GuiApp::fit_camera() {
@@ -128,8 +128,6 @@ void GuiApp::fit_camera() {
   const Eigen::AlignedBox3f box = Renderer::scene_box(session_);
   if (box.isEmpty() || !session_.sim()) return;
   camera_.target = box.center();
-  const float radius = std::max(0.3f, 0.5f * box.diagonal().norm());
-  camera_.distance = std::clamp(1.08f * radius / std::sin(0.5f * camera_.fov_y), 1.0f, 12.0f);
   std::vector<Eigen::Vector3f> links;
   for (const Eigen::Isometry3d& pose : session_.sim()->link_poses()) links.push_back(pose.translation().cast<float>());
   const std::vector<ObstacleMark> marks = Renderer::obstacle_marks(session_, /*with_parts=*/true);
@@ -141,6 +139,20 @@ void GuiApp::fit_camera() {
     c.yaw = usual + static_cast<float>((k + 1) / 2) * (k % 2 ? 0.7853982f : -0.7853982f);
     const int hidden = hidden_links(links, marks, c.eye());
     if (best < 0 || hidden < best) best = hidden, camera_.yaw = c.yaw;
+  }
+  // the nearest distance at which every corner of the box is inside the
+  // view with a margin, in the view's own aspect
+  layout();
+  const float aspect = static_cast<float>(viewport_.width) / static_cast<float>(std::max(1, viewport_.height));
+  for (camera_.distance = 0.8f; camera_.distance < 12.0f; camera_.distance *= 1.04f) {
+    const Eigen::Matrix4f vp = camera_.projection(aspect) * camera_.view();
+    bool inside = true;
+    for (int corner = 0; corner < 8 && inside; ++corner) {
+      const Eigen::Vector3f p = box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner));
+      const Eigen::Vector4f c = vp * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+      inside = c.w() > 0.05f && std::abs(c.x() / c.w()) < 0.9f && std::abs(c.y() / c.w()) < 0.88f;
+    }
+    if (inside) break;
   }
 }
 

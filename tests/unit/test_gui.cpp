@@ -310,3 +310,190 @@ TEST_F(Gui, AfterTheLastTaskAReplanRunsItAgainToTheMovedGoalAndUndoRedoRestoreEd
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 18's GUI state items, from the probe (what the panel, the status bar
+// and the view say and where the camera looks) of command-file runs.
+
+const std::string kShelf = kSource + "/tests/gui/shelf_in_front.yaml";
+const std::string kPerson = kSource + "/assets/scenarios/dynamic/person_reaches_across.yaml";
+
+// A command file run on `scenario`, its probe and its last screenshot.
+struct StateRun {
+  Outcome outcome;
+  vsnet::FlatJson probe;
+  Image image;
+};
+
+StateRun run_state(const std::string& name, const std::string& scenario, const std::string& lines) {
+  bool skip = false;
+  const std::string prefix = display_prefix(skip);
+  const fs::path dir = temp_dir(name);
+  std::ofstream(dir / "commands.txt") << lines << "screenshot " << (dir / "shot.png").string() << "\n";
+  StateRun r;
+  r.outcome = run_gui(prefix, "gui " + scenario + " --commands " + (dir / "commands.txt").string() + " --probe " +
+                                  (dir / "probe.json").string(), dir);
+  if (fs::exists(dir / "probe.json")) r.probe = vsnet::read_flat_json((dir / "probe.json").string());
+  r.image = load_png(dir / "shot.png");
+  return r;
+}
+
+std::string probe_text(const vsnet::FlatJson& p, const std::string& key) {
+  const auto it = p.find(key);
+  return it == p.end() ? "(no " + key + " in the probe)" : it->second.text;
+}
+
+Eigen::Vector3f probe_vec(const vsnet::FlatJson& p, const std::string& key) {
+  return {float(number(p, key + "[0]")), float(number(p, key + "[1]")), float(number(p, key + "[2]"))};
+}
+
+Eigen::AlignedBox3f probe_box(const vsnet::FlatJson& p, const std::string& key) {
+  return {probe_vec(p, key + ".min"), probe_vec(p, key + ".max")};
+}
+
+// Where the probed camera puts a world point, in normalised device coordinates.
+Eigen::Vector2f ndc(const vsnet::FlatJson& p, const Eigen::Vector3f& world) {
+  Eigen::Matrix4f vp;
+  for (int i = 0; i < 16; ++i) vp.data()[i] = static_cast<float>(number(p, "view_projection[" + std::to_string(i) + "]"));
+  const Eigen::Vector4f c = vp * Eigen::Vector4f(world.x(), world.y(), world.z(), 1.0f);
+  if (c.w() <= 0.0f) return {9.0f, 9.0f};
+  return {c.x() / c.w(), c.y() / c.w()};
+}
+
+bool segment_hits_box(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::AlignedBox3f& box) {
+  // dense sampling: the oracle for the GUI's slab test
+  for (int i = 1; i < 2000; ++i)
+    if (box.contains(a + (b - a) * (float(i) / 2000.0f))) return true;
+  return false;
+}
+
+std::vector<Eigen::Vector3f> link_origins(const vsnet::FlatJson& p) {
+  const vsnet::RobotModel model = vsnet::RobotModel::load_urdf(vsnet::bundled_urdf_path());
+  Eigen::VectorXd q(model.dof());
+  for (int i = 0; i < model.dof(); ++i) q[i] = number(p, "q[" + std::to_string(i) + "]");
+  std::vector<Eigen::Vector3f> out;
+  for (const Eigen::Isometry3d& pose : model.forward_kinematics(q)) out.push_back(pose.translation().cast<float>());
+  return out;  // base at the origin in the scenarios below
+}
+
+TEST_F(Gui, TheDefaultCameraFramesTheRobotAndObstaclesAndSeesTheArmPastACabinet) {
+  const StateRun r = run_state("gui_camera", kShelf, "");
+  ASSERT_EQ(r.outcome.code, 0) << r.outcome.err;
+  const Eigen::Vector3f eye = probe_vec(r.probe, "camera.eye");
+  const Eigen::AlignedBox3f cabinet = probe_box(r.probe, "obstacles.cabinet.box");
+  const Eigen::AlignedBox3f bench = probe_box(r.probe, "obstacles.bench.box");
+  // the probe's boxes are the scenario's: the cabinet turned 45 degrees, the bench 1.6 m long
+  EXPECT_NEAR(cabinet.sizes().x(), 0.4f * std::sqrt(2.0f), 1e-3f);
+  EXPECT_NEAR(bench.sizes().x(), 1.6f, 1e-4f);
+  // every link of the robot is in the view and no obstacle is in front of it
+  for (const Eigen::Vector3f& link : link_origins(r.probe)) {
+    const Eigen::Vector2f at = ndc(r.probe, link);
+    EXPECT_TRUE(std::abs(at.x()) < 1.0f && std::abs(at.y()) < 1.0f) << "link at " << link.transpose() << " off screen";
+    EXPECT_FALSE(segment_hits_box(eye, link, cabinet)) << "the cabinet hides the link at " << link.transpose();
+    EXPECT_FALSE(segment_hits_box(eye, link, bench)) << "the bench hides the link at " << link.transpose();
+  }
+  // every corner of both obstacles (inside the map, y >= -1 m) is in the view
+  for (const Eigen::AlignedBox3f& box : {cabinet, bench})
+    for (int c = 0; c < 8; ++c) {
+      Eigen::Vector3f corner = box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c));
+      corner.y() = std::max(corner.y(), -1.0f);
+      const Eigen::Vector2f at = ndc(r.probe, corner);
+      EXPECT_TRUE(std::abs(at.x()) <= 1.0f && std::abs(at.y()) <= 1.0f) << "corner " << corner.transpose() << " off screen";
+    }
+}
+
+TEST_F(Gui, ObstaclesHaveDistinctColoursAndMovingOnesAreDrawnWhereTheyAreNow) {
+  const StateRun start = run_state("gui_moving_start", kPerson, "");
+  const StateRun later = run_state("gui_moving_later", kPerson, "step 2000\n");
+  ASSERT_EQ(later.outcome.code, 0) << later.outcome.err;
+  const vsnet::Scenario scenario = vsnet::load_scenario(kPerson);
+  std::vector<Eigen::Vector3f> colours;
+  for (std::size_t i = 0; i < scenario.world.obstacles.size(); ++i) {
+    const vsnet::ObstacleConfig& o = scenario.world.obstacles[i];
+    const std::string key = "obstacles." + o.name;
+    const Eigen::Vector3f colour = probe_vec(later.probe, key + ".colour");
+    for (const Eigen::Vector3f& other : colours) EXPECT_GT((colour - other).norm(), 0.1f) << o.name;
+    colours.push_back(colour);
+    EXPECT_EQ(probe_text(later.probe, key + ".moving"), o.moves() ? "true" : "false") << o.name;
+    // the box centre moved by the keyframes' linear interpolation at t = 2 s
+    const Eigen::Vector3f moved = probe_box(later.probe, key + ".box").center() - probe_box(start.probe, key + ".box").center();
+    Eigen::Vector3d expected = Eigen::Vector3d::Zero();
+    if (o.moves()) {
+      const auto& keys = o.motion.keyframes;
+      Eigen::Vector3d from(o.pose.xyz[0], o.pose.xyz[1], o.pose.xyz[2]), at = from;
+      double t_from = 0.0;
+      for (const vsnet::Keyframe& k : keys) {
+        const Eigen::Vector3d to(k.xyz[0], k.xyz[1], k.xyz[2]);
+        if (k.t >= 2.0) {
+          at = from + (to - from) * ((2.0 - t_from) / (k.t - t_from));
+          break;
+        }
+        from = at = to, t_from = k.t;
+      }
+      expected = at - Eigen::Vector3d(o.pose.xyz[0], o.pose.xyz[1], o.pose.xyz[2]);
+    }
+    // boxes of turned shapes grow; their centres still follow the frame within a few mm
+    EXPECT_LT((moved.cast<double>() - expected).norm(), 0.01) << o.name << " moved " << moved.transpose()
+                                                              << ", the keyframes say " << expected.transpose();
+  }
+  EXPECT_GT(std::count_if(scenario.world.obstacles.begin(), scenario.world.obstacles.end(),
+                          [](const vsnet::ObstacleConfig& o) { return o.moves(); }),
+            0);
+}
+
+TEST_F(Gui, ThePanelCountsTasksAndTheClearanceIsLabelledNowAndMinimumSoFar) {
+  const StateRun one = run_state("gui_labels", kDefault, "run\n");
+  ASSERT_EQ(one.outcome.code, 0) << one.outcome.err;
+  EXPECT_EQ(probe_text(one.probe, "task_label"), "task 1/1 reached");
+  const std::string status = probe_text(one.probe, "status_clearance");
+  EXPECT_EQ(status.rfind("clearance now ", 0), 0u) << status;
+  EXPECT_NE(status.find(" mm, min so far "), std::string::npos) << status;
+  EXPECT_NE(status.find(" mm (panda_"), std::string::npos) << status;
+  EXPECT_EQ(probe_text(one.probe, "view_clearance").rfind("clearance now ", 0), 0u) << probe_text(one.probe, "view_clearance");
+
+  const StateRun two = run_state("gui_labels_two", kSource + "/tests/scenarios_good/tasks.yaml", "step 1\n");
+  EXPECT_EQ(probe_text(two.probe, "task_label"), "task 1/2");
+  EXPECT_EQ(probe_text(two.probe, "status_clearance"), "clearance: no obstacles");
+  const StateRun done = run_state("gui_labels_done", kSource + "/tests/scenarios_good/tasks.yaml", "run\nreplan\n");
+  EXPECT_EQ(probe_text(done.probe, "task_label"), "task 2/2");  // the last task again, after a replan
+}
+
+TEST_F(Gui, OpenNamesTheNewFileInThePathAndSaveFields) {
+  const std::string pole = kSource + "/assets/scenarios/whole_arm_pole.yaml";
+  const StateRun r = run_state("gui_open_fields", kDefault, "step 10\nopen " + pole + "\n");
+  ASSERT_EQ(r.outcome.code, 0) << r.outcome.err;
+  EXPECT_EQ(probe_text(r.probe, "path"), pole);
+  EXPECT_EQ(probe_text(r.probe, "open_path"), pole);
+  EXPECT_EQ(probe_text(r.probe, "save_path"), "whole_arm_pole_edited.yaml");
+}
+
+TEST_F(Gui, TheSliceHasAColourScaleAndThePlotsATimeAxisAndWholeLabels) {
+  const StateRun r = run_state("gui_scale_axis", kDefault, "step 1500\nslice 0.3\n");
+  ASSERT_EQ(r.outcome.code, 0) << r.outcome.err;
+  // the scale: dark red at 0 mm, deep blue at the far end, in the screenshot
+  const double x = number(r.probe, "widgets.view.slice_scale.x"), y = number(r.probe, "widgets.view.slice_scale.y");
+  const double w = number(r.probe, "widgets.view.slice_scale.w"), h = number(r.probe, "widgets.view.slice_scale.h");
+  ASSERT_GT(w, 100.0);
+  const unsigned char* near = r.image.at(int(x + 2), int(y + h / 2));
+  const unsigned char* far = r.image.at(int(x + w - 3), int(y + h / 2));
+  EXPECT_GT(near[0], near[2] + 60) << "red at 0 mm";
+  EXPECT_GT(far[2], far[0] + 40) << "blue far from obstacles";
+  // each plot: a time axis, and every legend label inside the plot
+  int legends = 0;
+  for (const std::string plot : {"cross-track", "joints", "tool speed", "controller"}) {
+    const std::string k = "widgets.plots." + plot;
+    ASSERT_TRUE(r.probe.count(k + ".time_axis.x")) << plot << " has no time axis";
+    const double px = number(r.probe, k + ".x"), pw = number(r.probe, k + ".w");
+    for (const auto& [key, value] : r.probe) {
+      if (key.rfind(k + ".legend.", 0) != 0 || key.size() < 2 || key.substr(key.size() - 2) != ".x") continue;
+      const std::string item = key.substr(0, key.size() - 2);
+      ++legends;
+      EXPECT_GE(std::stod(value.text), px) << item;
+      EXPECT_LE(std::stod(value.text) + number(r.probe, item + ".w"), px + pw) << item << " is cut by the plot's edge";
+    }
+  }
+  EXPECT_GE(legends, 1 + 7 + 2 + 2);
+}
+
+}  // namespace

@@ -278,6 +278,10 @@ TEST(GuiInput, ButtonsKeysDragsFieldsFilesUnderRealInputDoNotCrash) {
   gui.click("confirm.discard");
   ASSERT_TRUE(gui.wait([](const auto& p) { return text(p, "path") == kPole && text(p, "playing") == "false"; }))
       << gui.how_it_ended();
+  // the file fields name the new file, not the one before (issue 18)
+  gui.settle();
+  EXPECT_EQ(text(gui.probe(), "open_path"), kPole);
+  EXPECT_EQ(text(gui.probe(), "save_path"), "whole_arm_pole_edited.yaml");
 
   // the new file: every handle on screen and draggable, then replan and play
   ASSERT_TRUE(gui.wait([](const auto& p) { return p.count("handles.pole.x") > 0; })) << gui.how_it_ended();
