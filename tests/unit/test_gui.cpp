@@ -91,7 +91,7 @@ Image load_png(const fs::path& path) {
 }
 
 // The Panda's links are drawn off-white and shaded: light and unsaturated.
-// Nothing else in the 3D view is (dark background and ground, orange boxes).
+// Nothing else in the 3D view is (dark background and ground, coloured obstacles).
 bool robot_white(const unsigned char* p) {
   const int lo = std::min({p[0], p[1], p[2]}), hi = std::max({p[0], p[1], p[2]});
   return lo >= 110 && hi - lo <= 30;
