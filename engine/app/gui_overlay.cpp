@@ -145,7 +145,7 @@ void GuiApp::draw_overlay() {
           view_clearance_label(cl).c_str(), true);
   // each obstacle's name in its colour, on top of it where it is now
   if (view_.obstacles)
-    for (const ObstacleMark& m : Renderer::obstacle_marks(session_)) {
+    for (const ObstacleMark& m : renderer_.marks(session_)) {
       if (m.box.isEmpty()) continue;
       const Eigen::Vector3f top(m.box.center().x(), m.box.center().y(), m.box.max().z());
       label(top, -4.0f, -18.0f, rgba(m.colour.x(), m.colour.y(), m.colour.z()), m.name.c_str(), false);

@@ -60,6 +60,22 @@ Eigen::Isometry3d obstacle_displacement(const std::vector<ObstacleMotion>& motio
   return index < motions.size() ? motions[index].displacement(t) : Eigen::Isometry3d::Identity();
 }
 
+// The box around an obstacle's shapes moved by `moved`; each shape's own box
+// into `parts` when given.
+Eigen::AlignedBox3f placed_box(const Obstacle& obstacle, const Eigen::Isometry3d& moved,
+                               std::vector<Eigen::AlignedBox3f>* parts) {
+  Eigen::AlignedBox3f box;
+  for (const Shape& shape : obstacle.shapes) {
+    Shape placed = shape;
+    placed.pose = moved * shape.pose;
+    const Eigen::AlignedBox3d b = world_aabb(placed);
+    const Eigen::AlignedBox3f part(b.min().cast<float>(), b.max().cast<float>());
+    box.extend(part);
+    if (parts) parts->push_back(part);
+  }
+  return box;
+}
+
 }  // namespace
 
 Vector3f heat_colour(float x) {
@@ -132,6 +148,8 @@ struct Renderer::Impl {
   std::size_t task = 0;
   std::vector<BoxInstances> obstacle_boxes;  // per obstacle (OctoMap ones only)
   std::vector<ObstacleMotion> motions;       // of the running scenario, per obstacle
+  std::vector<ObstacleMark> marks;           // for the labels (static boxes kept)
+  int marks_generation = -1;
   BoxInstances voxels;
   bool voxels_built = false;
   float heat_z = -1.0f, heat_max = -1.0f;
@@ -407,18 +425,28 @@ std::vector<ObstacleMark> Renderer::obstacle_marks(const GuiSession& session, bo
     mark.name = obstacles[i].name;
     mark.colour = obstacle_colour(i);
     mark.moving = obstacles[i].movable;
-    const Eigen::Isometry3d moved = obstacle_displacement(motions, i, sim->time());
-    for (const Shape& s : obstacles[i].shapes) {
-      Shape placed = s;
-      placed.pose = moved * s.pose;
-      const Eigen::AlignedBox3d b = world_aabb(placed);
-      const Eigen::AlignedBox3f part(b.min().cast<float>(), b.max().cast<float>());
-      mark.box.extend(part);
-      if (with_parts) mark.parts.push_back(part);
-    }
+    mark.box = placed_box(obstacles[i], obstacle_displacement(motions, i, sim->time()), with_parts ? &mark.parts : nullptr);
     out.push_back(mark);
   }
   return out;
+}
+
+const std::vector<ObstacleMark>& Renderer::marks(const GuiSession& session) const {
+  Impl& r = *impl_;
+  const Simulation* sim = session.sim();
+  if (!sim) return r.marks = {};
+  if (r.marks_generation != session.generation()) {
+    r.marks = obstacle_marks(session);
+    r.marks_generation = session.generation();
+    return r.marks;
+  }
+  const std::vector<ObstacleMotion> motions = build_motions(session.running());
+  const auto& obstacles = sim->obstacles();
+  for (std::size_t i = 0; i < obstacles.size() && i < r.marks.size(); ++i) {
+    if (!obstacles[i].movable) continue;
+    r.marks[i].box = placed_box(obstacles[i], obstacle_displacement(motions, i, sim->time()), nullptr);
+  }
+  return r.marks;
 }
 
 Eigen::AlignedBox3f Renderer::scene_box(const GuiSession& session) {
@@ -537,6 +565,12 @@ void Renderer::Impl::draw_obstacles(const GuiSession& session, const std::option
     // no depth writes: what lies behind (robot, path, other obstacles) stays visible
     glDepthMask(GL_FALSE);
     for (const Shape& s : obstacles[i].shapes) shape(s, moved, obstacle_colour(i), Vector3f::Zero(), kObstacleAlpha);
+    // where the net last saw a moving obstacle (its camera's frame rate and
+    // latency, the `perception` block), when that lags the truth: a faint ghost
+    const auto& seen = sim.world().obstacles;
+    if (obstacles[i].movable && i < seen.size() &&
+        (seen[i].pose.translation() - moved.translation()).norm() > 0.005)
+      for (const Shape& s : obstacles[i].shapes) shape(s, seen[i].pose, obstacle_colour(i), Vector3f::Zero(), 0.15f);
     glDepthMask(GL_TRUE);
   }
   if (!drag || drag->name == "goal") return;

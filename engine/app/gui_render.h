@@ -114,6 +114,10 @@ class Renderer {
                Eigen::Vector2f& pixel) const;
   /// Every obstacle of the current run where it is at the run's time.
   static std::vector<ObstacleMark> obstacle_marks(const GuiSession& session, bool with_parts = false);
+  /// The same for every frame's labels: the boxes of obstacles that do not
+  /// move are kept from the last draw of this Simulation (an OctoMap has
+  /// up to 500 000 leaves), moving ones are recomputed.
+  const std::vector<ObstacleMark>& marks(const GuiSession& session) const;
   /// The box around the robot (its links at the current q) and every
   /// obstacle, clipped to the map's bounds: what the default camera frames.
   static Eigen::AlignedBox3f scene_box(const GuiSession& session);
