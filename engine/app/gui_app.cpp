@@ -116,6 +116,22 @@ int hidden_links(const std::vector<Eigen::Vector3f>& links, const std::vector<Ob
   return hidden;
 }
 
+// The nearest distance [m] at which every corner of `box` is inside the view
+// of `camera` (its target and angles as given) with a margin, in `aspect`.
+float framing_distance(Camera camera, const Eigen::AlignedBox3f& box, float aspect) {
+  for (camera.distance = 0.8f; camera.distance < 12.0f; camera.distance *= 1.04f) {
+    const Eigen::Matrix4f vp = camera.projection(aspect) * camera.view();
+    bool inside = true;
+    for (int corner = 0; corner < 8 && inside; ++corner) {
+      const Eigen::Vector3f p = box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner));
+      const Eigen::Vector4f c = vp * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+      inside = c.w() > 0.05f && std::abs(c.x() / c.w()) < 0.9f && std::abs(c.y() / c.w()) < 0.88f;
+    }
+    if (inside) break;
+  }
+  return camera.distance;
+}
+
 }  // namespace
 
 // The default camera frames the scene: it looks at the centre of the box
@@ -128,31 +144,20 @@ void GuiApp::fit_camera() {
   const Eigen::AlignedBox3f box = Renderer::scene_box(session_);
   if (box.isEmpty() || !session_.sim()) return;
   camera_.target = box.center();
+  layout();  // the view's aspect (before the first frame too)
+  const float aspect = static_cast<float>(viewport_.width) / static_cast<float>(std::max(1, viewport_.height));
   std::vector<Eigen::Vector3f> links;
   for (const Eigen::Isometry3d& pose : session_.sim()->link_poses()) links.push_back(pose.translation().cast<float>());
   const std::vector<ObstacleMark> marks = Renderer::obstacle_marks(session_, /*with_parts=*/true);
-  const float usual = camera_.yaw;
+  const Camera usual = camera_;
   int best = -1;
   for (int k = 0; k < 8 && best != 0; ++k) {
-    Camera c = camera_;
-    // the usual side, then the others nearest to it first
-    c.yaw = usual + static_cast<float>((k + 1) / 2) * (k % 2 ? 0.7853982f : -0.7853982f);
+    Camera c = usual;
+    // the usual side, then the others nearest to it first, each at its framing distance
+    c.yaw = usual.yaw + static_cast<float>((k + 1) / 2) * (k % 2 ? 0.7853982f : -0.7853982f);
+    c.distance = framing_distance(c, box, aspect);
     const int hidden = hidden_links(links, marks, c.eye());
-    if (best < 0 || hidden < best) best = hidden, camera_.yaw = c.yaw;
-  }
-  // the nearest distance at which every corner of the box is inside the
-  // view with a margin, in the view's own aspect
-  layout();
-  const float aspect = static_cast<float>(viewport_.width) / static_cast<float>(std::max(1, viewport_.height));
-  for (camera_.distance = 0.8f; camera_.distance < 12.0f; camera_.distance *= 1.04f) {
-    const Eigen::Matrix4f vp = camera_.projection(aspect) * camera_.view();
-    bool inside = true;
-    for (int corner = 0; corner < 8 && inside; ++corner) {
-      const Eigen::Vector3f p = box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner));
-      const Eigen::Vector4f c = vp * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
-      inside = c.w() > 0.05f && std::abs(c.x() / c.w()) < 0.9f && std::abs(c.y() / c.w()) < 0.88f;
-    }
-    if (inside) break;
+    if (best < 0 || hidden < best) best = hidden, camera_ = c;
   }
 }
 
