@@ -13,9 +13,11 @@ foreach(test_source ${unit_tests})
 endforeach()
 # The EDT once more with each narrower kernel (what CPUs without AVX-512 run);
 # on a CPU without AVX2 the avx2 run takes the scalar scan.
-foreach(edt_kernel scalar avx2)
-  gtest_discover_tests(test_edt TEST_SUFFIX .${edt_kernel} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-    DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT VSNET_EDT_KERNEL=${edt_kernel})
+foreach(edt_test test_edt test_edt_incremental)
+  foreach(edt_kernel scalar avx2)
+    gtest_discover_tests(${edt_test} TEST_SUFFIX .${edt_kernel} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+      DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT VSNET_EDT_KERNEL=${edt_kernel})
+  endforeach()
 endforeach()
 
 # test_input_bounds sets console_bridge's log level (urdfdom's logger) itself.

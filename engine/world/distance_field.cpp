@@ -1,9 +1,11 @@
 #include "vsnet/world/distance_field.h"
+#include "vsnet/world/edt_passes.h"
 
 #include <algorithm>
 #include <bit>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -719,3 +721,39 @@ Eigen::Vector3d DistanceField::gradient(const Eigen::Vector3d& p) const {
 }
 
 }  // namespace vsnet
+
+// ---------------------------------------------------------------------------
+// The passes on parts of a grid (edt_passes.h): the constructor's line scans,
+// called on one slab or on a run of columns.
+
+namespace vsnet::edt {
+
+struct Passes::Scratch {
+  Kernel kernel;
+  EnvelopeScratch along_y, along_z;
+  Scratch(const VoxelGrid& grid)
+      : kernel(pick_kernel(grid)), along_y(grid.dims().y()), along_z(grid.dims().z()) {}
+};
+
+Passes::Passes(const VoxelGrid& grid) : grid_(grid) {
+  check_dims(grid_);
+  scratch_ = std::make_unique<Scratch>(grid_);
+}
+
+Passes::~Passes() = default;
+
+void Passes::slab(int k, std::int32_t* slab) const {
+  const int nx = grid_.dims().x(), ny = grid_.dims().y();
+  const std::uint8_t* occ = grid_.data().data() + std::ptrdiff_t(k) * nx * ny;
+  for (int j = 0; j < ny; ++j) row_pass(occ + std::ptrdiff_t(j) * nx, slab + std::ptrdiff_t(j) * nx, nx);
+  if (ny > 1) envelope_columns(slab, nx, nx, ny, {false, false}, scratch_->kernel, scratch_->along_y);
+}
+
+void Passes::columns(std::int32_t* field, int j, int x0, int width) const {
+  const int nx = grid_.dims().x(), ny = grid_.dims().y(), nz = grid_.dims().z();
+  const std::ptrdiff_t plane = std::ptrdiff_t(nx) * ny;
+  envelope_columns(field + std::ptrdiff_t(j) * nx + x0, width, plane, nz, {grid_.floor_occupied(), true},
+                   scratch_->kernel, scratch_->along_z);
+}
+
+}  // namespace vsnet::edt

@@ -97,6 +97,9 @@ class DistanceField {
   const SquaredData& squared_data() const { return sq_; }
 
  private:
+  // rewrites the occupancy and the squared distances in place, keeping them
+  // equal to a full transform (incremental_field.h)
+  friend class IncrementalDistanceField;
   VoxelGrid grid_;
   SquaredData sq_;
 };

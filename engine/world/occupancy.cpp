@@ -145,26 +145,47 @@ bool voxel_intersects(const Eigen::AlignedBox3d& voxel_in, const Shape& s) {
   return false;
 }
 
-std::int64_t rasterise(const Shape& shape, VoxelGrid& grid) {
+namespace {
+
+// Calls visit(i, j, k) for each voxel of `grid` within the shape's bounds
+// for which skip(i, j, k) is false and whose cube intersects the shape.
+template <class Skip, class Visit>
+void for_each_voxel_of(const Shape& shape, const VoxelGrid& grid, Skip skip, Visit visit) {
   const Eigen::AlignedBox3d box = world_aabb(shape);
-  if (!box.min().allFinite() || !box.max().allFinite()) return 0;
+  if (!box.min().allFinite() || !box.max().allFinite()) return;
   // the voxel range the shape's bounds touch, clipped to the grid
   Eigen::Vector3i lo = grid.voxel_of(box.min()), hi = grid.voxel_of(box.max());
   lo = lo.cwiseMax(Eigen::Vector3i::Zero());
   hi = hi.cwiseMin(grid.dims() - Eigen::Vector3i::Ones());
   const double vs = grid.voxel_size();
-  std::int64_t marked = 0;
   for (int k = lo.z(); k <= hi.z(); ++k)
     for (int j = lo.y(); j <= hi.y(); ++j)
       for (int i = lo.x(); i <= hi.x(); ++i) {
-        if (grid.occupied(i, j, k)) continue;
+        if (skip(i, j, k)) continue;
         const Vector3d min = grid.origin() + vs * Vector3d(i, j, k);
-        if (voxel_intersects(Eigen::AlignedBox3d(min, min + Vector3d::Constant(vs)), shape)) {
-          grid.set_occupied(i, j, k);
-          ++marked;
-        }
+        if (voxel_intersects(Eigen::AlignedBox3d(min, min + Vector3d::Constant(vs)), shape)) visit(i, j, k);
       }
+}
+
+}  // namespace
+
+std::int64_t rasterise(const Shape& shape, VoxelGrid& grid) {
+  std::int64_t marked = 0;
+  for_each_voxel_of(
+      shape, grid, [&](int i, int j, int k) { return grid.occupied(i, j, k); },
+      [&](int i, int j, int k) {
+        grid.set_occupied(i, j, k);
+        ++marked;
+      });
   return marked;
+}
+
+std::vector<std::int64_t> shape_voxels(const Shape& shape, const VoxelGrid& grid) {
+  std::vector<std::int64_t> voxels;
+  for_each_voxel_of(
+      shape, grid, [](int, int, int) { return false; },
+      [&](int i, int j, int k) { voxels.push_back(grid.index(i, j, k)); });
+  return voxels;
 }
 
 VoxelGrid build_occupancy(const OccupancySpec& spec, const std::vector<Obstacle>& obstacles) {

@@ -56,6 +56,10 @@ Shape robot_base_column(const Eigen::Isometry3d& base);
 /// any Shape type). Returns how many voxels it newly marked.
 std::int64_t rasterise(const Shape& shape, VoxelGrid& grid);
 
+/// The voxels of `grid` (VoxelGrid::index, in grid order) that rasterise()
+/// marks for `shape` in a free grid: the same range and the same test.
+std::vector<std::int64_t> shape_voxels(const Shape& shape, const VoxelGrid& grid);
+
 /// Whether the axis-aligned cube `voxel` intersects the interior of `shape`
 /// by more than a hair (1e-9 m): the test rasterise() applies to each voxel.
 bool voxel_intersects(const Eigen::AlignedBox3d& voxel, const Shape& shape);
