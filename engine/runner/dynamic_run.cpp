@@ -23,6 +23,17 @@ DynamicRun::DynamicRun(const Scenario& scenario, const RobotModel& model,
   open_episode_.assign(truth_separation_.entries().size(), -1);
 }
 
+std::vector<std::string> DynamicRun::moving_names() const {
+  std::vector<std::string> names;
+  for (int index : world_.moving()) names.push_back(truth_[static_cast<std::size_t>(index)].name);
+  return names;
+}
+
+void DynamicRun::true_poses(double t, std::vector<Eigen::Isometry3d>& out) const {
+  out.clear();
+  for (int index : world_.moving()) out.push_back(world_.motion(index).pose_at(t));
+}
+
 void DynamicRun::move_truth(double t, SimWorld& sim, ClearanceMonitor& clearance) {
   for (int index : world_.moving()) {
     const Eigen::Isometry3d pose = world_.displacement(index, t);

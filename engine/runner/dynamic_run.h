@@ -4,6 +4,7 @@
 // (camera's) view refreshed, speed and separation monitoring, and the
 // optional speed scale of the reference (ISO/TS 15066 SSM, sim/ssm.h).
 
+#include <string>
 #include <vector>
 
 #include "vsnet/plugin/plugin_api.h"
@@ -25,6 +26,12 @@ class DynamicRun {
   const MovingWorld& world() const { return world_; }
   /// The true poses at the last move_truth() (ObstaclePose per obstacle).
   const std::vector<ObstaclePose>& truth() const { return truth_; }
+
+  /// The moving obstacles' names, in scenario order (the trace's columns).
+  std::vector<std::string> moving_names() const;
+  /// Their world poses at t (each primitive's `pose` as its keyframes move
+  /// it), in the same order: the trace's obstacle columns.
+  void true_poses(double t, std::vector<Eigen::Isometry3d>& out) const;
 
   /// Moves every moving obstacle to its true pose at t in `sim` and `clearance`.
   void move_truth(double t, SimWorld& sim, ClearanceMonitor& clearance);

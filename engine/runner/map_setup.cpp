@@ -28,6 +28,11 @@ DistanceField build_distance_field(const Scenario& scenario, const std::vector<O
   return DistanceField(build_occupancy_grid(scenario, obstacles));
 }
 
+std::unique_ptr<MovingObstacleMap> build_moving_map(const Scenario& scenario, const std::vector<Obstacle>& obstacles,
+                                                    const std::vector<int>& moving) {
+  return std::make_unique<MovingObstacleMap>(occupancy_spec(scenario), obstacles, moving);
+}
+
 void write_octomap(const Scenario& scenario, const std::vector<Obstacle>& obstacles,
                    const std::string& out_bt) {
   write_octree(build_occupancy_grid(scenario, obstacles), out_bt);

@@ -2,11 +2,13 @@
 // The scenario's map block as the planner's occupancy grid and distance field
 // (thesis 4.1, chapter 5): obstacles, the robot's base column, the ground.
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "vsnet/scenario/scenario.h"
 #include "vsnet/world/distance_field.h"
+#include "vsnet/world/moving_map.h"
 #include "vsnet/world/obstacle.h"
 #include "vsnet/world/occupancy.h"
 
@@ -22,6 +24,12 @@ VoxelGrid build_occupancy_grid(const Scenario& scenario, const std::vector<Obsta
 /// The occupancy grid and its exact squared EDT, computed on one thread (the
 /// runner's timing.edt_ms measures this call).
 DistanceField build_distance_field(const Scenario& scenario, const std::vector<Obstacle>& obstacles);
+
+/// The same map and field for a world whose obstacles `moving` (indices
+/// into `obstacles`) move: updated incrementally as they are moved, equal
+/// after each refresh to build_distance_field() of the obstacles as placed.
+std::unique_ptr<MovingObstacleMap> build_moving_map(const Scenario& scenario, const std::vector<Obstacle>& obstacles,
+                                                    const std::vector<int>& moving);
 
 /// `vsnet map`: the occupancy grid as a binary OctoMap at `out_bt`. Throws
 /// std::runtime_error naming the file when it cannot be written.

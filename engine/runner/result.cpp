@@ -77,6 +77,24 @@ const char* to_string(RobotMotion motion) {
 
 namespace {
 
+// "replans": the net's own (ReplanConfig): how many gave a new plan, and
+// every attempt.
+void write_replans(JsonWriter& w, const std::vector<ReplanRecord>& replans) {
+  long long count = 0;
+  for (const ReplanRecord& r : replans) count += r.replanned;
+  w.key("replans").begin_object();
+  w.key("count").value(count);
+  w.key("attempts").begin_array();
+  for (const ReplanRecord& r : replans) {
+    w.begin_object();
+    w.key("t").value(r.t).key("task").value(r.task).key("reason").value(r.reason);
+    w.key("replanned").value(r.replanned).key("message").value(r.message);
+    w.end_object();
+  }
+  w.end_array();
+  w.end_object();
+}
+
 // "moving_obstacles": only in scenes that have them, so static scenes'
 // result.json stay as they were.
 void write_dynamic(JsonWriter& w, const DynamicWorldResult& d) {
@@ -107,6 +125,7 @@ void write_dynamic(JsonWriter& w, const DynamicWorldResult& d) {
   }
   w.end_array();
   w.end_object();
+  write_replans(w, d.replans);
   w.end_object();
 }
 

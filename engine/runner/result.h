@@ -51,6 +51,16 @@ struct SsmViolationRecord {
   double duration_s = 0.0;   // [s] how long the separation stayed below S_p
 };
 
+/// One replan the net started by itself (ReplanConfig): when, in which
+/// task, why, and whether it gave a new plan (else the old one ran on).
+struct ReplanRecord {
+  double t = 0.0;          // [s]
+  int task = 0;            // 1-based, as in the messages
+  std::string reason;      // "blocked: ..." or "held: ..."
+  bool replanned = false;  // a new plan replaced the old
+  std::string message;     // why not, when it did not
+};
+
 /// What result.json says about moving obstacles (only when the scene has them).
 struct DynamicWorldResult {
   bool present = false;
@@ -61,6 +71,7 @@ struct DynamicWorldResult {
   double min_ssm_margin_m = std::numeric_limits<double>::infinity();  // min of S - S_p
   double slowed_s = 0.0, stopped_s = 0.0;  // [s] time under speed scaling < 1, and at 0
   long long world_updates = 0;  // camera frames that changed the net's view
+  std::vector<ReplanRecord> replans;  // each attempt, in order (at most max_replans)
 };
 
 struct Percentiles {

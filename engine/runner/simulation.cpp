@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "vsnet/geometry/rotation.h"
 #include "vsnet/model/limit_shaping.h"
@@ -13,6 +14,7 @@
 #include "vsnet/runner/dynamic_run.h"
 #include "vsnet/runner/json_writer.h"
 #include "vsnet/runner/map_setup.h"
+#include "vsnet/runner/replan.h"
 #include "vsnet/runner/setup.h"
 #include "vsnet/runner/trace_writer.h"
 #include "vsnet/runner/world_query.h"
@@ -81,6 +83,7 @@ struct Simulation::Impl {
         arm_query(model, base, obstacles, checker_options(s)),
         moving_query(model, base, obstacles),
         dynamic(s, model, base, obstacles),
+        replan_trigger(s.replan, model, base, obstacles, dynamic.world().moving()),
         poses_of_obstacles(obstacle_poses(obstacles)),
         world{world_query(), poses_of_obstacles},
         robot{model, base, tool_frame} {
@@ -91,13 +94,7 @@ struct Simulation::Impl {
     result.dynamic.perception_latency_s = s.perception.latency_s;
     for (int i = 0; i < 4; ++i) result.plugins[i] = {stages[i].info->name, stages[i].info->version};
     create_stages(registry, overrides);
-    if (pipeline_needs_field(stages, overrides)) {
-      // the planner's and the guidance's view of the world (thesis 4.1)
-      const auto edt_start = Clock::now();
-      field_storage = build_distance_field(s, obstacles);
-      result.timing.edt_ms = 1e-3 * micros(edt_start, Clock::now());
-      world.field = &field_storage;
-    }
+    if (pipeline_needs_field(stages, overrides)) build_field();
     reset_state();
     long long expected_ticks = 0;
     for (const auto& task : s.tasks) expected_ticks += static_cast<long long>(task.timeout / dt) + 1;
@@ -107,9 +104,23 @@ struct Simulation::Impl {
       out_dir = options.out_dir;
       std::filesystem::create_directories(out_dir);
       write_text(out_dir / "effective_scenario.yaml", to_yaml(with_plugin_defaults(s, stages)));
-      if (options.write_trace) trace.open((out_dir / "trace.csv").string(), model.dof());
+      if (options.write_trace) trace.open((out_dir / "trace.csv").string(), model.dof(), dynamic.moving_names());
     }
     loop_start = Clock::now();
+  }
+
+  // The planner's and the guidance's view of the world (thesis 4.1); with
+  // moving obstacles a map that follows them incrementally (sense_world).
+  void build_field() {
+    const auto edt_start = Clock::now();
+    if (dynamic.active()) {
+      moving_map = build_moving_map(scenario, obstacles, dynamic.world().moving());
+      world.field = &moving_map->field();
+    } else {
+      field_storage = build_distance_field(scenario, obstacles);
+      world.field = &field_storage;
+    }
+    result.timing.edt_ms = 1e-3 * micros(edt_start, Clock::now());
   }
 
   // The plugins of the four stages, or the caller's overrides in their place.
@@ -248,39 +259,40 @@ struct Simulation::Impl {
   }
 
   bool run_planner() {
+    std::optional<RunEnd> failed = make_path();
+    if (failed) end(std::move(*failed));
+    return !failed;
+  }
+
+  // The planner's path for the current task from the measured state, and
+  // its goal; how the run ends when there is none (a replan keeps its old
+  // plan then, unless it is a fault).
+  std::optional<RunEnd> make_path() {
     const std::string& name = stages[0].info->name;
     const TaskSpec spec = task_spec(scenario.tasks[task_index]);
     const Eigen::AlignedBox3d bounds(to_vector(scenario.map.bounds.min), to_vector(scenario.map.bounds.max));
     const PlannerInput input{state.tool, state.q, robot, spec, bounds, world};
     goal = spec.goal;
     path = Path();
-    if (std::string breach = check_input(input); !breach.empty()) {
-      end({RunStatus::PlanningFailed, "engine: planner input: " + breach, true});
-      return false;
-    }
+    if (std::string breach = check_input(input); !breach.empty())
+      return RunEnd{RunStatus::PlanningFailed, "engine: planner input: " + breach, true};
     try {
       const PlanStatus status = planner->plan(input, path);
-      if (status != PlanStatus::Ok) {
-        end({RunStatus::PlanningFailed,
-             "planner " + name + ": " + to_string(status) + (path.reason.empty() ? "" : ": " + path.reason)});
-        return false;
-      }
+      if (status != PlanStatus::Ok)
+        return RunEnd{RunStatus::PlanningFailed,
+                      "planner " + name + ": " + to_string(status) + (path.reason.empty() ? "" : ": " + path.reason)};
     } catch (const std::exception& e) {
-      end({RunStatus::PlanningFailed, "planner " + name + ": " + e.what(), true});
-      return false;
+      return RunEnd{RunStatus::PlanningFailed, "planner " + name + ": " + e.what(), true};
     }
-    if (std::string edge = uncertified_edge(); !edge.empty()) {
-      end({RunStatus::PlanningFailed, "planner " + name + ": " + edge});
-      return false;
-    }
+    if (std::string edge = uncertified_edge(); !edge.empty())
+      return RunEnd{RunStatus::PlanningFailed, "planner " + name + ": " + edge};
     // the planner's output is the trajectory's input: its contract is checked here
     const TrajectoryInput next{path, robot, world};
     if (std::string breach = check_input(next); !breach.empty()) {
       const bool too_short = path.waypoints.size() < 2 && path.joint_waypoints.size() < 2;
-      end({RunStatus::PlanningFailed, "planner " + name + ": " + breach, !too_short});
-      return false;
+      return RunEnd{RunStatus::PlanningFailed, "planner " + name + ": " + breach, !too_short};
     }
-    return true;
+    return std::nullopt;
   }
 
   // The engine's own check of a joint-space plan before it runs: every
@@ -400,6 +412,7 @@ struct Simulation::Impl {
     state.t = t;
     world.t = t;
     sense_world();
+    if (!replan_if_needed()) return false;
     if (!run_guidance() || !run_controller(controller_us)) return false;
     scale_command();
     return true;
@@ -415,9 +428,62 @@ struct Simulation::Impl {
     for (int index : dynamic.world().moving()) {
       proximity.set_obstacle_pose(index, poses_of_obstacles[index].pose);
       moving_query.set_obstacle_pose(index, poses_of_obstacles[index].pose);
+      if (moving_map) moving_map->move(index, poses_of_obstacles[index].pose);
     }
-    if (world.field != nullptr)
-      field_storage = build_distance_field(scenario, dynamic.world().placed(obstacles, poses_of_obstacles));
+    if (moving_map) moving_map->refresh();  // equal to a full rebuild of the view
+    replan_trigger.see(poses_of_obstacles);
+  }
+
+  // The net's own replan (ReplanTrigger, replan.h): at a new camera frame
+  // when the rest of the plan is blocked where the net sees the moving
+  // obstacles, or when the arm has been held. False when the run ended.
+  bool replan_if_needed() {
+    if (!replan_trigger.enabled() || !planned) return true;
+    std::string why = replan_trigger.held(t, state.tool.translation(), position_error, speed_scale);
+    // a view seen while no replan may start is checked once one may
+    if (world.version != checked_version && replan_trigger.may_replan(t)) {
+      checked_version = world.version;
+      std::string blocked =
+          replan_trigger.blocked(path, curve, guided.reference.s_star, state.tool.translation(), state.q);
+      if (!blocked.empty()) why = std::move(blocked);
+    }
+    if (why.empty() || !replan_trigger.may_replan(t)) return true;
+    return replan_now(std::move(why));
+  }
+
+  // The current task planned again from the measured state, with the
+  // planner and trajectory of the run; the task's timeout runs on. Without
+  // a new path the old plan goes on (and is tried again later); a fault, or
+  // a trajectory that fails on a new path, ends the run.
+  bool replan_now(std::string why) {
+    replan_trigger.replanning(t);
+    ReplanRecord record{t, static_cast<int>(task_index) + 1, std::move(why), false, ""};
+    const Path kept_path = path;
+    const Eigen::Isometry3d kept_goal = goal;
+    const auto plan_start = Clock::now();
+    std::optional<RunEnd> failed = make_path();
+    const auto traj_start = Clock::now();
+    const bool built = !failed && run_trajectory();
+    const auto traj_end = Clock::now();
+    result.timing.plan_ms += 1e-3 * micros(plan_start, traj_start);
+    result.timing.trajectory_ms += 1e-3 * micros(traj_start, traj_end);
+    plan_wall_us += micros(plan_start, traj_end);
+    if (failed) {
+      path = kept_path;
+      goal = kept_goal;
+      record.message = failed->message;
+    } else if (!built) {
+      record.message = result.message;  // run_trajectory ended the run
+    }
+    record.replanned = built;
+    result.dynamic.replans.push_back(std::move(record));
+    if (failed && failed->fault) end(std::move(*failed));
+    if (finished) return false;
+    if (built) {
+      guidance_stage->reset();
+      controller_stage->reset();
+    }
+    return true;
   }
 
   // Speed and separation monitoring's speed scale (ssm.speed_scaling), applied
@@ -519,6 +585,7 @@ struct Simulation::Impl {
     row.w_ref = reference.w_ref;
     row.min_clearance_m = clearance_now;
     row.controller_us = controller_us;
+    if (dynamic.active()) dynamic.true_poses(t, row.obstacles);
     if (trace.is_open()) trace.write(row);
   }
 
@@ -632,13 +699,16 @@ struct Simulation::Impl {
   planning::ArmWorldQuery arm_query;
   ClearanceWorldQuery moving_query;
   DynamicRun dynamic;  // moving obstacles: truth, the net's view, SSM
+  ReplanTrigger replan_trigger;  // the net's own replans in a moving world
+  long long checked_version = 0;  // the world version the plan was last checked in
   std::vector<ObstaclePose> poses_of_obstacles;  // the net's view (WorldView::obstacles)
   WorldView world;  // what the stages see; field set when the pipeline needs one
   const RobotView robot;
   std::vector<ProximityPair> proximity_pairs;
   std::vector<Contact> tick_contacts;  // Bullet's and the exact clearance's, this tick
   bool wants_proximity = false;
-  DistanceField field_storage;
+  DistanceField field_storage;                    // a static world's field
+  std::unique_ptr<MovingObstacleMap> moving_map;  // a moving world's field (when one is needed)
   PluginInstance<Planner> planner;
   PluginInstance<Trajectory> trajectory;
   PluginInstance<Guidance> guidance;

@@ -31,6 +31,43 @@ std::string CheckReport::text() const {
   return out;
 }
 
+namespace {
+
+// A trace written with moving obstacles carries their poses (TraceWriter::
+// obstacle_columns). The check places the obstacles from the scenario's
+// keyframes; the columns, where present, must agree with them row by row,
+// or the trace was recorded with another motion and the check would judge
+// a world the run never saw.
+void check_obstacle_columns(const TraceTable& table, const Scenario& scenario, const MovingWorld& moving,
+                            const std::string& trace_path) {
+  std::vector<std::string> names;
+  for (int index : moving.moving()) names.push_back(scenario.world.obstacles[static_cast<std::size_t>(index)].name);
+  const std::vector<std::string> columns = TraceWriter::obstacle_columns(names);
+  const int t_col = table.column("t");
+  for (std::size_t m = 0; m < names.size(); ++m) {
+    int col[7];
+    bool present = true;
+    for (int c = 0; c < 7; ++c) present = (col[c] = table.column(columns[7 * m + c])) >= 0 && present;
+    if (!present) continue;  // a trace without them (Python's, an older one): the keyframes alone
+    const int index = moving.moving()[m];
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      const auto& row = table.rows[r];
+      const Eigen::Isometry3d expected = moving.motion(index).pose_at(row[t_col]);
+      const Eigen::Vector3d at(row[col[0]], row[col[1]], row[col[2]]);
+      const Eigen::Quaterniond turn(row[col[3]], row[col[4]], row[col[5]], row[col[6]]);
+      const double moved = (at - expected.translation()).norm();
+      const double turned = turn.norm() > 0.5 ? turn.angularDistance(Eigen::Quaterniond(expected.linear())) : 1.0;
+      if (moved > 1e-6 || turned > 1e-6)  // [m], [rad]: the columns hold round-trip text
+        throw TraceError(trace_path + ":" + std::to_string(r + 2) + ": obstacle " + names[m] + " is " +
+                         std::to_string(1000.0 * moved) + " mm / " + std::to_string(turned) +
+                         " rad from where the scenario's motion puts it at t = " + std::to_string(row[t_col]) +
+                         " s: the trace was recorded with another motion");
+    }
+  }
+}
+
+}  // namespace
+
 CheckReport check_trace(const Scenario& scenario, const std::string& trace_path, int substeps) {
   // the robot as a run loads it (URDF, limits file, checks against the scenario)
   const RobotModel model = load_robot(scenario);
@@ -59,6 +96,7 @@ CheckReport check_trace(const Scenario& scenario, const std::string& trace_path,
   // moving obstacles: at their true pose at every row and sub-step time,
   // from the scenario's keyframes (the trace's t column says when)
   const MovingWorld moving(scenario);
+  check_obstacle_columns(table, scenario, moving, trace_path);
 
   CheckReport report;
   report.trace_path = trace_path;

@@ -24,7 +24,9 @@ struct CheckReport {
 /// Reads the trace (columns t, q1..qn; others ignored), interpolates
 /// `substeps` configurations per interval linearly in joint space, and checks
 /// each; moving obstacles are placed at their true pose at each row's and
-/// sub-step's time (t interpolated like q). Throws ScenarioError for a bad scenario, std::runtime_error
+/// sub-step's time (t interpolated like q); a trace's obstacle columns
+/// (TraceWriter::obstacle_columns), where present, must agree with those
+/// poses (else TraceError: the trace was recorded with another motion). Throws ScenarioError for a bad scenario, std::runtime_error
 /// ("FILE:LINE: ...") for a bad trace.
 CheckReport check_trace(const Scenario& scenario, const std::string& trace_path, int substeps);
 

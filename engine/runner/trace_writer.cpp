@@ -1,5 +1,6 @@
 #include "vsnet/runner/trace_writer.h"
 
+#include <algorithm>
 #include <charconv>  // from_chars
 #include <cerrno>
 #include <cmath>
@@ -23,16 +24,35 @@ std::vector<std::string> TraceWriter::header(int dof) {
   return h;
 }
 
+std::vector<std::string> TraceWriter::obstacle_columns(const std::vector<std::string>& moving_obstacles) {
+  std::vector<std::string> names, columns;
+  for (const std::string& name : moving_obstacles) {
+    std::string plain = name;
+    for (char& c : plain) {
+      const bool kept = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+      if (!kept) c = '_';
+    }
+    std::string unique = plain;
+    for (int k = 2; std::find(names.begin(), names.end(), unique) != names.end(); ++k)
+      unique = plain + "#" + std::to_string(k);
+    names.push_back(unique);
+    for (const char* c : {"x", "y", "z", "qw", "qx", "qy", "qz"}) columns.push_back("obstacle." + unique + "." + c);
+  }
+  return columns;
+}
+
 TraceWriter::~TraceWriter() { close(); }
 
-void TraceWriter::open(const std::string& path, int dof) {
+void TraceWriter::open(const std::string& path, int dof, const std::vector<std::string>& moving_obstacles) {
   close();
+  obstacles_ = moving_obstacles.size();
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw std::runtime_error(path + ": cannot write the trace: " + std::strerror(errno));
   path_ = path;
   write_error_ = 0;
   std::string head;
   for (const auto& c : header(dof)) head += (head.empty() ? "" : ",") + c;
+  for (const auto& c : obstacle_columns(moving_obstacles)) head += "," + c;
   head += '\n';
   if (std::fputs(head.c_str(), file_) == EOF && write_error_ == 0) write_error_ = errno;
 }
@@ -60,9 +80,24 @@ void TraceWriter::write(const TraceRow& r) {
   for (int i = 0; i < 3; ++i) put(r.w_ref[i]);
   put(r.min_clearance_m);
   put(r.controller_us);
+  put_obstacles(r);
   line_ += '\n';
   if (std::fwrite(line_.data(), 1, line_.size(), file_) != line_.size() && write_error_ == 0)
     write_error_ = errno;
+}
+
+void TraceWriter::put_obstacles(const TraceRow& r) {
+  if (r.obstacles.size() != obstacles_)
+    throw std::logic_error("trace row with " + std::to_string(r.obstacles.size()) + " obstacle poses, header " +
+                           std::to_string(obstacles_));
+  for (const Eigen::Isometry3d& pose : r.obstacles) {
+    const Eigen::Quaterniond quat(pose.linear());
+    for (int i = 0; i < 3; ++i) put(pose.translation()[i]);
+    put(quat.w());
+    put(quat.x());
+    put(quat.y());
+    put(quat.z());
+  }
 }
 
 void TraceWriter::close() {

@@ -19,6 +19,9 @@ struct TraceRow {
   double s_star = 0.0, cross_track_m = 0.0;
   Eigen::Vector3d v_ref = Eigen::Vector3d::Zero(), w_ref = Eigen::Vector3d::Zero();
   double min_clearance_m = 0.0, controller_us = 0.0;
+  /// World poses of the moving obstacles at t, in the order the writer was
+  /// opened with (their true poses: what a replay draws). Empty in a static world.
+  std::vector<Eigen::Isometry3d> obstacles;
 };
 
 class TraceWriter {
@@ -27,8 +30,10 @@ class TraceWriter {
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
   ~TraceWriter();
-  /// Opens `path` and writes the header for `dof` joints; throws on failure.
-  void open(const std::string& path, int dof);
+  /// Opens `path` and writes the header for `dof` joints, and 7 columns
+  /// per moving obstacle named in `moving_obstacles` (appended after the
+  /// contract's columns: obstacle_columns()); throws on failure.
+  void open(const std::string& path, int dof, const std::vector<std::string>& moving_obstacles = {});
   bool is_open() const { return file_ != nullptr; }
   void write(const TraceRow& row);
   /// Closes the file (never throws; the destructor calls it).
@@ -38,13 +43,22 @@ class TraceWriter {
   void finish();
 
   static std::vector<std::string> header(int dof);
+  /// The columns of the moving obstacles' poses: per obstacle
+  /// `obstacle.NAME.x, .y, .z, .qw, .qx, .qy, .qz` (world frame; the pose
+  /// a scenario's `pose` and keyframes give, as a quaternion). NAME is the
+  /// obstacle's name with every character outside [A-Za-z0-9_-] as '_' (the
+  /// header stays plain CSV), and `#k` (k from 2) appended to a later one
+  /// that would repeat an earlier one's name.
+  static std::vector<std::string> obstacle_columns(const std::vector<std::string>& moving_obstacles);
 
  private:
   void put(double v);
+  void put_obstacles(const TraceRow& r);
   std::FILE* file_ = nullptr;
   std::string path_;
   int write_error_ = 0;  // errno of the first failed write, 0 if none
   std::string line_;
+  std::size_t obstacles_ = 0;  // moving obstacles in each row
 };
 
 /// A trace file that cannot be read: bad input (exit 2), not a fault.

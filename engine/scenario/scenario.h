@@ -355,6 +355,40 @@ struct PerceptionConfig {
   }
 };
 
+/// When the net replans by itself during a run (scenes with moving
+/// obstacles only: a static world never blocks a plan it was planned in).
+/// At every camera frame that moved something, the remaining plan is
+/// checked against the moving obstacles where the net now sees them: the
+/// tool path (a tool-space plan) or the joint path (a joint-space plan,
+/// whole arm) coming within `margin` of one, and closer than the robot is
+/// now, is blocked. An arm that has not moved its tool by 1 cm for
+/// `hold_time` while its goal is not reached and speed and separation
+/// monitoring is not slowing it (a damper holding it) is held. Either way
+/// the current task is planned again from the current state (runner/replan.h);
+/// a plan that fails leaves the old one running, to be tried again.
+struct ReplanConfig {
+  bool when_blocked = true;
+  double margin = 0.02;
+  double hold_time = 1.5;
+  std::int64_t max_replans = 10;
+  double min_interval = 0.5;
+  bool operator==(const ReplanConfig&) const = default;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    // replan when the remaining plan is blocked or the arm held
+    a("when_blocked", when_blocked);
+    // [m] the remaining plan must stay this far from the moving obstacles
+    a("margin", margin, field::non_negative("[m]"));
+    // [s] an arm held this long replans (0: never for being held)
+    a("hold_time", hold_time, field::non_negative("[s]"));
+    // replans (attempts) per run at most
+    a("max_replans", max_replans, field::non_negative());
+    // [s] between two replans at least
+    a("min_interval", min_interval, field::non_negative("[s]"));
+  }
+};
+
 /// Speed and separation monitoring (ISO/TS 15066:2016, 5.5.4) against every
 /// moving obstacle (each counts as a body part of a person): the monitor
 /// always runs in scenes with moving obstacles; `speed_scaling` also slows
@@ -450,6 +484,7 @@ struct Scenario {
   WorldConfig world;
   PerceptionConfig perception;
   SsmConfig ssm;
+  ReplanConfig replan;
   MapConfig map;
   std::vector<TaskConfig> tasks;
   SimConfig sim;
@@ -476,6 +511,8 @@ struct Scenario {
     a("perception", perception, field::omitted_if_default());
     // written only when it differs from the defaults
     a("ssm", ssm, field::omitted_if_default());
+    // written only when it differs from the defaults
+    a("replan", replan, field::omitted_if_default());
     a("map", map);
     // `task:` (one) or `tasks:` (done in order); never empty
     a.one_or_list("task", "tasks", tasks, field::required("a task {goal, ...}"));

@@ -18,22 +18,28 @@ MovingObstacleMap::MovingObstacleMap(const OccupancySpec& spec, std::vector<Obst
   }
   for (std::size_t i = 0; i < obstacles_.size(); ++i)
     if (!moves[i]) fixed.push_back(obstacles_[i]);
-  // the whole map as build_occupancy makes it; what does not move beside it
-  field_ = std::make_unique<IncrementalDistanceField>(build_occupancy(spec, obstacles_));
-  fixed_ = build_occupancy(spec, fixed).data();
+  // what does not move, then the whole map: build_occupancy of every
+  // obstacle is the union of the two (each voxel is marked by the same test)
+  VoxelGrid grid = build_occupancy(spec, fixed);
+  fixed_ = grid.data();
   covered_by_.assign(fixed_.size(), 0);
   voxels_.resize(obstacles_.size());
   for (int index : moving_) {
-    voxels_[static_cast<std::size_t>(index)] = voxels_at(index, Eigen::Isometry3d::Identity());
-    for (std::int64_t v : voxels_[static_cast<std::size_t>(index)]) ++covered_by_[static_cast<std::size_t>(v)];
+    voxels_[static_cast<std::size_t>(index)] = voxels_at(grid, index, Eigen::Isometry3d::Identity());
+    for (std::int64_t v : voxels_[static_cast<std::size_t>(index)]) {
+      ++covered_by_[static_cast<std::size_t>(v)];
+      grid.data()[static_cast<std::size_t>(v)] = 1;
+    }
   }
+  field_ = std::make_unique<IncrementalDistanceField>(std::move(grid));
 }
 
-std::vector<std::int64_t> MovingObstacleMap::voxels_at(int index, const Eigen::Isometry3d& pose) const {
+std::vector<std::int64_t> MovingObstacleMap::voxels_at(const VoxelGrid& grid, int index,
+                                                       const Eigen::Isometry3d& pose) const {
   std::vector<std::int64_t> out;
   for (Shape shape : obstacles_[static_cast<std::size_t>(index)].shapes) {
     shape.pose = pose * shape.pose;
-    const std::vector<std::int64_t> some = shape_voxels(shape, grid());
+    const std::vector<std::int64_t> some = shape_voxels(shape, grid);
     out.insert(out.end(), some.begin(), some.end());
   }
   // an obstacle of several shapes covers a voxel once
@@ -47,7 +53,7 @@ void MovingObstacleMap::move(int index, const Eigen::Isometry3d& pose) {
     throw std::invalid_argument("MovingObstacleMap: obstacle " + std::to_string(index) + " does not move");
   std::vector<std::int64_t>& now = voxels_[static_cast<std::size_t>(index)];
   const std::vector<std::int64_t> old = std::move(now);
-  now = voxels_at(index, pose);
+  now = voxels_at(grid(), index, pose);
   for (std::int64_t v : old) --covered_by_[static_cast<std::size_t>(v)];
   for (std::int64_t v : now) ++covered_by_[static_cast<std::size_t>(v)];
   // only the voxels it left or entered can change (set_occupied ignores the rest)

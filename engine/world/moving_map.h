@@ -34,7 +34,8 @@ class MovingObstacleMap {
   IncrementalDistanceField::Work refresh() { return field_->refresh(); }
 
  private:
-  std::vector<std::int64_t> voxels_at(int index, const Eigen::Isometry3d& pose) const;
+  // the voxels of `grid` obstacle `index` covers at `pose`, each once
+  std::vector<std::int64_t> voxels_at(const VoxelGrid& grid, int index, const Eigen::Isometry3d& pose) const;
 
   std::vector<Obstacle> obstacles_;  // at t = 0
   std::vector<int> moving_;
