@@ -1,5 +1,7 @@
 #include "vsnet/runner/trace_check.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -19,6 +21,7 @@ std::string CheckReport::text() const {
   std::snprintf(buf, sizeof buf, "checked %s: %lld rows, %lld configurations\n", trace_path.c_str(),
                 rows, configurations);
   out += buf;
+  out += note;
   for (const auto& c : contacts) {
     std::snprintf(buf, sizeof buf, "contact t=%.4f s %s / %s depth %.4f m\n", c.t, c.link.c_str(),
                   c.obstacle.c_str(), c.depth_m);
@@ -35,35 +38,42 @@ namespace {
 
 // A trace written with moving obstacles carries their poses (TraceWriter::
 // obstacle_columns). The check places the obstacles from the scenario's
-// keyframes; the columns, where present, must agree with them row by row,
-// or the trace was recorded with another motion and the check would judge
-// a world the run never saw.
-void check_obstacle_columns(const TraceTable& table, const Scenario& scenario, const MovingWorld& moving,
-                            const std::string& trace_path) {
+// keyframes; where the columns say otherwise (the trace was recorded with
+// another motion, or the scenario was edited to ask "what if") the report
+// says by how much, so a verdict is never read as about the recorded world
+// when it is about another. "" when they agree (or are absent).
+std::string obstacle_columns_note(const TraceTable& table, const Scenario& scenario, const MovingWorld& moving) {
   std::vector<std::string> names;
   for (int index : moving.moving()) names.push_back(scenario.world.obstacles[static_cast<std::size_t>(index)].name);
   const std::vector<std::string> columns = TraceWriter::obstacle_columns(names);
   const int t_col = table.column("t");
+  std::string note;
   for (std::size_t m = 0; m < names.size(); ++m) {
     int col[7];
     bool present = true;
     for (int c = 0; c < 7; ++c) present = (col[c] = table.column(columns[7 * m + c])) >= 0 && present;
     if (!present) continue;  // a trace without them (Python's, an older one): the keyframes alone
     const int index = moving.moving()[m];
-    for (std::size_t r = 0; r < table.rows.size(); ++r) {
-      const auto& row = table.rows[r];
+    double worst_m = 0.0, worst_rad = 0.0, at_t = 0.0;
+    for (const auto& row : table.rows) {
       const Eigen::Isometry3d expected = moving.motion(index).pose_at(row[t_col]);
       const Eigen::Vector3d at(row[col[0]], row[col[1]], row[col[2]]);
       const Eigen::Quaterniond turn(row[col[3]], row[col[4]], row[col[5]], row[col[6]]);
       const double moved = (at - expected.translation()).norm();
-      const double turned = turn.norm() > 0.5 ? turn.angularDistance(Eigen::Quaterniond(expected.linear())) : 1.0;
-      if (moved > 1e-6 || turned > 1e-6)  // [m], [rad]: the columns hold round-trip text
-        throw TraceError(trace_path + ":" + std::to_string(r + 2) + ": obstacle " + names[m] + " is " +
-                         std::to_string(1000.0 * moved) + " mm / " + std::to_string(turned) +
-                         " rad from where the scenario's motion puts it at t = " + std::to_string(row[t_col]) +
-                         " s: the trace was recorded with another motion");
+      const double turned = turn.norm() > 0.5 ? turn.angularDistance(Eigen::Quaterniond(expected.linear())) : M_PI;
+      if (moved > worst_m || turned > worst_rad) at_t = row[t_col];
+      worst_m = std::max(worst_m, moved);
+      worst_rad = std::max(worst_rad, turned);
     }
+    if (worst_m <= 1e-6 && worst_rad <= 1e-6) continue;  // [m], [rad]: the columns are round-trip text
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "note: obstacle %s in the trace is up to %.1f mm / %.3f rad from the scenario's motion "
+                  "(at t = %.3f s): checked against the scenario's motion\n",
+                  names[m].c_str(), 1000.0 * worst_m, worst_rad, at_t);
+    note += text;
   }
+  return note;
 }
 
 }  // namespace
@@ -96,10 +106,10 @@ CheckReport check_trace(const Scenario& scenario, const std::string& trace_path,
   // moving obstacles: at their true pose at every row and sub-step time,
   // from the scenario's keyframes (the trace's t column says when)
   const MovingWorld moving(scenario);
-  check_obstacle_columns(table, scenario, moving, trace_path);
 
   CheckReport report;
   report.trace_path = trace_path;
+  report.note = obstacle_columns_note(table, scenario, moving);
   report.rows = static_cast<long long>(table.rows.size());
   report.min_clearance_m = std::numeric_limits<double>::infinity();
   Eigen::VectorXd q_prev(n), q(n), qi(n);

@@ -17,6 +17,8 @@ struct CheckReport {
   std::vector<ContactRecord> contacts;           // one per (link, obstacle) pair: first time, max depth
   double min_clearance_m = 0.0;
   std::string min_clearance_link, min_clearance_obstacle;
+  /// "" or lines "note: obstacle ... from the scenario's motion ...".
+  std::string note;
   /// Human-readable report for stdout.
   std::string text() const;
 };
@@ -24,9 +26,10 @@ struct CheckReport {
 /// Reads the trace (columns t, q1..qn; others ignored), interpolates
 /// `substeps` configurations per interval linearly in joint space, and checks
 /// each; moving obstacles are placed at their true pose at each row's and
-/// sub-step's time (t interpolated like q); a trace's obstacle columns
-/// (TraceWriter::obstacle_columns), where present, must agree with those
-/// poses (else TraceError: the trace was recorded with another motion). Throws ScenarioError for a bad scenario, std::runtime_error
+/// sub-step's time (t interpolated like q). A trace's obstacle columns
+/// (TraceWriter::obstacle_columns), where present, are compared with those
+/// poses: CheckReport::note says where they differ (a trace recorded with
+/// another motion, or a scenario edited to ask what if). Throws ScenarioError for a bad scenario, std::runtime_error
 /// ("FILE:LINE: ...") for a bad trace.
 CheckReport check_trace(const Scenario& scenario, const std::string& trace_path, int substeps);
 
