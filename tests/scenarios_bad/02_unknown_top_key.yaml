@@ -1,4 +1,4 @@
-# expect: {file}:7:1: simulation: expected one of name, description, robot, world, perception, ssm, map, task, tasks, sim, pipeline, variants, got unknown key "simulation"
+# expect: {file}:7:1: simulation: expected one of name, description, robot, world, perception, ssm, replan, map, task, tasks, sim, pipeline, variants, got unknown key "simulation"
 name: bad
 robot:
   initial_q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
