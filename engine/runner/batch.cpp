@@ -115,6 +115,10 @@ constexpr Column kColumns[] = {
     text_column("wall_s", &CaseRow::wall_s, "timing.wall_s"),
     text_column("message", &CaseRow::message, "message"),
     text_column("result_path", &CaseRow::result_path),
+    text_column("final_position_error_m", &CaseRow::final_position_error_m, "final_position_error_m"),
+    text_column("final_orientation_error_rad", &CaseRow::final_orientation_error_rad,
+                "final_orientation_error_rad"),
+    text_column("why", &CaseRow::why, "why.summary"),
 };
 
 std::string cell(const CaseRow& row, const Column& column) {
@@ -277,7 +281,10 @@ std::vector<CaseRow> read_results_csv(const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw ResultsFileError(path + ":1: empty file");
   const std::vector<std::string> header = parse_csv_line(line);
-  if (header != results_csv_header()) throw ResultsFileError(path + ":1: not a vsnet results.csv header");
+  const std::vector<std::string> current = results_csv_header();
+  // an older vsnet's file: a leading part of today's columns (never reordered, only appended)
+  const bool older = header.size() < current.size() && std::equal(header.begin(), header.end(), current.begin());
+  if (header != current && !older) throw ResultsFileError(path + ":1: not a vsnet results.csv header");
   std::vector<CaseRow> rows;
   int line_no = 1;
   while (std::getline(in, line)) {
@@ -315,11 +322,14 @@ std::string format_table(const std::vector<CaseRow>& rows) {
   };
   std::vector<std::vector<std::string>> cells = {{"scenario", "variant", "status", "success",
                                                   "time_s", "xtrack_max_mm", "clearance_mm",
-                                                  "jl_margin_rad", "ctrl_us_med"}};
+                                                  "jl_margin_rad", "ctrl_us_med", "pos_err_mm",
+                                                  "ori_err_rad", "why"}};
   for (const auto& r : rows)
     cells.push_back({r.scenario, r.variant, r.status, r.success ? "yes" : "no", num(r.time_to_goal_s, 1, 3),
                      num(r.cross_track_max_m, 1e3, 1), num(r.min_clearance_m, 1e3, 1),
-                     num(r.joint_limit_margin_min_rad, 1, 3), num(r.controller_us_median, 1, 2)});
+                     num(r.joint_limit_margin_min_rad, 1, 3), num(r.controller_us_median, 1, 2),
+                     num(r.final_position_error_m, 1e3, 2), num(r.final_orientation_error_rad, 1, 3),
+                     r.why.empty() ? "-" : r.why});
   std::vector<std::size_t> width(cells[0].size(), 0);
   for (const auto& row : cells)
     for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());

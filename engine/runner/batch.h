@@ -36,6 +36,8 @@ struct CaseRow {
       min_clearance_link, joint_limit_margin_min_rad, contacts, limit_violations,
       controller_us_median, controller_us_p99, wall_s;  // as written in result.json ("" if null)
   std::string result_path;
+  // appended after result_path (the file's columns are only ever appended)
+  std::string final_position_error_m, final_orientation_error_rad, why;  // why: result.json's why.summary
 };
 
 /// The row of a finished case: from its result.json when there is one,
@@ -51,10 +53,13 @@ std::vector<std::string> results_csv_header();
 std::string results_csv_line(const CaseRow& row);
 /// Sorted by (scenario, variant): shards merged give the same file as one run.
 void write_results_csv(std::vector<CaseRow> rows, const std::string& path);
-/// Throws std::runtime_error("FILE:LINE: ...") for a malformed file.
+/// Throws std::runtime_error("FILE:LINE: ...") for a malformed file. A file
+/// written by an older vsnet (its header a leading part of today's: columns
+/// are only appended) reads with the newer columns empty.
 std::vector<CaseRow> read_results_csv(const std::string& path);
 /// The stdout table: status, success, time to goal, max cross-track, min
-/// clearance, joint-limit margin, controller us.
+/// clearance, joint-limit margin, controller us, final position and
+/// orientation errors, and why a failed run ended where it did.
 std::string format_table(const std::vector<CaseRow>& rows);
 
 }  // namespace vsnet

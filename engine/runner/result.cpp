@@ -38,15 +38,19 @@ std::string RunResult::summary() const {
   }
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "%s [%s]: %s%s, t=%.3f s, pos err %.2f mm, min clearance %.1f mm (%s/%s), "
+                "%s [%s]: %s%s, t=%.3f s, pos err %.2f mm, ori err %.3f rad, min clearance %.1f mm (%s/%s), "
                 "contacts %zu, cross-track max %.1f mm, controller %.1f us median, RTF %.1f",
                 scenario.c_str(), variant.c_str(), to_string(status), success() ? " (success)" : "",
                 std::isfinite(time_to_goal_s) ? time_to_goal_s : timing.sim_s,
-                1e3 * final_position_error_m, 1e3 * min_clearance_m, min_clearance_link.c_str(),
+                1e3 * final_position_error_m, final_orientation_error_rad, 1e3 * min_clearance_m,
+                min_clearance_link.c_str(),
                 min_clearance_obstacle.c_str(), contacts.size(), 1e3 * cross_track_max_m,
                 timing.controller_us.median, timing.real_time_factor);
   std::string s = buf;
-  if (!message.empty()) s += " — " + message;
+  // the event that ended the run, then what held the robot (result.json "why")
+  std::string why_text = message;
+  if (why.present && !why.summary.empty()) why_text += (why_text.empty() ? "" : "; ") + why.summary;
+  if (!why_text.empty()) s += " — " + why_text;
   return s;
 }
 
@@ -110,6 +114,54 @@ void write_dynamic(JsonWriter& w, const DynamicWorldResult& d) {
   w.end_object();
 }
 
+// "why": what held a run that did not succeed (diagnosis.h); a part that
+// does not apply is null.
+void write_why(JsonWriter& w, const WhyRecord& y) {
+  w.key("why").begin_object();
+  w.key("summary").value(y.summary).key("task").value(y.task);
+  w.key("position").begin_object();
+  w.key("error_m").value(y.position_error_m).key("tolerance_m").value(y.position_tolerance_m);
+  w.key("within").value(y.position_within).end_object();
+  w.key("orientation").begin_object();
+  w.key("error_rad").value(y.orientation_error_rad).key("tolerance_rad").value(y.orientation_tolerance_rad);
+  w.key("within").value(y.orientation_within).end_object();
+  w.key("tool_speed_m_s").value(y.tool_speed_m_s).key("tool_angular_speed_rad_s").value(y.tool_angular_speed_rad_s);
+  w.key("stalled").value(y.stalled);
+  w.key("damper");
+  if (y.damper.present) {
+    w.begin_object().key("link").value(y.damper.link).key("obstacle").value(y.damper.obstacle);
+    w.key("distance_m").value(y.damper.distance_m).key("cutoff_m").value(y.damper.cutoff_m).end_object();
+  } else {
+    w.null();
+  }
+  w.key("joint_limit");
+  if (y.joint_limit.joint != 0) {
+    w.begin_object().key("joint").value(y.joint_limit.joint).key("side").value(y.joint_limit.side);
+    w.key("margin_rad").value(y.joint_limit.margin_rad).key("at_limit").value(y.joint_limit.at_limit).end_object();
+  } else {
+    w.null();
+  }
+  w.key("limit_violation");
+  if (y.limit_violation.present) {
+    const auto& v = y.limit_violation;
+    w.begin_object().key("t").value(v.t).key("joint").value(v.joint).key("kind").value(v.kind);
+    w.key("value").value(v.value).key("limit").value(v.limit).end_object();
+  } else {
+    w.null();
+  }
+  w.key("contact");
+  if (y.contact.present) {
+    const ContactRecord& c = y.contact.contact;
+    w.begin_object().key("t").value(c.t).key("link").value(c.link).key("obstacle").value(c.obstacle);
+    w.key("depth_m").value(c.depth_m).end_object();
+  } else {
+    w.null();
+  }
+  w.key("controller").begin_object();
+  w.key("status").value(y.controller_status).key("reason").value(y.controller_reason).end_object();
+  w.end_object();
+}
+
 }  // namespace
 
 std::string to_json(const RunResult& r) {
@@ -123,6 +175,7 @@ std::string to_json(const RunResult& r) {
   w.key("success").value(r.success());
   w.key("collision_free").value(r.collision_free());
   w.key("message").value(r.message);
+  if (r.why.present) write_why(w, r.why);  // only when the run did not succeed
   w.key("contacts").begin_array();
   for (const auto& c : r.contacts) {
     w.begin_object();

@@ -63,6 +63,45 @@ struct DynamicWorldResult {
   long long world_updates = 0;  // camera frames that changed the net's view
 };
 
+/// What held a run that did not succeed (result.json "why"; diagnosis.h
+/// decides it). Numbers are NaN where the run has none (null in JSON).
+struct WhyRecord {
+  bool present = false;  // only for a run that did not succeed
+  int task = 0;          // 1-based: the task the run ended in
+  double position_error_m = std::numeric_limits<double>::quiet_NaN();
+  double position_tolerance_m = std::numeric_limits<double>::quiet_NaN();
+  double orientation_error_rad = std::numeric_limits<double>::quiet_NaN();
+  double orientation_tolerance_rad = std::numeric_limits<double>::quiet_NaN();
+  bool position_within = false, orientation_within = false;
+  double tool_speed_m_s = std::numeric_limits<double>::quiet_NaN();          // at the end
+  double tool_angular_speed_rad_s = std::numeric_limits<double>::quiet_NaN();
+  bool stalled = false;  // both speeds below diagnosis.h's thresholds
+  struct Damper {        // the nearest pair the controller's dampers got on the last tick
+    bool present = false;
+    std::string link, obstacle;
+    double distance_m = 0.0, cutoff_m = 0.0;
+  } damper;
+  struct JointLimit {  // the joint nearest a position limit at the end
+    int joint = 0;     // 1-based; 0: unknown
+    std::string side;  // "lower" or "upper"
+    double margin_rad = std::numeric_limits<double>::quiet_NaN();
+    bool at_limit = false;  // margin below diagnosis.h's kAtLimitRad
+  } joint_limit;
+  struct Limit {  // the limit monitor's first violation
+    bool present = false;
+    double t = 0.0;
+    int joint = 0;     // 1-based
+    std::string kind;  // position, velocity, acceleration, jerk
+    double value = 0.0, limit = 0.0;
+  } limit_violation;
+  struct FirstContact {
+    bool present = false;
+    ContactRecord contact;
+  } contact;
+  std::string controller_status, controller_reason;  // the last tick's ("ok", "degraded", "failed")
+  std::string summary;  // the short clause (diagnosis.h's why_clause)
+};
+
 struct Percentiles {
   double median = 0.0, p99 = 0.0, max = 0.0;
 };
@@ -97,6 +136,7 @@ struct RunResult {
   } timing;
   std::array<PluginStamp, 4> plugins;  // planner, trajectory, guidance, controller
   DynamicWorldResult dynamic;
+  WhyRecord why;  // set when the run ends without success
 
   bool collision_free() const { return contacts.empty(); }
   bool success() const;

@@ -11,7 +11,8 @@ namespace {
 // goes through std::stod when the table is printed.
 constexpr std::string_view kNumberColumns[] = {
     "time_to_goal_s", "cross_track_max_m", "cross_track_rms_m", "min_clearance_m",
-    "joint_limit_margin_min_rad", "controller_us_median", "controller_us_p99", "wall_s"};
+    "joint_limit_margin_min_rad", "controller_us_median", "controller_us_p99", "wall_s",
+    "final_position_error_m", "final_orientation_error_rad"};
 constexpr std::string_view kCountColumns[] = {"exit_code", "contacts", "limit_violations"};
 
 bool is_finite_number(std::string_view s) {

@@ -10,6 +10,7 @@
 #include "vsnet/model/limit_shaping.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
+#include "vsnet/runner/diagnosis.h"
 #include "vsnet/runner/dynamic_run.h"
 #include "vsnet/runner/json_writer.h"
 #include "vsnet/runner/map_setup.h"
@@ -132,6 +133,7 @@ struct Simulation::Impl {
     // a caller's controller (Python) gets the pairs too: it may use them
     const double cutoff = controller_stage->proximity_cutoff();
     wants_proximity = cutoff > 0.0;
+    proximity_cutoff_m = cutoff;
     if (wants_proximity) proximity.set_cutoff(cutoff);
     if (overrides.guidance != nullptr) result.plugins[2] = overrides.guidance_stamp;
     if (overrides.controller != nullptr) result.plugins[3] = overrides.controller_stamp;
@@ -202,10 +204,38 @@ struct Simulation::Impl {
     }
     if (how.status == RunStatus::Reached && limit_monitor.total() > 0) how.status = RunStatus::LimitViolation;
     result.status = how.status;
+    if (how.status == RunStatus::Collision || how.status == RunStatus::LimitViolation) record_final_row();
     result.fault = how.fault;
     result.message = how.fault ? "fault: " + how.message : std::move(how.message);
+    if (!result.success()) result.why = diagnose(end_state());
     finished = true;
     finalize();
+  }
+
+  // What diagnose() reads: the state, the monitors and the last tick's
+  // controller output and pairs, as the run ended.
+  RunEndState end_state() const {
+    RunEndState e;
+    e.status = result.status;
+    const std::size_t task = std::min(task_index, scenario.tasks.size() - 1);
+    e.task = static_cast<int>(task) + 1;
+    e.position_error_m = result.final_position_error_m;
+    e.orientation_error_rad = result.final_orientation_error_rad;
+    e.position_tolerance_m = scenario.tasks[task].tolerance.position;
+    e.orientation_tolerance_rad = scenario.tasks[task].tolerance.orientation;
+    e.tool_linear_velocity = state.tool_linear_velocity;
+    e.tool_angular_velocity = state.tool_angular_velocity;
+    e.q = &state.q;
+    e.limits = &model.limits();
+    e.pairs = &proximity_pairs;
+    e.proximity_cutoff_m = proximity_cutoff_m;
+    e.model = &model;
+    e.obstacles = &obstacles;
+    e.controller_status = command.status;
+    e.controller_reason = command.output.reason;
+    if (limit_monitor.first_violation()) e.first_violation = &*limit_monitor.first_violation();
+    if (!result.contacts.empty()) e.first_contact = &result.contacts.front();
+    return e;
   }
 
   // Fills what is derived from the whole run; once finished, writes
@@ -522,6 +552,22 @@ struct Simulation::Impl {
     if (trace.is_open()) trace.write(row);
   }
 
+  // A run that ends in a contact or a limit violation ends its trace with
+  // the state it ended in (the step's outcome, which no next row shows), so
+  // that `vsnet check` on the trace sees what the monitors saw. No stage ran
+  // for it: its command and reference columns repeat the last tick's, and
+  // controller_us is 0. The column set stays (ARCHITECTURE.md Part 1).
+  void record_final_row() {
+    if (ticks == 0 || row.t == t) return;  // nothing stepped since the last row
+    row.t = t;
+    row.q = state.q;
+    row.dq = state.dq;
+    row.tool = state.tool;
+    row.min_clearance_m = clearance_now;
+    row.controller_us = 0.0;
+    if (trace.is_open()) trace.write(row);
+  }
+
   // The reflex, then Bullet's step; returns the reflex's new violations.
   int step_physics() {
     const Eigen::VectorXd& dq_cmd = command.output.dq_cmd;
@@ -638,6 +684,7 @@ struct Simulation::Impl {
   std::vector<ProximityPair> proximity_pairs;
   std::vector<Contact> tick_contacts;  // Bullet's and the exact clearance's, this tick
   bool wants_proximity = false;
+  double proximity_cutoff_m = 0.0;  // [m] the controller's (0: it asks for no pairs)
   DistanceField field_storage;
   PluginInstance<Planner> planner;
   PluginInstance<Trajectory> trajectory;
