@@ -19,6 +19,7 @@
 #include "vsnet/app/gui.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
+#include "vsnet/runner/feasibility.h"
 #include "vsnet/runner/map_setup.h"
 #include "vsnet/runner/runner.h"
 #include "vsnet/runner/world_setup.h"
@@ -38,7 +39,8 @@ const char* kUsage =
     "  run SCENARIO.yaml [--variant V] [--out DIR] [--set KEY=VALUE]... [--no-trace]\n"
     "                                 run one scenario; writes DIR/result.json, trace.csv,\n"
     "                                 effective_scenario.yaml (default DIR: out/<name>/<variant>)\n"
-    "  validate SCENARIO.yaml...      check scenario files (every variant) without running\n"
+    "  validate SCENARIO.yaml...      check scenario files (every variant) without running:\n"
+    "                                 well formed, a free start, goals within reach\n"
     "  plugins [--json]               list discovered plugins and their parameters\n"
     "  compare SCENARIO.yaml... [--variants V1,V2|all] [--jobs N] [--out DIR] [--shard K/N]\n"
     "          [--resume] [--timeout S]\n"
@@ -67,7 +69,10 @@ const std::map<std::string, const char*> kCommandHelp = {
     {"validate",
      "usage: vsnet validate SCENARIO.yaml... [--plugin-path DIR]...\n"
      "Checks each file, with every variant applied, against the schema, the robot and the\n"
-     "plugins' parameter schemas, without running. Prints 'ok FILE' per good file.\n"
+     "plugins' parameter schemas, without running; then whether it can work: the start\n"
+     "configuration free of contact (as a run judges contacts), each goal pose within the\n"
+     "Panda's reach (analytic IK, q7 swept) with an IK solution free of contact, each goal_q\n"
+     "free of contact. Prints 'ok FILE' per good file.\n"
      "exit: 0 all good, 2 at least one bad file (each error on stderr)\n"},
     {"plugins",
      "usage: vsnet plugins [--json] [--plugin-path DIR]...\n"
@@ -129,7 +134,11 @@ int cmd_validate(int argc, char** argv) {
   for (const auto& file : args.positional) {
     try {
       // base first, then each variant (the file parsed once: linear in variants)
-      for (const Scenario& scenario : load_scenario_variants(file)) validate_setup(scenario, registry);
+      // then whether it can work: a free start, goals within reach and free
+      for (const Scenario& scenario : load_scenario_variants(file)) {
+        validate_setup(scenario, registry);
+        check_feasible(scenario);
+      }
       std::printf("ok %s\n", file.c_str());
     } catch (const ScenarioError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());

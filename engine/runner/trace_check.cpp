@@ -4,12 +4,10 @@
 #include <stdexcept>
 
 #include "vsnet/model/robot_model.h"
-#include "vsnet/runner/moving_world.h"
+#include "vsnet/runner/configuration_check.h"
 #include "vsnet/runner/setup.h"
 #include "vsnet/runner/trace_writer.h"
 #include "vsnet/runner/world_setup.h"
-#include "vsnet/sim/monitors.h"
-#include "vsnet/sim/sim_world.h"
 
 namespace vsnet {
 
@@ -48,37 +46,18 @@ CheckReport check_trace(const Scenario& scenario, const std::string& trace_path,
                                "' (the robot has " + std::to_string(n) + " joints)");
 
   const std::vector<Obstacle> obstacles = build_obstacles(scenario);
-  const Pose& b = scenario.robot.base;
-  const Eigen::Isometry3d base = make_pose(Eigen::Vector3d(b.xyz[0], b.xyz[1], b.xyz[2]),
-                                           Eigen::Vector3d(b.rpy[0], b.rpy[1], b.rpy[2]));
-  SimOptions options;
-  options.ground = scenario.world.ground;
-  SimWorld sim(model, base, obstacles, options);
-  ContactMonitor contacts(sim);
-  ClearanceMonitor clearance(model, base, obstacles);
-  // moving obstacles: at their true pose at every row and sub-step time,
-  // from the scenario's keyframes (the trace's t column says when)
-  const MovingWorld moving(scenario);
+  // the run's verdict per configuration; moving obstacles at their true
+  // pose at every row and sub-step time (the trace's t column says when)
+  ConfigurationCheck verdict(scenario, model, obstacles);
 
   CheckReport report;
   report.trace_path = trace_path;
   report.rows = static_cast<long long>(table.rows.size());
   report.min_clearance_m = std::numeric_limits<double>::infinity();
   Eigen::VectorXd q_prev(n), q(n), qi(n);
-  Poses poses;
-  std::vector<Contact> found;
   auto check = [&](const Eigen::VectorXd& config, double t) {
     ++report.configurations;
-    for (int index : moving.moving()) {
-      const Eigen::Isometry3d pose = moving.displacement(index, t);
-      sim.set_obstacle_pose(index, pose);
-      clearance.set_obstacle_pose(index, pose);
-    }
-    model.forward_kinematics(config, poses);
-    const Clearance& cl = clearance.update(poses);
-    found = contacts.check_configuration(config, t);
-    add_clearance_contacts(t, clearance, found);
-    for (const auto& c : found) {
+    for (const auto& c : verdict.contacts(config, t)) {
       bool known = false;
       for (auto& rec : report.contacts) {
         if (rec.link == c.link && rec.obstacle == c.obstacle) {
@@ -88,6 +67,7 @@ CheckReport check_trace(const Scenario& scenario, const std::string& trace_path,
       }
       if (!known) report.contacts.push_back({t, c.link, c.obstacle, c.depth});
     }
+    const Clearance& cl = verdict.clearance();
     if (cl.distance < report.min_clearance_m) {
       report.min_clearance_m = cl.distance;
       report.min_clearance_link = cl.link;
