@@ -121,6 +121,11 @@ constexpr Column kColumns[] = {
     text_column("why", &CaseRow::why, "why.summary"),
 };
 
+// The columns of the first results.csv (scenario .. result_path): a file
+// with at least these, in this order, is one an older vsnet wrote.
+constexpr std::size_t kFirstFormatColumns = 18;
+static_assert(std::string_view(kColumns[kFirstFormatColumns - 1].name) == "result_path");
+
 std::string cell(const CaseRow& row, const Column& column) {
   if (column.flag) return row.*column.flag ? "true" : "false";
   if (column.integer) return std::to_string(row.*column.integer);
@@ -282,8 +287,10 @@ std::vector<CaseRow> read_results_csv(const std::string& path) {
   if (!std::getline(in, line)) throw ResultsFileError(path + ":1: empty file");
   const std::vector<std::string> header = parse_csv_line(line);
   const std::vector<std::string> current = results_csv_header();
-  // an older vsnet's file: a leading part of today's columns (never reordered, only appended)
-  const bool older = header.size() < current.size() && std::equal(header.begin(), header.end(), current.begin());
+  // an older vsnet's file: today's columns up to some later than result_path
+  // (the first format's last), never reordered, only appended
+  const bool older = header.size() >= kFirstFormatColumns && header.size() < current.size() &&
+                     std::equal(header.begin(), header.end(), current.begin());
   if (header != current && !older) throw ResultsFileError(path + ":1: not a vsnet results.csv header");
   std::vector<CaseRow> rows;
   int line_no = 1;
@@ -313,6 +320,19 @@ std::vector<CaseRow> read_results_csv(const std::string& path) {
   return rows;
 }
 
+namespace {
+
+// The table's last column: the event that ended a failed run (its message)
+// and what held it (result.json's why.summary), as the summary line says them.
+std::string why_cell(const CaseRow& r) {
+  if (r.success) return "-";
+  std::string cell = r.message;
+  if (!r.why.empty()) cell += (cell.empty() ? "" : "; ") + r.why;
+  return cell.empty() ? "-" : cell;
+}
+
+}  // namespace
+
 std::string format_table(const std::vector<CaseRow>& rows) {
   auto num = [](const std::string& s, double scale, int precision) -> std::string {
     if (s.empty()) return "-";
@@ -329,7 +349,7 @@ std::string format_table(const std::vector<CaseRow>& rows) {
                      num(r.cross_track_max_m, 1e3, 1), num(r.min_clearance_m, 1e3, 1),
                      num(r.joint_limit_margin_min_rad, 1, 3), num(r.controller_us_median, 1, 2),
                      num(r.final_position_error_m, 1e3, 2), num(r.final_orientation_error_rad, 1, 3),
-                     r.why.empty() ? "-" : r.why});
+                     why_cell(r)});
   std::vector<std::size_t> width(cells[0].size(), 0);
   for (const auto& row : cells)
     for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());

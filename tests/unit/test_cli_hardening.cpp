@@ -75,17 +75,17 @@ TEST(CliHardening, CorruptResultsCsvInMergeIsExitTwoWithFileAndLine) {
     return o.err;
   };
   const std::string file = (dir / "results.csv").string();
-  // 18 fields; the 6th (time_to_goal_s) was read with std::stod when printing: exit 3
-  EXPECT_EQ(merge_error("s,base,reached,true,0,abc,,,,,,0,0,,,,msg,"),
+  // 21 fields; the 6th (time_to_goal_s) was read with std::stod when printing: exit 3
+  EXPECT_EQ(merge_error("s,base,reached,true,0,abc,,,,,,0,0,,,,msg,,,,"),
             "error: " + file + ":2: time_to_goal_s: expected a number or nothing, got \"abc\"\n");
-  EXPECT_EQ(merge_error("s,base,reached,true,zero,1.5,,,,,,0,0,,,,msg,"),
+  EXPECT_EQ(merge_error("s,base,reached,true,zero,1.5,,,,,,0,0,,,,msg,,,,"),
             "error: " + file + ":2: exit_code: expected an integer\n");
-  EXPECT_EQ(merge_error("s,base,reached"), "error: " + file + ":2: expected 18 fields, got 3\n");
-  EXPECT_EQ(merge_error("s,base,reached,true,0,1.5,,,,,,x,0,,,,msg,"),
+  EXPECT_EQ(merge_error("s,base,reached"), "error: " + file + ":2: expected 21 fields, got 3\n");
+  EXPECT_EQ(merge_error("s,base,reached,true,0,1.5,,,,,,x,0,,,,msg,,,,"),
             "error: " + file + ":2: contacts: expected an integer, got \"x\"\n");
   // a good row merges, and an error row (no contacts, no violations) too
-  std::ofstream(dir / "results.csv") << header << "\ns,base,reached,true,0,1.5,,,,,,0,0,,,,msg,\n"
-                                    << "s,v,error,false,3,,,,,,,,,,,,crashed,\n";
+  std::ofstream(dir / "results.csv") << header << "\ns,base,reached,true,0,1.5,,,,,,0,0,,,,msg,,,,\n"
+                                    << "s,v,error,false,3,,,,,,,,,,,,crashed,,,,\n";
   EXPECT_EQ(run_vsnet("merge " + dir.string() + " --out " + (dir / "merged").string()).code, 0);
 }
 

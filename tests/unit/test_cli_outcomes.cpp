@@ -157,7 +157,8 @@ TEST(RunEnd, CompareTableAndResultsCsvShowBothErrorsAndWhy) {
   EXPECT_FALSE(rows[0].why.empty());
   for (const char* column : {"pos_err_mm", "ori_err_rad", "why"})
     EXPECT_NE(o.out.find(column), std::string::npos) << o.out;
-  EXPECT_NE(o.out.find(rows[0].why), std::string::npos) << o.out;
+  // the table says the event (the contact) and what held the robot
+  EXPECT_NE(o.out.find(rows[0].message + "; " + rows[0].why), std::string::npos) << o.out;
 }
 
 // ---- validate: can the scenario work?

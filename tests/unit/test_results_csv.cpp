@@ -31,7 +31,8 @@ TEST(ResultsCsv, HeaderIsTheDocumentedColumnsInOrder) {
                                       "min_clearance_m", "min_clearance_link",
                                       "joint_limit_margin_min_rad", "contacts", "limit_violations",
                                       "controller_us_median", "controller_us_p99", "wall_s",
-                                      "message", "result_path"}));
+                                      "message", "result_path", "final_position_error_m",
+                                      "final_orientation_error_rad", "why"}));
 }
 
 TEST(ResultsCsv, RowsReadBackAsWrittenSortedByCase) {
@@ -60,7 +61,7 @@ TEST(ResultsCsv, RowsReadBackAsWrittenSortedByCase) {
   EXPECT_TRUE(rows[1].success);
   EXPECT_FALSE(rows[0].success);
   EXPECT_EQ(rows[0].exit_code, 3);
-  EXPECT_EQ(vsnet::results_csv_line(b), "s1,base,reached,false,3,1.25,,,,panda_link7,,,,,,0.5,,");
+  EXPECT_EQ(vsnet::results_csv_line(b), "s1,base,reached,false,3,1.25,,,,panda_link7,,,,,,0.5,,,,,");
 }
 
 TEST(ResultsCsv, EachColumnComesFromItsResultJsonKey) {
@@ -73,13 +74,37 @@ TEST(ResultsCsv, EachColumnComesFromItsResultJsonKey) {
   "joint_limit_margin_min_rad": 0.2,
   "contacts": [{"link": "panda_link5"}, {"link": "panda_link6"}],
   "limit_violations": {"position": 1, "velocity": 2, "acceleration": 0, "jerk": 4},
-  "timing": {"controller_us": {"median": 11.5, "p99": 30}, "wall_s": 2.25}
+  "timing": {"controller_us": {"median": 11.5, "p99": 30}, "wall_s": 2.25},
+  "final_position_error_m": 0.0015, "final_orientation_error_rad": 0.226,
+  "why": {"summary": "orientation error 0.226 rad > 0.02 rad, stalled", "task": 1}
 })");
   const vsnet::CaseRow r =
       vsnet::row_from_result({"f.yaml", "s", "fast", dir.string()}, 0, "");
   EXPECT_EQ(vsnet::results_csv_line(r),
             "s,fast,reached,true,0,4.5,0.012,0.004,0.031,panda_hand,0.2,2,7,11.5,30,2.25,ok," +
-                (dir / "result.json").string());
+                (dir / "result.json").string() + ",0.0015,0.226,\"orientation error 0.226 rad > 0.02 rad, stalled\"");
+}
+
+// Columns are only appended: a file an older vsnet wrote (its header a
+// leading part of today's) reads, the newer columns empty; and is written
+// back with today's header.
+TEST(ResultsCsv, AnOlderFileWithFewerColumnsReads) {
+  const fs::path dir = temp_dir("older");
+  const std::string old_header =
+      "scenario,variant,status,success,exit_code,time_to_goal_s,cross_track_max_m,"
+      "cross_track_rms_m,min_clearance_m,min_clearance_link,joint_limit_margin_min_rad,contacts,"
+      "limit_violations,controller_us_median,controller_us_p99,wall_s,message,result_path\n";
+  write_file(dir / "results.csv", old_header + "s,base,timeout,false,1,,0.01,0.005,0.1,panda_hand,0.2,0,0,3.1,5.2,0.8,"
+                                               "task 1 not reached within 5 s,/r.json\n");
+  const std::vector<vsnet::CaseRow> rows = vsnet::read_results_csv((dir / "results.csv").string());
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].message, "task 1 not reached within 5 s");
+  EXPECT_EQ(rows[0].result_path, "/r.json");
+  EXPECT_EQ(rows[0].final_position_error_m, "");
+  EXPECT_EQ(rows[0].why, "");
+  // a leading part only: a reordered or foreign header is still refused
+  write_file(dir / "swapped.csv", "variant,scenario\n");
+  EXPECT_THROW(vsnet::read_results_csv((dir / "swapped.csv").string()), std::runtime_error);
 }
 
 TEST(ResultsCsv, MalformedFilesNameTheLineAndColumn) {
@@ -87,7 +112,8 @@ TEST(ResultsCsv, MalformedFilesNameTheLineAndColumn) {
   const std::string header =
       "scenario,variant,status,success,exit_code,time_to_goal_s,cross_track_max_m,"
       "cross_track_rms_m,min_clearance_m,min_clearance_link,joint_limit_margin_min_rad,contacts,"
-      "limit_violations,controller_us_median,controller_us_p99,wall_s,message,result_path\n";
+      "limit_violations,controller_us_median,controller_us_p99,wall_s,message,result_path,"
+      "final_position_error_m,final_orientation_error_rad,why\n";
   auto error_of = [&](const std::string& name, const std::string& text) -> std::string {
     write_file(dir / name, text);
     try {
@@ -98,9 +124,11 @@ TEST(ResultsCsv, MalformedFilesNameTheLineAndColumn) {
     return "(no error)";
   };
   const std::string p = (dir / "x.csv").string();
-  EXPECT_EQ(error_of("x.csv", header + "s,base,reached,true,zero,,,,,,,,,,,,,\n"),
+  EXPECT_EQ(error_of("x.csv", header + "s,base,reached,true,zero,,,,,,,,,,,,,,,,\n"),
             p + ":2: exit_code: expected an integer");
-  EXPECT_EQ(error_of("x.csv", header + "s,base\n"), p + ":2: expected 18 fields, got 2");
+  EXPECT_EQ(error_of("x.csv", header + "s,base,reached,true,0,,,,,,,,,,,,,,abc,,\n"),
+            p + ":2: final_position_error_m: expected a number or nothing, got \"abc\"");
+  EXPECT_EQ(error_of("x.csv", header + "s,base\n"), p + ":2: expected 21 fields, got 2");
   EXPECT_EQ(error_of("x.csv", "scenario,variant\n"), p + ":1: not a vsnet results.csv header");
   EXPECT_EQ(error_of("x.csv", ""), p + ":1: empty file");
 }
