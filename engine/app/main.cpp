@@ -61,7 +61,9 @@ const std::map<std::string, const char*> kCommandHelp = {
     {"run",
      "usage: vsnet run SCENARIO.yaml [--variant V] [--out DIR] [--set KEY=VALUE]... [--no-trace]\n"
      "                [--plugin-path DIR]...\n"
-     "Runs one scenario headless and prints a one-line summary. Writes DIR/result.json,\n"
+     "Runs one scenario headless and prints a one-line summary (for a failed run: what\n"
+     "ended it, then what held the robot: errors out of tolerance, a stall, the nearest\n"
+     "damper pair, a joint at its limit; result.json's \"why\"). Writes DIR/result.json,\n"
      "DIR/trace.csv (unless --no-trace) and DIR/effective_scenario.yaml (defaults filled in;\n"
      "running it reproduces the run). DIR defaults to out/<scenario name>/<variant>.\n"
      "--set takes dotted paths into the scenario: --set pipeline.controller.params.lambda=0.1\n"
@@ -104,7 +106,9 @@ const std::map<std::string, const char*> kCommandHelp = {
      "usage: vsnet check SCENARIO.yaml --trace trace.csv [--substeps N] [--plugin-path DIR]...\n"
      "Replays a recorded joint trajectory (columns t, q1..qn) through the contact monitor,\n"
      "interpolating N sub-steps between rows (default 10), and reports every contact and\n"
-     "the minimum clearance. exit: 0 collision-free, 1 contact found, 2 bad input\n"},
+     "the minimum clearance. A run's trace ends with the state a collision or a limit\n"
+     "violation ended in, so check on it finds the contacts its result.json lists.\n"
+     "exit: 0 collision-free, 1 contact found, 2 bad input\n"},
 };
 
 PluginRegistry make_registry(const Args& args) {

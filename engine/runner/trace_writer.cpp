@@ -116,8 +116,10 @@ TraceTable read_trace(const std::string& path) {
       const char* const stop = cells[i].data() + cells[i].size();
       auto [end, ec] = std::from_chars(b, stop, row[i]);
       while (end < stop && *end == ' ') ++end;
-      // the whole cell: "0.5abc" is not 0.5, nor "0x10" 0
-      if (ec != std::errc() || end != stop || !std::isfinite(row[i]))
+      // the whole cell: "0.5abc" is not 0.5, nor "0x10" 0; +inf only where the
+      // writer puts it (min_clearance_m of a scene without obstacles)
+      const bool infinite_clearance = table.columns[i] == "min_clearance_m" && row[i] > 0 && std::isinf(row[i]);
+      if (ec != std::errc() || end != stop || (!std::isfinite(row[i]) && !infinite_clearance))
         throw TraceError(path + ":" + std::to_string(line_no) + ": column " +
                                  table.columns[i] + ": expected a finite number, got \"" +
                                  cells[i] + "\"");

@@ -135,6 +135,25 @@ TEST(RunEnd, TimeoutHeldByADamperSaysWhichPairAndWhichError) {
   EXPECT_NE(line.find(text(run.result, "why.summary")), std::string::npos) << line;
 }
 
+// A scene without obstacles writes min_clearance_m = inf on every row: its
+// trace must still be one `vsnet check` reads (it once refused it, exit 2).
+TEST(RunEnd, CheckReadsTheTraceOfASceneWithoutObstacles) {
+  const std::string file = kSource + "/tests/scenarios_good/minimal.yaml";
+  const CaseRun run = run_case(file, "base", "no_obstacles");
+  ASSERT_EQ(run.outcome.code, 0) << run.outcome.err;
+  expect_check_agrees(file, "base", run);
+  // +inf is let through there only: in a joint, or -inf, it is still bad input
+  const fs::path dir = temp_dir("outcomes_inf");
+  const std::string header = "t,q1,q2,q3,q4,q5,q6,q7,min_clearance_m\n";
+  for (const std::string& row : {std::string("0,inf,-0.785,0,-2.356,0,1.571,0.785,inf\n"),
+                                 std::string("0,0,-0.785,0,-2.356,0,1.571,0.785,-inf\n")}) {
+    std::ofstream(dir / "t.csv") << header << row;
+    const Outcome o = run_vsnet("check " + file + " --trace " + (dir / "t.csv").string());
+    EXPECT_EQ(o.code, 2) << row;
+    EXPECT_NE(o.err.find("expected a finite number"), std::string::npos) << o.err;
+  }
+}
+
 TEST(RunEnd, SuccessHasNoWhyAndItsLineBothErrors) {
   const CaseRun run = run_case(kSource + "/assets/scenarios/default.yaml", "base", "success");
   ASSERT_EQ(run.outcome.code, 0) << run.outcome.err;
