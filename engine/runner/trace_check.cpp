@@ -1,5 +1,6 @@
 #include "vsnet/runner/trace_check.h"
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -22,9 +23,12 @@ std::string CheckReport::text() const {
                   c.obstacle.c_str(), c.depth_m);
     out += buf;
   }
-  std::snprintf(buf, sizeof buf, "%s; min clearance %.4f m (%s / %s)\n",
-                contacts.empty() ? "collision-free" : "CONTACT", min_clearance_m,
-                min_clearance_link.c_str(), min_clearance_obstacle.c_str());
+  if (std::isinf(min_clearance_m))  // a scene without obstacles
+    std::snprintf(buf, sizeof buf, "%s; no obstacles\n", contacts.empty() ? "collision-free" : "CONTACT");
+  else
+    std::snprintf(buf, sizeof buf, "%s; min clearance %.4f m (%s / %s)\n",
+                  contacts.empty() ? "collision-free" : "CONTACT", min_clearance_m,
+                  min_clearance_link.c_str(), min_clearance_obstacle.c_str());
   out += buf;
   return out;
 }
