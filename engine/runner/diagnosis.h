@@ -20,7 +20,6 @@ namespace vsnet {
 
 /// What the run's end looked like, as Simulation holds it.
 struct RunEndState {
-  RunStatus status = RunStatus::Timeout;
   int task = 1;  // 1-based: the task the run ended in
   double position_error_m = 0.0, orientation_error_rad = 0.0;         // NaN before the first step
   double position_tolerance_m = 0.0, orientation_tolerance_rad = 0.0;  // of that task

@@ -216,7 +216,6 @@ struct Simulation::Impl {
   // controller output and pairs, as the run ended.
   RunEndState end_state() const {
     RunEndState e;
-    e.status = result.status;
     const std::size_t task = std::min(task_index, scenario.tasks.size() - 1);
     e.task = static_cast<int>(task) + 1;
     e.position_error_m = result.final_position_error_m;
