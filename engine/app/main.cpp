@@ -47,7 +47,7 @@ const char* kUsage =
     "                                 every scenario x variant, each in its own process; a table,\n"
     "                                 DIR/results.csv and DIR/<scenario>/<variant>/result.json\n"
     "  merge DIR... [--out DIR]       join the results.csv of sharded compare runs\n"
-    "  check SCENARIO.yaml --trace trace.csv [--substeps N]\n"
+    "  check SCENARIO.yaml --trace trace.csv [--substeps N] [--variant V] [--set KEY=VALUE]...\n"
     "                                 re-check a recorded joint trajectory for contacts\n"
     "  map SCENARIO.yaml --out map.bt the occupancy map the planner sees, for OctoMap tools\n"
     "  gui [SCENARIO.yaml] [--frames N --screenshot FILE.png]\n"
@@ -103,11 +103,13 @@ const std::map<std::string, const char*> kCommandHelp = {
      "for octovis and other OctoMap tools.\n"},
     {"gui", kGuiHelp},
     {"check",
-     "usage: vsnet check SCENARIO.yaml --trace trace.csv [--substeps N] [--plugin-path DIR]...\n"
+     "usage: vsnet check SCENARIO.yaml --trace trace.csv [--substeps N] [--variant V]\n"
+     "                  [--set KEY=VALUE]... [--plugin-path DIR]...\n"
      "Replays a recorded joint trajectory (columns t, q1..qn) through the contact monitor,\n"
      "interpolating N sub-steps between rows (default 10), and reports every contact and\n"
      "the minimum clearance. A run's trace ends with the state a collision or a limit\n"
-     "violation ended in, so check on it finds the contacts its result.json lists.\n"
+     "violation ended in, so check on it finds the contacts its result.json lists. Give\n"
+     "the run's --variant and --set (or its effective_scenario.yaml): they may move obstacles.\n"
      "exit: 0 collision-free, 1 contact found, 2 bad input\n"},
 };
 
@@ -171,11 +173,12 @@ int cmd_map(int argc, char** argv) {
 }
 
 int cmd_check(int argc, char** argv) {
-  const Args args = parse_args(argc, argv, 2, {"trace", "substeps", "plugin-path"}, {});
+  const Args args = parse_args(argc, argv, 2, {"trace", "substeps", "plugin-path", "variant", "set"}, {});
   if (args.positional.size() != 1) throw UsageError("check takes exactly one scenario file");
   if (!args.has("trace")) throw UsageError("check needs --trace trace.csv");
   const int substeps = parse_positive_int(args, "substeps", 10);
-  const Scenario scenario = load_scenario(args.positional[0]);
+  // the scenario as the run had it: a variant or --set may move obstacles
+  const Scenario scenario = load_scenario(args.positional[0], args.get("variant"), args.all("set"));
   const CheckReport report = check_trace(scenario, args.get("trace"), substeps);
   std::fputs(report.text().c_str(), stdout);
   return report.contacts.empty() ? kExitOk : 1;

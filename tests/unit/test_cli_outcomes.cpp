@@ -75,7 +75,8 @@ double last_trace_t(const fs::path& dir) {
 
 // `vsnet check` on the run's own trace: the same verdict and the same pairs.
 void expect_check_agrees(const std::string& file, const std::string& variant, const CaseRun& run) {
-  const Outcome check = run_vsnet("check " + file + " --trace " + (run.dir / "trace.csv").string());
+  const Outcome check =
+      run_vsnet("check " + file + " --variant " + variant + " --trace " + (run.dir / "trace.csv").string());
   const bool collision_free = text(run.result, "collision_free") == "true";
   EXPECT_EQ(check.code, collision_free ? 0 : 1) << variant << ": " << check.out << check.err;
   EXPECT_EQ(check_pairs(check.out), result_pairs(run.result)) << variant << ": " << check.out;
@@ -93,6 +94,19 @@ TEST(RunEnd, CollisionTraceEndsAtTheContactAndCheckFindsIt) {
   expect_check_agrees(kWall, "base", run);
   EXPECT_EQ(text(run.result, "why.contact.link"), "panda_hand");
   EXPECT_EQ(text(run.result, "why.contact.obstacle"), "wall");
+}
+
+// check judges the scenario the run had: a variant or --set that moves an
+// obstacle changes the verdict (check once took the file's base only).
+TEST(RunEnd, CheckTakesTheRunsVariantAndSets) {
+  const CaseRun run = run_case(kWall, "base", "check_set");
+  ASSERT_EQ(text(run.result, "status"), "collision");
+  const std::string trace = " --trace " + (run.dir / "trace.csv").string();
+  EXPECT_EQ(run_vsnet("check " + kWall + trace).code, 1);
+  const Outcome moved = run_vsnet("check " + kWall + trace + " --set 'world.obstacles.wall.pose.xyz=[2, 2, 2]'");
+  EXPECT_EQ(moved.code, 0) << moved.out << moved.err;
+  const Outcome bad = run_vsnet("check " + kWall + trace + " --variant no_such_variant");
+  EXPECT_EQ(bad.code, 2) << bad.err;
 }
 
 TEST(RunEnd, LimitViolationTraceEndsAtTheAbortAndCheckAgrees) {
