@@ -20,6 +20,7 @@
 #include "vsnet/app/reach.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
+#include "vsnet/runner/feasibility.h"
 #include "vsnet/runner/map_setup.h"
 #include "vsnet/runner/runner.h"
 #include "vsnet/runner/world_setup.h"
@@ -39,14 +40,15 @@ const char* kUsage =
     "  run SCENARIO.yaml [--variant V] [--out DIR] [--set KEY=VALUE]... [--no-trace]\n"
     "                                 run one scenario; writes DIR/result.json, trace.csv,\n"
     "                                 effective_scenario.yaml (default DIR: out/<name>/<variant>)\n"
-    "  validate SCENARIO.yaml...      check scenario files (every variant) without running\n"
+    "  validate SCENARIO.yaml...      check scenario files (every variant) without running:\n"
+    "                                 well formed, a free start, goals within reach\n"
     "  plugins [--json]               list discovered plugins and their parameters\n"
     "  compare SCENARIO.yaml... [--variants V1,V2|all] [--jobs N] [--out DIR] [--shard K/N]\n"
     "          [--resume] [--timeout S]\n"
     "                                 every scenario x variant, each in its own process; a table,\n"
     "                                 DIR/results.csv and DIR/<scenario>/<variant>/result.json\n"
     "  merge DIR... [--out DIR]       join the results.csv of sharded compare runs\n"
-    "  check SCENARIO.yaml --trace trace.csv [--substeps N]\n"
+    "  check SCENARIO.yaml --trace trace.csv [--substeps N] [--variant V] [--set KEY=VALUE]...\n"
     "                                 re-check a recorded joint trajectory for contacts\n"
     "  map SCENARIO.yaml --out map.bt the occupancy map the planner sees, for OctoMap tools\n"
     "  reach [SCENARIO.yaml] [--pose X,Y,Z,ROLL,PITCH,YAW] [--margin M] [--json]\n"
@@ -63,7 +65,9 @@ const std::map<std::string, const char*> kCommandHelp = {
     {"run",
      "usage: vsnet run SCENARIO.yaml [--variant V] [--out DIR] [--set KEY=VALUE]... [--no-trace]\n"
      "                [--plugin-path DIR]...\n"
-     "Runs one scenario headless and prints a one-line summary. Writes DIR/result.json,\n"
+     "Runs one scenario headless and prints a one-line summary (for a failed run: what\n"
+     "ended it, then what held the robot: errors out of tolerance, a stall, the nearest\n"
+     "damper pair, a joint at its limit; result.json's \"why\"). Writes DIR/result.json,\n"
      "DIR/trace.csv (unless --no-trace) and DIR/effective_scenario.yaml (defaults filled in;\n"
      "running it reproduces the run). DIR defaults to out/<scenario name>/<variant>.\n"
      "--set takes dotted paths into the scenario: --set pipeline.controller.params.lambda=0.1\n"
@@ -71,7 +75,10 @@ const std::map<std::string, const char*> kCommandHelp = {
     {"validate",
      "usage: vsnet validate SCENARIO.yaml... [--plugin-path DIR]...\n"
      "Checks each file, with every variant applied, against the schema, the robot and the\n"
-     "plugins' parameter schemas, without running. Prints 'ok FILE' per good file.\n"
+     "plugins' parameter schemas, without running; then whether it can work: the start\n"
+     "configuration free of contact (as a run judges contacts), each goal pose within the\n"
+     "Panda's reach (analytic IK, q7 swept) with an IK solution free of contact, each goal_q\n"
+     "free of contact. Prints 'ok FILE' per good file.\n"
      "exit: 0 all good, 2 at least one bad file (each error on stderr)\n"},
     {"plugins",
      "usage: vsnet plugins [--json] [--plugin-path DIR]...\n"
@@ -103,10 +110,14 @@ const std::map<std::string, const char*> kCommandHelp = {
     {"gui", kGuiHelp},
     {"reach", kReachHelp},
     {"check",
-     "usage: vsnet check SCENARIO.yaml --trace trace.csv [--substeps N] [--plugin-path DIR]...\n"
+     "usage: vsnet check SCENARIO.yaml --trace trace.csv [--substeps N] [--variant V]\n"
+     "                  [--set KEY=VALUE]... [--plugin-path DIR]...\n"
      "Replays a recorded joint trajectory (columns t, q1..qn) through the contact monitor,\n"
      "interpolating N sub-steps between rows (default 10), and reports every contact and\n"
-     "the minimum clearance. exit: 0 collision-free, 1 contact found, 2 bad input\n"},
+     "the minimum clearance. A run's trace ends with the state a collision or a limit\n"
+     "violation ended in, so check on it finds the contacts its result.json lists. Give\n"
+     "the run's --variant and --set (or its effective_scenario.yaml): they may move obstacles.\n"
+     "exit: 0 collision-free, 1 contact found, 2 bad input\n"},
 };
 
 PluginRegistry make_registry(const Args& args) {
@@ -136,7 +147,11 @@ int cmd_validate(int argc, char** argv) {
   for (const auto& file : args.positional) {
     try {
       // base first, then each variant (the file parsed once: linear in variants)
-      for (const Scenario& scenario : load_scenario_variants(file)) validate_setup(scenario, registry);
+      // then whether it can work: a free start, goals within reach and free
+      for (const Scenario& scenario : load_scenario_variants(file)) {
+        validate_setup(scenario, registry);
+        check_feasible(scenario);
+      }
       std::printf("ok %s\n", file.c_str());
     } catch (const ScenarioError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
@@ -165,11 +180,12 @@ int cmd_map(int argc, char** argv) {
 }
 
 int cmd_check(int argc, char** argv) {
-  const Args args = parse_args(argc, argv, 2, {"trace", "substeps", "plugin-path"}, {});
+  const Args args = parse_args(argc, argv, 2, {"trace", "substeps", "plugin-path", "variant", "set"}, {});
   if (args.positional.size() != 1) throw UsageError("check takes exactly one scenario file");
   if (!args.has("trace")) throw UsageError("check needs --trace trace.csv");
   const int substeps = parse_positive_int(args, "substeps", 10);
-  const Scenario scenario = load_scenario(args.positional[0]);
+  // the scenario as the run had it: a variant or --set may move obstacles
+  const Scenario scenario = load_scenario(args.positional[0], args.get("variant"), args.all("set"));
   const CheckReport report = check_trace(scenario, args.get("trace"), substeps);
   std::fputs(report.text().c_str(), stdout);
   return report.contacts.empty() ? kExitOk : 1;
