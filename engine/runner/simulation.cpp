@@ -631,6 +631,7 @@ struct Simulation::Impl {
     row.tool = state.tool;
     row.min_clearance_m = clearance_now;
     row.controller_us = 0.0;
+    if (dynamic.active()) dynamic.true_poses(t, row.obstacles);  // where the monitors judged them
     if (trace.is_open()) trace.write(row);
   }
 
