@@ -31,6 +31,8 @@ class ConfigurationCheck {
   const Clearance& clearance() const { return clearance_.minimum(); }
   /// Whether contact c is with an obstacle that moves (not the ground, not self).
   bool with_moving_obstacle(const Contact& c) const;
+  /// The scenario's moving obstacles, as this check places them.
+  const MovingWorld& moving() const { return moving_; }
 
  private:
   const RobotModel& model_;

@@ -102,7 +102,7 @@ CheckReport check_trace(const Scenario& scenario, const std::string& trace_path,
 
   CheckReport report;
   report.trace_path = trace_path;
-  report.note = obstacle_columns_note(table, scenario, moving);
+  report.note = obstacle_columns_note(table, scenario, verdict.moving());
   report.rows = static_cast<long long>(table.rows.size());
   report.min_clearance_m = std::numeric_limits<double>::infinity();
   Eigen::VectorXd q_prev(n), q(n), qi(n);
