@@ -75,7 +75,7 @@ struct Simulation::Impl {
         tool_frame{model.link_index(s.robot.tool.parent), to_isometry({s.robot.tool.xyz, s.robot.tool.rpy})},
         sim(model, base, obstacles, sim_options(s)),
         contact_monitor(sim),
-        clearance_monitor(model, base, obstacles),
+        clearance_monitor(model, base, obstacles, s.world.ground),
         limit_monitor(model.limits(), s.sim.dt),
         proximity(model, base, obstacles, s.world.ground),
         arm_query(model, base, obstacles, checker_options(s)),
@@ -132,7 +132,10 @@ struct Simulation::Impl {
     // a caller's controller (Python) gets the pairs too: it may use them
     const double cutoff = controller_stage->proximity_cutoff();
     wants_proximity = cutoff > 0.0;
-    if (wants_proximity) proximity.set_cutoff(cutoff);
+    if (wants_proximity) {
+      proximity.set_cutoff(cutoff);
+      clearance_monitor.set_cutoff(cutoff);
+    }
     if (overrides.guidance != nullptr) result.plugins[2] = overrides.guidance_stamp;
     if (overrides.controller != nullptr) result.plugins[3] = overrides.controller_stamp;
   }
@@ -149,7 +152,7 @@ struct Simulation::Impl {
     state.dq_cmd_prevprev = Eigen::VectorXd::Zero(n);
     command.output.dq_cmd = Eigen::VectorXd::Zero(n);
     update_kinematics();
-    clearance_now = clearance_monitor.update(root_poses).distance;
+    clearance_now = measure_clearance().distance;
     hold_ticks = static_cast<int>(std::lround(kHoldTime / dt));
   }
 
@@ -484,7 +487,7 @@ struct Simulation::Impl {
     out.dq_cmd.resize(model.dof());
     out.reason.clear();
     const auto controller_start = Clock::now();
-    if (with_pairs) proximity.update(root_poses, proximity_pairs);
+    if (with_pairs && !monitors_gave_pairs()) proximity.update(root_poses, proximity_pairs);
     try {
       command.status = controller_stage->update(in, out);
     } catch (const std::exception& e) {
@@ -541,9 +544,35 @@ struct Simulation::Impl {
     return new_violations;
   }
 
+  // The clearance monitor's distances at the true poses. When the net's view
+  // is the truth (a static world; a moving one while what the net saw is
+  // where everything is), the same evaluation gives the dampers' pairs for
+  // the next tick: each link-obstacle distance is computed once a tick.
+  // Where the net's view is late, the dampers' pairs are a second evaluation
+  // against the perceived poses (run_controller): a different question.
+  const Clearance& measure_clearance() {
+    pairs_at_truth = wants_proximity && (!dynamic.active() || net_sees_truth);
+    if (pairs_at_truth) return clearance_monitor.update(root_poses, proximity_pairs);
+    return clearance_monitor.update(root_poses);
+  }
+
+  // Whether proximity_pairs, from the monitors' last evaluation, are the
+  // dampers' pairs now: the arm has not moved since (they ran after the
+  // step) and the net sees every moving obstacle where the truth was then.
+  bool monitors_gave_pairs() {
+    if (dynamic.active()) net_sees_truth = net_view_is_truth();
+    return pairs_at_truth && (!dynamic.active() || net_sees_truth);
+  }
+
+  bool net_view_is_truth() const {
+    for (int index : dynamic.world().moving())
+      if (poses_of_obstacles[index].pose.matrix() != dynamic.truth()[index].pose.matrix()) return false;
+    return true;
+  }
+
   // Contacts and clearance of the new state, and the run's running measures.
   void update_monitors() {
-    const Clearance& cl = clearance_monitor.update(root_poses);
+    const Clearance& cl = measure_clearance();
     tick_contacts = contact_monitor.update(t);
     add_clearance_contacts(t, clearance_monitor, tick_contacts);
     record_contacts();
@@ -636,6 +665,8 @@ struct Simulation::Impl {
   WorldView world;  // what the stages see; field set when the pipeline needs one
   const RobotView robot;
   std::vector<ProximityPair> proximity_pairs;
+  bool pairs_at_truth = false;  // proximity_pairs came from the monitors' last evaluation
+  bool net_sees_truth = true;   // moving world: the net's view equalled the truth at the last check
   std::vector<Contact> tick_contacts;  // Bullet's and the exact clearance's, this tick
   bool wants_proximity = false;
   DistanceField field_storage;

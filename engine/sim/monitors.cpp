@@ -86,103 +86,57 @@ const std::vector<Contact>& ContactMonitor::check_configuration(const Eigen::Vec
 // ================================================================ clearance
 
 ClearanceMonitor::ClearanceMonitor(const RobotModel& model, const Eigen::Isometry3d& base,
-                                   const std::vector<Obstacle>& obstacles)
-    : base_(base) {
-  const std::vector<Link>& links = model.links();
-  for (std::size_t i = 0; i < links.size(); ++i) {
-    link_names_.push_back(links[i].name);
-    for (const Shape& s : links[i].collision) robot_.push_back({static_cast<int>(i), s, -1});
-  }
+                                   const std::vector<Obstacle>& obstacles, bool ground, double cutoff)
+    : query_(model, base, obstacles, ground, cutoff) {
   for (const Obstacle& o : obstacles) obstacle_names_.push_back(o.name);
-  for (int pass = 0; pass < 2; ++pass)  // the static items first, then the movable ones
-    for (std::size_t o = 0; o < obstacles.size(); ++o)
-      if (obstacles[o].movable == (pass == 1))
-        for (const Shape& s : obstacles[o].shapes)
-          items_.push_back({s, world_aabb(s), static_cast<int>(o), s.pose});
-  int statics = 0;
-  while (statics < static_cast<int>(items_.size()) && !obstacles[items_[statics].obstacle].movable) ++statics;
-  moving_first_ = static_cast<std::size_t>(statics);
-  if (!items_.empty()) {
-    tree_.reserve(2 * items_.size());
-    if (statics > 0) static_root_ = tree_.build(items_, 0, statics);
-    const int moving = static_cast<int>(items_.size()) - statics;
-    if (moving > 0) moving_root_ = tree_.build(items_, statics, moving);
-  }
+  const std::vector<Link>& links = model.links();
   per_link_.resize(links.size());
   for (std::size_t i = 0; i < links.size(); ++i) {
-    per_link_[i].link = link_names_[i];
+    per_link_[i].link = links[i].name;
     per_link_[i].link_index = static_cast<int>(i);
   }
 }
 
-const Clearance& ClearanceMonitor::update(const Poses& poses) { return evaluate(poses, false); }
-const Clearance& ClearanceMonitor::update_world(const Poses& world_poses) { return evaluate(world_poses, true); }
-
-void ClearanceMonitor::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement) {
-  if (moving_root_ < 0) return;
-  bool moved = false;
-  for (std::size_t i = moving_first_; i < items_.size(); ++i) {
-    Item& item = items_[i];
-    if (item.obstacle != obstacle) continue;
-    item.shape.pose = displacement * item.start_pose;
-    item.box = world_aabb(item.shape);
-    moved = true;
-  }
-  if (moved) tree_.refit(moving_root_, items_);
+const Clearance& ClearanceMonitor::update(const Poses& poses) {
+  query_.update_nearest(poses, false);
+  return collect();
 }
 
-const Clearance& ClearanceMonitor::evaluate(const Poses& poses, bool world_frame) {
-  for (Clearance& c : per_link_) c.distance = std::numeric_limits<double>::infinity();
+const Clearance& ClearanceMonitor::update(const Poses& poses, std::vector<ProximityPair>& pairs) {
+  query_.update(poses, pairs);
+  return collect();
+}
+
+const Clearance& ClearanceMonitor::update_world(const Poses& world_poses) {
+  query_.update_nearest(world_poses, true);
+  return collect();
+}
+
+void ClearanceMonitor::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement) {
+  query_.set_obstacle_pose(obstacle, displacement);
+}
+
+const Clearance& ClearanceMonitor::collect() {
+  const std::vector<ProximityQuery::LinkNearest>& nearest = query_.per_link();
   minimum_.distance = std::numeric_limits<double>::infinity();
-  if (items_.empty()) return minimum_;
-
-  for (RobotShape& rs : robot_) {
-    const Eigen::Isometry3d link_pose = world_frame ? poses[rs.link] : base_ * poses[rs.link];
-    const bool is_capsule = rs.shape.type == Shape::Type::Capsule || rs.shape.type == Shape::Type::Sphere;
-    Shape world_shape = rs.shape;
-    world_shape.pose = link_pose * rs.shape.pose;
-    const Capsule capsule = to_capsule(rs.shape, link_pose);
-    const Eigen::AlignedBox3d box = is_capsule ? capsule_aabb(capsule) : world_aabb(world_shape);
-    auto distance_to = [&](const Item& item) {
-      // box, cylinder robot shapes have no closed form here: GJK
-      return is_capsule ? capsule_shape(capsule, item.shape) : gjk_distance(world_shape, item.shape);
-    };
-
-    Clearance& link_best = per_link_[rs.link];
-    double best = link_best.distance;
-    int best_item = -1;
-    DistanceResult best_result;
-    auto consider = [&](int i) {
-      const DistanceResult r = distance_to(items_[i]);
-      if (r.distance < best) {
-        best = r.distance;
-        best_item = i;
-        best_result = r;
-      }
-    };
-    if (rs.warm >= 0) consider(rs.warm);
-
-    for (int root : {static_root_, moving_root_})
-      if (root >= 0) tree_.search(root, items_, box, best, rs.warm, consider);
-    if (best_item >= 0) {
-      rs.warm = best_item;
-      const int obstacle = items_[best_item].obstacle;
-      link_best.distance = best;
-      if (link_best.obstacle_index != obstacle) {
-        link_best.obstacle_index = obstacle;
-        link_best.obstacle = obstacle_names_[obstacle];
-      }
-      link_best.point_robot = best_result.point_a;
-      link_best.point_obstacle = best_result.point_b;
-    }
-  }
-
   int best_link = -1;
-  for (std::size_t i = 0; i < per_link_.size(); ++i)
-    if (per_link_[i].distance < minimum_.distance) {
-      minimum_.distance = per_link_[i].distance;
+  for (std::size_t i = 0; i < per_link_.size(); ++i) {
+    Clearance& c = per_link_[i];
+    const ProximityQuery::LinkNearest& n = nearest[i];
+    c.distance = n.distance;
+    if (n.obstacle < 0) continue;
+    // the names are assigned only when they change: no allocation per tick
+    if (c.obstacle_index != n.obstacle) {
+      c.obstacle_index = n.obstacle;
+      c.obstacle = obstacle_names_[n.obstacle];
+    }
+    c.point_robot = n.point_robot;
+    c.point_obstacle = n.point_obstacle;
+    if (c.distance < minimum_.distance) {
+      minimum_.distance = c.distance;
       best_link = static_cast<int>(i);
     }
+  }
   if (best_link >= 0) {
     const Clearance& c = per_link_[best_link];
     minimum_.link_index = c.link_index;

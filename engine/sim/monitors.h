@@ -1,7 +1,7 @@
 #pragma once
 // The three monitors run every tick: contacts (from Bullet's narrowphase),
 // clearance (closed-form distances of the robot's capsules to every
-// obstacle) and the Panda's limit reflex (thesis 1.4.1).
+// obstacle, ProximityQuery's) and the Panda's limit reflex (thesis 1.4.1).
 
 #include <array>
 #include <limits>
@@ -15,6 +15,7 @@
 #include "vsnet/geometry/aabb_tree.h"
 #include "vsnet/geometry/distance.h"
 #include "vsnet/model/robot_model.h"
+#include "vsnet/sim/proximity.h"
 #include "vsnet/sim/sim_world.h"
 #include "vsnet/world/obstacle.h"
 
@@ -74,48 +75,43 @@ struct Clearance {
 
 /// The minimum distance of every robot collision shape to every obstacle
 /// (the ground excluded: the base stands on it), per link and overall.
-/// Exact: an AABB tree over all obstacle shapes is searched branch-and-bound,
-/// a subtree pruned only when its box is no nearer than the best distance so
-/// far; each shape starts from last tick's nearest obstacle shape.
+/// Exact: ProximityQuery's per-link nearest (proximity.h: an AABB tree per
+/// obstacle under one over the obstacles, searched branch-and-bound, each
+/// shape starting from last tick's nearest shape of each obstacle).
+///
+/// The same evaluation can also give the dampers' link-obstacle pairs
+/// (update with pairs): a run whose controller reads the pairs at the poses
+/// the monitor measured (a static world) computes each distance once a tick.
 class ClearanceMonitor {
  public:
+  /// `ground`: the pairs of update(poses, pairs) include the ground (the
+  /// clearance never does); `cutoff` [m]: theirs (ProximityQuery::set_cutoff).
   ClearanceMonitor(const RobotModel& model, const Eigen::Isometry3d& base,
-                   const std::vector<Obstacle>& obstacles);
+                   const std::vector<Obstacle>& obstacles, bool ground = false,
+                   double cutoff = ProximityQuery::kDefaultCutoff);
   /// `poses`: every link in the robot's root frame (RobotModel::forward_kinematics).
   const Clearance& update(const Poses& poses);
+  /// Same, and the link-obstacle pairs within the cutoff at these poses
+  /// (ProximityQuery::update), from the same distances.
+  const Clearance& update(const Poses& poses, std::vector<ProximityPair>& pairs);
   /// Same, with link poses already in the world frame (SimWorld::link_poses).
   const Clearance& update_world(const Poses& world_poses);
   /// Places a movable obstacle (Obstacle::movable) at `displacement` [world
   /// <- its t = 0 pose]; the next update sees it there. Static ones: ignored.
   void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement);
+  /// The pairs' cutoff (ProximityQuery::set_cutoff).
+  void set_cutoff(double cutoff) { query_.set_cutoff(cutoff); }
   const Clearance& minimum() const { return minimum_; }
   /// Per URDF link (index as in the model): its minimum; links without
   /// collision shapes keep an infinite distance.
   const std::vector<Clearance>& per_link() const { return per_link_; }
 
  private:
-  struct Item {
-    Shape shape;  // world frame
-    Eigen::AlignedBox3d box;
-    int obstacle = 0;
-    Eigen::Isometry3d start_pose = Eigen::Isometry3d::Identity();  // shape.pose at t = 0
-  };
-  struct RobotShape {
-    int link = 0;
-    Shape shape;             // in the link frame
-    int warm = -1;           // last nearest item
-  };
-  // The static items come first under static_root_, the movable ones after
-  // them under moving_root_ (refit when one moves); -1: none of that kind.
-  int static_root_ = -1, moving_root_ = -1;
-  std::size_t moving_first_ = 0;  // the first movable item
-  const Clearance& evaluate(const Poses& poses, bool world_frame);
+  // per_link_ and minimum_ from the query's per-link nearest
+  const Clearance& collect();
 
-  Eigen::Isometry3d base_;
-  std::vector<std::string> link_names_, obstacle_names_;
-  std::vector<RobotShape> robot_;
-  std::vector<Item> items_;
-  AabbTree tree_;  // over items_, root 0
+  ProximityQuery query_;
+  std::vector<std::string> obstacle_names_;
   std::vector<Clearance> per_link_;
   Clearance minimum_;
 };

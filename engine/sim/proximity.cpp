@@ -17,12 +17,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 ProximityQuery::ProximityQuery(const RobotModel& model, const Eigen::Isometry3d& base,
                                const std::vector<Obstacle>& obstacles, bool ground, double cutoff)
-    : model_(model), base_(base), obstacles_(obstacles), ground_(ground), cutoff_(cutoff) {
+    : dof_(model.dof()), base_(base), ground_(ground), cutoff_(cutoff) {
   const std::vector<Link>& links = model.links();
-  for (std::size_t l = 0; l < links.size(); ++l)
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    chain_.push_back({links[l].parent, links[l].joint, links[l].prismatic, links[l].axis});
     for (const Shape& s : links[l].collision)
       robot_.push_back({static_cast<int>(l), s,
                         s.type == Shape::Type::Capsule || s.type == Shape::Type::Sphere});
+  }
+  per_link_.resize(links.size());
 
   // a link's height is fixed when every joint above it turns about a vertical
   // axis or slides horizontally; both keep vertical axes vertical, so the
@@ -42,31 +45,41 @@ ProximityQuery::ProximityQuery(const RobotModel& model, const Eigen::Isometry3d&
     ground_link_[l] = !fixed;
   }
 
-  // one tree per obstacle over its shapes (an octomap has thousands of boxes)
-  for (const Obstacle& o : obstacles) {
+  // one tree per obstacle over its shapes (an octomap has thousands of boxes),
+  // and one over the obstacles' root boxes (a scene may have a hundred)
+  for (const Obstacle& o : obstacles)
     for (const Shape& s : o.shapes) items_.push_back({s, world_aabb(s), s.pose});
-    trees_.push_back({});
-  }
   forest_.reserve(2 * items_.size() + 1);
   int first = 0;
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
     const int count = static_cast<int>(obstacles[o].shapes.size());
-    trees_[o].first = first;
-    if (count > 0) trees_[o].root = forest_.build(items_, first, count);
+    Tree& tree = trees_.emplace_back();
+    tree.first = first;
+    tree.count = count;
+    tree.movable = obstacles[o].movable;
+    if (count > 0) {
+      tree.root = forest_.build(items_, first, count);
+      top_items_.push_back({forest_.box(tree.root), static_cast<int>(o)});
+    }
     first += count;
+  }
+  if (!top_items_.empty()) {
+    top_.reserve(2 * top_items_.size());
+    top_root_ = top_.build(top_items_, 0, static_cast<int>(top_items_.size()));
+    for (std::size_t k = 0; k < top_items_.size(); ++k) trees_[top_items_[k].obstacle].top_item = static_cast<int>(k);
   }
   warm_.assign(robot_.size() * obstacles.size(), -1);
 }
 
 void ProximityQuery::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement) {
-  const Obstacle& o = obstacles_[obstacle];
   const Tree& tree = trees_[obstacle];
-  if (!o.movable || tree.root < 0) return;
-  for (int i = tree.first; i < tree.first + static_cast<int>(o.shapes.size()); ++i) {
+  if (!tree.movable || tree.root < 0) return;
+  for (int i = tree.first; i < tree.first + tree.count; ++i) {
     items_[i].shape.pose = displacement * items_[i].start_pose;
     items_[i].box = world_aabb(items_[i].shape);
   }
-  forest_.refit(tree.root, items_);
+  top_items_[tree.top_item].box = forest_.refit(tree.root, items_);
+  top_stale_ = true;
 }
 
 ProximityQuery::Posed ProximityQuery::pose_shape(const RobotShape& rs,
@@ -117,59 +130,88 @@ void ProximityQuery::record(std::vector<ProximityPair>& pairs, std::size_t& coun
   slot->normal = d.normal;
 }
 
+void ProximityQuery::set_world_poses(const Poses& poses, bool world_frame) const {
+  world_.resize(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) world_[i] = world_frame ? poses[i] : base_ * poses[i];
+}
+
 void ProximityQuery::update(const Poses& root_poses, std::vector<ProximityPair>& pairs) {
+  set_world_poses(root_poses, false);
+  evaluate(&pairs);
+}
+
+void ProximityQuery::update_nearest(const Poses& poses, bool world_frame) {
+  set_world_poses(poses, world_frame);
+  evaluate(nullptr);
+}
+
+int ProximityQuery::nearest_item(std::size_t r, int o, const Posed& p, double bound, DistanceResult& result) {
+  int& warm = warm_[r * trees_.size() + static_cast<std::size_t>(o)];
+  double best = bound;
+  int best_item = -1;
+  auto consider = [&](int i) {
+    const DistanceResult d = distance(robot_[r], p, items_[i].shape);
+    if (d.distance < best) {
+      best = d.distance;
+      best_item = i;
+      result = d;
+    }
+  };
+  // last evaluation's nearest bounds the search from the start
+  if (warm >= 0) consider(warm);
+  forest_.search(trees_[o].root, items_, p.box, best, warm, consider);
+  warm = best_item;  // -1 when nothing is within the bound: no stale hint
+  return best_item;
+}
+
+void ProximityQuery::evaluate(std::vector<ProximityPair>* pairs) {
+  if (top_stale_) {
+    top_.refit(top_root_, top_items_);
+    top_stale_ = false;
+  }
+  for (LinkNearest& n : per_link_) n.distance = kInf;
+  // without pairs nothing is wanted below a cutoff: the links' nearest alone bound the search
+  const double cutoff = pairs != nullptr ? cutoff_ : -kInf;
   std::size_t count = 0;
-  const std::size_t n_obstacles = obstacles_.size();
   for (std::size_t r = 0; r < robot_.size(); ++r) {
     const RobotShape& rs = robot_[r];
-    const Posed p = pose_shape(rs, base_ * root_poses[rs.link]);
-    if (ground_ && ground_link_[rs.link] && p.box.min().z() < cutoff_) {
+    const Posed p = pose_shape(rs, world_[rs.link]);
+    if (pairs != nullptr && ground_ && ground_link_[rs.link] && p.box.min().z() < cutoff_) {
       const DistanceResult d = ground_distance(rs, p);
-      if (d.distance < cutoff_) record(pairs, count, rs.link, ground_index(), d);
+      if (d.distance < cutoff_) record(*pairs, count, rs.link, ground_index(), d);
     }
-    for (std::size_t o = 0; o < n_obstacles; ++o) {
-      const int root = trees_[o].root;
-      if (root < 0 || box_lower_bound(p.box, forest_.box(root)) >= cutoff_) continue;
-      int& warm = warm_[r * n_obstacles + o];
-      double best = cutoff_;
-      int best_item = -1;
-      DistanceResult best_result;
-      auto consider = [&](int i) {
-        const DistanceResult d = distance(rs, p, items_[i].shape);
-        if (d.distance < best) {
-          best = d.distance;
-          best_item = i;
-          best_result = d;
-        }
-      };
-      // last tick's nearest bounds the search from the start
-      if (warm >= 0) consider(warm);
-      forest_.search(root, items_, p.box, best, warm, consider);
-      warm = best_item;  // -1 when nothing is within the cutoff: no stale bound
-      if (best_item >= 0) record(pairs, count, rs.link, static_cast<int>(o), best_result);
-    }
+    if (top_root_ < 0) continue;
+    LinkNearest& nearest = per_link_[rs.link];
+    // an obstacle farther than this can be neither a pair nor the link's nearest
+    double bound = std::max(cutoff, nearest.distance);
+    auto visit = [&](int k) {
+      const int o = top_items_[k].obstacle;
+      DistanceResult d;
+      if (nearest_item(r, o, p, bound, d) < 0) return;
+      if (d.distance < cutoff) record(*pairs, count, rs.link, o, d);
+      if (d.distance < nearest.distance) {
+        nearest = {d.distance, o, d.point_a, d.point_b};
+        bound = std::max(cutoff, d.distance);
+      }
+    };
+    top_.search(top_root_, top_items_, p.box, bound, -1, visit);
   }
-  finish(root_poses, pairs, count);
+  if (pairs != nullptr) finish(*pairs, count);
 }
 
 void ProximityQuery::update_brute_force(const Poses& root_poses,
                                         std::vector<ProximityPair>& pairs) const {
   std::size_t count = 0;
-  int first = 0;
-  std::vector<int> starts;
-  for (const Obstacle& o : obstacles_) {
-    starts.push_back(first);
-    first += static_cast<int>(o.shapes.size());
-  }
+  set_world_poses(root_poses, false);
   for (const RobotShape& rs : robot_) {
-    const Posed p = pose_shape(rs, base_ * root_poses[rs.link]);
+    const Posed p = pose_shape(rs, world_[rs.link]);
     if (ground_ && ground_link_[rs.link]) {
       const DistanceResult d = ground_distance(rs, p);
       if (d.distance < cutoff_) record(pairs, count, rs.link, ground_index(), d);
     }
-    for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+    for (std::size_t o = 0; o < trees_.size(); ++o) {
       // the tree reorders items inside an obstacle's range; the range is its own
-      const int begin = starts[o], end = begin + static_cast<int>(obstacles_[o].shapes.size());
+      const int begin = trees_[o].first, end = begin + trees_[o].count;
       DistanceResult best;
       best.distance = kInf;
       for (int i = begin; i < end; ++i) {
@@ -179,22 +221,18 @@ void ProximityQuery::update_brute_force(const Poses& root_poses,
       if (best.distance < cutoff_) record(pairs, count, rs.link, static_cast<int>(o), best);
     }
   }
-  finish(root_poses, pairs, count);
+  finish(pairs, count);
 }
 
-void ProximityQuery::finish(const Poses& root_poses, std::vector<ProximityPair>& pairs,
-                            std::size_t count) const {
+void ProximityQuery::finish(std::vector<ProximityPair>& pairs, std::size_t count) const {
   pairs.resize(count);
-  const int n = model_.dof();
-  const std::vector<Link>& links = model_.links();
-  world_.resize(root_poses.size());
-  for (std::size_t i = 0; i < root_poses.size(); ++i) world_[i] = base_ * root_poses[i];
+  const int n = dof_;
   for (ProximityPair& p : pairs) {
     // the Jacobian of the witness point as fixed on the link, straight in the
     // world frame (RobotModel::jacobian's columns without the angular rows)
     p.J_point.setZero(3, n);
-    for (int i = p.link; i >= 0; i = links[i].parent) {
-      const Link& l = links[i];
+    for (int i = p.link; i >= 0; i = chain_[i].parent) {
+      const ChainLink& l = chain_[i];
       if (l.joint < 0) continue;
       const Eigen::Vector3d z = world_[i].linear() * l.axis;
       p.J_point.col(l.joint) = l.prismatic ? z : z.cross(p.point_robot - world_[i].translation());

@@ -1,13 +1,19 @@
 #pragma once
-// The engine's proximity service for whole-arm avoidance: every (link,
+// The engine's link-obstacle distances, computed once per evaluation for
+// every consumer: the pairs whole-arm avoidance reads (every (link,
 // obstacle) pair closer than a cutoff, with the closest points and the
-// Jacobian of the link's point (ControllerInput::proximity).
+// Jacobian of the link's point: ControllerInput::proximity) and every
+// link's nearest obstacle at any distance (the clearance monitor's measure,
+// ClearanceMonitor in monitors.h is this query without pairs).
 //
 // Exact: every obstacle's shapes (an octomap's voxel boxes too) sit in an
-// AABB tree searched branch-and-bound per robot shape, a subtree pruned
-// only when its box is no nearer than the best distance so far (starting at
-// the cutoff, and at last tick's nearest shape of that obstacle). The result
-// equals the brute force over every shape pair (tests/unit/test_proximity.cpp).
+// AABB tree of their own, and the obstacles' root boxes in a tree above
+// them; both are searched branch-and-bound per robot shape, a subtree pruned
+// only when its box is no nearer than max(cutoff, the link's nearest so
+// far): what is pruned can be neither a pair nor the link's nearest. Each
+// (shape, obstacle) search starts at last evaluation's nearest shape of that
+// obstacle. The result equals the brute force over every shape pair
+// (tests/unit/test_proximity.cpp).
 //
 // The ground (the half space z <= 0, when the world has one) is a pair
 // source too, with obstacle index obstacles.size() as in ContactMonitor:
@@ -15,10 +21,15 @@
 // obstacle every scene has. Links whose height no joint can change (the
 // base, and for the Panda link 1, which only turns about the vertical axis)
 // get no ground pair: they stand on it or hang at a fixed height above it,
-// and a damper there would be a constant row no command can satisfy.
+// and a damper there would be a constant row no command can satisfy. The
+// per-link nearest excludes the ground, as the clearance monitor always has.
+//
+// The query keeps copies of what it needs from the model and the obstacles:
+// they may be temporaries.
 
-#include <cstdint>
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -37,6 +48,14 @@ class ProximityQuery {
   /// uses 0.3 m); controllers filter the pairs by their own.
   static constexpr double kDefaultCutoff = 0.5;  // [m]
 
+  /// One link's nearest obstacle, at any distance (the ground excluded).
+  struct LinkNearest {
+    double distance = std::numeric_limits<double>::infinity();  // [m] signed, < 0 penetrating
+    int obstacle = -1;                                          // -1: no obstacle has shapes
+    Eigen::Vector3d point_robot = Eigen::Vector3d::Zero();      // [m] world
+    Eigen::Vector3d point_obstacle = Eigen::Vector3d::Zero();   // [m] world
+  };
+
   /// `ground`: also report pairs with the plane z = 0 (obstacle index
   /// obstacles.size()).
   ProximityQuery(const RobotModel& model, const Eigen::Isometry3d& base,
@@ -46,24 +65,29 @@ class ProximityQuery {
   /// `root_poses`: every link in the robot's root frame (forward_kinematics).
   /// Fills `pairs` with one entry per (link, obstacle) within the cutoff, the
   /// link's nearest shape against the obstacle's nearest shape, sorted by
-  /// distance; reuses the vector's storage.
+  /// distance (reusing the vector's storage), and per_link() in the same pass.
   void update(const Poses& root_poses, std::vector<ProximityPair>& pairs);
+  /// per_link() alone: no pairs, no ground, no Jacobians. `world_frame`: the
+  /// poses are already in the world frame (SimWorld::link_poses).
+  void update_nearest(const Poses& poses, bool world_frame = false);
+  /// Per URDF link (index as in the model), as of the last update.
+  const std::vector<LinkNearest>& per_link() const { return per_link_; }
 
   /// The same pairs by brute force over every shape pair (no tree, no warm
   /// start): the oracle for the tests, and the baseline for the benchmark.
   void update_brute_force(const Poses& root_poses, std::vector<ProximityPair>& pairs) const;
 
   /// Places a movable obstacle (Obstacle::movable) at `displacement` [world
-  /// <- its t = 0 pose], as the net last saw it; static ones: ignored.
+  /// <- its t = 0 pose]; the next update sees it there. Static ones: ignored.
   void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement);
 
   /// False when there is nothing a pair could come from (no obstacle, no ground).
-  bool active() const { return !obstacles_.empty() || ground_; }
+  bool active() const { return !trees_.empty() || ground_; }
   double cutoff() const { return cutoff_; }
   /// [m] Clamped to (0, kDefaultCutoff]: the controller's influence distance.
   void set_cutoff(double cutoff) { cutoff_ = std::clamp(cutoff, 1e-6, kDefaultCutoff); }
   /// The obstacle index of ground pairs.
-  int ground_index() const { return static_cast<int>(obstacles_.size()); }
+  int ground_index() const { return static_cast<int>(trees_.size()); }
   /// Whether `link` gets ground pairs (its height can change).
   bool ground_link(int link) const { return ground_link_[link] != 0; }
 
@@ -80,9 +104,22 @@ class ProximityQuery {
   };
   struct Tree {
     int root = -1;  // in forest_; -1 for an obstacle without shapes
-    int first = 0;  // its range of items_
+    int first = 0, count = 0;  // its range of items_
+    bool movable = false;
+    int top_item = -1;  // its entry in top_items_
   };
-  // One robot shape in the world for this tick.
+  // An obstacle's root box, in the tree over the obstacles.
+  struct TopItem {
+    Eigen::AlignedBox3d box;
+    int obstacle = 0;
+  };
+  // What the Jacobian of a link point needs of each link.
+  struct ChainLink {
+    int parent = -1, joint = -1;
+    bool prismatic = false;
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  };
+  // One robot shape in the world for this evaluation.
   struct Posed {
     Capsule capsule;
     Shape shape;  // world
@@ -92,14 +129,19 @@ class ProximityQuery {
   Posed pose_shape(const RobotShape& rs, const Eigen::Isometry3d& link_world) const;
   DistanceResult distance(const RobotShape& rs, const Posed& p, const Shape& other) const;
   DistanceResult ground_distance(const RobotShape& rs, const Posed& p) const;
+  void set_world_poses(const Poses& poses, bool world_frame) const;
+  // The one search (world_ set): per_link_, and the pairs when `pairs` is given.
+  void evaluate(std::vector<ProximityPair>* pairs);
+  // Shape r against obstacle o below `bound`: the nearest item, -1 when none.
+  int nearest_item(std::size_t r, int o, const Posed& p, double bound, DistanceResult& result);
   // Records `d` for (link, obstacle) in pairs[0, count) if nearer than what is there.
   static void record(std::vector<ProximityPair>& pairs, std::size_t& count, int link, int obstacle,
                      const DistanceResult& d);
-  void finish(const Poses& root_poses, std::vector<ProximityPair>& pairs, std::size_t count) const;
+  void finish(std::vector<ProximityPair>& pairs, std::size_t count) const;
 
-  const RobotModel& model_;
+  int dof_ = 0;
+  std::vector<ChainLink> chain_;  // per link
   Eigen::Isometry3d base_;
-  const std::vector<Obstacle>& obstacles_;
   bool ground_;
   double cutoff_;
   std::vector<RobotShape> robot_;
@@ -107,8 +149,13 @@ class ProximityQuery {
   std::vector<Item> items_;   // every obstacle's shapes, grouped by obstacle
   AabbTree forest_;          // one tree per obstacle over its range of items_
   std::vector<Tree> trees_;   // per obstacle
+  std::vector<TopItem> top_items_;  // the obstacles with shapes
+  AabbTree top_;             // over top_items_, root top_root_
+  int top_root_ = -1;
+  bool top_stale_ = false;   // an obstacle moved: refit top_ before the next search
   std::vector<int> warm_;     // per (robot shape, obstacle): last nearest item, -1 none
-  mutable Poses world_;  // scratch: every link in the world this tick
+  std::vector<LinkNearest> per_link_;
+  mutable Poses world_;  // scratch: every link in the world this evaluation
 };
 
 }  // namespace vsnet

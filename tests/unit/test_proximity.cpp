@@ -3,7 +3,11 @@
 // configurations in cluttered and voxel worlds, each pair's distance agrees
 // with Bullet's GJK, its normal and witness points are consistent, its
 // Jacobian is the finite difference of the witness point, and the ground
-// gives pairs only to links whose height can change.
+// gives pairs only to links whose height can change. The per-link nearest
+// obstacle the same evaluation gives (the clearance monitor's measure) is
+// the brute-force minimum, with the pairs or without them.
+#include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -100,6 +104,56 @@ TEST_F(ProximityTest, TreeEqualsBruteForceInClutter) {
     }
   }
   EXPECT_GT(pairs_seen, 2000);
+}
+
+// Every link's minimum over every shape of every obstacle, by brute force
+// (the Panda's shapes are capsules: the closed forms the query uses).
+std::vector<double> brute_force_per_link(const RobotModel& model, const Poses& poses,
+                                         const std::vector<Obstacle>& obstacles) {
+  std::vector<double> out(model.links().size(), std::numeric_limits<double>::infinity());
+  for (std::size_t l = 0; l < model.links().size(); ++l)
+    for (const Shape& s : model.links()[l].collision)
+      for (const Obstacle& o : obstacles)
+        for (const Shape& other : o.shapes)
+          out[l] = std::min(out[l], capsule_shape(to_capsule(s, poses[l]), other).distance);
+  return out;
+}
+
+TEST_F(ProximityTest, PerLinkNearestIsTheBruteForceMinimumWithAndWithoutPairs) {
+  std::mt19937 rng(21);
+  int finite = 0;
+  for (int scene = 0; scene < 12; ++scene) {
+    // few obstacles, many (the tree over the obstacles is several levels deep), and voxels
+    std::vector<Obstacle> obstacles = clutter(rng, scene % 3 == 0 ? 3 : scene % 3 == 1 ? 60 : 10);
+    if (scene % 4 == 3) obstacles.push_back(voxels(rng));
+    ProximityQuery with_pairs(*model_, Eigen::Isometry3d::Identity(), obstacles, true, 0.2);
+    ProximityQuery nearest_only(*model_, Eigen::Isometry3d::Identity(), obstacles, false);
+    Eigen::VectorXd q = random_q(rng);
+    std::normal_distribution<double> step(0, 0.05);
+    std::vector<ProximityPair> pairs;
+    for (int t = 0; t < 20; ++t) {
+      for (int i = 0; i < 7; ++i) q[i] += step(rng);
+      const Poses poses = model_->forward_kinematics(q);
+      with_pairs.update(poses, pairs);
+      nearest_only.update_nearest(poses);
+      const std::vector<double> expected = brute_force_per_link(*model_, poses, obstacles);
+      for (std::size_t l = 0; l < expected.size(); ++l) {
+        EXPECT_EQ(with_pairs.per_link()[l].distance, expected[l]) << "scene " << scene << " link " << l;
+        EXPECT_EQ(nearest_only.per_link()[l].distance, expected[l]) << "scene " << scene << " link " << l;
+        if (!std::isfinite(expected[l])) continue;
+        ++finite;
+        const ProximityQuery::LinkNearest& n = with_pairs.per_link()[l];
+        ASSERT_GE(n.obstacle, 0);
+        // the reported obstacle holds a shape at that distance
+        double of_obstacle = std::numeric_limits<double>::infinity();
+        for (const Shape& s : model_->links()[l].collision)
+          for (const Shape& other : obstacles[n.obstacle].shapes)
+            of_obstacle = std::min(of_obstacle, capsule_shape(to_capsule(s, poses[l]), other).distance);
+        EXPECT_EQ(of_obstacle, expected[l]);
+      }
+    }
+  }
+  EXPECT_GT(finite, 1500);
 }
 
 TEST_F(ProximityTest, TreeEqualsBruteForceOnVoxels) {
