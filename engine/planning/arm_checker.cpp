@@ -109,14 +109,18 @@ void ArmChecker::layout_lanes() {
 }
 
 void ArmChecker::build_obstacle_lanes(const std::vector<Obstacle>& obstacles) {
-  for (std::size_t o = 0; o < obstacles.size(); ++o)
-    for (const Shape& s : obstacles[o].shapes) items_.push_back({s, world_aabb(s), static_cast<int>(o)});
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    movable_.push_back(obstacles[o].movable);
+    for (const Shape& s : obstacles[o].shapes) items_.push_back({s, world_aabb(s), static_cast<int>(o), s.pose});
+  }
   dense_ = static_cast<int>(items_.size()) <= options_.dense_limit;
   if (!dense_) {
     tree_.reserve(2 * items_.size());
     tree_.build(items_, 0, static_cast<int>(items_.size()));
-    return;
   }
+  items_of_.resize(obstacles.size());
+  for (std::size_t i = 0; i < items_.size(); ++i) items_of_[items_[i].obstacle].push_back(static_cast<int>(i));
+  if (!dense_) return;
   std::vector<int> by_type[4];
   for (std::size_t i = 0; i < items_.size(); ++i) by_type[static_cast<int>(items_[i].shape.type)].push_back(static_cast<int>(i));
   const int spheres = static_cast<int>(by_type[int(Shape::Type::Sphere)].size());
@@ -133,62 +137,91 @@ void ArmChecker::build_obstacle_lanes(const std::vector<Obstacle>& obstacles) {
   // the kernel order: spheres, capsules, boxes, cylinders
   for (Shape::Type type : {Shape::Type::Sphere, Shape::Type::Capsule, Shape::Type::Box, Shape::Type::Cylinder})
     for (int item : by_type[static_cast<int>(type)]) slot_item_.push_back(item);
-  auto shape_of = [&](Shape::Type type, int k) -> const Shape& {
-    return items_[by_type[static_cast<int>(type)][k]].shape;
-  };
+  slot_of_item_.assign(items_.size(), -1);
+  for (int k = 0; k < total; ++k) slot_of_item_[slot_item_[k]] = k;
   ObstacleLanes& L = lanes_;
   double* sph[4];
   columns(4, spheres, sph);
   L.sx = sph[0], L.sy = sph[1], L.sz = sph[2], L.sr = sph[3], L.spheres = spheres;
-  for (int k = 0; k < spheres; ++k) {
-    const Shape& s = shape_of(Shape::Type::Sphere, k);
-    for (int i = 0; i < 3; ++i) sph[i][k] = s.pose.translation()[i];
-    sph[3][k] = s.radius;
-  }
   double* cap[8];
   columns(8, capsules, cap);
   L.cex = cap[0], L.cey = cap[1], L.cez = cap[2], L.cfx = cap[3], L.cfy = cap[4], L.cfz = cap[5];
   L.cr = cap[6], L.cinv = cap[7], L.capsules = capsules;
-  for (int k = 0; k < capsules; ++k) {
-    const Capsule c = to_capsule(shape_of(Shape::Type::Capsule, k), Eigen::Isometry3d::Identity());
-    for (int i = 0; i < 3; ++i) cap[i][k] = c.a[i], cap[3 + i][k] = c.b[i];
-    cap[6][k] = c.radius;
-    const double len2 = (c.b - c.a).squaredNorm();
-    cap[7][k] = len2 > 1e-30 ? 1.0 / len2 : 0.0;
-  }
   double* box[15];
   columns(15, boxes, box);
   L.bx = box[0], L.by = box[1], L.bz = box[2];
   L.u0x = box[3], L.u0y = box[4], L.u0z = box[5], L.u1x = box[6], L.u1y = box[7], L.u1z = box[8];
   L.u2x = box[9], L.u2y = box[10], L.u2z = box[11], L.hx = box[12], L.hy = box[13], L.hz = box[14];
   L.boxes = boxes;
-  for (int k = 0; k < boxes; ++k) {
-    const Shape& s = shape_of(Shape::Type::Box, k);
-    for (int i = 0; i < 3; ++i) {
-      box[i][k] = s.pose.translation()[i];
-      for (int axis = 0; axis < 3; ++axis) box[3 + 3 * axis + i][k] = s.pose.linear()(i, axis);
-      box[12 + i][k] = 0.5 * s.size[i];
-    }
-  }
   double* cyl[8];
   columns(8, cylinders, cyl);
   L.yx = cyl[0], L.yy = cyl[1], L.yz = cyl[2], L.wx = cyl[3], L.wy = cyl[4], L.wz = cyl[5];
   L.yh = cyl[6], L.yr = cyl[7], L.cylinders = cylinders;
-  for (int k = 0; k < cylinders; ++k) {
-    const Shape& s = shape_of(Shape::Type::Cylinder, k);
-    for (int i = 0; i < 3; ++i) cyl[i][k] = s.pose.translation()[i], cyl[3 + i][k] = s.pose.linear()(i, 2);
-    cyl[6][k] = 0.5 * s.length;
-    cyl[7][k] = s.radius;
-  }
   double* bounds[6];
   columns(6, total, bounds);
-  for (int k = 0; k < total; ++k)
-    for (int i = 0; i < 3; ++i) {
-      bounds[i][k] = items_[slot_item_[k]].box.min()[i];
-      bounds[3 + i][k] = items_[slot_item_[k]].box.max()[i];
-    }
   for (int i = 0; i < 6; ++i) L.bounds[i] = bounds[i];
+  for (int k = 0; k < total; ++k) write_slot(k);
   matrix_.assign(static_cast<std::size_t>(L.total()) * stride_, 0.0);
+}
+
+double* ArmChecker::writable(const double* column) {
+  // every lane column points into lane_storage_, which the checker owns
+  return lane_storage_.data() + (column - lane_storage_.data());
+}
+
+void ArmChecker::write_slot(int k) {
+  const ObstacleLanes& L = lanes_;
+  const Item& item = items_[slot_item_[k]];
+  const Shape& s = item.shape;
+  for (int i = 0; i < 3; ++i) {
+    writable(L.bounds[i])[k] = item.box.min()[i];
+    writable(L.bounds[3 + i])[k] = item.box.max()[i];
+  }
+  int j = k;  // the slot's index among its type's lanes
+  if (j < L.spheres) {
+    const double* sph[3] = {L.sx, L.sy, L.sz};
+    for (int i = 0; i < 3; ++i) writable(sph[i])[j] = s.pose.translation()[i];
+    writable(L.sr)[j] = s.radius;
+    return;
+  }
+  if ((j -= L.spheres) < L.capsules) {
+    const Capsule c = to_capsule(s, Eigen::Isometry3d::Identity());
+    const double* e[3] = {L.cex, L.cey, L.cez};
+    const double* f[3] = {L.cfx, L.cfy, L.cfz};
+    for (int i = 0; i < 3; ++i) writable(e[i])[j] = c.a[i], writable(f[i])[j] = c.b[i];
+    writable(L.cr)[j] = c.radius;
+    const double len2 = (c.b - c.a).squaredNorm();
+    writable(L.cinv)[j] = len2 > 1e-30 ? 1.0 / len2 : 0.0;
+    return;
+  }
+  if ((j -= L.capsules) < L.boxes) {
+    const double* centre[3] = {L.bx, L.by, L.bz};
+    const double* axes[3][3] = {{L.u0x, L.u0y, L.u0z}, {L.u1x, L.u1y, L.u1z}, {L.u2x, L.u2y, L.u2z}};
+    const double* half[3] = {L.hx, L.hy, L.hz};
+    for (int i = 0; i < 3; ++i) {
+      writable(centre[i])[j] = s.pose.translation()[i];
+      for (int axis = 0; axis < 3; ++axis) writable(axes[axis][i])[j] = s.pose.linear()(i, axis);
+      writable(half[i])[j] = 0.5 * s.size[i];
+    }
+    return;
+  }
+  j -= L.boxes;
+  const double* centre[3] = {L.yx, L.yy, L.yz};
+  const double* axis[3] = {L.wx, L.wy, L.wz};
+  for (int i = 0; i < 3; ++i) writable(centre[i])[j] = s.pose.translation()[i], writable(axis[i])[j] = s.pose.linear()(i, 2);
+  writable(L.yh)[j] = 0.5 * s.length;
+  writable(L.yr)[j] = s.radius;
+}
+
+void ArmChecker::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement) {
+  if (obstacle < 0 || obstacle >= static_cast<int>(movable_.size()) || !movable_[obstacle]) return;
+  for (int i : items_of_[obstacle]) {
+    Item& item = items_[i];
+    item.shape.pose = displacement * item.start_pose;
+    item.box = world_aabb(item.shape);
+    if (dense_) write_slot(slot_of_item_[i]);
+  }
+  if (!dense_ && !items_of_[obstacle].empty()) tree_.refit(0, items_);
 }
 
 void ArmChecker::build_self_pairs(const RobotModel& model) {

@@ -118,11 +118,18 @@ class ArmChecker {
   /// nearest(q).text, e.g. "panda_link5 / shelf_top"; "" when nothing is near.
   std::string closest_pair(const Eigen::VectorXd& q) { return nearest(q.data()).text; }
 
+  /// Places a movable obstacle (Obstacle::movable) at `displacement` [world
+  /// <- its t = 0 pose], as the net sees it; static ones and unknown indices:
+  /// ignored. Rewrites that obstacle's kernel lanes (dense mode) or refits
+  /// the tree (more than dense_limit shapes): O(its shapes), no allocation.
+  void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement);
+
  private:
   struct Item {  // one obstacle shape (tree mode and exact fallbacks)
     Shape shape;  // world frame
     Eigen::AlignedBox3d box;
     int obstacle = 0;
+    Eigen::Isometry3d start_pose = Eigen::Isometry3d::Identity();  // shape.pose at t = 0
   };
   struct SelfPair {
     int first = 0, second = 0;         // capsule indices, first < second
@@ -132,6 +139,9 @@ class ArmChecker {
   struct Lanes;  // the obstacle lane arrays (arm_checker.cpp)
 
   void build_obstacle_lanes(const std::vector<Obstacle>& obstacles);
+  // Writes slot k's kernel lanes (dense mode) from its item's shape and box.
+  void write_slot(int k);
+  double* writable(const double* column);  // a lane column of lane_storage_, writable
   void build_self_pairs(const RobotModel& model);
   void layout_lanes();
   void build_self_storage();
@@ -176,6 +186,9 @@ class ArmChecker {
   std::vector<double> lane_storage_;
   ObstacleLanes lanes_;
   std::vector<int> slot_item_;  // obstacle slot (kernel order) -> item
+  std::vector<int> slot_of_item_;  // item -> its slot (dense mode)
+  std::vector<std::vector<int>> items_of_;  // per obstacle: its items
+  std::vector<char> movable_;   // per obstacle: Obstacle::movable
   std::vector<double> matrix_;  // bounds, slot-major: matrix_[slot * stride_ + capsule]
   AabbTree tree_;
 

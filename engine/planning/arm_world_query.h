@@ -12,7 +12,9 @@
 // closest_pair() keep the WorldQuery meaning: clearance excludes the ground
 // (as the clearance monitor does); closest_pair names the nearest pair of
 // everything config_free checks ("panda_link5 / shelf_top",
-// "panda_hand / ground", "panda_link7 / panda_link3").
+// "panda_hand / ground", "panda_link7 / panda_link3"). In a moving world
+// the checker follows the net's view of the movable obstacles
+// (set_obstacle_pose), so the planners get the same back-end everywhere.
 
 #include <memory>
 #include <string>
@@ -37,6 +39,11 @@ class ArmWorldQuery final : public WorldQuery {
   std::string closest_pair(const Eigen::VectorXd& q) const override;
 
   ArmChecker& checker() const { return *checker_; }
+  /// Places a movable obstacle where the net sees it (ArmChecker::set_obstacle_pose):
+  /// the engine calls it for every new WorldView version of a moving world.
+  void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement) {
+    checker_->set_obstacle_pose(obstacle, displacement);
+  }
 
  private:
   bool sized(const Eigen::VectorXd& q) const { return q.size() == checker_->dof(); }

@@ -15,7 +15,6 @@
 #include "vsnet/runner/map_setup.h"
 #include "vsnet/runner/setup.h"
 #include "vsnet/runner/trace_writer.h"
-#include "vsnet/runner/world_query.h"
 #include "vsnet/runner/world_setup.h"
 #include "vsnet/planning/arm_world_query.h"
 #include "vsnet/sim/proximity.h"
@@ -79,7 +78,6 @@ struct Simulation::Impl {
         limit_monitor(model.limits(), s.sim.dt),
         proximity(model, base, obstacles, s.world.ground),
         arm_query(model, base, obstacles, checker_options(s)),
-        moving_query(model, base, obstacles),
         dynamic(s, model, base, obstacles),
         poses_of_obstacles(obstacle_poses(obstacles)),
         world{world_query(), poses_of_obstacles},
@@ -164,11 +162,9 @@ struct Simulation::Impl {
     return o;
   }
 
-  // the planners' checker keeps the links off the ground exactly when the simulator has one
-  const WorldQuery& world_query() const {
-    return dynamic.active() ? static_cast<const WorldQuery&>(moving_query) : arm_query;
-  }
+  const WorldQuery& world_query() const { return arm_query; }
 
+  // the planners' checker keeps the links off the ground exactly when the simulator has one
   static planning::CheckerOptions checker_options(const Scenario& s) {
     planning::CheckerOptions o;
     o.ground = s.world.ground;
@@ -417,7 +413,8 @@ struct Simulation::Impl {
     ++result.dynamic.world_updates;
     for (int index : dynamic.world().moving()) {
       proximity.set_obstacle_pose(index, poses_of_obstacles[index].pose);
-      moving_query.set_obstacle_pose(index, poses_of_obstacles[index].pose);
+      dampers_view[index] = poses_of_obstacles[index].pose;
+      arm_query.set_obstacle_pose(index, poses_of_obstacles[index].pose);
     }
     if (world.field != nullptr)
       field_storage = build_distance_field(scenario, dynamic.world().placed(obstacles, poses_of_obstacles));
@@ -564,9 +561,11 @@ struct Simulation::Impl {
     return pairs_at_truth && (!dynamic.active() || net_sees_truth);
   }
 
+  // Bit for bit: the dampers' query holds the poses of the last frame that
+  // moved something (a frame within 1 nm of it is not pushed).
   bool net_view_is_truth() const {
     for (int index : dynamic.world().moving())
-      if (poses_of_obstacles[index].pose.matrix() != dynamic.truth()[index].pose.matrix()) return false;
+      if (dampers_view[index].matrix() != dynamic.truth()[index].pose.matrix()) return false;
     return true;
   }
 
@@ -655,16 +654,16 @@ struct Simulation::Impl {
   ClearanceMonitor clearance_monitor;
   LimitMonitor limit_monitor;
   ProximityQuery proximity;
-  // The planners' whole-arm queries: the fast checker in a static world; the
-  // clearance monitor's exact distances when obstacles move (the checker
-  // cannot move its obstacles yet), placed where the net sees them.
+  // The planners' whole-arm queries (the fast checker), its movable
+  // obstacles placed where the net sees them.
   planning::ArmWorldQuery arm_query;
-  ClearanceWorldQuery moving_query;
   DynamicRun dynamic;  // moving obstacles: truth, the net's view, SSM
   std::vector<ObstaclePose> poses_of_obstacles;  // the net's view (WorldView::obstacles)
   WorldView world;  // what the stages see; field set when the pipeline needs one
   const RobotView robot;
   std::vector<ProximityPair> proximity_pairs;
+  // where the dampers' query (proximity) has each obstacle [world <- its t = 0 pose]
+  std::vector<Eigen::Isometry3d> dampers_view = std::vector<Eigen::Isometry3d>(obstacles.size(), Eigen::Isometry3d::Identity());
   bool pairs_at_truth = false;  // proximity_pairs came from the monitors' last evaluation
   bool net_sees_truth = true;   // moving world: the net's view equalled the truth at the last check
   std::vector<Contact> tick_contacts;  // Bullet's and the exact clearance's, this tick

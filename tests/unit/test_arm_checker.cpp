@@ -399,6 +399,64 @@ TEST_P(ArmCheckerScenes, MotionFreeHoldsOnDenseSamplesOfTheSegment) {
   EXPECT_GT(dense_free, 50);
 }
 
+// Movable obstacles placed anywhere (the net's view of a moving world): the
+// checker's clearance is the exact clearance of a monitor built with them
+// already there, config_free its margin test, the nearest pair theirs; in
+// the dense kernels' lanes and in the tree (more than dense_limit shapes).
+TEST_P(ArmCheckerScenes, MovedObstaclesAnswerAsTheExactClearanceThere) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int blocked = 0, checked = 0;
+  for (int scene_index = 0; scene_index < 12; ++scene_index) {
+    const Eigen::Isometry3d base = random_base(rng);
+    std::vector<Obstacle> scene = random_scene(rng, 10);
+    for (std::size_t o = 0; o < scene.size(); o += 2) scene[o].movable = true;  // half of them move
+    CheckerOptions options;
+    options.kernel = GetParam();
+    options.dense_limit = scene_index % 3 == 2 ? 0 : 512;
+    ArmChecker checker(panda(), base, scene, options);
+    std::vector<Obstacle> there = scene;  // the scene as moved, for a fresh oracle
+    for (int move = 0; move < 6; ++move) {
+      for (std::size_t o = 0; o < scene.size(); ++o) {
+        // a displacement of the t = 0 pose: a turn about a point near the arm and a shift
+        Eigen::Isometry3d d = Eigen::Isometry3d::Identity();
+        d.translation() = Eigen::Vector3d(0.3 * u(rng), 0.3 * u(rng), 0.2 * u(rng));
+        d.linear() = Eigen::AngleAxisd(u(rng), Eigen::Vector3d(u(rng), u(rng), 1.0).normalized()).toRotationMatrix();
+        checker.set_obstacle_pose(static_cast<int>(o), d);  // ignored for the static ones
+        if (!scene[o].movable) continue;
+        for (std::size_t k = 0; k < scene[o].shapes.size(); ++k) there[o].shapes[k].pose = d * scene[o].shapes[k].pose;
+      }
+      Oracle oracle(base, there);
+      for (int trial = 0; trial < 40; ++trial) {
+        const Eigen::VectorXd q = random_q(rng);
+        const double exact = oracle.obstacles(q);
+        EXPECT_NEAR(checker.clearance(q), exact, 1e-9) << "scene " << scene_index << " move " << move;
+        const double everything = oracle.everything(q);
+        for (double margin : {0.0, 0.02})
+          if (std::abs(everything - margin) > 1e-7) EXPECT_EQ(checker.config_free(q, margin), everything >= margin);
+        blocked += everything < 0.0;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(blocked, 100);
+  EXPECT_GT(checked - blocked, 100);
+}
+
+// A static obstacle never moves, whatever is asked.
+TEST(ArmChecker, AStaticObstacleStaysWhereItWas) {
+  std::mt19937 rng(18);
+  const std::vector<Obstacle> scene = random_scene(rng, 6);  // none movable
+  ArmChecker checker(panda(), Eigen::Isometry3d::Identity(), scene);
+  Oracle oracle(Eigen::Isometry3d::Identity(), scene);
+  const Eigen::Isometry3d far(Eigen::Translation3d(5.0, 5.0, 5.0));
+  for (int o = -1; o <= static_cast<int>(scene.size()); ++o) checker.set_obstacle_pose(o, far);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::VectorXd q = random_q(rng);
+    EXPECT_NEAR(checker.clearance(q), oracle.obstacles(q), 1e-9);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Kernels, ArmCheckerScenes,
                          ::testing::Values("scalar", __builtin_cpu_supports("avx2") ? "avx2" : "scalar",
                                            __builtin_cpu_supports("avx512f") ? "avx512" : "scalar"));
