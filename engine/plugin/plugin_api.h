@@ -66,6 +66,10 @@ namespace vsnet {
 /// refuses plugins built against another version.
 inline constexpr int kPluginApiVersion = 5;  // 2: ControllerInput::proximity; 3: Controller::proximity_cutoff;
                                              // 4: Path::reason; 5: one form per stage, WorldView, joint-space data
+// Source-compatible additions (a new member with a default, every plugin
+// builds unchanged) keep the version; their new layout changes
+// plugin_layout_hash(), so a plugin built before them is refused with
+// "rebuild the plugin". Since 5: ProximityPair::obstacle_velocity.
 
 /// The engine headers a plugin may include (see the top of this header).
 inline constexpr const char* kSdkHeaders[] = {
@@ -428,6 +432,12 @@ struct ProximityPair {
   Eigen::Vector3d point_obstacle = Eigen::Vector3d::Zero();  // [m] world, on the obstacle's surface
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();         // unit, from the obstacle towards the link
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_point;          // 3 x n, world: d(point_robot)/dq, point fixed on the link
+  /// [m/s] world: the velocity of point_obstacle as fixed on the obstacle,
+  /// as the net perceives it (the finite difference of its last two camera
+  /// frames); zero for static obstacles, the ground, and an obstacle the
+  /// last frame saw at rest. The distance changes at
+  /// d' = normal' (J_point qdot - obstacle_velocity) (NEO's damper form).
+  Eigen::Vector3d obstacle_velocity = Eigen::Vector3d::Zero();
 };
 
 /// The proximity of a controller that asks for none.

@@ -408,16 +408,33 @@ struct Simulation::Impl {
   // camera frame moves them in the stages' WorldView, the dampers' proximity
   // query, the planner's WorldQuery and, when a stage needs one, the field.
   void sense_world() {
-    if (!dynamic.active() || !dynamic.sense(t, poses_of_obstacles)) return;
+    if (!dynamic.active()) return;
+    const double seen = dynamic.world().frame_time(t);  // [s] when the newest frame was taken
+    if (!dynamic.sense(t, poses_of_obstacles)) {
+      if (seen != dampers_seen) see_obstacles_at_rest(seen);
+      return;
+    }
     ++world.version;
     ++result.dynamic.world_updates;
     for (int index : dynamic.world().moving()) {
-      proximity.set_obstacle_pose(index, poses_of_obstacles[index].pose);
-      dampers_view[index] = poses_of_obstacles[index].pose;
-      arm_query.set_obstacle_pose(index, poses_of_obstacles[index].pose);
+      const Eigen::Isometry3d& pose = poses_of_obstacles[index].pose;
+      proximity.set_obstacle_pose(index, pose);
+      // the dampers' obstacle velocity: the last two frames' difference (NEO)
+      proximity.set_obstacle_motion(index, dampers_view[index], seen - dampers_seen);
+      dampers_view[index] = pose;
+      arm_query.set_obstacle_pose(index, pose);
     }
+    dampers_seen = seen;
+    dampers_at_rest = false;
     if (world.field != nullptr)
       field_storage = build_distance_field(scenario, dynamic.world().placed(obstacles, poses_of_obstacles));
+  }
+
+  // A new frame in which nothing moved: the dampers see every obstacle at rest.
+  void see_obstacles_at_rest(double seen) {
+    for (int index : dynamic.world().moving()) proximity.set_obstacle_motion(index, dampers_view[index], 0.0);
+    dampers_seen = seen;
+    dampers_at_rest = true;
   }
 
   // Speed and separation monitoring's speed scale (ssm.speed_scaling), applied
@@ -548,7 +565,7 @@ struct Simulation::Impl {
   // Where the net's view is late, the dampers' pairs are a second evaluation
   // against the perceived poses (run_controller): a different question.
   const Clearance& measure_clearance() {
-    pairs_at_truth = wants_proximity && (!dynamic.active() || net_sees_truth);
+    pairs_at_truth = wants_proximity && (!dynamic.active() || (net_sees_truth && dampers_at_rest));
     if (pairs_at_truth) return clearance_monitor.update(root_poses, proximity_pairs);
     return clearance_monitor.update(root_poses);
   }
@@ -558,11 +575,13 @@ struct Simulation::Impl {
   // step) and the net sees every moving obstacle where the truth was then.
   bool monitors_gave_pairs() {
     if (dynamic.active()) net_sees_truth = net_view_is_truth();
-    return pairs_at_truth && (!dynamic.active() || net_sees_truth);
+    return pairs_at_truth && (!dynamic.active() || (net_sees_truth && dampers_at_rest));
   }
 
   // Bit for bit: the dampers' query holds the poses of the last frame that
-  // moved something (a frame within 1 nm of it is not pushed).
+  // moved something (a frame within 1 nm of it is not pushed). The monitors'
+  // pairs carry no obstacle velocity: they stand in only while the net sees
+  // everything at rest.
   bool net_view_is_truth() const {
     for (int index : dynamic.world().moving())
       if (dampers_view[index].matrix() != dynamic.truth()[index].pose.matrix()) return false;
@@ -664,6 +683,8 @@ struct Simulation::Impl {
   std::vector<ProximityPair> proximity_pairs;
   // where the dampers' query (proximity) has each obstacle [world <- its t = 0 pose]
   std::vector<Eigen::Isometry3d> dampers_view = std::vector<Eigen::Isometry3d>(obstacles.size(), Eigen::Isometry3d::Identity());
+  double dampers_seen = 0.0;    // [s] when the frame in dampers_view was taken
+  bool dampers_at_rest = true;  // the last frame moved nothing (obstacle velocities 0)
   bool pairs_at_truth = false;  // proximity_pairs came from the monitors' last evaluation
   bool net_sees_truth = true;   // moving world: the net's view equalled the truth at the last check
   std::vector<Contact> tick_contacts;  // Bullet's and the exact clearance's, this tick

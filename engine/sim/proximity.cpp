@@ -72,14 +72,26 @@ ProximityQuery::ProximityQuery(const RobotModel& model, const Eigen::Isometry3d&
 }
 
 void ProximityQuery::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement) {
-  const Tree& tree = trees_[obstacle];
+  Tree& tree = trees_[obstacle];
   if (!tree.movable || tree.root < 0) return;
+  tree.displacement = displacement;
   for (int i = tree.first; i < tree.first + tree.count; ++i) {
     items_[i].shape.pose = displacement * items_[i].start_pose;
     items_[i].box = world_aabb(items_[i].shape);
   }
   top_items_[tree.top_item].box = forest_.refit(tree.root, items_);
   top_stale_ = true;
+}
+
+void ProximityQuery::set_obstacle_motion(int obstacle, const Eigen::Isometry3d& previous, double dt) {
+  Tree& tree = trees_[obstacle];
+  if (!tree.movable) return;
+  tree.in_motion = dt > 0.0;
+  if (!tree.in_motion) return;
+  // a point p now was at back * p one frame ago: v(p) = (p - back * p) / dt
+  const Eigen::Isometry3d back = previous * tree.displacement.inverse();
+  tree.velocity_map = (Eigen::Matrix3d::Identity() - back.linear()) / dt;
+  tree.velocity_offset = -back.translation() / dt;
 }
 
 ProximityQuery::Posed ProximityQuery::pose_shape(const RobotShape& rs,
@@ -228,6 +240,10 @@ void ProximityQuery::finish(std::vector<ProximityPair>& pairs, std::size_t count
   pairs.resize(count);
   const int n = dof_;
   for (ProximityPair& p : pairs) {
+    const Tree* tree = p.obstacle < static_cast<int>(trees_.size()) ? &trees_[p.obstacle] : nullptr;  // null: the ground
+    p.obstacle_velocity = tree != nullptr && tree->in_motion
+                              ? Eigen::Vector3d(tree->velocity_map * p.point_obstacle + tree->velocity_offset)
+                              : Eigen::Vector3d::Zero();
     // the Jacobian of the witness point as fixed on the link, straight in the
     // world frame (RobotModel::jacobian's columns without the angular rows)
     p.J_point.setZero(3, n);

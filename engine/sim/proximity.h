@@ -80,6 +80,13 @@ class ProximityQuery {
   /// Places a movable obstacle (Obstacle::movable) at `displacement` [world
   /// <- its t = 0 pose]; the next update sees it there. Static ones: ignored.
   void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement);
+  /// The net's estimate of a movable obstacle's motion (NEO's dampers count
+  /// it): it was at `previous` [world <- its t = 0 pose] `dt` [s] before the
+  /// pose of the last set_obstacle_pose. Its pairs then carry their obstacle
+  /// point's velocity, the finite difference (point - where that point
+  /// was) / dt (ProximityPair::obstacle_velocity). dt <= 0, or no call: at
+  /// rest. Static ones: ignored.
+  void set_obstacle_motion(int obstacle, const Eigen::Isometry3d& previous, double dt);
 
   /// False when there is nothing a pair could come from (no obstacle, no ground).
   bool active() const { return !trees_.empty() || ground_; }
@@ -107,6 +114,11 @@ class ProximityQuery {
     int first = 0, count = 0;  // its range of items_
     bool movable = false;
     int top_item = -1;  // its entry in top_items_
+    Eigen::Isometry3d displacement = Eigen::Isometry3d::Identity();  // world <- its t = 0 pose
+    // its points' velocity [m/s], v(p) = velocity_map p + velocity_offset (world)
+    bool in_motion = false;
+    Eigen::Matrix3d velocity_map = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d velocity_offset = Eigen::Vector3d::Zero();
   };
   // An obstacle's root box, in the tree over the obstacles.
   struct TopItem {

@@ -1,10 +1,13 @@
 name: hand_hits_arm
 description: >
   A hand (capsule) reaches to where the arm's hand is at t = 1.2 s and
-  parks there: without speed scaling the moving arm runs into it; with it
-  (variant ssm) the arm has stopped when the hand arrives, so the contact is
-  a person touching a stopped robot. For the contact's robot field and for
-  `vsnet check` with moving obstacles.
+  parks there: without speed scaling and without whole-arm dampers the
+  moving arm runs into it; with speed scaling (variant ssm) the arm has
+  stopped when the hand arrives, so the contact is a person touching a
+  stopped robot. For the contact's robot field and for `vsnet check` with
+  moving obstacles. Variant dampers: qp_soft's whole-arm dampers with the
+  hand's perceived velocity (NEO's form): the arm gives way and finishes
+  without contact.
 robot:
   initial_q: [0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398]
 world:
@@ -28,10 +31,13 @@ sim:
   stop_on_contact: false
 variants:
   ssm: {ssm: {speed_scaling: true}}
+  dampers:
+    pipeline:
+      controller: {plugin: qp_soft, params: {collision_avoidance: velocity_damper}}
 # the thesis pipeline, named: these scenes were designed and measured with it
 # (the tool-space plan and the whole-arm dampers as the reactive layer)
 pipeline:
   planner: {plugin: edt_astar}
   trajectory: {plugin: relaxed_bspline}
   guidance: {plugin: los}
-  controller: {plugin: qp_soft}
+  controller: {plugin: qp_soft, params: {collision_avoidance: none}}

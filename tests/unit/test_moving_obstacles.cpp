@@ -277,6 +277,18 @@ TEST(MovingRuns, ContactsSayWhetherTheRobotMoved) {
   EXPECT_FALSE(plain.dynamic.present);
 }
 
+// NEO's dampers count the hand's perceived velocity: the arm, which runs
+// into the parked hand without dampers (base), gives way to it and reaches
+// its goal without contact (before the velocity term the same dampers let
+// the hand in: contact panda_hand / hand, 3.4 mm deep).
+TEST(MovingRuns, DampersWithTheObstaclesVelocityGiveWayToAnApproachingHand) {
+  const RunResult r = run(kTests + "hand_hits_arm.yaml", "dampers");
+  EXPECT_EQ(r.status, RunStatus::Reached) << r.message;
+  EXPECT_TRUE(r.contacts.empty());
+  EXPECT_GT(r.min_clearance_m, 0.02);
+  for (const SeparationRecord& sep : r.dynamic.separations) EXPECT_GT(sep.min_separation_m, 0.02) << sep.obstacle;
+}
+
 TEST(MovingRuns, CheckPlacesTheObstaclesAtTheirKeyframedPoses) {
   const fs::path out = fs::temp_directory_path() / "vsnet_test_moving_check";
   fs::remove_all(out);

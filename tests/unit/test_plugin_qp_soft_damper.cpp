@@ -4,7 +4,12 @@
 // `none` mode change nothing; pairs already inside d_s, which ask for more
 // than the acceleration limits allow in one tick, keep the QP feasible
 // through the slack (status Ok, every limit kept, the links move out);
-// the plugin declares that it needs the engine's pairs.
+// the plugin declares that it needs the engine's pairs. With a moving
+// obstacle (NEO's form, issue 16): a ball coming at the hand is met by a hand
+// that gives way and never touches it, where the same dampers without the
+// ball's velocity let it in.
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -16,6 +21,7 @@
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/sim/monitors.h"
+#include "vsnet/sim/proximity.h"
 
 namespace vsnet {
 namespace {
@@ -25,8 +31,61 @@ using test::Params_;
 constexpr double kDi = 0.3, kDs = 0.05, kXi = 1.0;  // the defaults [m], [m], [-]
 constexpr double kDt = 0.001;                       // [s] the control period
 
+struct Encounter {
+  double min_clearance = 0.0, hand_retreat = 0.0;
+};
+
 class QpSoftDamperTest : public test::QpSoftFixture {
  protected:
+  // A ball of 4 cm radius comes at the hand horizontally at 0.4 m/s from
+  // 0.45 m away and stops where the hand's centre was; the controller is told
+  // to hold the tool still (v_ref = w_ref = 0). The arm moves kinematically,
+  // as commanded, every 1 ms; the engine's ProximityQuery gives the pairs,
+  // with the ball's velocity when `with_velocity` (the finite difference of
+  // its last two poses, as the engine forms it from camera frames). Returns
+  // the smallest clearance of the arm to the ball [m] and how far the hand
+  // moved away from the ball's path [m].
+  Encounter ball_meets_hand(bool with_velocity) {
+    const RobotModel& model = *model_;
+    auto qp = make();
+    const int hand = model.link_index("panda_hand");
+    RobotState state;
+    state.q = Eigen::VectorXd(7);
+    state.q << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;  // ready
+    state.dq = state.dq_cmd_prev = state.dq_cmd_prevprev = Eigen::VectorXd::Zero(7);
+    const Eigen::Vector3d hand_start = model.forward_kinematics(state.q)[hand].translation();
+    const double speed = 0.4, travel = 0.45;  // [m/s], [m]
+    Obstacle ball{"ball", {Shape::sphere(0.04, Eigen::Isometry3d(Eigen::Translation3d(hand_start + Eigen::Vector3d(0, travel, 0))))}};
+    ball.movable = true;
+    const std::vector<Obstacle> world = {ball};
+    ProximityQuery query(model, Eigen::Isometry3d::Identity(), world, false, kDi);
+    auto displacement = [&](double t) {
+      return Eigen::Isometry3d(Eigen::Translation3d(0, -speed * std::min(t, travel / speed), 0));
+    };
+    Reference hold;
+    hold.progress = 0.5;
+    std::vector<ProximityPair> pairs;
+    Encounter out;
+    out.min_clearance = std::numeric_limits<double>::infinity();
+    Eigen::VectorXd dq(7);
+    for (int tick = 0; tick < 2000; ++tick) {
+      const double t = tick * kDt;
+      query.set_obstacle_pose(0, displacement(t));
+      query.set_obstacle_motion(0, displacement(t - kDt), with_velocity && t > 0.0 ? kDt : 0.0);
+      const Poses poses = model.forward_kinematics(state.q);
+      query.update(poses, pairs);
+      for (const ProximityQuery::LinkNearest& n : query.per_link()) out.min_clearance = std::min(out.min_clearance, n.distance);
+      Jacobian J;
+      model.jacobian(poses, model.link_index("panda_hand_tcp"), Eigen::Vector3d::Zero(), J);
+      EXPECT_NE(test::control(*qp, state, hold, J, model.limits(), kDt, dq, &pairs), ControlStatus::Failed);
+      state.dq_cmd_prevprev = state.dq_cmd_prev;
+      state.dq_cmd_prev = dq;
+      state.dq = dq;
+      state.q += kDt * dq;
+    }
+    out.hand_retreat = hand_start.y() - model.forward_kinematics(state.q)[hand].translation().y();
+    return out;
+  }
   // A random configuration away from the limits, the previous commands
   // zero: 0 satisfies every damper with d > d_s.
   RobotState random_state_at_rest(std::mt19937& rng) const {
@@ -93,6 +152,16 @@ TEST_F(QpSoftDamperTest, AsksForPairsWithinItsInfluenceDistanceOnlyWithDampers) 
 
 // From a moving state (the previous commands a feasible damped motion), every
 // damper row holds on the next command, to the solver's tolerance.
+TEST_F(QpSoftDamperTest, AnApproachingBallIsMetByAHandThatGivesWay) {
+  const Encounter neo = ball_meets_hand(true);
+  EXPECT_GT(neo.min_clearance, 0.02) << "the dampers with the ball's velocity keep the arm clear";
+  EXPECT_GT(neo.hand_retreat, 0.1) << "the hand moved out of the ball's way";
+  // the same dampers blind to the ball's motion wait until it is inside d_s:
+  // too late for a ball faster than xi d_s / (d_i - d_s) = 0.2 m/s
+  const Encounter blind = ball_meets_hand(false);
+  EXPECT_LT(blind.min_clearance, 0.0) << "without the velocity term the ball reaches the arm";
+}
+
 TEST_F(QpSoftDamperTest, EveryDamperRowHoldsOnRandomInputs) {
   std::mt19937 rng(21);
   int binding = 0, rows = 0;

@@ -5,7 +5,8 @@
 // Jacobian is the finite difference of the witness point, and the ground
 // gives pairs only to links whose height can change. The per-link nearest
 // obstacle the same evaluation gives (the clearance monitor's measure) is
-// the brute-force minimum, with the pairs or without them.
+// the brute-force minimum, with the pairs or without them. A moving
+// obstacle's pairs carry its point's velocity (a rigid motion's v + w x r).
 #include <cmath>
 #include <limits>
 #include <map>
@@ -154,6 +155,44 @@ TEST_F(ProximityTest, PerLinkNearestIsTheBruteForceMinimumWithAndWithoutPairs) {
     }
   }
   EXPECT_GT(finite, 1500);
+}
+
+TEST_F(ProximityTest, AMovingObstaclesPairsCarryItsPointsVelocity) {
+  // a box turning about a vertical axis through c at w while c moves at v
+  std::vector<Obstacle> obstacles = {
+      {"box", {Shape::box(Eigen::Vector3d(0.2, 0.1, 0.3), Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.1, 0.4)))}},
+      {"wall", {Shape::box(Eigen::Vector3d(0.05, 1.0, 1.0), Eigen::Isometry3d(Eigen::Translation3d(-0.5, 0, 0.5)))}}};
+  obstacles[0].movable = true;
+  ProximityQuery query(*model_, Eigen::Isometry3d::Identity(), obstacles, true);
+  const Eigen::Vector3d c0(0.5, 0.1, 0.4), v(0.3, -0.2, 0.1), w(0.0, 0.0, 1.5);  // [m], [m/s], [rad/s]
+  auto displacement = [&](double t) {
+    // world <- t = 0: turn by w t about c0, then shift by v t
+    return Eigen::Isometry3d(Eigen::Translation3d(c0 + v * t) * Eigen::AngleAxisd(w.norm() * t, w.normalized()) *
+                             Eigen::Translation3d(-c0));
+  };
+  std::mt19937 rng(22);
+  std::vector<ProximityPair> pairs;
+  int checked = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const double t = 0.01 * trial, dt = 1e-6;
+    query.set_obstacle_pose(0, displacement(t));
+    query.set_obstacle_motion(0, displacement(t - dt), dt);
+    query.update(model_->forward_kinematics(random_q(rng)), pairs);
+    for (const ProximityPair& p : pairs) {
+      if (p.obstacle != 0) {
+        EXPECT_EQ(p.obstacle_velocity, Eigen::Vector3d::Zero()) << "static obstacles and the ground are at rest";
+        continue;
+      }
+      const Eigen::Vector3d expected = v + w.cross(p.point_obstacle - (c0 + v * t));
+      EXPECT_LT((p.obstacle_velocity - expected).norm(), 1e-5) << "trial " << trial;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 20);
+  // a frame that saw it at rest
+  query.set_obstacle_motion(0, displacement(0.3), 0.0);
+  query.update(model_->forward_kinematics(random_q(rng)), pairs);
+  for (const ProximityPair& p : pairs) EXPECT_EQ(p.obstacle_velocity, Eigen::Vector3d::Zero());
 }
 
 TEST_F(ProximityTest, TreeEqualsBruteForceOnVoxels) {

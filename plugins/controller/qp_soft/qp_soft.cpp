@@ -154,10 +154,12 @@ void QpSoft::fill_dampers(const std::vector<ProximityPair>& pairs, double d_i, d
     // nearest first; a malformed pair (wrong size, NaN) is skipped, not trusted
     if (!(p.distance < d_i)) continue;
     if (p.J_point.cols() != n || !p.J_point.allFinite() || !p.normal.allFinite() ||
-        !std::isfinite(p.distance)) {
+        !std::isfinite(p.distance) || !p.obstacle_velocity.allFinite()) {
       continue;
     }
-    // d' = n' J_p qdot; the damper bounds the approach speed -d'
+    // d' = n' (J_p qdot - v_o); the damper bounds the approach speed -d',
+    // so an obstacle coming at the link (n' v_o > 0) tightens the bound and
+    // past d_i - (d_i - d_s) n' v_o / xi makes the link give way (NEO)
     row_.noalias() = -(p.normal.transpose() * p.J_point);
     // no command moves this point along n (the base, link 1 against a
     // horizontal normal): the row is a constant, and one that cannot hold
@@ -165,7 +167,7 @@ void QpSoft::fill_dampers(const std::vector<ProximityPair>& pairs, double d_i, d
     if (row_.lpNorm<Eigen::Infinity>() < kStaticRow) continue;
     qp_.A_in.block(k, 6, 1, n) = row_;
     qp_.A_in(k, 6 + n) = -1.0;
-    qp_.b_in[k] = xi_ * (p.distance - d_s) / (d_i - d_s);
+    qp_.b_in[k] = xi_ * (p.distance - d_s) / (d_i - d_s) - p.normal.dot(p.obstacle_velocity);
     ++k;
   }
   // rows that were used last tick and are not now go back to 0 <= 1

@@ -16,8 +16,13 @@
 // nearer than d_i, the velocity damper of Faverjon and Tournassoud as NEO
 // uses it (Haviland and Corke, RA-L 2021),
 //
-//   -n' J_p qdot - delta <= xi (d - d_s) / (d_i - d_s),   delta >= 0,
+//   -n' (J_p qdot - v_o) - delta <= xi (d - d_s) / (d_i - d_s),   delta >= 0,
 //
+// v_o the obstacle point's velocity as the net perceives it
+// (ProximityPair::obstacle_velocity, 0 for static obstacles): an obstacle
+// approaching the link at n' v_o tightens the bound by as much, so the
+// link stops, or retreats, before the obstacle reaches d_s (NEO's d' with
+// the obstacle's motion).
 // with one slack delta shared by the rows and an exact penalty w (delta +
 // delta^2) in the cost: delta stays 0 whenever the dampers can be met, so
 // the QP is always feasible and never trades a damper for tracking.
