@@ -76,7 +76,6 @@ struct Simulation::Impl {
         contact_monitor(sim),
         clearance_monitor(model, base, obstacles, s.world.ground),
         limit_monitor(model.limits(), s.sim.dt),
-        proximity(model, base, obstacles, s.world.ground),
         arm_query(model, base, obstacles, checker_options(s)),
         dynamic(s, model, base, obstacles),
         poses_of_obstacles(obstacle_poses(obstacles)),
@@ -88,6 +87,8 @@ struct Simulation::Impl {
     result.dynamic.perception_rate_hz = s.perception.rate_hz;
     result.dynamic.perception_latency_s = s.perception.latency_s;
     for (int i = 0; i < 4; ++i) result.plugins[i] = {stages[i].info->name, stages[i].info->version};
+    // the dampers' own view of a moving world; in a static one they read the monitors' pairs
+    if (dynamic.active()) perceived_proximity = std::make_unique<ProximityQuery>(model, base, obstacles, s.world.ground);
     create_stages(registry, overrides);
     if (pipeline_needs_field(stages, overrides)) {
       // the planner's and the guidance's view of the world (thesis 4.1)
@@ -131,7 +132,7 @@ struct Simulation::Impl {
     const double cutoff = controller_stage->proximity_cutoff();
     wants_proximity = cutoff > 0.0;
     if (wants_proximity) {
-      proximity.set_cutoff(cutoff);
+      if (perceived_proximity) perceived_proximity->set_cutoff(cutoff);
       clearance_monitor.set_cutoff(cutoff);
     }
     if (overrides.guidance != nullptr) result.plugins[2] = overrides.guidance_stamp;
@@ -418,9 +419,9 @@ struct Simulation::Impl {
     ++result.dynamic.world_updates;
     for (int index : dynamic.world().moving()) {
       const Eigen::Isometry3d& pose = poses_of_obstacles[index].pose;
-      proximity.set_obstacle_pose(index, pose);
+      perceived_proximity->set_obstacle_pose(index, pose);
       // the dampers' obstacle velocity: the last two frames' difference (NEO)
-      proximity.set_obstacle_motion(index, dampers_view[index], seen - dampers_seen);
+      perceived_proximity->set_obstacle_motion(index, dampers_view[index], seen - dampers_seen);
       dampers_view[index] = pose;
       arm_query.set_obstacle_pose(index, pose);
     }
@@ -432,7 +433,7 @@ struct Simulation::Impl {
 
   // A new frame in which nothing moved: the dampers see every obstacle at rest.
   void see_obstacles_at_rest(double seen) {
-    for (int index : dynamic.world().moving()) proximity.set_obstacle_motion(index, dampers_view[index], 0.0);
+    for (int index : dynamic.world().moving()) perceived_proximity->set_obstacle_motion(index, dampers_view[index], 0.0);
     dampers_seen = seen;
     dampers_at_rest = true;
   }
@@ -488,7 +489,7 @@ struct Simulation::Impl {
   // engine's input check is not the controller's time).
   bool run_controller(double& controller_us) {
     const std::string& name = result.plugins[3].name;
-    const bool with_pairs = wants_proximity && proximity.active();
+    const bool with_pairs = wants_proximity && clearance_monitor.pairs_possible();
     // the check reads no pairs: they are filled after it, inside the timed part
     const ControllerInput in{state, guided.reference, J, model.limits(), dt,
                              with_pairs ? proximity_pairs : kNoProximityPairs};
@@ -501,7 +502,10 @@ struct Simulation::Impl {
     out.dq_cmd.resize(model.dof());
     out.reason.clear();
     const auto controller_start = Clock::now();
-    if (with_pairs && !monitors_gave_pairs()) proximity.update(root_poses, proximity_pairs);
+    if (with_pairs && !monitors_gave_pairs()) {
+      if (perceived_proximity) perceived_proximity->update(root_poses, proximity_pairs);
+      else clearance_monitor.update(root_poses, proximity_pairs);  // a static world: the net sees the truth
+    }
     try {
       command.status = controller_stage->update(in, out);
     } catch (const std::exception& e) {
@@ -672,7 +676,7 @@ struct Simulation::Impl {
   ContactMonitor contact_monitor;
   ClearanceMonitor clearance_monitor;
   LimitMonitor limit_monitor;
-  ProximityQuery proximity;
+  std::unique_ptr<ProximityQuery> perceived_proximity;  // the dampers' query at the net's view (moving worlds)
   // The planners' whole-arm queries (the fast checker), its movable
   // obstacles placed where the net sees them.
   planning::ArmWorldQuery arm_query;
@@ -681,7 +685,7 @@ struct Simulation::Impl {
   WorldView world;  // what the stages see; field set when the pipeline needs one
   const RobotView robot;
   std::vector<ProximityPair> proximity_pairs;
-  // where the dampers' query (proximity) has each obstacle [world <- its t = 0 pose]
+  // where the dampers' query (perceived_proximity) has each obstacle [world <- its t = 0 pose]
   std::vector<Eigen::Isometry3d> dampers_view = std::vector<Eigen::Isometry3d>(obstacles.size(), Eigen::Isometry3d::Identity());
   double dampers_seen = 0.0;    // [s] when the frame in dampers_view was taken
   bool dampers_at_rest = true;  // the last frame moved nothing (obstacle velocities 0)

@@ -101,6 +101,8 @@ class ClearanceMonitor {
   void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement);
   /// The pairs' cutoff (ProximityQuery::set_cutoff).
   void set_cutoff(double cutoff) { query_.set_cutoff(cutoff); }
+  /// False when no pair could come from anywhere (no obstacle, no ground).
+  bool pairs_possible() const { return query_.active(); }
   const Clearance& minimum() const { return minimum_; }
   /// Per URDF link (index as in the model): its minimum; links without
   /// collision shapes keep an infinite distance.
