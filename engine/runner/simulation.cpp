@@ -18,7 +18,6 @@
 #include "vsnet/runner/replan.h"
 #include "vsnet/runner/setup.h"
 #include "vsnet/runner/trace_writer.h"
-#include "vsnet/runner/world_query.h"
 #include "vsnet/runner/world_setup.h"
 #include "vsnet/planning/arm_world_query.h"
 #include "vsnet/sim/proximity.h"
@@ -78,11 +77,9 @@ struct Simulation::Impl {
         tool_frame{model.link_index(s.robot.tool.parent), to_isometry({s.robot.tool.xyz, s.robot.tool.rpy})},
         sim(model, base, obstacles, sim_options(s)),
         contact_monitor(sim),
-        clearance_monitor(model, base, obstacles),
+        clearance_monitor(model, base, obstacles, s.world.ground),
         limit_monitor(model.limits(), s.sim.dt),
-        proximity(model, base, obstacles, s.world.ground),
         arm_query(model, base, obstacles, checker_options(s)),
-        moving_query(model, base, obstacles),
         dynamic(s, model, base, obstacles),
         replan_trigger(s.replan, model, base, obstacles, dynamic.world().moving()),
         poses_of_obstacles(obstacle_poses(obstacles)),
@@ -94,6 +91,8 @@ struct Simulation::Impl {
     result.dynamic.perception_rate_hz = s.perception.rate_hz;
     result.dynamic.perception_latency_s = s.perception.latency_s;
     for (int i = 0; i < 4; ++i) result.plugins[i] = {stages[i].info->name, stages[i].info->version};
+    // the dampers' own view of a moving world; in a static one they read the monitors' pairs
+    if (dynamic.active()) perceived_proximity = std::make_unique<ProximityQuery>(model, base, obstacles, s.world.ground);
     create_stages(registry, overrides);
     if (pipeline_needs_field(stages, overrides)) build_field();
     reset_state();
@@ -145,7 +144,10 @@ struct Simulation::Impl {
     const double cutoff = controller_stage->proximity_cutoff();
     wants_proximity = cutoff > 0.0;
     proximity_cutoff_m = cutoff;
-    if (wants_proximity) proximity.set_cutoff(cutoff);
+    if (wants_proximity) {
+      if (perceived_proximity) perceived_proximity->set_cutoff(cutoff);
+      clearance_monitor.set_cutoff(cutoff);
+    }
     if (overrides.guidance != nullptr) result.plugins[2] = overrides.guidance_stamp;
     if (overrides.controller != nullptr) result.plugins[3] = overrides.controller_stamp;
   }
@@ -162,7 +164,7 @@ struct Simulation::Impl {
     state.dq_cmd_prevprev = Eigen::VectorXd::Zero(n);
     command.output.dq_cmd = Eigen::VectorXd::Zero(n);
     update_kinematics();
-    clearance_now = clearance_monitor.update(root_poses).distance;
+    clearance_now = measure_clearance().distance;
     hold_ticks = static_cast<int>(std::lround(kHoldTime / dt));
   }
 
@@ -174,11 +176,9 @@ struct Simulation::Impl {
     return o;
   }
 
-  // the planners' checker keeps the links off the ground exactly when the simulator has one
-  const WorldQuery& world_query() const {
-    return dynamic.active() ? static_cast<const WorldQuery&>(moving_query) : arm_query;
-  }
+  const WorldQuery& world_query() const { return arm_query; }
 
+  // the planners' checker keeps the links off the ground exactly when the simulator has one
   static planning::CheckerOptions checker_options(const Scenario& s) {
     planning::CheckerOptions o;
     o.ground = s.world.ground;
@@ -451,14 +451,25 @@ struct Simulation::Impl {
   // camera frame moves them in the stages' WorldView, the dampers' proximity
   // query, the planner's WorldQuery and, when a stage needs one, the field.
   void sense_world() {
-    if (!dynamic.active() || !dynamic.sense(t, poses_of_obstacles)) return;
+    if (!dynamic.active()) return;
+    const double seen = dynamic.world().frame_time(t);  // [s] when the newest frame was taken
+    if (!dynamic.sense(t, poses_of_obstacles)) {
+      if (seen != dampers_seen) see_obstacles_at_rest(seen);
+      return;
+    }
     ++world.version;
     ++result.dynamic.world_updates;
     for (int index : dynamic.world().moving()) {
-      proximity.set_obstacle_pose(index, poses_of_obstacles[index].pose);
-      moving_query.set_obstacle_pose(index, poses_of_obstacles[index].pose);
-      if (moving_map) moving_map->move(index, poses_of_obstacles[index].pose);
+      const Eigen::Isometry3d& pose = poses_of_obstacles[index].pose;
+      perceived_proximity->set_obstacle_pose(index, pose);
+      // the dampers' obstacle velocity: the last two frames' difference (NEO)
+      perceived_proximity->set_obstacle_motion(index, dampers_view[index], seen - dampers_seen);
+      dampers_view[index] = pose;
+      arm_query.set_obstacle_pose(index, pose);
+      if (moving_map) moving_map->move(index, pose);
     }
+    dampers_seen = seen;
+    dampers_at_rest = false;
     if (moving_map) moving_map->refresh();  // equal to a full rebuild of the view
     replan_trigger.see(poses_of_obstacles);
   }
@@ -515,6 +526,13 @@ struct Simulation::Impl {
     return true;
   }
 
+  // A new frame in which nothing moved: the dampers see every obstacle at rest.
+  void see_obstacles_at_rest(double seen) {
+    for (int index : dynamic.world().moving()) perceived_proximity->set_obstacle_motion(index, dampers_view[index], 0.0);
+    dampers_seen = seen;
+    dampers_at_rest = true;
+  }
+
   // Speed and separation monitoring's speed scale (ssm.speed_scaling), applied
   // to the controller's command like a speed override: every joint's
   // velocity times the scale (so every point of the arm slows by it, along
@@ -566,7 +584,7 @@ struct Simulation::Impl {
   // engine's input check is not the controller's time).
   bool run_controller(double& controller_us) {
     const std::string& name = result.plugins[3].name;
-    const bool with_pairs = wants_proximity && proximity.active();
+    const bool with_pairs = wants_proximity && clearance_monitor.pairs_possible();
     // the check reads no pairs: they are filled after it, inside the timed part
     const ControllerInput in{state, guided.reference, J, model.limits(), dt,
                              with_pairs ? proximity_pairs : kNoProximityPairs};
@@ -579,7 +597,10 @@ struct Simulation::Impl {
     out.dq_cmd.resize(model.dof());
     out.reason.clear();
     const auto controller_start = Clock::now();
-    if (with_pairs) proximity.update(root_poses, proximity_pairs);
+    if (with_pairs && !monitors_gave_pairs()) {
+      if (perceived_proximity) perceived_proximity->update(root_poses, proximity_pairs);
+      else clearance_monitor.update(root_poses, proximity_pairs);  // a static world: the net sees the truth
+    }
     try {
       command.status = controller_stage->update(in, out);
     } catch (const std::exception& e) {
@@ -654,9 +675,39 @@ struct Simulation::Impl {
     return new_violations;
   }
 
+  // The clearance monitor's distances at the true poses. When the net's view
+  // is the truth (a static world; a moving one while what the net saw is
+  // where everything is), the same evaluation gives the dampers' pairs for
+  // the next tick: each link-obstacle distance is computed once a tick.
+  // Where the net's view is late, the dampers' pairs are a second evaluation
+  // against the perceived poses (run_controller): a different question.
+  const Clearance& measure_clearance() {
+    pairs_at_truth = wants_proximity && (!dynamic.active() || (net_sees_truth && dampers_at_rest));
+    if (pairs_at_truth) return clearance_monitor.update(root_poses, proximity_pairs);
+    return clearance_monitor.update(root_poses);
+  }
+
+  // Whether proximity_pairs, from the monitors' last evaluation, are the
+  // dampers' pairs now: the arm has not moved since (they ran after the
+  // step) and the net sees every moving obstacle where the truth was then.
+  bool monitors_gave_pairs() {
+    if (dynamic.active()) net_sees_truth = net_view_is_truth();
+    return pairs_at_truth && (!dynamic.active() || (net_sees_truth && dampers_at_rest));
+  }
+
+  // Bit for bit: the dampers' query holds the poses of the last frame that
+  // moved something (a frame within 1 nm of it is not pushed). The monitors'
+  // pairs carry no obstacle velocity: they stand in only while the net sees
+  // everything at rest.
+  bool net_view_is_truth() const {
+    for (int index : dynamic.world().moving())
+      if (dampers_view[index].matrix() != dynamic.truth()[index].pose.matrix()) return false;
+    return true;
+  }
+
   // Contacts and clearance of the new state, and the run's running measures.
   void update_monitors() {
-    const Clearance& cl = clearance_monitor.update(root_poses);
+    const Clearance& cl = measure_clearance();
     tick_contacts = contact_monitor.update(t);
     add_clearance_contacts(t, clearance_monitor, tick_contacts);
     record_contacts();
@@ -738,12 +789,10 @@ struct Simulation::Impl {
   ContactMonitor contact_monitor;
   ClearanceMonitor clearance_monitor;
   LimitMonitor limit_monitor;
-  ProximityQuery proximity;
-  // The planners' whole-arm queries: the fast checker in a static world; the
-  // clearance monitor's exact distances when obstacles move (the checker
-  // cannot move its obstacles yet), placed where the net sees them.
+  std::unique_ptr<ProximityQuery> perceived_proximity;  // the dampers' query at the net's view (moving worlds)
+  // The planners' whole-arm queries (the fast checker), its movable
+  // obstacles placed where the net sees them.
   planning::ArmWorldQuery arm_query;
-  ClearanceWorldQuery moving_query;
   DynamicRun dynamic;  // moving obstacles: truth, the net's view, SSM
   ReplanTrigger replan_trigger;  // the net's own replans in a moving world
   long long checked_version = 0;  // the world version the plan was last checked in
@@ -751,6 +800,12 @@ struct Simulation::Impl {
   WorldView world;  // what the stages see; field set when the pipeline needs one
   const RobotView robot;
   std::vector<ProximityPair> proximity_pairs;
+  // where the dampers' query (perceived_proximity) has each obstacle [world <- its t = 0 pose]
+  std::vector<Eigen::Isometry3d> dampers_view = std::vector<Eigen::Isometry3d>(obstacles.size(), Eigen::Isometry3d::Identity());
+  double dampers_seen = 0.0;    // [s] when the frame in dampers_view was taken
+  bool dampers_at_rest = true;  // the last frame moved nothing (obstacle velocities 0)
+  bool pairs_at_truth = false;  // proximity_pairs came from the monitors' last evaluation
+  bool net_sees_truth = true;   // moving world: the net's view equalled the truth at the last check
   std::vector<Contact> tick_contacts;  // Bullet's and the exact clearance's, this tick
   bool wants_proximity = false;
   double proximity_cutoff_m = 0.0;  // [m] the controller's (0: it asks for no pairs)
