@@ -9,7 +9,17 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(VSNET_BUILD_TESTS "Build unit tests and benchmarks" ON)
+option(VSNET_BUILD_TESTS "Build unit tests (and, with VSNET_BUILD_BENCHMARKS, benchmarks)" ON)
+option(VSNET_BUILD_BENCHMARKS "Build the Google Benchmark programs of tests/bench/" ON)
+option(VSNET_BUILD_GUI "Build `vsnet gui` into the vsnet executable (GLFW, OpenGL, Dear ImGui)" ON)
+option(VSNET_BUILD_PYTHON "Build the `vsnet` Python module" ON)
+# The whole tree (engine, plugins, tests) with AddressSanitizer +
+# UndefinedBehaviorSanitizer: what ./scripts/test_sanitized builds.
+option(VSNET_SANITIZE "Instrument everything with -fsanitize=address,undefined" OFF)
+if(VSNET_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
@@ -40,4 +50,6 @@ if(VSNET_BUILD_TESTS)
 endif()
 
 # The Python module; skips itself without pybind11-dev, python3-dev, python3-numpy.
-add_subdirectory(engine/python)
+if(VSNET_BUILD_PYTHON)
+  add_subdirectory(engine/python)
+endif()

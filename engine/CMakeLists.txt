@@ -55,6 +55,9 @@ endforeach()
 target_link_libraries(vsnet_engine_static PUBLIC urdfdom::urdfdom_model yaml-cpp dl)
 
 file(GLOB VSNET_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+if(NOT VSNET_BUILD_GUI)
+  list(FILTER VSNET_APP_SOURCES EXCLUDE REGEX "/app/gui[^/]*\\.cpp$")
+endif()
 if(VSNET_APP_SOURCES)
   add_executable(vsnet ${VSNET_APP_SOURCES})
   target_link_libraries(vsnet PRIVATE vsnet_engine_static)
@@ -64,7 +67,9 @@ endif()
 
 # The GUI (engine/app/gui*.cpp, globbed into vsnet above): GLFW, OpenGL 3.3
 # core, Dear ImGui with its GLFW + OpenGL3 backends, stb_image_write (all Debian).
-if(TARGET vsnet)
+if(TARGET vsnet AND NOT VSNET_BUILD_GUI)
+  target_compile_definitions(vsnet PRIVATE VSNET_WITHOUT_GUI)
+elseif(TARGET vsnet)
   find_package(OpenGL REQUIRED)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

@@ -3,6 +3,9 @@ include(GoogleTest)
 
 # One executable per tests/unit/test_*.cpp, discovered by CTest.
 file(GLOB unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+if(NOT VSNET_BUILD_GUI)
+  list(FILTER unit_tests EXCLUDE REGEX "/test_gui[^/]*\\.cpp$")
+endif()
 foreach(test_source ${unit_tests})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
@@ -21,30 +24,32 @@ endforeach()
 # test_input_bounds sets console_bridge's log level (urdfdom's logger) itself.
 target_link_libraries(test_input_bounds PRIVATE urdfdom::urdfdom_model)
 
-# Benchmarks: built, never run by ctest (performance is measured, not asserted).
-find_package(benchmark REQUIRED)
-file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
-foreach(bench_source ${benches})
-  get_filename_component(bench_name ${bench_source} NAME_WE)
-  add_executable(${bench_name} ${bench_source})
-  target_link_libraries(${bench_name} PRIVATE vsnet_engine_static benchmark::benchmark_main)
-  target_compile_definitions(${bench_name} PRIVATE VSNET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  set_target_properties(${bench_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
-endforeach()
+if(VSNET_BUILD_BENCHMARKS)
+  # Benchmarks: built, never run by ctest (performance is measured, not asserted).
+  find_package(benchmark REQUIRED)
+  file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
+  foreach(bench_source ${benches})
+    get_filename_component(bench_name ${bench_source} NAME_WE)
+    add_executable(${bench_name} ${bench_source})
+    target_link_libraries(${bench_name} PRIVATE vsnet_engine_static benchmark::benchmark_main)
+    target_compile_definitions(${bench_name} PRIVATE VSNET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    set_target_properties(${bench_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  endforeach()
 
-# MuJoCo beside vsnet's tick (tests/bench/peer_mujoco.cpp), when Debian's
-# libmujoco-dev is installed; built, never run by ctest. Its CMake package
-# names a missing qhull include directory, so header and library are found
-# directly.
-find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
-find_library(MUJOCO_LIBRARY mujoco)
-if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
-  add_executable(peer_mujoco bench/peer_mujoco.cpp)
-  target_include_directories(peer_mujoco PRIVATE ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(peer_mujoco PRIVATE vsnet_engine_static ${MUJOCO_LIBRARY})
-  target_compile_definitions(peer_mujoco PRIVATE
-    VSNET_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VSNET_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  set_target_properties(peer_mujoco PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  # MuJoCo beside vsnet's tick (tests/bench/peer_mujoco.cpp), when Debian's
+  # libmujoco-dev is installed; built, never run by ctest. Its CMake package
+  # names a missing qhull include directory, so header and library are found
+  # directly.
+  find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+  find_library(MUJOCO_LIBRARY mujoco)
+  if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+    add_executable(peer_mujoco bench/peer_mujoco.cpp)
+    target_include_directories(peer_mujoco PRIVATE ${MUJOCO_INCLUDE_DIR})
+    target_link_libraries(peer_mujoco PRIVATE vsnet_engine_static ${MUJOCO_LIBRARY})
+    target_compile_definitions(peer_mujoco PRIVATE
+      VSNET_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VSNET_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    set_target_properties(peer_mujoco PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  endif()
 endif()
 
 # ALGLIB (minqp) is the QP solver's test oracle, linked only into its test and bench.

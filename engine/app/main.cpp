@@ -16,7 +16,9 @@
 #include "vsnet/runner/trace_writer.h"
 #include "vsnet/app/cli_args.h"
 #include "vsnet/app/compare.h"
+#ifndef VSNET_WITHOUT_GUI
 #include "vsnet/app/gui.h"
+#endif
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/runner/map_setup.h"
@@ -30,6 +32,15 @@ namespace {
 using namespace vsnet;
 
 constexpr int kExitOk = 0, kExitUsage = 2, kExitFault = 3;
+
+#ifdef VSNET_WITHOUT_GUI
+// A build configured with -DVSNET_BUILD_GUI=OFF (the sanitizer build) has no
+// GLFW/OpenGL front end: say so instead of "unknown command".
+int gui_command(int, char**) {
+  std::fputs("error: this vsnet was built without the GUI (-DVSNET_BUILD_GUI=OFF)\n", stderr);
+  return kExitUsage;
+}
+#endif
 
 const char* kUsage =
     "usage: vsnet <command> [options]\n"
