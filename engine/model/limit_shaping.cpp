@@ -18,16 +18,35 @@ double ramp_speed(double v, double prev, double j, double dt) {
   return std::min(v, prev + y);
 }
 
-CommandInterval smooth_interval(const JointLimits& lim, double prev, double prevprev, double dt,
-                                double fraction, bool& conflict) {
+namespace {
+
+struct SmoothBounds {
+  CommandInterval acc, both;  // the acceleration interval, and it with the jerk interval
+};
+
+SmoothBounds smooth_bounds(const JointLimits& lim, double prev, double prevprev, double dt, double fraction) {
   const double a = fraction * lim.acceleration * dt;
   const double j = fraction * lim.jerk * dt * dt;
   const CommandInterval acc{prev - a, prev + a};
   const double centre = 2.0 * prev - prevprev;  // constant acceleration
   const CommandInterval jerk{centre - j, centre + j};
-  const CommandInterval both{std::max(acc.lo, jerk.lo), std::min(acc.hi, jerk.hi)};
-  conflict = both.empty();
-  return conflict ? jerk : both;
+  return {acc, {std::max(acc.lo, jerk.lo), std::min(acc.hi, jerk.hi)}};
+}
+
+}  // namespace
+
+CommandInterval smooth_interval(const JointLimits& lim, double prev, double prevprev, double dt,
+                                double fraction, bool& conflict) {
+  const SmoothBounds at_fraction = smooth_bounds(lim, prev, prevprev, dt, fraction);
+  conflict = at_fraction.both.empty();
+  if (!conflict) return at_fraction.both;
+  // previous commands that kept the full limits (the reserve used) always
+  // leave commands that keep them; only the fraction conflicts
+  if (fraction < 1.0) {
+    const SmoothBounds full = smooth_bounds(lim, prev, prevprev, dt, 1.0);
+    if (!full.both.empty()) return full.both;
+  }
+  return at_fraction.acc;
 }
 
 JointBox joint_box(const JointLimits& lim, double to_upper, double to_lower, double prev,

@@ -45,13 +45,48 @@ double ramp_speed(double v, double prev, double j, double dt);
 /// The acceleration and jerk bounds on the next command [rad/s], at
 /// `fraction` of the joint's acceleration and jerk limits: within
 /// fraction * acceleration * dt of prev, and within fraction * jerk * dt^2 of
-/// the constant-acceleration extrapolation 2 prev - prevprev. The two
-/// intersect unless the previous commands already broke the acceleration
-/// limit; then `conflict` is set and the jerk interval alone is returned: a
-/// jump in acceleration (a jerk violation) is the worse fault, so the command
-/// follows the jerk bound back into range.
+/// the constant-acceleration extrapolation 2 prev - prevprev. When the two
+/// do not intersect `conflict` is set. Below the full limits (fraction < 1)
+/// that happens after previous commands used the reserve, and the interval
+/// at the full limits is returned. At the full limits it happens only after
+/// the previous commands broke the acceleration limit, which only a stop
+/// forced by a position limit does (keep_inside_position_limits); then the
+/// acceleration interval alone is returned. The joint was stopped at its limit: keeping
+/// its velocity continuous keeps it there, where following the jerk bound
+/// would carry on the stop's acceleration and fling the joint back off the
+/// limit at up to its velocity limit. The jerk limit is broken once instead.
 CommandInterval smooth_interval(const JointLimits& lim, double prev, double prevprev, double dt,
                                 double fraction, bool& conflict);
+
+/// The next commands [rad/s] that keep the joint inside its position limits
+/// at the next tick, q + x dt in [lower, upper]: the hard stops themselves,
+/// without any margin. It holds 0 whenever q is inside.
+inline CommandInterval position_interval(const JointLimits& lim, double q, double dt) {
+  return {(lim.lower - q) / dt, (lim.upper - q) / dt};
+}
+
+/// The last word on one joint's next command [rad/s], applied by every
+/// controller after its own shaping: `command` moved into position_interval,
+/// then into the velocity limit. A command shaped by joint_box (or any
+/// command that keeps the acceleration and jerk limits where some command
+/// could keep them together with the position and velocity limits) is
+/// returned unchanged. Otherwise the limits conflict, and the position limit
+/// wins over the acceleration and jerk limits: it is a hard mechanical stop
+/// (driving into it is a collision of the arm with itself, on the real Panda
+/// a reflex stop at best), while the joint stopped at it from a command too
+/// late to brake smoothly breaks a limit of the command signal, which the
+/// engine's limit monitor counts. The velocity limit wins over the position
+/// limit only when q is already past it by more than velocity * dt (the
+/// command then goes back at the velocity limit). The caller reports a
+/// changed command as Degraded.
+/// The reason a controller gives for a command keep_inside_position_limits changed.
+inline constexpr const char* kPositionOverride =
+    "a position limit overrode the acceleration and jerk limits (too late to brake smoothly)";
+
+inline double keep_inside_position_limits(double command, const JointLimits& lim, double q, double dt) {
+  const double inside = position_interval(lim, q, dt).clamp(command);
+  return std::min(std::max(inside, -lim.velocity), lim.velocity);
+}
 
 /// The point of `smooth` nearest to `safe` when the two are disjoint
 /// (smooth.hi below safe.lo, or else smooth.lo above safe.hi): the smooth

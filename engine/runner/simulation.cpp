@@ -433,7 +433,10 @@ struct Simulation::Impl {
       bool conflict = false;
       const CommandInterval smooth = smooth_interval(model.limits()[i], state.dq_cmd_prev[i],
                                                      state.dq_cmd_prevprev[i], dt, 1.0, conflict);
-      dq_cmd[i] = smooth.clamp(speed_scale * dq_cmd[i]);
+      // the hard stop keeps the last word (limit_shaping.h): a command the
+      // controller had to stop at a position limit is not undone here
+      dq_cmd[i] = keep_inside_position_limits(smooth.clamp(speed_scale * dq_cmd[i]), model.limits()[i],
+                                              state.q[i], dt);
     }
   }
 

@@ -10,6 +10,7 @@
 
 #include "stage_harness.h"
 
+#include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/world/distance_field.h"
 
@@ -319,6 +320,30 @@ std::vector<Eigen::VectorXd> drive(Controller& controller, ControllerProblem p, 
   return commands;
 }
 
+// The limits as the oracle of one joint's next command dq [rad/s] at q
+// [rad], after prev and prevprev: "" when it keeps them, else what it
+// breaks. The position limit (q + dq dt inside [lower, upper]) and the
+// velocity limit hold always; the acceleration and jerk limits whenever
+// some command keeps all four at once, and otherwise the status is not Ok
+// (limit_shaping.h: the position limit wins, and the controller says so).
+std::string limit_breach(const JointLimits& l, double q, double dq, double prev, double prevprev, double dt,
+                         ControlStatus status) {
+  const double q_next = q + dq * dt;
+  if (q_next > l.upper + 1e-12 || q_next < l.lower - 1e-12)
+    return "next position " + std::to_string(q_next) + " past a limit";
+  if (std::abs(dq) > l.velocity * (1 + 1e-9)) return "velocity " + std::to_string(dq);
+  const double centre = 2 * prev - prevprev;  // constant acceleration
+  const bool smooth = std::abs(dq - prev) <= l.acceleration * dt * (1 + 1e-9) &&
+                      std::abs(dq - centre) <= l.jerk * dt * dt * (1 + 1e-9);
+  if (smooth) return "";
+  const double lo = std::max({(l.lower - q) / dt, -l.velocity, prev - l.acceleration * dt, centre - l.jerk * dt * dt});
+  const double hi = std::min({(l.upper - q) / dt, l.velocity, prev + l.acceleration * dt, centre + l.jerk * dt * dt});
+  if (lo <= hi + 1e-12) return "acceleration or jerk broken where a command in [" + std::to_string(lo) + ", " +
+                               std::to_string(hi) + "] kept every limit";
+  if (status == ControlStatus::Ok) return "acceleration or jerk broken with status Ok";
+  return "";
+}
+
 class ControllerConformance : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ControllerConformance, RunResetRunAgain) {
@@ -371,9 +396,8 @@ TEST_P(ControllerConformance, RunResetRunAgain) {
 
 // Random Jacobians, limits and references, changing every few ticks and
 // biased to push joints into their position limits: whatever a controller
-// commands (short of reporting failure, which ends a run) keeps every
-// velocity, acceleration and jerk limit, and an Ok command keeps the next
-// position inside its limits. The oracle is the limits themselves, not the
+// commands (short of reporting failure, which ends a run) keeps the limits
+// as limit_breach judges them. The oracle is the limits themselves, not the
 // controller's own box.
 TEST_P(ControllerConformance, RespectsEveryLimitOnRandomInputs) {
   const LoadedPlugin* plugin = &registry().find_plugin(PluginKind::Controller, GetParam());
@@ -415,21 +439,11 @@ TEST_P(ControllerConformance, RespectsEveryLimitOnRandomInputs) {
       const ControlStatus status = test::control(*controller, state, ref, J, limits, dt, dq, nullptr, &reason);
       if (status != ControlStatus::Ok) EXPECT_FALSE(reason.empty()) << "a non-Ok status without a reason";
       if (status == ControlStatus::Failed) break;  // the engine ends the run here
-      const Eigen::VectorXd& prev = state.dq_cmd_prev;
-      const Eigen::VectorXd& prevprev = state.dq_cmd_prevprev;
       for (int i = 0; i < n; ++i) {
-        const auto& l = limits[i];
-        SCOPED_TRACE("trial " + std::to_string(trial) + " tick " + std::to_string(k) + " joint " +
-                     std::to_string(i));
-        ASSERT_LE(std::abs(dq[i]), l.velocity * (1 + 1e-9));
-        ASSERT_LE(std::abs(dq[i] - prev[i]), l.acceleration * dt * (1 + 1e-9));
-        ASSERT_LE(std::abs(dq[i] - 2 * prev[i] + prevprev[i]), l.jerk * dt * dt * (1 + 1e-9));
-        // a degraded command may be a brake that cannot stop in time (the
-        // thesis's position bound, 4.4.3); an Ok one stays inside
-        if (status != ControlStatus::Ok) continue;
-        const double q_next = state.q[i] + dq[i] * dt;
-        ASSERT_GE(q_next, l.lower - 1e-9);
-        ASSERT_LE(q_next, l.upper + 1e-9);
+        ASSERT_EQ(limit_breach(limits[i], state.q[i], dq[i], state.dq_cmd_prev[i], state.dq_cmd_prevprev[i],
+                               dt, status),
+                  "")
+            << "trial " << trial << " tick " << k << " joint " << i;
       }
       ++checked;
       state.q += dq * dt;
@@ -439,6 +453,128 @@ TEST_P(ControllerConformance, RespectsEveryLimitOnRandomInputs) {
     }
   }
   EXPECT_GT(checked, 10000) << "too few commands were checked to mean anything";
+}
+
+// A controller never commands past a position limit. On the Panda (its
+// kinematics and limits), with a perfect joint-velocity robot, every
+// controller drives each joint in turn to a goal at or 0.3 rad beyond one of
+// its limits, from the ready pose and from a start exactly on that limit,
+// with a tool twist that asks for the joint motion (J times a joint-space
+// P-law, so every method pushes the joint into the stop) and, the second
+// time, with that joint reference too (what a whole-arm plan gives qp_soft).
+// The oracle is the limits themselves, tick by tick (limit_breach): the
+// next position q + dq dt stays inside [lower, upper] whatever the status
+// (short of Failed, which ends a run); the acceleration and jerk limits may
+// give way only when no command keeps them with the position limit.
+struct PositionLimitCase {
+  int joint;
+  bool upper;        // which limit
+  bool start_on;     // start exactly on it (else the ready pose)
+  double beyond;     // goal this far [rad] past the limit (0: on it)
+  bool joint_reference;
+};
+
+std::string describe(const PositionLimitCase& c) {
+  return "joint " + std::to_string(c.joint + 1) + (c.upper ? " upper" : " lower") +
+         (c.start_on ? ", start on the limit" : ", start ready") + ", goal " +
+         (c.beyond > 0 ? std::to_string(c.beyond) + " rad beyond" : std::string("on the limit")) +
+         (c.joint_reference ? ", with joint reference" : "");
+}
+
+// What each controller is run with: its defaults, and the settings that
+// bring its commands closest to the stops.
+std::vector<std::vector<std::pair<std::string, std::string>>> limit_settings(const std::string& name) {
+  if (name == "qp_soft")
+    return {{}, {{"joint_term", "none"}}, {{"position_bound", "braking"}, {"joint_term", "none"}},
+            {{"epsilon_mode", "thesis"}, {"joint_term", "none"}}};
+  if (name == "dls" || name == "jacobian_transpose") return {{}, {{"position_margin", "0"}}};
+  return {{}};
+}
+
+TEST_P(ControllerConformance, NeverCommandsPastAPositionLimit) {
+  const RobotModel panda = RobotModel::load_urdf(VSNET_SOURCE_DIR "/assets/robots/panda.urdf");
+  const Frame tool{panda.link_index("panda_hand_tcp"), Eigen::Isometry3d::Identity()};
+  const std::vector<JointLimits>& limits = panda.limits();
+  const int n = panda.dof();
+  Eigen::VectorXd ready(n);
+  ready << 0, -kPi / 4, 0, -3 * kPi / 4, 0, kPi / 2, kPi / 4;
+  const double dt = 0.001;
+  const int ticks = 1500;
+  std::vector<PositionLimitCase> cases;
+  for (int joint = 0; joint < n; ++joint)
+    for (bool upper : {false, true})
+      for (bool start_on : {false, true})
+        for (double beyond : {0.0, 0.3})
+          for (bool joint_reference : {false, true})
+            cases.push_back({joint, upper, start_on, beyond, joint_reference});
+
+  for (const auto& settings : limit_settings(GetParam())) {
+    std::string named;
+    for (const auto& [key, value] : settings) named += key + "=" + value + " ";
+    SCOPED_TRACE("params: " + (named.empty() ? std::string("defaults") : named));
+    auto controller = registry().create_controller(
+        GetParam(), registry().make_params(PluginKind::Controller, GetParam(), settings));
+    double worst_overshoot = 0.0;  // [rad] past a limit, over every case
+    std::string worst_case, first_breach;
+    long long checked = 0;
+    for (const PositionLimitCase& c : cases) {
+      const JointLimits& lim = limits[c.joint];
+      const double limit = c.upper ? lim.upper : lim.lower;
+      const double outward = c.upper ? 1.0 : -1.0;
+      Eigen::VectorXd goal = ready;
+      goal[c.joint] = limit + outward * c.beyond;
+      RobotState state;
+      state.q = ready;
+      if (c.start_on) state.q[c.joint] = limit;
+      state = test::completed(state);
+      controller->reset();
+      for (int k = 0; k < ticks; ++k) {
+        const Poses poses = panda.forward_kinematics(state.q);
+        const Jacobian J = panda.jacobian(poses, tool);
+        // the joint motion a P-law on the goal asks for, as a tool twist
+        const Eigen::VectorXd wanted = (2.0 * (goal - state.q)).cwiseMax(-1.5).cwiseMin(1.5);
+        Reference ref;
+        ref.v_ref = J.topRows<3>() * wanted;
+        ref.w_ref = J.bottomRows<3>() * wanted;
+        ref.progress = c.joint_reference ? 1.0 : 0.5;
+        if (c.joint_reference) {
+          ref.q_ref = goal;
+          ref.dq_ref = Eigen::VectorXd::Zero(n);
+        }
+        Eigen::VectorXd dq;
+        std::string reason;
+        const ControlStatus status =
+            test::control(*controller, state, ref, J, limits, dt, dq, nullptr, &reason);
+        if (status == ControlStatus::Failed) break;  // the engine ends the run here
+        ASSERT_EQ(dq.size(), n);
+        ASSERT_TRUE(dq.allFinite()) << describe(c) << ", tick " << k;
+        for (int i = 0; i < n; ++i) {
+          const JointLimits& l = limits[i];
+          const double q_next = state.q[i] + dq[i] * dt;
+          const double over = std::max(q_next - l.upper, l.lower - q_next);
+          if (over > worst_overshoot) {
+            worst_overshoot = over;
+            worst_case = describe(c) + ", tick " + std::to_string(k) + ", joint " + std::to_string(i + 1) +
+                         " (" + reason + ")";
+          }
+          const std::string breach = limit_breach(l, state.q[i], dq[i], state.dq_cmd_prev[i],
+                                                  state.dq_cmd_prevprev[i], dt, status);
+          if (!breach.empty() && first_breach.empty())
+            first_breach = describe(c) + ", tick " + std::to_string(k) + ", joint " + std::to_string(i + 1) +
+                           ": " + breach + " (" + reason + ")";
+        }
+        ++checked;
+        state.q += dq * dt;
+        state.dq = dq;
+        state.dq_cmd_prevprev = state.dq_cmd_prev;
+        state.dq_cmd_prev = dq;
+        state.t += dt;
+      }
+    }
+    EXPECT_LE(worst_overshoot, 1e-12) << "past a limit by " << worst_overshoot << " rad: " << worst_case;
+    EXPECT_EQ(first_breach, "");
+    EXPECT_GT(checked, 100000) << "too few commands were checked to mean anything";
+  }
 }
 
 // one test per discovered plugin, named after it

@@ -3,8 +3,10 @@
 // every limit on random inputs (judged by the engine's LimitMonitor, the
 // Panda-reflex emulation), the joint term pushes a joint away from its
 // limit, and an empty box makes it brake, then fail when that persists.
+#include <array>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -99,10 +101,11 @@ TEST_F(QpSoftTest, CommandSolvesTheThesisQp) {
 
 // Random Jacobians (real ones at random poses), references large enough to
 // saturate the joints and changing every few hundred ticks, starts near the
-// position limits: the LimitMonitor sees no velocity, acceleration or jerk
-// violation in any mode; with the braking bound positions stay within
-// 1e-4 rad of the limits (without it, a joint runs into its stop: the
-// thesis's 4.4.3).
+// position limits: positions never pass a limit in any mode; the
+// LimitMonitor sees no velocity violation, and an acceleration or jerk
+// violation only on the tick where the controller stopped a joint on its
+// position limit (kPositionOverride: with the thesis's bound a joint runs
+// into its stop at speed, 4.4.3) and on the tick after it.
 TEST_F(QpSoftTest, RespectsEveryLimitOnRandomInputs) {
   const std::vector<Params_> modes = {
       {},
@@ -117,13 +120,14 @@ TEST_F(QpSoftTest, RespectsEveryLimitOnRandomInputs) {
   std::uniform_real_distribution<double> u(-1, 1), pos(0, 1);
   const double dt = 1e-3;
   for (std::size_t m = 0; m < modes.size(); ++m) {
-    const bool braking = m == 2 || m == 3;
     long ticks = 0, degraded = 0;
     double worst_overshoot = 0.0;
     std::array<long long, 4> violations{0, 0, 0, 0};
+    long overrides = 0;
     for (int trial = 0; trial < 8; ++trial) {
       auto qp = make(modes[m]);
       LimitMonitor monitor(model_->limits(), dt);
+      int last_override = -10;  // the tick of the last stop forced by a position limit
       RobotState state;
       state.q = random_q(rng, trial % 2 ? 0.02 : 0.3);
       state.dq_cmd_prev = state.dq_cmd_prevprev = Eigen::VectorXd::Zero(7);
@@ -137,10 +141,22 @@ TEST_F(QpSoftTest, RespectsEveryLimitOnRandomInputs) {
         ref.progress = std::min(1.0, k / 2500.0);
         const Jacobian J = jacobian(state.q);
         Eigen::VectorXd dq;
-        const ControlStatus status = test::control(*qp, state, ref, J, model_->limits(), dt, dq);
+        std::string reason;
+        const ControlStatus status =
+            test::control(*qp, state, ref, J, model_->limits(), dt, dq, nullptr, &reason);
         degraded += status != ControlStatus::Ok;
         ASSERT_TRUE(dq.allFinite());
+        if (reason.find(kPositionOverride) != std::string::npos) {
+          last_override = k;
+          ++overrides;
+        }
+        const std::array<long long, 4> before = monitor.counts();
         monitor.update(k * dt, state.q, dq);
+        ASSERT_EQ(monitor.counts()[1], before[1]) << "mode " << m << " tick " << k << ": velocity";
+        if (k > last_override + 1) {
+          ASSERT_EQ(monitor.counts()[2], before[2]) << "mode " << m << " tick " << k << ": acceleration";
+          ASSERT_EQ(monitor.counts()[3], before[3]) << "mode " << m << " tick " << k << ": jerk";
+        }
         for (int i = 0; i < 7; ++i) {
           const auto& l = model_->limits()[i];
           overshoot = std::max({overshoot, state.q[i] - l.upper, l.lower - state.q[i]});
@@ -152,17 +168,13 @@ TEST_F(QpSoftTest, RespectsEveryLimitOnRandomInputs) {
       for (int kind = 0; kind < 4; ++kind) violations[kind] += monitor.counts()[kind];
       SCOPED_TRACE("mode " + std::to_string(m) + " trial " + std::to_string(trial) + ": " +
                    monitor.first_violation_text());
-      EXPECT_EQ(monitor.counts()[1], 0);
-      EXPECT_EQ(monitor.counts()[2], 0);
-      EXPECT_EQ(monitor.counts()[3], 0);
-      // the braking bound is an approximation of the jerk-limited stop: where
-      // it is not conservative enough the box empties, the brake takes over,
-      // and the joint may end up some micro-radians past its limit
-      if (braking) EXPECT_LE(overshoot, 1e-4);
+      EXPECT_EQ(monitor.counts()[0], 0);
+      EXPECT_LE(overshoot, 1e-12);
       worst_overshoot = std::max(worst_overshoot, overshoot);
     }
-    std::printf("mode %zu: %ld ticks, %ld braking, position violations %lld, worst %.2e rad past\n",
-                m, ticks, degraded, violations[0], worst_overshoot);
+    std::printf("mode %zu: %ld ticks, %ld braking, %ld stops on a position limit, acceleration/jerk "
+                "violations %lld/%lld, worst %.2e rad past\n",
+                m, ticks, degraded, overrides, violations[2], violations[3], worst_overshoot);
   }
 }
 
@@ -238,11 +250,16 @@ TEST_F(QpSoftTest, EmptyBoxBrakesThenFails) {
   Reference ref;
   auto qp = make({{"joint_term", "none"}, {"failure_ticks", "5"}});
   Eigen::VectorXd dq;
+  std::string reason;
   for (int k = 1; k <= 5; ++k) {
-    ASSERT_EQ(test::control(*qp, state, ref, J, model_->limits(), dt, dq), ControlStatus::Degraded);
-    // braking at once, within the acceleration and jerk limits
-    EXPECT_LT(dq[0], 1.0);
-    EXPECT_GE(dq[0], 1.0 - l.jerk * dt * dt * (1 + 1e-12));
+    ASSERT_EQ(test::control(*qp, state, ref, J, model_->limits(), dt, dq, nullptr, &reason),
+              ControlStatus::Degraded);
+    // braking at once; within the acceleration and jerk limits it would pass
+    // the limit (1 - jerk dt^2 rad/s for 1 ms is 1 mrad), so the position
+    // limit wins: the joint stops on it (limit_shaping.h)
+    EXPECT_DOUBLE_EQ(dq[0], (l.upper - state.q[0]) / dt);
+    EXPECT_LE(state.q[0] + dq[0] * dt, l.upper);
+    EXPECT_EQ(reason, std::string("braking: ") + kPositionOverride);
     for (int i = 1; i < 7; ++i) EXPECT_EQ(dq[i], 0.0);
   }
   EXPECT_EQ(test::control(*qp, state, ref, J, model_->limits(), dt, dq), ControlStatus::Failed);

@@ -82,7 +82,13 @@ ControlStatus Dls::update(const ControllerInput& in, ControllerOutput& out) {
       status = ControlStatus::Degraded;
       out.reason = "braking for a position limit";
     }
-    dq_cmd[i] = clamped;
+    // the hard stop has the last word (limit_shaping.h: position over
+    // acceleration and jerk when they conflict)
+    dq_cmd[i] = keep_inside_position_limits(clamped, lim, state.q[i], dt);
+    if (dq_cmd[i] != clamped) {
+      status = ControlStatus::Degraded;
+      out.reason = kPositionOverride;
+    }
   }
   return status;
 }

@@ -59,7 +59,14 @@ ControlStatus JacobianTranspose::update(const ControllerInput& in, ControllerOut
       status = ControlStatus::Degraded;
       out.reason = "the limits' reserve was used to stay safe";
     }
-    dq_cmd[i] = std::clamp(dq_cmd[i], b.box.lo, b.box.hi);
+    const double shaped = std::clamp(dq_cmd[i], b.box.lo, b.box.hi);
+    // the hard stop has the last word (limit_shaping.h: position over
+    // acceleration and jerk when they conflict)
+    dq_cmd[i] = keep_inside_position_limits(shaped, lim, state.q[i], dt);
+    if (dq_cmd[i] != shaped) {
+      status = ControlStatus::Degraded;
+      out.reason = kPositionOverride;
+    }
   }
   return status;
 }

@@ -302,14 +302,24 @@ ControlStatus QpSoft::update(const ControllerInput& in, ControllerOutput& out) {
       return ControlStatus::Ok;
     }
   }
-  // trap 3: the intervals do not intersect (or the solve failed): brake
-  for (int i = 0; i < n; ++i) dq_cmd[i] = brake(limits[i], prev(i), prevprev(i), dt);
+  // trap 3: the intervals do not intersect (or the solve failed): brake,
+  // with the hard stop having the last word (limit_shaping.h: position over
+  // acceleration and jerk when they conflict, as the thesis bound's late
+  // braking makes them)
+  bool overridden = false;
+  for (int i = 0; i < n; ++i) {
+    const double braking = brake(limits[i], prev(i), prevprev(i), dt);
+    dq_cmd[i] = keep_inside_position_limits(braking, limits[i], state.q[i], dt);
+    overridden = overridden || dq_cmd[i] != braking;
+  }
   solver_.clear_warm_start();
   if (++brake_ticks_ > failure_ticks_) {
     out.reason = "braking for more than failure_ticks (" + std::to_string(failure_ticks_) + ") ticks";
     return ControlStatus::Failed;
   }
-  out.reason = box_empty ? "braking: a joint's limits leave no command" : "braking: the QP has no solution";
+  out.reason = overridden ? std::string("braking: ") + kPositionOverride
+               : box_empty ? "braking: a joint's limits leave no command"
+                           : "braking: the QP has no solution";
   return ControlStatus::Degraded;
 }
 
