@@ -21,10 +21,24 @@
 
 // Counts heap allocations of the whole process while enabled: the test
 // executable's malloc interposes the C library's for every shared library.
+// Under AddressSanitizer (./scripts/test_sanitized) the sanitizer owns
+// malloc (an interposed one crashes its start-up), and its allocator hook
+// counts instead.
 namespace {
 std::atomic<bool> g_count_allocations{false};
 std::atomic<long> g_allocations{0};
 }  // namespace
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/allocator_interface.h>
+namespace {
+void count_allocation(const volatile void*, std::size_t) {
+  if (g_count_allocations.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+}
+void ignore_free(const volatile void*) {}
+[[maybe_unused]] const int g_hook_installed =
+    __sanitizer_install_malloc_and_free_hooks(count_allocation, ignore_free);
+}  // namespace
+#else
 extern "C" void* __libc_malloc(std::size_t);
 extern "C" void* __libc_calloc(std::size_t, std::size_t);
 extern "C" void* __libc_realloc(void*, std::size_t);
@@ -40,6 +54,7 @@ extern "C" void* realloc(void* p, std::size_t size) {
   if (g_count_allocations.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
   return __libc_realloc(p, size);
 }
+#endif
 
 namespace vsnet::qp {
 namespace {
