@@ -36,6 +36,9 @@ constexpr int kExitOk = 0, kExitUsage = 2, kExitFault = 3;
 #ifdef VSNET_WITHOUT_GUI
 // A build configured with -DVSNET_BUILD_GUI=OFF (the sanitizer build) has no
 // GLFW/OpenGL front end: say so instead of "unknown command".
+const char* const kGuiHelp =
+    "usage: vsnet gui [SCENARIO.yaml]\n"
+    "This vsnet was built without the GUI (-DVSNET_BUILD_GUI=OFF, as ./scripts/test_sanitized builds it).\n";
 int gui_command(int, char**) {
   std::fputs("error: this vsnet was built without the GUI (-DVSNET_BUILD_GUI=OFF)\n", stderr);
   return kExitUsage;

@@ -29,7 +29,9 @@ std::atomic<bool> g_count_allocations{false};
 std::atomic<long> g_allocations{0};
 }  // namespace
 #if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/allocator_interface.h>
+// libasan's hook (sanitizer/allocator_interface.h, which g++ does not install)
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 namespace {
 void count_allocation(const volatile void*, std::size_t) {
   if (g_count_allocations.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
