@@ -16,7 +16,9 @@
 #include "vsnet/runner/trace_writer.h"
 #include "vsnet/app/cli_args.h"
 #include "vsnet/app/compare.h"
+#ifndef VSNET_WITHOUT_GUI
 #include "vsnet/app/gui.h"
+#endif
 #include "vsnet/app/reach.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_registry.h"
@@ -32,6 +34,18 @@ namespace {
 using namespace vsnet;
 
 constexpr int kExitOk = 0, kExitUsage = 2, kExitFault = 3;
+
+#ifdef VSNET_WITHOUT_GUI
+// A build configured with -DVSNET_BUILD_GUI=OFF (the sanitizer build) has no
+// GLFW/OpenGL front end: say so instead of "unknown command".
+const char* const kGuiHelp =
+    "usage: vsnet gui [SCENARIO.yaml]\n"
+    "This vsnet was built without the GUI (-DVSNET_BUILD_GUI=OFF, as ./scripts/test_sanitized builds it).\n";
+int gui_command(int, char**) {
+  std::fputs("error: this vsnet was built without the GUI (-DVSNET_BUILD_GUI=OFF)\n", stderr);
+  return kExitUsage;
+}
+#endif
 
 const char* kUsage =
     "usage: vsnet <command> [options]\n"
