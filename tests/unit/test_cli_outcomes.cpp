@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -115,10 +116,13 @@ TEST(RunEnd, LimitViolationTraceEndsAtTheAbortAndCheckAgrees) {
   ASSERT_EQ(text(run.result, "status"), "limit_violation");
   EXPECT_DOUBLE_EQ(last_trace_t(run.dir), number(run.result, "timing.sim_s"));
   expect_check_agrees(kJ1Negative, "no_joint_term", run);
-  // why: joint 1 past its lower position limit, said in the structured field and the line
+  // why: joint 1 driven onto its lower position limit, said in the structured
+  // field and the line. The controller keeps the command inside the limit
+  // (the position limit wins over acceleration), so the reflex trips on the
+  // stop's acceleration at that joint, not on its position.
   EXPECT_EQ(text(run.result, "why.limit_violation.joint"), "1");
-  EXPECT_EQ(text(run.result, "why.limit_violation.kind"), "position");
-  EXPECT_LT(number(run.result, "why.limit_violation.value"), number(run.result, "why.limit_violation.limit"));
+  EXPECT_EQ(text(run.result, "why.limit_violation.kind"), "acceleration");
+  EXPECT_GT(std::abs(number(run.result, "why.limit_violation.value")), number(run.result, "why.limit_violation.limit"));
   EXPECT_EQ(text(run.result, "why.joint_limit.joint"), "1");
   EXPECT_EQ(text(run.result, "why.joint_limit.side"), "lower");
   EXPECT_EQ(text(run.result, "why.joint_limit.at_limit"), "true");

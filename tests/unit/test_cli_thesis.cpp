@@ -419,7 +419,11 @@ TEST(ThesisMode, S5_4_2_OwnExperimentJoint3CompensatesForJoint1WithFasterJoints)
   const fs::path dir = out / "thesis_5_4_2_j1_positive";
   const auto without = result(dir / "thesis_no_joint_term");
   EXPECT_EQ(text(without, "status"), "limit_violation");
-  EXPECT_NE(text(without, "message").find("joint 1 position"), std::string::npos) << text(without, "message");
+  // joint 1 driven onto its upper limit (the reflex trips on the stop there)
+  EXPECT_EQ(text(without, "why.limit_violation.joint"), "1") << text(without, "message");
+  EXPECT_EQ(text(without, "why.joint_limit.joint"), "1") << text(without, "message");
+  EXPECT_EQ(text(without, "why.joint_limit.side"), "upper");
+  EXPECT_EQ(text(without, "why.joint_limit.at_limit"), "true");
   expect_clean_success(result(dir / "thesis_with_joint_term"), "5.4.2 thesis with the term");
 
   const Csv tw = read_csv(dir / "thesis_with_joint_term" / "trace.csv");
@@ -446,8 +450,14 @@ TEST(ThesisMode, B_2_Joint4ReachesTable1_1sLimitWithoutTheTermAndFoldsAwayWithIt
   const fs::path dir = out / "thesis_b_2_j7_positive";
   const auto without = result(dir / "thesis_no_joint_term");
   EXPECT_EQ(text(without, "status"), "limit_violation");
-  EXPECT_NE(text(without, "message").find("joint 4 position"), std::string::npos) << text(without, "message");
-  EXPECT_NE(text(without, "message").find("> 0.0175 rad"), std::string::npos) << "Table 1.1's soft upper limit";
+  // joint 4 driven onto Table 1.1's soft upper limit (the reflex trips on the stop there)
+  EXPECT_EQ(text(without, "why.limit_violation.joint"), "4") << text(without, "message");
+  EXPECT_EQ(text(without, "why.joint_limit.joint"), "4") << text(without, "message");
+  EXPECT_EQ(text(without, "why.joint_limit.side"), "upper");
+  EXPECT_EQ(text(without, "why.joint_limit.at_limit"), "true");
+  const Csv stopped = read_csv(dir / "thesis_no_joint_term" / "trace.csv");
+  const auto& q4_without = stopped.at("q4");
+  EXPECT_GT(*std::max_element(q4_without.begin(), q4_without.end()), 0.0175 - 1e-3) << "Table 1.1's 0.0175 rad, not the URDF's -0.0698";
   expect_clean_success(result(dir / "thesis_with_joint_term"), "B.2 thesis with the term");
 
   const Csv tw = read_csv(dir / "thesis_with_joint_term" / "trace.csv");
