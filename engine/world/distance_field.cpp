@@ -276,8 +276,14 @@ void envelope_block(std::int32_t* first, int x0, int w, std::ptrdiff_t stride, i
 // over each instruction set's lanes, compiled for that set and picked at run
 // time by pick_kernel()
 #define VSNET_EDT_SIMD_KERNELS 1
+// GCC takes a target pragma; clang (the fuzz build) an attribute on every
+// function of the region
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx512f"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx512f")
+#endif
 namespace avx512 {
 
 // 16 lanes a tile, lane masks in k-registers
@@ -338,10 +344,18 @@ inline void store_records(std::int64_t* rec, I link, I height) {
 #include "vsnet/world/edt_lockstep_scan.h"
 
 }  // namespace avx512
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2")
+#endif
 namespace avx2 {
 
 // For CPUs without AVX-512: 8 lanes a tile, lane masks as vectors (all ones
@@ -407,7 +421,11 @@ inline void store_records(std::int64_t* rec, I link, I height) {
 #include "vsnet/world/edt_lockstep_scan.h"
 
 }  // namespace avx2
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 #endif
 
 // Per-thread scratch of an envelope pass.
