@@ -55,13 +55,21 @@ variants:
   with_joint_term: {}
   no_joint_term: {pipeline: {controller: {params: {joint_term: none}}}}
   thesis_with_joint_term:
-    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
-    task: {goal: {rpy: [0, 0, 2.3832]}}
+    robot: {initial_q: [-2.2, 0.2, 0, -1.9, 0, 2.1, -2.356195], limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, -0.757]}}
     pipeline:
       trajectory: {plugin: polyline}
-      guidance: {plugin: waypoint_los, params: {euler_difference: raw}}
+      guidance: {plugin: waypoint_los, params: {euler_difference: raw, yaw_target: arctan}}
       controller: {params: {kappa: 2}}
   thesis_no_joint_term:
+    robot: {initial_q: [-2.2, 0.2, 0, -1.9, 0, 2.1, -2.356195], limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, -0.757]}}
+    pipeline:
+      trajectory: {plugin: polyline}
+      guidance: {plugin: waypoint_los, params: {euler_difference: raw, yaw_target: arctan}}
+      controller: {params: {kappa: 2, joint_term: none}}
+  # vsnet's earlier reading of A.9, atan2(y, x), on the base pair's start and goal (section 6.3's wrap, in yaw)
+  thesis_atan2_no_joint_term:
     robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
     task: {goal: {rpy: [0, 0, 2.3832]}}
     pipeline:

@@ -69,12 +69,12 @@ variants:
     task: {goal: {xyz: [0.404, 0.509, 0.30], rpy: [0, 0, 0.9]}}
     pipeline:
       trajectory: {plugin: polyline}
-      guidance: {plugin: waypoint_los, params: {euler_difference: raw}}
+      guidance: {plugin: waypoint_los, params: {euler_difference: raw, yaw_target: arctan}}
       controller: {params: {kappa: 2}}
   thesis_no_joint_term:
     robot: {initial_q: [2.3, 0.0, -2.0, -2.0, 0.0, 2.0, 0.785398], limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
     task: {goal: {xyz: [0.404, 0.509, 0.30], rpy: [0, 0, 0.9]}}
     pipeline:
       trajectory: {plugin: polyline}
-      guidance: {plugin: waypoint_los, params: {euler_difference: raw}}
+      guidance: {plugin: waypoint_los, params: {euler_difference: raw, yaw_target: arctan}}
       controller: {params: {kappa: 2, joint_term: none}}

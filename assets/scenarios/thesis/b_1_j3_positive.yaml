@@ -53,16 +53,16 @@ variants:
   with_joint_term: {}
   no_joint_term: {pipeline: {controller: {params: {joint_term: none}}}}
   thesis_with_joint_term:
-    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
-    task: {goal: {rpy: [0.07723, -0.26599, -2.20104]}}
+    robot: {initial_q: [0.3, 0.1, 2.3, -1.9, 0, 2.1, -2.356195], limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, 0.9458]}}
     pipeline:
       trajectory: {plugin: polyline}
-      guidance: {plugin: waypoint_los, params: {euler_difference: raw}}
+      guidance: {plugin: waypoint_los, params: {euler_difference: raw, yaw_target: arctan}}
       controller: {params: {kappa: 2}}
   thesis_no_joint_term:
-    robot: {limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
-    task: {goal: {rpy: [0.07723, -0.26599, -2.20104]}}
+    robot: {initial_q: [0.3, 0.1, 2.3, -1.9, 0, 2.1, -2.356195], limits: bundled:robots/panda_limits_thesis.yaml, tool: {parent: panda_hand_tcp, xyz: [0, 0, 0], rpy: [3.14159265, 0, 0]}}
+    task: {goal: {rpy: [0, 0, 0.9458]}}
     pipeline:
       trajectory: {plugin: polyline}
-      guidance: {plugin: waypoint_los, params: {euler_difference: raw}}
+      guidance: {plugin: waypoint_los, params: {euler_difference: raw, yaw_target: arctan}}
       controller: {params: {kappa: 2, joint_term: none}}

@@ -10,6 +10,14 @@ namespace vsnet::plugins {
 
 namespace {
 
+// Eq. A.9's yaw as printed, arctan(y / x): in [-pi/2, pi/2], continuous
+// across the robot's back (x < 0, y = 0), where atan2 wraps, and jumping by
+// pi at its sides (x = 0) instead.
+double arctan_bearing(const Eigen::Vector3d& p) {
+  if (p.x() == 0.0) return p.y() == 0.0 ? 0.0 : std::copysign(M_PI / 2, p.y());
+  return std::atan(p.y() / p.x());
+}
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 constexpr ParamSpec kParams[] = {
@@ -34,6 +42,10 @@ constexpr ParamSpec kParams[] = {
     {.name = "k_w", .type = ParamType::Number, .default_value = "1", .unit = "1/s", .min = 0.0,
      .max = kInf, .doc = "orientation gain: w_ref = k_w (Theta_d - Theta)"},
     params::kWMax,
+    {.name = "yaw_target", .type = ParamType::String, .default_value = "atan2", .unit = "",
+     .choices = "atan2|arctan",
+     .doc = "rough-path yaw: atan2(y, x) (faces away everywhere, wraps behind the base) or eq. A.9 "
+            "as printed, arctan(y / x) (in (-pi/2, pi/2): faces the base behind it, no wrap there)"},
     {.name = "euler_difference", .type = ParamType::String, .default_value = "wrapped", .unit = "",
      .choices = "wrapped|raw",
      .doc = "each angle difference brought into (-pi, pi], or raw: the thesis's, jumps by 2 pi at a wrap"},
@@ -52,7 +64,8 @@ WaypointLos::WaypointLos(const Params& params)
       k_w_(params.number("k_w")),
       gain_sqrt_progress_(params.string("orientation_gain") == "sqrt_progress"),
       w_max_(params.number("w_max")),
-      wrap_difference_(params.string("euler_difference") == "wrapped") {
+      wrap_difference_(params.string("euler_difference") == "wrapped"),
+      yaw_arctan_(params.string("yaw_target") == "arctan") {
   if (v_min_ > v_max_)
     throw ParamError("v_min", "must not exceed v_max (" + params.text("v_max") + "), got " +
                                   params.text("v_min"));
@@ -126,13 +139,14 @@ GuidanceStatus WaypointLos::update(const GuidanceInput& in, GuidanceOutput& out)
   ref.v_ref = std::min(cruise, v_max_ / approach_radius_ * to_go) * direction;
 
   // A.2.2: on the rough path roll 0, pitch 0 and yaw atan2(y, x) (the tool
-  // faces away from the base); on the fine path the goal's angles (eq. 4.12).
-  // The difference of principal-range angles wraps by 2 pi, as the thesis's did.
+  // faces away from the base) or, as eq. A.9 is printed, arctan(y / x); on
+  // the fine path the goal's angles (eq. 4.12). The difference of
+  // principal-range angles wraps by 2 pi, as the thesis's did.
   const Eigen::Vector3d theta = roll_pitch_yaw(in.state.tool.rotation());
   const bool fine = to_go <= fine_distance_;
+  const double yaw_d = yaw_arctan_ ? arctan_bearing(p) : std::atan2(p.y(), p.x());
   const Eigen::Vector3d theta_d =
-      fine ? roll_pitch_yaw(in.goal_orientation.normalized().toRotationMatrix())
-                              : Eigen::Vector3d(0.0, 0.0, std::atan2(p.y(), p.x()));
+      fine ? roll_pitch_yaw(in.goal_orientation.normalized().toRotationMatrix()) : Eigen::Vector3d(0.0, 0.0, yaw_d);
   const double gain = fine && gain_sqrt_progress_ ? k_w_ * std::sqrt(ref.progress) : k_w_;
   Eigen::Vector3d difference = theta_d - theta;
   if (wrap_difference_)

@@ -33,6 +33,7 @@ class WaypointLos : public Guidance {
   bool gain_sqrt_progress_;   // fine path: kappa(s) = k_w sqrt(s*/L) (eq. 4.13), else k_w
   double w_max_;              // [rad/s]
   bool wrap_difference_;      // each Euler difference brought into (-pi, pi]: no 2 pi jumps
+  bool yaw_arctan_;           // rough-path yaw arctan(y / x) (eq. A.9 as printed), else atan2(y, x)
   std::vector<Eigen::Vector3d> waypoints_;  // [m] world; empty until the first update
   std::vector<double> waypoint_s_;          // [m] arc length of each waypoint on the curve
   double curve_length_ = -1.0;              // [m] of the curve the waypoints came from
