@@ -12,6 +12,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <vector>
 
 #include "cli_harness.h"
@@ -230,15 +231,16 @@ TEST(ThesisMode, S5_1_1_TheThesisConventionNamesTheSameGoalPose) {
 }
 
 // Section 6.3's wrap, where vsnet's 5.4.1 shows it: the appendix-A guidance
-// (yaw target atan2(y, x), Euler differences) is run on a pair that turns the
-// tool through the robot's back. Where the tool's bearing atan2(y, x) crosses
+// read as atan2(y, x) (vsnet's earlier reading of eq. A.9; Euler differences)
+// is run on a pair that turns the tool through the robot's back. Where the tool's bearing atan2(y, x) crosses
 // +-pi, the yaw error jumps by 2 pi and w_ref_z steps by at least w_max (1
 // rad/s) in one tick, the wrong way round: joint 7 winds into its limit
 // instead of joint 1. vsnet's rotation-vector error has no such step there.
 TEST(ThesisMode, S6_3_TheEulerWrapStepsWrefWhereTheBearingCrossesPiIn5_4_1) {
-  const fs::path out = compare("mode_5_4_1", kThesis + "5_4_1_j1_negative.yaml", "no_joint_term,thesis_no_joint_term");
+  const fs::path out =
+      compare("mode_5_4_1", kThesis + "5_4_1_j1_negative.yaml", "no_joint_term,thesis_atan2_no_joint_term");
   const fs::path base = out / "thesis_5_4_1_j1_negative" / "no_joint_term";
-  const fs::path thesis = out / "thesis_5_4_1_j1_negative" / "thesis_no_joint_term";
+  const fs::path thesis = out / "thesis_5_4_1_j1_negative" / "thesis_atan2_no_joint_term";
   const auto rb = result(base), rt = result(thesis);
   EXPECT_EQ(text(rb, "status"), "limit_violation");
   EXPECT_NE(text(rb, "message").find("joint 1 "), std::string::npos) << text(rb, "message");
@@ -495,4 +497,50 @@ TEST(Thesis, S5_4_1_AndB_1_TheCompensatingJointsTheThesisNames) {
   const std::vector<double> db1 = departures("thesis_b_1_j3_positive");
   for (int j : {2, 4, 6, 7}) EXPECT_GT(db1[4], db1[j - 1]) << "B.1: joint 5 over joint " << j;
   EXPECT_EQ(std::min_element(db1.begin(), db1.end()) - db1.begin(), 3) << "joint 4 departs least";
+}
+
+// 5.4.1 and B.1 in thesis mode, with eq. A.9's yaw as printed, arctan(y / x):
+// behind the base it is continuous (the tool faces the base there), so the
+// pairs that turn the tool through the robot's back see no yaw wrap. Without
+// the term the run ends at the named joint's limit (joint 1 lower, joint 3
+// upper), not at joint 7's; with it the goal is reached without contact.
+// Which joints take over: 5.4.1, "joints 3, 5, and 2 correct for most of the
+// necessary adjustment" -- here 2, 3 and 5 are the three compensating joints
+// that depart most; B.1, "joint 5 might be compensating for joint 3" -- joint
+// 5 departs more than every joint but 1 (which turns the arm) and 3 itself.
+// Along the whole run w_ref_z never steps by w_max in one tick (no wrap).
+TEST(ThesisMode, S5_4_1_AndB_1_TheArctanYawReachesWithTheTermAndStopsAtTheNamedJointWithout) {
+  const fs::path out = compare("mode_5_4_1_b_1", kThesis + "5_4_1_j1_negative.yaml " + kThesis + "b_1_j3_positive.yaml",
+                               "thesis_with_joint_term,thesis_no_joint_term");
+  const std::vector<std::tuple<std::string, std::string, std::string>> pairs = {
+      {"thesis_5_4_1_j1_negative", "1", "lower"}, {"thesis_b_1_j3_positive", "3", "upper"}};
+  std::map<std::string, std::vector<double>> departures;
+  for (const auto& [scenario, joint, side] : pairs) {
+    const fs::path dir = out / scenario;
+    const auto without = result(dir / "thesis_no_joint_term");
+    EXPECT_EQ(text(without, "status"), "limit_violation") << scenario << ": " << text(without, "message");
+    EXPECT_EQ(text(without, "why.limit_violation.joint"), joint) << scenario << ": " << text(without, "message");
+    EXPECT_EQ(text(without, "why.joint_limit.joint"), joint) << scenario << ": " << text(without, "message");
+    EXPECT_EQ(text(without, "why.joint_limit.side"), side) << scenario;
+    expect_clean_success(result(dir / "thesis_with_joint_term"), scenario + " thesis with the term");
+    const Csv tw = read_csv(dir / "thesis_with_joint_term" / "trace.csv");
+    const Csv tn = read_csv(dir / "thesis_no_joint_term" / "trace.csv");
+    for (const Csv* tr : {&tw, &tn}) {
+      const auto& wz = tr->at("w_ref_z");
+      for (std::size_t i = 1; i < wz.size(); ++i)
+        ASSERT_LT(std::abs(wz[i] - wz[i - 1]), 0.5) << scenario << ": w_ref_z steps at t = " << tr->at("t")[i];
+      const auto& x = tr->at("tool_x");
+      EXPECT_LT(*std::max_element(x.begin(), x.end()), 0.0) << scenario << ": the whole pair is behind the base";
+    }
+    departures[scenario] = joint_departures(tw, tn);
+  }
+  const std::vector<double>& d541 = departures["thesis_5_4_1_j1_negative"];
+  std::vector<int> others = {2, 3, 4, 5, 6, 7};
+  std::sort(others.begin(), others.end(), [&](int a, int b) { return d541[a - 1] > d541[b - 1]; });
+  std::vector<int> top3(others.begin(), others.begin() + 3);
+  std::sort(top3.begin(), top3.end());
+  EXPECT_EQ(top3, (std::vector<int>{2, 3, 5})) << "5.4.1 departures 1-7: " << ::testing::PrintToString(d541);
+  const std::vector<double>& db1 = departures["thesis_b_1_j3_positive"];
+  for (int j : {2, 4, 6, 7}) EXPECT_GT(db1[4], db1[j - 1]) << "B.1: joint 5 over joint " << j << ": "
+                                                          << ::testing::PrintToString(db1);
 }

@@ -3,6 +3,9 @@
 // of acceptance, the A.2.2 orientation targets (yaw atan2(y, x) on the rough
 // path, the goal's angles on the fine path) and their Euler wrap.
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -69,6 +72,27 @@ TEST_F(WaypointLosTest, TheEulerDifferenceWrapsAndTurnsTheLongWayRound) {
   EXPECT_NEAR(raw.w_ref.head<2>().norm(), 0.0, 1e-9);
   const Reference wrapped = at({-0.5, -0.07, 0.0}, yaw(3.0));
   EXPECT_NEAR(wrapped.w_ref.z(), std::atan2(-0.07, -0.5) - 3.0 + 2 * M_PI, 1e-9);
+}
+
+TEST_F(WaypointLosTest, ArctanYawAsPrintedIsContinuousBehindTheBase) {
+  // eq. A.9 as printed, arctan(y / x): behind the base (x < 0) the target is
+  // the bearing turned by pi (the tool faces the base), and crossing the
+  // robot's back (y from + to -) it passes through 0 where atan2 jumps by 2 pi
+  const std::vector<std::pair<std::string, std::string>> arctan = {{"yaw_target", "arctan"}};
+  const Reference left = at({-0.5, 0.01, 0.0}, Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity(), arctan);
+  const Reference right = at({-0.5, -0.01, 0.0}, Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity(), arctan);
+  EXPECT_NEAR(left.w_ref.z(), std::atan(0.01 / -0.5), 1e-12);
+  EXPECT_NEAR(right.w_ref.z(), std::atan(-0.01 / -0.5), 1e-12);
+  EXPECT_LT(std::abs(left.w_ref.z() - right.w_ref.z()), 0.05);
+  // the default atan2 faces away: there the two targets are 2 pi apart (capped at w_max)
+  EXPECT_NEAR(at({-0.5, 0.01, 0.0}).w_ref.z(), 1.0, 1e-12);
+  EXPECT_NEAR(at({-0.5, -0.01, 0.0}).w_ref.z(), -1.0, 1e-12);
+  // in front of the base the two agree
+  const Reference front = at({0.5, 0.2, 0.0}, Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity(), arctan);
+  EXPECT_NEAR(front.w_ref.z(), std::atan2(0.2, 0.5), 1e-12);
+  // at the sides (x = 0) it is +-pi/2 by y's sign
+  EXPECT_NEAR(at({0.0, 0.3, 0.0}, Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity(), arctan).w_ref.z(), 1.0,
+              1e-12);  // pi/2 capped at w_max 1
 }
 
 }  // namespace
