@@ -17,15 +17,32 @@ description: >
   thesis ran 5.4 and B with its earlier guidance (5.4: appendices A.1.1, A.2.2); the base
   case and the with_joint_term/no_joint_term pair use vsnet's B-spline and LOS. Variants
   thesis_with_joint_term and thesis_no_joint_term are the thesis as its text allows: the
-  rough path as discrete waypoints (trajectory polyline, guidance waypoint_los: yaw =
-  atan2(y, x) on the rough path, the goal's angles on the last 0.1 m, Euler differences
-  that wrap), qp_soft kappa 2 > gamma 1 (A.2.2), the goal in the thesis's convention
-  (tool down = [0, 0, psi], robot.tool turned pi about the TCP's x axis) and Table 1.1's
-  limits (panda_limits_thesis.yaml). Measured: both thesis variants end at joint 7's
-  limit (limit_violation), not at joint 1's: this pair turns the tool through the robot's
-  back, where atan2(y, x) wraps from -pi to pi before the tool's yaw does, and w_ref_z
-  jumps to +w_max the wrong way round (the wrap of section 6.3, in yaw); the thesis's own
-  pairs, not listed, may not have crossed it.
+  rough path as discrete waypoints (trajectory polyline, guidance waypoint_los), A.2.2's
+  rough-path angles roll 0, pitch 0, yaw psi_d = arctan(y / x) as eq. A.9 prints it
+  (yaw_target arctan: in (-pi/2, pi/2), so behind the base the tool faces the base and
+  the target is continuous across the robot's back), the goal's angles on the last 0.1 m,
+  Euler differences that wrap (euler_difference raw), qp_soft kappa 2 > gamma 1 (A.2.2:
+  "kappa was a constant set to a larger number than gamma"; the 2 is vsnet's), the goal in
+  the thesis's convention (tool down = [0, 0, psi], robot.tool turned pi about the TCP's x
+  axis) and Table 1.1's limits (panda_limits_thesis.yaml).
+  vsnet's choices there, both from the thesis's text: the goal orientation is eq. A.9's
+  own target at the goal position, [0, 0, arctan(y / x)] = [0, 0, -0.757] (5.4 names
+  "a specific goal position" only), and the start is the base pair's with joint 7 turned
+  by -pi (0.785 to -2.356 rad), so that the tool starts on A.9's target (facing the base)
+  instead of a half turn from it. Measured: without the term joint 1 reaches its lower
+  limit at 2.8 s (limit_violation, joint 1); with it the goal is reached and joints 2, 3
+  and 5 depart most from the run without (the thesis: "joints 3, 5, and 2 correct for
+  most of the necessary adjustment"). Not as in the thesis: the two runs' joint 1 part
+  at 0.09 s, not after 2 s, and the fastest joint rises from 0.85 to 2.07 rad/s (the
+  thesis: "only minor adjustments"); the thesis lists neither its start nor its goal.
+  What fails otherwise (measured): atan2(y, x), vsnet's earlier reading of A.9 ("the
+  end-effector would ideally face away from the base"), wraps from -pi to pi where the
+  tool crosses the robot's back and w_ref_z jumps to +w_max the wrong way round: both
+  runs end at joint 7's limit (variant thesis_atan2_no_joint_term keeps that, section
+  6.3's wrap in yaw); arctan with the base pair's start begins with a half turn of the
+  hand on joint 7, after which joint 1 no longer reaches its limit; arctan with the
+  goal facing away (yaw 2.3832): the run with the term ends in a half turn on the fine
+  path into joint 7's limit.
 robot:
   initial_q: [-2.2, 0.2, 0, -1.9, 0, 2.1, 0.785398]
 world:

@@ -19,7 +19,8 @@ description: >
   case and the with_joint_term/no_joint_term pair use vsnet's B-spline and LOS. Variants
   thesis_with_joint_term and thesis_no_joint_term are the thesis as its text allows: the
   rough path as discrete waypoints (trajectory polyline, guidance waypoint_los: yaw =
-  atan2(y, x) on the rough path, the goal's angles on the last 0.1 m, Euler differences
+  arctan(y / x) on the rough path as eq. A.9 prints it (yaw_target arctan; in front of the
+  base, x > 0, it equals atan2(y, x)), the goal's angles on the last 0.1 m, Euler differences
   that wrap), qp_soft kappa 2 > gamma 1 (A.2.2), the goal in the thesis's convention
   (tool down = [0, 0, psi], robot.tool turned pi about the TCP's x axis) and Table 1.1's
   joint limits (panda_limits_thesis.yaml). They are 5.4.2's own experiment, not the mirror

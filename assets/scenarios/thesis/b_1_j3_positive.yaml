@@ -18,12 +18,27 @@ description: >
   thesis ran 5.4 and B with its earlier guidance (5.4: appendices A.1.1, A.2.2); the base
   case and the with_joint_term/no_joint_term pair use vsnet's B-spline and LOS. Variants
   thesis_with_joint_term and thesis_no_joint_term are the thesis as its text allows: the
-  rough path as discrete waypoints (trajectory polyline, guidance waypoint_los: yaw =
-  atan2(y, x) on the rough path, the goal's angles on the last 0.1 m, Euler differences
-  that wrap), qp_soft kappa 2 > gamma 1 (A.2.2), the goal in the thesis's convention
-  (tool down = [0, 0, psi], robot.tool turned pi about the TCP's x axis) and Table 1.1's
-  limits (panda_limits_thesis.yaml). Measured: without the term the run ends at joint 3's
-  limit, as in the thesis; with it the hand hits the control box (collision).
+  rough path as discrete waypoints (trajectory polyline, guidance waypoint_los), A.2.2's
+  rough-path angles roll 0, pitch 0, yaw psi_d = arctan(y / x) as eq. A.9 prints it
+  (yaw_target arctan: in (-pi/2, pi/2), so behind the base the tool faces the base and
+  the target is continuous across the robot's back), the goal's angles on the last 0.1 m,
+  Euler differences that wrap (euler_difference raw), qp_soft kappa 2 > gamma 1 (A.2.2:
+  "kappa was a constant set to a larger number than gamma"; the 2 is vsnet's), the goal in
+  the thesis's convention (tool down = [0, 0, psi], robot.tool turned pi about the TCP's x
+  axis) and Table 1.1's limits (panda_limits_thesis.yaml).
+  vsnet's choices there, both from the thesis's text: the goal orientation is eq. A.9's
+  own target at the goal position, [0, 0, arctan(y / x)] = [0, 0, 0.9458] (tool straight
+  down: the base goal's tilt is the start's, and 5.4 names "a specific goal position"
+  only), and the start is the base pair's with joint 7 turned by -pi (0.785 to -2.356
+  rad), so that the tool starts facing the base, on A.9's yaw. Measured: without the term
+  joint 3 reaches its upper limit at 1.4 s (limit_violation, joint 3); with it the goal
+  is reached without contact, joint 1 takes over the turn and joint 5 departs more than
+  every joint but 1 and 3 (the thesis: "joint 5 might be compensating for joint 3"). Not
+  as in the thesis: the fastest joint rises from 0.87 to 2.07 rad/s (the thesis: no
+  "large shifts in joint acceleration"). What fails otherwise (measured): with atan2(y,
+  x) the target wraps where the tool crosses the robot's back (bearing pi, above the
+  control box), w_ref_z flips between +-w_max, the tool stalls there and, with the term,
+  the hand is driven into the control box (collision).
 robot:
   initial_q: [0.3, 0.1, 2.3, -1.9, 0, 2.1, 0.785398]
 world:

@@ -3,8 +3,9 @@
 // appendix A, kept to rerun its experiments 5.4 and B as it ran them:
 // translation after A.1.1 (toward the next discrete waypoint, blended into
 // the next segment inside a circle of acceptance), rotation after A.2.2
-// (roll 0, pitch 0, yaw atan2(y, x) on the rough path; the goal's Euler
-// angles on the fine path), both as Euler-angle differences that wrap at pi.
+// (roll 0, pitch 0, yaw atan2(y, x) or, as eq. A.9 prints it, arctan(y / x)
+// on the rough path; the goal's Euler angles on the fine path), both as
+// Euler-angle differences that wrap at pi.
 
 #include "vsnet/plugin/plugin_api.h"
 
