@@ -34,6 +34,22 @@ description: >
   Without the joint term joint 5 runs into its limit at 0.4 s (the thesis: joints 5 and 2
   are the ones at risk). Variant thesis_tool_x is the x frame: roll starts 0.21 rad below pi,
   the error takes it the short way, no wrap and one peak, as the improved default.
+  Not reproduced, and why. (1) The wrap's time: the thesis sees the x-direction jump at
+  about 4 s, after the first deviation is neutralised (within 2.5 s); here roll wraps at
+  about 1.6 s, while the first deviation is still about 2 cm. The time is set by how far
+  roll starts from +-pi (0.21 rad here) and by how fast kappa(s) = sqrt(s*/L) (eq. 4.13,
+  the guidance gain and the QP weight) grows along the path; the thesis gives neither its
+  start configuration nor its path (Figures 5.9-5.11 are missing), so no start can be
+  taken from its text, and a start chosen to put the wrap at 4 s would be a fit. (2) The
+  oscillating translational references after 2.5 s (section 6.3: "when the linear
+  combination between v_t and v_e in (4.11) has reached some sort of unstable
+  equilibrium"): vsnet's simulated arm executes each command exactly, without the real
+  robot's measurement noise and latency, and the thesis gives no c1 or lookahead. In this
+  loop the reference turns every tick only when c1 |v| dt > 2 (c1 above about 13,000 1/m
+  at 0.15 m/s), and then from the start wherever the cross-track error is small, not only
+  after 2.5 s (measured, --set pipeline.guidance.params.c1=20000: v_ref's components turn
+  5017 times in the first 2.5 s, 16234 after; at c1 20, 21 and 14); scripts/reproduce
+  counts them for this variant.
 robot:
   initial_q: [0, -1.6, 0, -2.0, 2.6, 2.5, 0.785398]
 world:

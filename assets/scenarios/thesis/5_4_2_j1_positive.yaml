@@ -35,8 +35,17 @@ description: >
   reaches its limit at about 1.0 s (limit_violation); with it joint 3 unwinds (-2.0 to
   -0.93 rad), joint 1 turns away from its limit (2.30 to 1.67 rad) and the goal is reached;
   joint 3 departs most from the run without the term and its speed rises from about 0.3 to
-  2.07 rad/s. Joint 4 departs by about 0.01 rad only: along the same tool path the
-  shoulder-wrist distance fixes it (the thesis's joint 4 is not reproduced).
+  2.07 rad/s (the thesis: "somewhat large increases in joint velocities"). Joint 4 is not
+  reproduced, and why: it departs by about 0.01 rad only over the two runs' common 1.03 s.
+  Joint 4 alone sets the shoulder-wrist distance, and the wrist is fixed by the tool's
+  pose; the two runs follow the same rough path with A.9's orientation (roll 0, pitch 0,
+  yaw arctan(y / x)) tracked with kappa > gamma, so joint 4 can only depart where the term
+  overrides the tracking and moves the tool off its path or orientation. The thesis
+  reports neither for 5.4.2 (no cross-track or orientation figures) and lists neither its
+  start nor its goal; over the whole run with the term joint 4 moves 0.48 rad (joint 3:
+  1.08, joint 2: 0.51), as the goal is farther out. kappa 2 is vsnet's number for A.2.2's
+  "larger than gamma"; with 5.4's kappa 1 the outcomes and the joint ranking are the same
+  (measured).
 robot:
   initial_q: [2.2, 0.2, 0, -1.9, 0, 2.1, 0.785398]
 world:
