@@ -44,10 +44,11 @@ description: >
   oscillating translational references after 2.5 s (section 6.3: "when the linear
   combination between v_t and v_e in (4.11) has reached some sort of unstable
   equilibrium"): vsnet's simulated arm executes each command exactly, without the real
-  robot's measurement noise and latency, and the thesis gives no c1 or lookahead. In this
-  loop the reference turns every tick only when c1 |v| dt > 2 (c1 above about 13,000 1/m
-  at 0.15 m/s), and then from the start wherever the cross-track error is small, not only
-  after 2.5 s (measured, --set pipeline.guidance.params.c1=20000: v_ref's components turn
+  robot's measurement noise and latency, and the thesis gives no c1 or lookahead. Without
+  a lag the cross-track loop overshoots each tick only when c1 |v| dt > 1 and never
+  settles when it exceeds 2 (c1 above about 6,700 and 13,000 1/m at 0.15 m/s; a latency
+  of a few ticks would lower both), and then the reference chatters from the start
+  wherever the cross-track error is small, not only after 2.5 s (measured, --set pipeline.guidance.params.c1=20000: v_ref's components turn
   5017 times in the first 2.5 s, 16234 after; at c1 20, 21 and 14); scripts/reproduce
   counts them for this variant.
 robot:
