@@ -19,13 +19,13 @@ description: >
   thesis_with_joint_term and thesis_no_joint_term are the thesis as its text allows: the
   rough path as discrete waypoints (trajectory polyline, guidance waypoint_los), A.2.2's
   rough-path angles roll 0, pitch 0, yaw psi_d = arctan(y / x) as eq. A.9 prints it
-  (yaw_target arctan: in (-pi/2, pi/2), so behind the base the tool faces the base and
+  (yaw_target arctan: in [-pi/2, pi/2], so behind the base the tool faces the base and
   the target is continuous across the robot's back), the goal's angles on the last 0.1 m,
   Euler differences that wrap (euler_difference raw), qp_soft kappa 2 > gamma 1 (A.2.2:
   "kappa was a constant set to a larger number than gamma"; the 2 is vsnet's), the goal in
   the thesis's convention (tool down = [0, 0, psi], robot.tool turned pi about the TCP's x
   axis) and Table 1.1's limits (panda_limits_thesis.yaml).
-  vsnet's choices there, both from the thesis's text: the goal orientation is eq. A.9's
+  vsnet's choices there, each read from the thesis's text: the goal orientation is eq. A.9's
   own target at the goal position, [0, 0, arctan(y / x)] = [0, 0, -0.757] (5.4 names
   "a specific goal position" only), and the start is the base pair's with joint 7 turned
   by -pi (0.785 to -2.356 rad), so that the tool starts on A.9's target (facing the base)
