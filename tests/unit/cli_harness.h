@@ -11,6 +11,7 @@
 #include <cmath>
 #include <string>
 
+#include "temp_dir.h"
 #include "vsnet/runner/json_reader.h"
 
 namespace cli_harness {
@@ -33,15 +34,7 @@ inline std::string slurp(const fs::path& path) {
   return ss.str();
 }
 
-/// A fresh, empty folder under this build's tree: builds of other checkouts
-/// on the same machine run the same tests, and a shared /tmp folder let one
-/// wipe another's outputs mid-test.
-inline fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::path(VSNET_BINARY_DIR) / "test_tmp" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using vsnet::test::temp_dir;  // temp_dir.h
 
 /// Runs `PREFIX vsnet ARGS` through the shell, from the folder `cwd` ("": this one).
 inline Outcome run_vsnet_prefixed(const std::string& prefix, const std::string& args,

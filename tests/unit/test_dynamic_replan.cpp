@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "panda_fixture.h"
+#include "temp_dir.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/runner/map_setup.h"
 #include "vsnet/runner/moving_world.h"
@@ -159,8 +160,7 @@ TEST(ReplanTrigger, AToolPathIsBlockedWhereItComesCloserThanTheToolIs) {
 // ------------------------------------------------------------- the scene
 
 TEST(NetReplans, ABoxLeftOnThePathIsPlannedAroundOrTheRunTimesOut) {
-  const fs::path out = fs::temp_directory_path() / "vsnet_test_replan_scene";
-  fs::remove_all(out);
+  const fs::path out = test::temp_dir("replan_scene");
   const RunResult replanned = run(kDynamic + "path_blocked_for_good.yaml", "base", out.string());
   EXPECT_EQ(replanned.status, RunStatus::Reached) << replanned.message;
   EXPECT_TRUE(replanned.success());
@@ -203,8 +203,7 @@ TEST(NetReplans, ABoxLeftOnThePathIsPlannedAroundOrTheRunTimesOut) {
 }
 
 TEST(NetReplans, AStaticSceneNeverReplansAndWritesNoNewKeysOrColumns) {
-  const fs::path out = fs::temp_directory_path() / "vsnet_test_replan_static";
-  fs::remove_all(out);
+  const fs::path out = test::temp_dir("replan_static");
   const RunResult r = run(VSNET_SOURCE_DIR "/assets/scenarios/default.yaml", "base", out.string());
   EXPECT_TRUE(r.success());
   EXPECT_TRUE(r.dynamic.replans.empty());

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "panda_fixture.h"
+#include "temp_dir.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/runner/moving_world.h"
 #include "vsnet/runner/simulation.h"
@@ -290,8 +291,7 @@ TEST(MovingRuns, DampersWithTheObstaclesVelocityGiveWayToAnApproachingHand) {
 }
 
 TEST(MovingRuns, CheckPlacesTheObstaclesAtTheirKeyframedPoses) {
-  const fs::path out = fs::temp_directory_path() / "vsnet_test_moving_check";
-  fs::remove_all(out);
+  const fs::path out = test::temp_dir("moving_check");
   const RunResult r = run(kTests + "hand_hits_arm.yaml", "base", out.string());
   ASSERT_FALSE(r.contacts.empty());
   Scenario s = load_scenario(kTests + "hand_hits_arm.yaml");

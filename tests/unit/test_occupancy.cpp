@@ -7,6 +7,7 @@
 #include <random>
 
 #include "vsnet/geometry/gjk.h"
+#include "temp_dir.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/world/occupancy.h"
 
@@ -148,7 +149,7 @@ TEST(Occupancy, OctreeRoundTrip) {
   Obstacle obstacle{"things", {Shape::box(Eigen::Vector3d(0.2, 0.1, 0.3), make_pose({0.1, 0, 0.2}, {0.3, 0, 0.2})),
                                Shape::sphere(0.07, make_pose({-0.2, 0.2, 0.3}, {0, 0, 0}))}};
   const VoxelGrid g = build_occupancy(spec, {obstacle});
-  const std::string path = ::testing::TempDir() + "/vsnet_occupancy_roundtrip.bt";
+  const std::string path = (test::temp_dir("occupancy_roundtrip") / "roundtrip.bt").string();
   write_octree(g, path);
   // the .bt comes back as one box per (pruned) leaf; rasterised, the same voxels
   Obstacle scan{"scan", load_octomap_boxes(path)};

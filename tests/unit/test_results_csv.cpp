@@ -8,17 +8,13 @@
 #include <fstream>
 
 #include "vsnet/runner/batch.h"
+#include "temp_dir.h"
 #include "vsnet/runner/trace_writer.h"
 
 namespace {
 namespace fs = std::filesystem;
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path dir = fs::path(VSNET_BINARY_DIR) / "test_results_csv" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path temp_dir(const std::string& name) { return vsnet::test::temp_dir("results_csv_" + name); }
 
 void write_file(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;
@@ -151,7 +147,7 @@ TEST(TraceWriterDiskFull, AFailedWriteThrowsAtFinishNotSilently) {
         << e.what();
   }
   vsnet::TraceWriter fine;
-  const std::string path = (std::filesystem::temp_directory_path() / "vsnet_trace_fine.csv").string();
+  const std::string path = (temp_dir("trace_fine") / "trace.csv").string();
   fine.open(path, 7);
   fine.write(row);
   EXPECT_NO_THROW(fine.finish());

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "error_text.h"
+#include "temp_dir.h"
 
 #include "vsnet/scenario/scenario.h"
 #include "vsnet/scenario/scenario_variants.h"
@@ -470,8 +471,7 @@ TEST(Scenario, AllVariantsAtOnceEqualEachLoadedAlone) {
   }
   EXPECT_GT(compared, 5);
   // a bad variant fails the whole file, with the message loading it alone gives
-  const std::string dir = std::filesystem::temp_directory_path() / "vsnet_variants_at_once";
-  std::filesystem::create_directories(dir);
+  const std::string dir = test::temp_dir("variants_at_once");
   const std::string bad = dir + "/bad.yaml";
   std::ofstream(bad) << "name: v\ntask: {goal: {xyz: [0.5, 0, 0.4]}}\n"
                         "variants:\n  ok: {task: {timeout: 5}}\n  broken: {task: {timeout: -1}}\n";

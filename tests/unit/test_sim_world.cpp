@@ -18,6 +18,7 @@
 #include "vsnet/world/obstacle.h"
 
 #include "panda_fixture.h"
+#include "temp_dir.h"
 
 namespace vsnet {
 namespace {
@@ -176,7 +177,7 @@ TEST(Octomap, MissingOrCorruptFileNamesIt) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/map.bt"), std::string::npos);
   }
-  const std::string path = (std::filesystem::temp_directory_path() / "vsnet_corrupt.bt").string();
+  const std::string path = (test::temp_dir("octomap_corrupt") / "corrupt.bt").string();
   { std::ofstream(path) << "not an octree\n"; }
   try {
     load_octomap_boxes(path);
