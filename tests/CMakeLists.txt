@@ -90,7 +90,9 @@ add_test(NAME plot_scripts
 add_test(NAME readme_snippets
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_snippets.py
     --source ${CMAKE_SOURCE_DIR} --build ${CMAKE_BINARY_DIR})
-set_tests_properties(readme_snippets PROPERTIES TIMEOUT 600)
+# Its ./scripts/run snippets build the tree: one test at a time builds or
+# installs it (RESOURCE_LOCK vsnet_build_tree, tests/ctest_locks.py).
+set_tests_properties(readme_snippets PROPERTIES TIMEOUT 600 RESOURCE_LOCK vsnet_build_tree)
 
 # The README's Slurm and GNU parallel recipes, run as written on a one-node
 # cluster on localhost (skipped, exit 77, where slurm-wlm/munge/parallel
@@ -106,3 +108,9 @@ add_test(NAME scripts_run_quiet
     err=$(${CMAKE_SOURCE_DIR}/scripts/run --version 2>&1 >/dev/null); \
     if [ -n \"$err\" ]; then echo \"scripts/run printed on a no-op build:\"; echo \"$err\"; exit 1; fi; \
     ${CMAKE_SOURCE_DIR}/scripts/run --version | grep -q '^vsnet '")
+# Builds the tree (a no-op only while nothing else builds or installs it).
+set_tests_properties(scripts_run_quiet PROPERTIES RESOURCE_LOCK vsnet_build_tree)
+
+# Every test that builds or installs the tree holds the lock above.
+add_test(NAME ctest_locks
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ctest_locks.py ${CMAKE_CTEST_COMMAND} ${CMAKE_BINARY_DIR})

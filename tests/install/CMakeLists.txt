@@ -8,4 +8,5 @@ add_test(NAME installed_vsnet
     -DVSNET_SOURCE_DIR=${CMAKE_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_installed.cmake)
-set_tests_properties(installed_vsnet PROPERTIES TIMEOUT 300)
+# cmake --install reads the build tree: not while another test builds it
+set_tests_properties(installed_vsnet PROPERTIES TIMEOUT 300 RESOURCE_LOCK vsnet_build_tree)
