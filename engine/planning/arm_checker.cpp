@@ -510,7 +510,9 @@ bool ArmChecker::motion_free(const double* qa, const double* qb, double margin) 
   ++stats_.motion_checks;
   if (!finite(qa) || !finite(qb) || std::isnan(margin)) return false;
   const int n = kin_.dof();
-  double dq[kMaxJoints], dq_abs[kMaxJoints], q[kMaxJoints] = {};
+  // zeroed past n as well: GCC cannot see that certified_step reads only n
+  // of them (-Wmaybe-uninitialized)
+  double dq[kMaxJoints] = {}, dq_abs[kMaxJoints] = {}, q[kMaxJoints] = {};
   for (int i = 0; i < n; ++i) dq[i] = qb[i] - qa[i], dq_abs[i] = std::abs(dq[i]);
   // Uncovered parts of [0, 1], first in, first out: each is sampled at its
   // middle, whose certified interval covers it or leaves up to two smaller

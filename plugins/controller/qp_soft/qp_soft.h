@@ -83,8 +83,9 @@ class QpSoft : public Controller {
   double position_margin_;  // [rad] kept from each position limit
   int failure_ticks_;       // consecutive braking ticks before Failed
   CollisionAvoidance collision_avoidance_;
-  double d_i_, d_s_, xi_;   // [m] influence and stopping distances, [-] gain
+  double d_i_, d_s_;        // [m] influence and stopping distances
   double d_i_planned_, d_s_planned_;  // [m] the same while tracking a joint reference
+  double xi_;               // [-] damper gain (after them: the constructor's order)
   int max_pairs_;           // damper rows of the QP: the nearest pairs
   double slack_weight_;     // w of the slack's penalty w (delta + delta^2)
   double joint_weight_;     // [s^2/rad^2] rho of the joint reference term (issue 15)
