@@ -59,6 +59,10 @@ void check_world(const Scenario& s) {
         check_size(s, join_path(path, "cylinder.length"), o.length);
         break;
       case ObstacleConfig::Kind::Sphere: check_size(s, join_path(path, "sphere"), o.radius); break;
+      case ObstacleConfig::Kind::Capsule:
+        check_size(s, join_path(path, "capsule.radius"), o.radius);
+        check_size(s, join_path(path, "capsule.length"), o.length);
+        break;
       case ObstacleConfig::Kind::Octomap: break;  // checked when the file is read
     }
   }

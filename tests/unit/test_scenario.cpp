@@ -297,6 +297,21 @@ TEST(Scenario, SetErrorsNameTheArgument) {
             "--set sim..dt=1: sim..dt: expected a dotted key path, got an empty segment");
 }
 
+// What a run may cost (scenario_limits.h): every shape's sizes are capped,
+// the capsule's too.
+TEST(Scenario, EveryShapesSizeIsCapped) {
+  auto with = [](const std::string& shape) {
+    return kMinimal + "world:\n  obstacles:\n    - {name: o, " + shape + "}\n";
+  };
+  EXPECT_EQ(parse_error(with("capsule: {radius: 1000, length: 0.1}")),
+            "s.yaml:6:35: world.obstacles[0].capsule.radius: expected at most 100 [m], got 1000");
+  EXPECT_EQ(parse_error(with("capsule: {radius: 0.1, length: 1e6}")),
+            "s.yaml:6:48: world.obstacles[0].capsule.length: expected at most 100 [m], got 1e+06");
+  EXPECT_EQ(parse_error(with("cylinder: {radius: 0.1, length: 1e6}")),
+            "s.yaml:6:49: world.obstacles[0].cylinder.length: expected at most 100 [m], got 1e+06");
+  EXPECT_EQ(parse_error(with("capsule: {radius: 100, length: 100}")), "(no error)");
+}
+
 TEST(Scenario, ToYamlRoundTripsExactly) {
   for (const char* variant : {"", "no_joint_term", "slow"}) {
     const Scenario s = load_scenario(kGood + "full.yaml", variant,
