@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "dynamic_scene.h"
 #include "panda_fixture.h"
 #include "temp_dir.h"
 #include "vsnet/plugin/plugin_registry.h"
@@ -25,21 +26,9 @@ namespace vsnet {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kDynamic = VSNET_SOURCE_DIR "/assets/scenarios/dynamic/";
-
-const PluginRegistry& registry() {
-  static const PluginRegistry r(PluginRegistry::default_search_path());
-  return r;
-}
-
-RunResult run(const std::string& file, const std::string& variant, const std::string& out = "") {
-  const Scenario s = load_scenario(file, variant);
-  RunOptions options;
-  options.out_dir = out;
-  Simulation sim(s, registry(), options);
-  sim.run_to_end();
-  return sim.result();
-}
+using dynamic_scene::kDynamic;
+using dynamic_scene::registry;
+using dynamic_scene::run;
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <random>
 
+#include "dynamic_scene.h"
 #include "panda_fixture.h"
 #include "temp_dir.h"
 #include "vsnet/plugin/plugin_registry.h"
@@ -27,13 +28,11 @@ namespace vsnet {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kDynamic = VSNET_SOURCE_DIR "/assets/scenarios/dynamic/";
 const std::string kTests = VSNET_SOURCE_DIR "/tests/scenarios_dynamic/";
 
-const PluginRegistry& registry() {
-  static const PluginRegistry r(PluginRegistry::default_search_path());
-  return r;
-}
+using dynamic_scene::kDynamic;
+using dynamic_scene::registry;
+using dynamic_scene::run;
 
 Eigen::Isometry3d pose_xyz_yaw(double x, double y, double z, double yaw) {
   return make_pose(Eigen::Vector3d(x, y, z), Eigen::Vector3d(0, 0, yaw));
@@ -209,15 +208,6 @@ TEST(Ssm, StoppingTimeAndProtectiveDistanceFromThePandasLimits) {
 }
 
 // ---------------------------------------------------------- whole runs
-
-RunResult run(const std::string& file, const std::string& variant, const std::string& out = "") {
-  const Scenario s = load_scenario(file, variant);
-  RunOptions options;
-  options.out_dir = out;
-  Simulation sim(s, registry(), options);
-  sim.run_to_end();
-  return sim.result();
-}
 
 TEST(MovingRuns, TheNetSeesTheObstaclesLateAndTheVersionCountsFrames) {
   const Scenario s = load_scenario(kDynamic + "hand_enters_path.yaml");

@@ -20,29 +20,15 @@
 #include "vsnet/runner/simulation.h"
 #include "vsnet/scenario/scenario.h"
 #include "vsnet/sim/monitors.h"
+#include "whole_arm_suite.h"
 
 namespace {
 
 using namespace vsnet;
 namespace fs = std::filesystem;
 
-const std::string kSuite = std::string(VSNET_SOURCE_DIR) + "/assets/scenarios/whole_arm";
+using namespace whole_arm_suite;  // kSuite, registry(), suite(), stem()
 constexpr double kGoalMargin = 0.002;  // [m] the plugins' default goal_margin: the least any configuration keeps
-
-const PluginRegistry& registry() {
-  static const PluginRegistry r(PluginRegistry::default_search_path());
-  return r;
-}
-
-std::vector<std::string> suite() {
-  std::vector<std::string> files;
-  for (const auto& entry : fs::directory_iterator(kSuite))
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-std::string stem(const ::testing::TestParamInfo<std::string>& info) { return fs::path(info.param).stem().string(); }
 
 // Every edge sampled every 2 mrad: the monitor's exact obstacle distance and
 // a scalar-kernel checker (obstacles, ground, self pairs) keep the margin.
