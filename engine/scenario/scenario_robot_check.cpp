@@ -32,9 +32,12 @@ void check_joint_positions(const Scenario& s, const RobotModel& robot, const std
 
 void check_against_robot(const Scenario& s, const RobotModel& robot) {
   check_joint_positions(s, robot, s.robot.initial_q, "robot.initial_q");
+  // a scenario with a single `task:` names it so (its marks are under "task")
+  const bool one = s.marks.count("task") > 0;
   for (std::size_t t = 0; t < s.tasks.size(); ++t)
     if (s.tasks[t].goal_kind == TaskConfig::GoalKind::Joints)
-      check_joint_positions(s, robot, s.tasks[t].goal_q, "tasks[" + std::to_string(t) + "].goal_q");
+      check_joint_positions(s, robot, s.tasks[t].goal_q,
+                            (one ? std::string("task") : scenario_detail::index_path("tasks", t)) + ".goal_q");
 
   std::string links;
   for (const Link& link : robot.links()) {

@@ -46,6 +46,16 @@ TEST(ScenarioRobot, OutOfLimitsNamesJointAndLimit) {
             "panda_joint1 within [-2.8973, 2.8973] rad, got 3");
 }
 
+// A joint goal out of its limits is named the way the file names the task:
+// `task.goal_q[i]` under a single `task:`, `tasks[k].goal_q[i]` in a list.
+TEST(ScenarioRobot, JointGoalOutOfLimitsNamesTheTaskAsWritten) {
+  const std::string head = "name: s\nrobot: {initial_q: " + kReady + "}\n";
+  EXPECT_EQ(check_error(head + "task: {goal_q: [0, 0, 0, 1, 0, 1, 0]}\n"),
+            "s.yaml:3:26: task.goal_q[3]: expected panda_joint4 within [-3.0718, -0.0698] rad, got 1");
+  EXPECT_EQ(check_error(head + "tasks:\n  - {goal_q: [0, 0, 0, -1, 0, 1, 0]}\n  - {goal_q: [0, 0, 0, 1, 0, 1, 0]}\n"),
+            "s.yaml:5:24: tasks[1].goal_q[3]: expected panda_joint4 within [-3.0718, -0.0698] rad, got 1");
+}
+
 TEST(ScenarioRobot, UnknownToolParentListsTheLinks) {
   const std::string got = check_error(scenario(kReady, "  tool: {parent: gripper}\n"));
   EXPECT_EQ(got.rfind("s.yaml:4:18: robot.tool.parent: expected a link of panda (panda_link0, ", 0),

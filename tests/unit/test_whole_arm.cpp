@@ -167,7 +167,7 @@ TEST(WholeArmScenario, AJointGoalIsCheckedAgainstTheRobot) {
   EXPECT_NE(message("{goal: {xyz: [0.5, 0, 0.3], rpy: [3.14159265, 0, 0]}, goal_q: [0, 0, 0, -1, 0, 1, 0]}")
                 .find("exactly one of goal, goal_q"), std::string::npos);
   EXPECT_NE(message("{goal_q: [0, 0, 0, -1, 0, 1]}").find("expected 7 numbers"), std::string::npos);
-  EXPECT_NE(message("{goal_q: [0, 0, 0, 1, 0, 1, 0]}").find("tasks[0].goal_q[3]"), std::string::npos);
+  EXPECT_NE(message("{goal_q: [0, 0, 0, 1, 0, 1, 0]}").find("task.goal_q[3]"), std::string::npos);
   EXPECT_EQ(message("{goal_q: [0, 0, 0, -1.5, 0, 1.5, 0.7]}"), "");
 }
 
