@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cstddef>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <set>
 #include <stdexcept>
 
 #include "vsnet/model/robot_model.h"
 #include "vsnet/runner/replan.h"
+#include "vsnet/runner/setup.h"
 #include "vsnet/runner/trace_writer.h"
 
 namespace vsnet::python {
@@ -46,7 +48,10 @@ ScriptSimulation::ScriptSimulation(const Scenario& scenario, std::shared_ptr<con
       guidance_(std::move(guidance)),
       options_(std::move(options)) {
   engine_ = build(scenario_, options_.out_dir);
-  columns_ = static_cast<int>(TraceWriter::header(engine_->sim->model().dof()).size());
+  for (const ObstacleConfig& o : scenario_.world.obstacles)
+    if (o.moves()) trace_obstacles_.push_back(o.name);  // trace.csv's order (DynamicRun::moving_names)
+  columns_ = static_cast<int>(trace_columns().size());
+  place_trace_obstacles();
 }
 
 ScriptSimulation::~ScriptSimulation() = default;
@@ -121,12 +126,23 @@ bool ScriptSimulation::replan() {
   const ReplanStart next = replan_start(old, task_base_, scenario_);
   const std::string out_dir =
       options_.out_dir.empty() ? "" : options_.out_dir + "/replan_" + std::to_string(segments_.size() + 1);
-  std::shared_ptr<Engine> engine = build(next.scenario, out_dir);
-  check_replan_start(*engine->sim);
+  // a refused replan leaves no replan_N folder behind (the next one reuses N)
+  const bool fresh_dir = !out_dir.empty() && !std::filesystem::exists(out_dir);
+  std::shared_ptr<Engine> engine;
+  try {
+    engine = build(next.scenario, out_dir);
+    check_replan_start(*engine->sim);
+  } catch (...) {
+    engine.reset();  // closes its trace.csv first
+    std::error_code ignored;
+    if (fresh_dir) std::filesystem::remove_all(out_dir, ignored);
+    throw;
+  }
   segments_.push_back({to_json(old.result()), old.done(), time_offset_ + old.time()});
   time_offset_ += old.time();
   task_base_ = next.first_task;
   engine_ = std::move(engine);
+  place_trace_obstacles();
   world_changed_ = false;
   py::gil_scoped_release release;
   return engine_->sim->plan();
@@ -187,7 +203,26 @@ FieldView ScriptSimulation::field() const { return FieldView{engine(), {}}; }
 bool ScriptSimulation::has_field() const { return engine_->sim->field() != nullptr; }
 
 std::vector<std::string> ScriptSimulation::trace_columns() const {
-  return TraceWriter::header(engine_->sim->model().dof());
+  std::vector<std::string> columns = TraceWriter::header(engine_->sim->model().dof());
+  for (std::string& c : TraceWriter::obstacle_columns(trace_obstacles_)) columns.push_back(std::move(c));
+  return columns;
+}
+
+void ScriptSimulation::place_trace_obstacles() {
+  const std::vector<ObstacleConfig>& now = engine_->sim->scenario().world.obstacles;
+  trace_sources_.assign(trace_obstacles_.size(), -2);
+  trace_fixed_.assign(trace_obstacles_.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t k = 0; k < trace_obstacles_.size(); ++k) {
+    int moving = 0;  // the row holds the moving obstacles in scenario order
+    for (const ObstacleConfig& o : now) {
+      if (o.name == trace_obstacles_[k]) {
+        trace_sources_[k] = o.moves() ? moving : -1;
+        trace_fixed_[k] = to_isometry(o.pose);
+        break;
+      }
+      moving += o.moves() ? 1 : 0;
+    }
+  }
 }
 
 void ScriptSimulation::record_row() {
@@ -203,6 +238,17 @@ void ScriptSimulation::record_row() {
   for (int i = 0; i < 3; ++i) trace_.push_back(row.w_ref[i]);
   trace_.push_back(row.min_clearance_m);
   trace_.push_back(row.controller_us);
+  for (std::size_t k = 0; k < trace_sources_.size(); ++k) {
+    const int source = trace_sources_[k];
+    if (source == -2) {
+      trace_.insert(trace_.end(), 7, std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    const Eigen::Isometry3d& pose = source >= 0 ? row.obstacles[static_cast<std::size_t>(source)] : trace_fixed_[k];
+    const Eigen::Quaterniond q(pose.linear());  // TraceWriter's conversion, so the values equal trace.csv's
+    for (int i = 0; i < 3; ++i) trace_.push_back(pose.translation()[i]);
+    trace_.insert(trace_.end(), {q.w(), q.x(), q.y(), q.z()});
+  }
 }
 
 py::array_t<double> ScriptSimulation::trace() const {

@@ -81,7 +81,10 @@ class ScriptSimulation {
   std::shared_ptr<const Simulation> engine() const;  // keeps the current engine alive
   const Scenario& scenario() const { return scenario_; }  // the world as edited
 
-  /// The in-memory trace: the engine's trace rows, in trace.csv's columns.
+  /// The in-memory trace: the engine's trace rows, in trace.csv's columns
+  /// (the moving obstacles' poses included: those of the scenario the
+  /// simulation was made with; after a replan each where the new engine has
+  /// it, NaN once it is removed).
   std::vector<std::string> trace_columns() const;
   py::array_t<double> trace() const;
 
@@ -94,6 +97,7 @@ class ScriptSimulation {
  private:
   std::shared_ptr<Engine> build(const Scenario& scenario, const std::string& out_dir);
   void record_row();
+  void place_trace_obstacles();  // trace_sources_ for the current engine
   void check_idle() const;  // raises when another thread (or a stage) is inside step()
 
   Scenario scenario_;
@@ -105,6 +109,11 @@ class ScriptSimulation {
   std::size_t task_base_ = 0;  // tasks reached before the current engine
   double time_offset_ = 0.0;  // [s] simulated time of the engines before the current one
   int columns_ = 0;
+  std::vector<std::string> trace_obstacles_;  // the first engine's moving obstacles: the pose columns
+  // per trace obstacle in the current engine: its index in the trace row's
+  // obstacles (it moves), -1 with its fixed pose (it stands), -2 (removed: NaN)
+  std::vector<int> trace_sources_;
+  std::vector<Eigen::Isometry3d> trace_fixed_;
   std::vector<double> trace_;  // rows of columns_ values
   bool world_changed_ = false;
   mutable std::atomic<bool> busy_{false};

@@ -378,6 +378,50 @@ class WorldEdits(unittest.TestCase):
             sim.replan()  # every task reached
 
 
+class MovingWorld(Tmp):
+    """Issue 16 in the module: the moving obstacles' trace columns, replan folders."""
+
+    HAND = os.path.join(SOURCE, "assets", "scenarios", "dynamic", "hand_enters_path.yaml")
+    HAND_COLUMNS = [f"obstacle.hand.{c}" for c in ("x", "y", "z", "qw", "qx", "qy", "qz")]
+
+    def test_in_memory_trace_has_the_obstacle_columns_of_trace_csv(self):
+        out = os.path.join(self.tmp, "run")
+        _, trace = vsnet.run(vsnet.Scenario.load(self.HAND, set={"task.timeout": 1.5}), out=out)
+        written = vsnet.read_trace(os.path.join(out, "trace.csv"))
+        self.assertEqual(trace.columns, written.columns)
+        self.assertEqual(trace.columns[-7:], self.HAND_COLUMNS)
+        timed = trace.columns.index("controller_us")
+        keep = [i for i in range(len(trace.columns)) if i != timed]
+        np.testing.assert_array_equal(trace.data[:, keep], written.data[:, keep])
+        hand_x = trace["obstacle.hand.x"]
+        self.assertEqual(hand_x[0], 0.95)  # where it starts, then on its way in
+        self.assertLess(hand_x.min(), 0.9)
+
+    def test_after_a_replan_each_obstacle_is_where_the_new_engine_has_it(self):
+        sim = vsnet.Simulation(self.HAND)
+        sim.step(200)
+        sim.world.remove("hand")
+        self.assertTrue(sim.replan())
+        sim.step(5)
+        trace = sim.trace()
+        self.assertEqual(trace.columns[-7:], self.HAND_COLUMNS)
+        self.assertEqual(trace.ticks, 205)
+        self.assertFalse(np.isnan(trace.data[:200, -7:]).any())
+        self.assertTrue(np.isnan(trace.data[200:, -7:]).all())  # removed: no pose
+
+    def test_a_refused_replan_leaves_no_replan_folder(self):
+        out = os.path.join(self.tmp, "o")
+        sim = vsnet.Simulation(THESIS, out=out)
+        sim.step(300)
+        sim.world.add_sphere("on_the_tool", 0.05, sim.state.tool_position)
+        with self.assertRaises(ValueError):
+            sim.replan()  # the arm starts inside the sphere
+        self.assertFalse(os.path.exists(os.path.join(out, "replan_1")))
+        sim.world.remove("on_the_tool")
+        self.assertTrue(sim.replan())
+        self.assertTrue(os.path.exists(os.path.join(out, "replan_1", "effective_scenario.yaml")))
+
+
 class PythonStages(unittest.TestCase):
     @classmethod
     def setUpClass(cls):

@@ -109,7 +109,8 @@ class Trace(dict):
     ``trace.columns`` its header; the entries group it: ``t`` (N,), ``q``,
     ``dq``, ``cmd_dq`` (N, n), ``tool_position`` (N, 3), ``tool_quaternion``
     (N, 4; w, x, y, z), ``s_star``, ``cross_track_m`` (N,), ``v_ref``, ``w_ref``
-    (N, 3), ``min_clearance_m``, ``controller_us`` (N,). Also attributes:
+    (N, 3), ``min_clearance_m``, ``controller_us`` (N,), and per moving
+    obstacle ``obstacle.NAME.x`` .. ``obstacle.NAME.qz`` (N,). Also attributes:
     ``trace.q`` is ``trace["q"]``. Rows are the engine's own trace rows: the
     same values as trace.csv, controller_us included.
     """
