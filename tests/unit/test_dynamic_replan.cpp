@@ -10,7 +10,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "dynamic_scene.h"
 #include "panda_fixture.h"
+#include "temp_dir.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/runner/map_setup.h"
 #include "vsnet/runner/moving_world.h"
@@ -24,21 +26,9 @@ namespace vsnet {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kDynamic = VSNET_SOURCE_DIR "/assets/scenarios/dynamic/";
-
-const PluginRegistry& registry() {
-  static const PluginRegistry r(PluginRegistry::default_search_path());
-  return r;
-}
-
-RunResult run(const std::string& file, const std::string& variant, const std::string& out = "") {
-  const Scenario s = load_scenario(file, variant);
-  RunOptions options;
-  options.out_dir = out;
-  Simulation sim(s, registry(), options);
-  sim.run_to_end();
-  return sim.result();
-}
+using dynamic_scene::kDynamic;
+using dynamic_scene::registry;
+using dynamic_scene::run;
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path);
@@ -159,8 +149,7 @@ TEST(ReplanTrigger, AToolPathIsBlockedWhereItComesCloserThanTheToolIs) {
 // ------------------------------------------------------------- the scene
 
 TEST(NetReplans, ABoxLeftOnThePathIsPlannedAroundOrTheRunTimesOut) {
-  const fs::path out = fs::temp_directory_path() / "vsnet_test_replan_scene";
-  fs::remove_all(out);
+  const fs::path out = test::temp_dir("replan_scene");
   const RunResult replanned = run(kDynamic + "path_blocked_for_good.yaml", "base", out.string());
   EXPECT_EQ(replanned.status, RunStatus::Reached) << replanned.message;
   EXPECT_TRUE(replanned.success());
@@ -203,8 +192,7 @@ TEST(NetReplans, ABoxLeftOnThePathIsPlannedAroundOrTheRunTimesOut) {
 }
 
 TEST(NetReplans, AStaticSceneNeverReplansAndWritesNoNewKeysOrColumns) {
-  const fs::path out = fs::temp_directory_path() / "vsnet_test_replan_static";
-  fs::remove_all(out);
+  const fs::path out = test::temp_dir("replan_static");
   const RunResult r = run(VSNET_SOURCE_DIR "/assets/scenarios/default.yaml", "base", out.string());
   EXPECT_TRUE(r.success());
   EXPECT_TRUE(r.dynamic.replans.empty());

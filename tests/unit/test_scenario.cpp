@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "error_text.h"
+#include "temp_dir.h"
 
 #include "vsnet/scenario/scenario.h"
 #include "vsnet/scenario/scenario_variants.h"
@@ -296,6 +297,21 @@ TEST(Scenario, SetErrorsNameTheArgument) {
             "--set sim..dt=1: sim..dt: expected a dotted key path, got an empty segment");
 }
 
+// What a run may cost (scenario_limits.h): every shape's sizes are capped,
+// the capsule's too.
+TEST(Scenario, EveryShapesSizeIsCapped) {
+  auto with = [](const std::string& shape) {
+    return kMinimal + "world:\n  obstacles:\n    - {name: o, " + shape + "}\n";
+  };
+  EXPECT_EQ(parse_error(with("capsule: {radius: 1000, length: 0.1}")),
+            "s.yaml:6:35: world.obstacles[0].capsule.radius: expected at most 100 [m], got 1000");
+  EXPECT_EQ(parse_error(with("capsule: {radius: 0.1, length: 1e6}")),
+            "s.yaml:6:48: world.obstacles[0].capsule.length: expected at most 100 [m], got 1e+06");
+  EXPECT_EQ(parse_error(with("cylinder: {radius: 0.1, length: 1e6}")),
+            "s.yaml:6:49: world.obstacles[0].cylinder.length: expected at most 100 [m], got 1e+06");
+  EXPECT_EQ(parse_error(with("capsule: {radius: 100, length: 100}")), "(no error)");
+}
+
 TEST(Scenario, ToYamlRoundTripsExactly) {
   for (const char* variant : {"", "no_joint_term", "slow"}) {
     const Scenario s = load_scenario(kGood + "full.yaml", variant,
@@ -470,8 +486,7 @@ TEST(Scenario, AllVariantsAtOnceEqualEachLoadedAlone) {
   }
   EXPECT_GT(compared, 5);
   // a bad variant fails the whole file, with the message loading it alone gives
-  const std::string dir = std::filesystem::temp_directory_path() / "vsnet_variants_at_once";
-  std::filesystem::create_directories(dir);
+  const std::string dir = test::temp_dir("variants_at_once");
   const std::string bad = dir + "/bad.yaml";
   std::ofstream(bad) << "name: v\ntask: {goal: {xyz: [0.5, 0, 0.4]}}\n"
                         "variants:\n  ok: {task: {timeout: 5}}\n  broken: {task: {timeout: -1}}\n";

@@ -22,30 +22,14 @@
 #include "vsnet/runner/simulation.h"
 #include "vsnet/scenario/scenario.h"
 #include "vsnet/sim/monitors.h"
+#include "whole_arm_suite.h"
 
 namespace {
 
 using namespace vsnet;
 namespace fs = std::filesystem;
 
-const std::string kSuite = std::string(VSNET_SOURCE_DIR) + "/assets/scenarios/whole_arm";
-
-const PluginRegistry& registry() {
-  static const PluginRegistry r(PluginRegistry::default_search_path());
-  return r;
-}
-
-std::vector<std::string> suite() {
-  std::vector<std::string> files;
-  for (const auto& entry : fs::directory_iterator(kSuite))
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-std::string stem(const ::testing::TestParamInfo<std::string>& info) {
-  return fs::path(info.param).stem().string();
-}
+using namespace whole_arm_suite;  // kSuite, registry(), suite(), stem()
 
 class WholeArmSuite : public ::testing::TestWithParam<std::string> {};
 
@@ -183,7 +167,7 @@ TEST(WholeArmScenario, AJointGoalIsCheckedAgainstTheRobot) {
   EXPECT_NE(message("{goal: {xyz: [0.5, 0, 0.3], rpy: [3.14159265, 0, 0]}, goal_q: [0, 0, 0, -1, 0, 1, 0]}")
                 .find("exactly one of goal, goal_q"), std::string::npos);
   EXPECT_NE(message("{goal_q: [0, 0, 0, -1, 0, 1]}").find("expected 7 numbers"), std::string::npos);
-  EXPECT_NE(message("{goal_q: [0, 0, 0, 1, 0, 1, 0]}").find("tasks[0].goal_q[3]"), std::string::npos);
+  EXPECT_NE(message("{goal_q: [0, 0, 0, 1, 0, 1, 0]}").find("task.goal_q[3]"), std::string::npos);
   EXPECT_EQ(message("{goal_q: [0, 0, 0, -1.5, 0, 1.5, 0.7]}"), "");
 }
 
