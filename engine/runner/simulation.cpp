@@ -20,6 +20,7 @@
 #include "vsnet/runner/trace_writer.h"
 #include "vsnet/runner/world_setup.h"
 #include "vsnet/planning/arm_world_query.h"
+#include "vsnet/planning/reference_check.h"
 #include "vsnet/sim/proximity.h"
 #include "vsnet/sim/sim_world.h"
 
@@ -358,7 +359,20 @@ struct Simulation::Impl {
     }
     curve = out.curve;
     joint_reference = out.joint_reference;
+    if (std::string why = uncertified_reference(); !why.empty()) {
+      end({RunStatus::PlanningFailed, "engine: trajectory " + name + ": " + why});
+      return false;
+    }
     return true;
+  }
+
+  // The engine's own check of what a joint-space trajectory executes, its
+  // timed joint reference q(t) (which may leave the certified edges, e.g.
+  // through blended corners), contact-free (margin 0) by the sound chord
+  // check of planning/reference_check.h. "" when it holds or there is none.
+  std::string uncertified_reference() {
+    if (joint_reference == nullptr || joint_reference->parameter() != JointReference::Parameter::Time) return "";
+    return planning::uncertified_reference(arm_query.checker(), *joint_reference, model.limits());
   }
 
   bool plan_task() {

@@ -13,15 +13,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNullSegment = 1e-12;  // [rad] shorter segments are dropped
 constexpr double kSamePoint = 1e-9;     // [m] tool samples nearer than this are merged
 
-constexpr ParamSpec kParams[] = {
-    {.name = "limit_fraction", .type = ParamType::Number, .default_value = "0.8", .unit = "", .min = 0.01,
-     .max = 1.0,
-     .doc = "fraction of each joint's velocity, acceleration and jerk limits the timing uses (the rest is the "
-            "controller's room to correct)"},
-    {.name = "sample_dt", .type = ParamType::Number, .default_value = "0.01", .unit = "s", .min = 1e-4, .max = 1.0,
-     .doc = "time between the tool curve's samples"},
-    params::kWindow,
-};
 
 }  // namespace
 
@@ -92,22 +83,51 @@ void DoubleS::evaluate(double t, double& s, double& ds, double& dds) const {
   s = std::clamp(s, 0.0, length_);
 }
 
+double DoubleS::jerk(double t) const {
+  const double total = duration();
+  if (length_ <= 0.0 || t < 0.0 || t > total) return 0.0;
+  // the braking phase is the accelerating one backwards in time, negated:
+  // its jerk is the accelerating phase's at the mirrored time
+  const double u = t <= ta_ ? t : t >= ta_ + tv_ ? total - t : -1.0;
+  if (u < 0.0) return 0.0;  // cruising
+  if (u < tj_) return j_;
+  if (u > ta_ - tj_) return -j_;
+  return 0.0;
+}
+
+void DoubleS::boundaries(std::vector<double>& out) const {
+  const double total = duration();
+  for (const double b : {0.0, tj_, ta_ - tj_, ta_, ta_ + tv_, total - (ta_ - tj_), total - tj_, total})
+    out.push_back(std::clamp(b, 0.0, total));
+}
+
 // ---------------------------------------------------------------------------
 // TimedJointPath
 
 double TimedJointPath::end() const {
-  return segments_.empty() ? 0.0 : segments_.back().t0 + segments_.back().profile.duration();
+  double end = 0.0;  // segments end in order; the last one ends last
+  if (!segments_.empty()) end = segments_.back().t0 + segments_.back().profile.duration();
+  return end;
 }
 
 void TimedJointPath::evaluate(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const {
   const auto after = std::upper_bound(segments_.begin(), segments_.end(), t,
                                       [](double time, const Segment& seg) { return time < seg.t0; });
-  const Segment& seg = after == segments_.begin() ? segments_.front() : *(after - 1);
+  const std::size_t k = after == segments_.begin() ? 0 : static_cast<std::size_t>(after - segments_.begin()) - 1;
+  const Segment& seg = segments_[k];
   double s = 0.0, ds = 0.0, dds = 0.0;
   seg.profile.evaluate(t - seg.t0, s, ds, dds);
   q = seg.from + s * seg.unit;
   dq = ds * seg.unit;
   ddq = dds * seg.unit;
+  for (std::size_t j = k; j-- > 0;) {  // earlier segments still braking into a blended corner
+    const Segment& prev = segments_[j];
+    if (prev.t0 + prev.profile.duration() <= t) break;
+    prev.profile.evaluate(t - prev.t0, s, ds, dds);
+    q += (s - prev.length) * prev.unit;
+    dq += ds * prev.unit;
+    ddq += dds * prev.unit;
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -165,12 +185,209 @@ double SampledCurve::closest(const Eigen::Vector3d& p, double hint_s) const {
 }
 
 // ---------------------------------------------------------------------------
+// axis_reach
+
+namespace {
+
+// [m] the farthest point of a collision shape from its link's origin, the
+// checker's containing capsule included (a cylinder's capsule reaches r
+// past each end; a box's capsule stays within its full diagonal).
+double shape_extent(const Shape& shape) {
+  const double centre = shape.pose.translation().norm();
+  switch (shape.type) {
+    case Shape::Type::Sphere: return centre + shape.radius;
+    case Shape::Type::Capsule:
+    case Shape::Type::Cylinder: return centre + 0.5 * shape.length + shape.radius;
+    case Shape::Type::Box: return centre + shape.size.norm();
+  }
+  return kInf;
+}
+
+}  // namespace
+
+std::vector<double> axis_reach(const RobotModel& model) {
+  const std::vector<Link>& links = model.links();
+  std::vector<double> extent(links.size(), 0.0);
+  for (std::size_t l = 0; l < links.size(); ++l)
+    for (const Shape& shape : links[l].collision) extent[l] = std::max(extent[l], shape_extent(shape));
+  std::vector<double> reach(model.dof(), 0.0);
+  for (int i = 0; i < model.dof(); ++i) {
+    const int joint_link = model.joint_links()[i];
+    if (links[joint_link].prismatic) {
+      reach[i] = kInf;
+      continue;
+    }
+    for (std::size_t l = 0; l < links.size(); ++l) {
+      // the chain from the joint's origin down to link l (when l is after it)
+      double chain = 0.0;
+      int k = static_cast<int>(l);
+      for (; k >= 0 && k != joint_link; k = links[k].parent) chain += links[k].origin.translation().norm();
+      if (k == joint_link) reach[i] = std::max(reach[i], chain + extent[l]);
+    }
+  }
+  return reach;
+}
+
+// ---------------------------------------------------------------------------
 // JointProfile
+
+// One corner as two overlapping segments: window time tau in [0, overlap],
+// the incoming segment at its time T - overlap + tau, the outgoing at tau.
+struct JointProfile::Corner {
+  const TimedJointPath::Segment& in;
+  const TimedJointPath::Segment& out;
+  double overlap = 0.0;
+
+  double in_time(double tau) const { return in.profile.duration() - overlap + tau; }
+  void state(double tau, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const {
+    double s1, ds1, dds1, s2, ds2, dds2;
+    in.profile.evaluate(in_time(tau), s1, ds1, dds1);
+    out.profile.evaluate(tau, s2, ds2, dds2);
+    q = out.from + (s1 - in.length) * in.unit + s2 * out.unit;
+    dq = ds1 * in.unit + ds2 * out.unit;
+    ddq = dds1 * in.unit + dds2 * out.unit;
+  }
+  Eigen::VectorXd jerk(double tau) const {
+    return in.profile.jerk(in_time(tau)) * in.unit + out.profile.jerk(tau) * out.unit;
+  }
+  // the window's phase boundaries, sorted: between them the jerk is constant
+  std::vector<double> boundaries() const {
+    std::vector<double> local, out_b;
+    in.profile.boundaries(local);
+    std::vector<double> taus = {0.0, overlap};
+    for (const double b : local)
+      if (const double tau = b - in_time(0.0); tau > 0.0 && tau < overlap) taus.push_back(tau);
+    out.profile.boundaries(out_b);
+    for (const double b : out_b)
+      if (b > 0.0 && b < overlap) taus.push_back(b);
+    std::sort(taus.begin(), taus.end());
+    return taus;
+  }
+};
+
+namespace {
+
+constexpr double kLimitSlack = 1e-9;  // relative: rounding in the limit checks
+// the overlaps tried at a corner, as fractions of the largest (the shorter
+// of the braking and accelerating phases), largest first
+constexpr double kOverlapFractions[] = {1.0, 0.5, 0.25, 0.1};
+// the chords of a blend are at most this fraction of the blend margin off the curve
+constexpr double kChordBudget = 0.25;
+
+constexpr ParamSpec kParams[] = {
+    {.name = "limit_fraction", .type = ParamType::Number, .default_value = "0.8", .unit = "", .min = 0.01,
+     .max = 1.0,
+     .doc = "fraction of each joint's velocity, acceleration and jerk limits the timing uses (the rest is the "
+            "controller's room to correct)"},
+    {.name = "sample_dt", .type = ParamType::Number, .default_value = "0.01", .unit = "s", .min = 1e-4, .max = 1.0,
+     .doc = "time between the tool curve's samples"},
+    params::kWindow,
+    {.name = "blend", .type = ParamType::Bool, .default_value = "true",
+     .doc = "sweep through the path's corners where the blend is certified free (false: stop at every corner)"},
+    {.name = "blend_margin", .type = ParamType::Number, .default_value = "0.005", .unit = "m", .min = 0.0,
+     .max = 1.0, .doc = "clearance a corner blend must keep (the planner's edges are certified by the engine)"},
+};
+
+}  // namespace
 
 JointProfile::JointProfile(const Params& params)
     : limit_fraction_(params.number("limit_fraction")),
       sample_dt_(params.number("sample_dt")),
-      window_(params.number("window")) {}
+      window_(params.number("window")),
+      blend_(params.boolean("blend")),
+      blend_margin_(params.number("blend_margin")) {}
+
+double JointProfile::jerk_share(const Edge& in, const Edge& out) const {
+  double share = 1.0;
+  for (std::size_t i = 0; i < limits_.size(); ++i) {
+    const double sum = in.j * std::abs(in.unit[i]) + out.j * std::abs(out.unit[i]);
+    if (sum > 0.0) share = std::min(share, limits_[i].jerk / sum);
+  }
+  return share;
+}
+
+bool JointProfile::within_limits(const Corner& corner) const {
+  const std::vector<double> taus = corner.boundaries();
+  Eigen::VectorXd q, dq, ddq, dq_b, ddq_b, q_r, dq_r, ddq_r;
+  auto over = [](double value, double limit) { return std::abs(value) > limit * (1.0 + kLimitSlack); };
+  corner.state(taus.front(), q, dq, ddq);
+  for (std::size_t p = 0; p + 1 < taus.size(); ++p) {
+    const double a = taus[p], b = taus[p + 1];
+    corner.state(b, q, dq_b, ddq_b);
+    const Eigen::VectorXd jerk = corner.jerk(0.5 * (a + b));
+    for (std::size_t i = 0; i < limits_.size(); ++i) {
+      if (over(jerk[i], limits_[i].jerk) || over(ddq[i], limits_[i].acceleration) ||
+          over(ddq_b[i], limits_[i].acceleration) || over(dq[i], limits_[i].velocity) ||
+          over(dq_b[i], limits_[i].velocity))
+        return false;
+      // the velocity peaks inside where the (linear) acceleration crosses zero
+      if (ddq[i] * ddq_b[i] < 0.0) {
+        corner.state(a + (b - a) * ddq[i] / (ddq[i] - ddq_b[i]), q_r, dq_r, ddq_r);
+        if (over(dq_r[i], limits_[i].velocity)) return false;
+      }
+    }
+    dq = dq_b, ddq = ddq_b;
+  }
+  return true;
+}
+
+bool JointProfile::certified(const Corner& corner, const WorldQuery& world) const {
+  // a chord of h seconds strays at most a_i h^2 / 8 in joint i, which moves
+  // no capsule point more than sum_i a_i r_i h^2 / 8; doubled for the
+  // self-collision pairs (both links may move)
+  double spread = 0.0;
+  for (std::size_t i = 0; i < limits_.size(); ++i) spread += limits_[i].acceleration * reach_[i];
+  spread *= 2.0 / 8.0;
+  if (!std::isfinite(spread) || blend_margin_ <= 0.0) return false;
+  const double h_max = std::sqrt(kChordBudget * blend_margin_ / spread);
+  const int chords = std::max(1, static_cast<int>(std::ceil(corner.overlap / h_max)));
+  const double h = corner.overlap / chords;
+  Eigen::VectorXd qa, qb, dq, ddq;
+  corner.state(0.0, qa, dq, ddq);
+  for (int c = 1; c <= chords; ++c) {
+    corner.state(c == chords ? corner.overlap : c * h, qb, dq, ddq);
+    if (!world.motion_free(qa, qb, blend_margin_ + spread * h * h)) return false;
+    qa = qb;
+  }
+  return true;
+}
+
+void JointProfile::time_edges(const std::vector<Edge>& edges, const std::vector<char>& candidate,
+                              const WorldQuery& world) {
+  const std::size_t n = edges.size();
+  // a blended corner's segments share the jerk limit (their jerks add up there)
+  std::vector<double> jerk(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    double share = 1.0;
+    if (k > 0 && candidate[k - 1]) share = std::min(share, jerk_share(edges[k - 1], edges[k]));
+    if (k + 1 < n && candidate[k]) share = std::min(share, jerk_share(edges[k], edges[k + 1]));
+    jerk[k] = share * edges[k].j;
+  }
+  std::vector<TimedJointPath::Segment> segments;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Edge& e = edges[k];
+    segments.push_back({0.0, e.from, e.unit, DoubleS(e.length, e.v, e.a, jerk[k]), e.length});
+  }
+  overlaps_.assign(n - 1, 0.0);
+  for (std::size_t c = 0; c + 1 < n; ++c) {
+    if (!candidate[c]) continue;
+    const double longest = std::min(segments[c].profile.ramp(), segments[c + 1].profile.ramp());
+    for (const double fraction : kOverlapFractions) {
+      const Corner corner{segments[c], segments[c + 1], fraction * longest};
+      if (corner.overlap > 0.0 && within_limits(corner) && certified(corner, world)) {
+        overlaps_[c] = corner.overlap;
+        break;
+      }
+    }
+  }
+  reference_.clear();
+  double t = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    segments[k].t0 = t;
+    t += segments[k].profile.duration() - (k + 1 < n ? overlaps_[k] : 0.0);
+    reference_.add(std::move(segments[k]));
+  }
+}
 
 PlanStatus JointProfile::build(const TrajectoryInput& input, TrajectoryOutput& out) {
   const std::vector<Eigen::VectorXd>& joints = input.path.joint_waypoints;
@@ -180,36 +397,47 @@ PlanStatus JointProfile::build(const TrajectoryInput& input, TrajectoryOutput& o
                  "this path has tool waypoints only";
     return PlanStatus::InvalidInput;
   }
-  const std::vector<JointLimits>& limits = model.limits();
+  limits_ = model.limits();
   for (int i = 0; i < model.dof(); ++i) {
-    const JointLimits& l = limits[i];
+    JointLimits& l = limits_[i];
     if (!(std::isfinite(l.velocity) && std::isfinite(l.acceleration) && std::isfinite(l.jerk) && l.velocity > 0 &&
           l.acceleration > 0 && l.jerk > 0)) {
       out.reason = "joint " + std::to_string(i + 1) + " has no finite positive velocity, acceleration and jerk limit";
       return PlanStatus::InvalidInput;
     }
+    l.velocity *= limit_fraction_, l.acceleration *= limit_fraction_, l.jerk *= limit_fraction_;
   }
-  reference_.clear();
-  double t = 0.0;
+  reach_ = axis_reach(model);
+  std::vector<Edge> edges;
   for (std::size_t k = 1; k < joints.size(); ++k) {
     const Eigen::VectorXd step = joints[k] - joints[k - 1];
     const double length = step.norm();
     if (length < kNullSegment) continue;
-    const Eigen::VectorXd unit = step / length;
+    Edge e{joints[k - 1], step / length, length, kInf, kInf, kInf};
     // the segment's scalar limits: the tightest joint along it
-    double v = kInf, a = kInf, j = kInf;
     for (int i = 0; i < model.dof(); ++i) {
-      const double u = std::abs(unit[i]);
+      const double u = std::abs(e.unit[i]);
       if (u < kNullSegment) continue;
-      v = std::min(v, limit_fraction_ * limits[i].velocity / u);
-      a = std::min(a, limit_fraction_ * limits[i].acceleration / u);
-      j = std::min(j, limit_fraction_ * limits[i].jerk / u);
+      e.v = std::min(e.v, limits_[i].velocity / u);
+      e.a = std::min(e.a, limits_[i].acceleration / u);
+      e.j = std::min(e.j, limits_[i].jerk / u);
     }
-    reference_.add({t, joints[k - 1], unit, DoubleS(length, v, a, j)});
-    t += reference_.segments().back().profile.duration();
+    edges.push_back(std::move(e));
   }
-  if (reference_.segments().empty())  // start and goal coincide: a reference at rest
-    reference_.add({0.0, joints.front(), Eigen::VectorXd::Zero(model.dof()), DoubleS()});
+  if (edges.empty()) {  // start and goal coincide: a reference at rest
+    reference_.clear();
+    overlaps_.clear();
+    reference_.add({0.0, joints.front(), Eigen::VectorXd::Zero(model.dof()), DoubleS(), 0.0});
+  } else {
+    // every corner tried, then again with the jerk shared only at the
+    // corners that did blend (the others keep their segments' full jerk)
+    std::vector<char> candidate(edges.size() - 1, blend_ ? 1 : 0);
+    time_edges(edges, candidate, input.world.query);
+    if (std::any_of(candidate.begin(), candidate.end(), [](char c) { return c != 0; })) {
+      for (std::size_t c = 0; c < candidate.size(); ++c) candidate[c] = overlaps_[c] > 0.0;
+      time_edges(edges, candidate, input.world.query);
+    }
+  }
 
   // the tool curve it traces, for progress, plots and curve.csv
   std::vector<Eigen::Vector3d> points;
@@ -228,8 +456,9 @@ PlanStatus JointProfile::build(const TrajectoryInput& input, TrajectoryOutput& o
   return PlanStatus::Ok;
 }
 
-VSNET_DEFINE_PLUGIN(JointProfile, "joint_profile", "1.0.0",
-    "times a joint-space path within the velocity, acceleration and jerk limits (rest-to-rest double-S per "
-    "segment); joint reference q(t) and the tool curve it traces", kParams)
+VSNET_DEFINE_PLUGIN(JointProfile, "joint_profile", "1.1.0",
+    "times a joint-space path within the velocity, acceleration and jerk limits (double-S per segment, "
+    "corners blended by overlapping profiles where the blend is certified free); joint reference q(t) and "
+    "the tool curve it traces", kParams)
 
 }  // namespace vsnet::plugins

@@ -7,12 +7,33 @@
 // the plots and curve.csv.
 //
 // Each edge of the path is a straight joint segment, the motion every
-// planner edge was certified on, so the timing must not leave it: the arm
-// comes to rest at every corner and moves along each segment with the
-// time-optimal rest-to-rest jerk-limited ("double S") profile of the
-// segment's tightest joint (Biagiotti and Melchiorri, 2008, 3.4). Jerk is
-// bounded, acceleration continuous; per segment it is time-optimal, and the
-// corners cost a stop each (shortcut paths have few corners).
+// planner edge was certified on. Each segment gets the time-optimal
+// rest-to-rest jerk-limited ("double S") profile of its tightest joint
+// (Biagiotti and Melchiorri, 2008, 3.4). Alone, that stops the arm at every
+// corner. Corners are blended by overlapping profiles (superposition): the
+// next segment starts while the previous one is still braking, q(t) being
+// the sum of the two displacements, so the arm sweeps through the corner
+// without stopping. The sum of two C2 profiles is C2 (acceleration
+// continuous, jerk bounded); the overlap is at most the shorter of the
+// braking and accelerating phases, so at most two segments move at once.
+//
+// Each corner's overlap is the largest of a few fractions of that maximum
+// for which
+//  - the summed velocity, acceleration and jerk of every joint stay within
+//    the fraction of its limits (checked exactly: the jerk is piecewise
+//    constant between the profiles' phase boundaries, the acceleration
+//    piecewise linear, the velocity's extremes are at the boundaries or the
+//    acceleration's zeros), and
+//  - the curve the overlap traces, which leaves the certified edges, is
+//    itself certified by the world query's sound motion check: chords of the
+//    curve at a margin raised by how far the curve can stray from them (the
+//    acceleration bound gives |q_i - chord_i| <= a_i h^2 / 8 over a chord of
+//    h seconds; no capsule point moves more than sum_i |dq_i| r_i, r_i a
+//    bound on the distance of joint i's axis to the capsules after it).
+// Otherwise the overlap is 0: the arm stops at that corner, as the plain
+// profile does. Outside the overlaps q(t) runs on the planner's edges.
+// The engine certifies the whole q(t) once more before it runs
+// (planning/reference_check.h).
 
 #include <vector>
 
@@ -28,8 +49,14 @@ class DoubleS {
   /// length >= 0 and v, a, j > 0, all finite.
   DoubleS(double length, double v, double a, double j);
   double duration() const { return 2.0 * ta_ + tv_; }
+  /// The accelerating phase's duration, equal to the braking one's [s].
+  double ramp() const { return ta_; }
   /// s [unit of length], ds/dt, d2s/dt2 at t (clamped to [0, duration()]).
   void evaluate(double t, double& s, double& ds, double& dds) const;
+  /// d3s/dt3 at t inside a phase (at a phase boundary: either side's value).
+  double jerk(double t) const;
+  /// The phase boundaries in [0, duration()] (the jerk is constant between them).
+  void boundaries(std::vector<double>& out) const;
   double peak_velocity() const { return v_; }
 
  private:
@@ -41,14 +68,16 @@ class DoubleS {
   double v_ = 0.0, tj_ = 0.0, ta_ = 0.0, tv_ = 0.0, a_peak_ = 0.0;
 };
 
-/// The joint path's timing: segments one after another, each from rest to rest.
+/// The joint path's timing: segments one after another, each from rest to
+/// rest on its own, consecutive ones overlapping in time at blended corners.
 class TimedJointPath final : public JointReference {
  public:
   struct Segment {
     double t0 = 0.0;        // [s] start
-    Eigen::VectorXd from;   // [rad]
+    Eigen::VectorXd from;   // [rad] the segment's first waypoint
     Eigen::VectorXd unit;   // direction, unit Euclidean norm (zero for a null segment)
     DoubleS profile;        // distance along `unit` [rad]
+    double length = 0.0;    // [rad]
   };
   void clear() { segments_.clear(); }
   void add(Segment segment) { segments_.push_back(std::move(segment)); }
@@ -56,6 +85,9 @@ class TimedJointPath final : public JointReference {
 
   Parameter parameter() const override { return Parameter::Time; }
   double end() const override;
+  /// q(t) = the start of the latest segment begun by t, plus its
+  /// displacement, less what earlier segments still have to go (they end in
+  /// order, so the walk back stops at the first one finished).
   void evaluate(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const override;
 
  private:
@@ -77,20 +109,51 @@ class SampledCurve final : public Curve {
 
   std::vector<Eigen::Vector3d> points_;
   std::vector<double> arc_;  // [m] arc length at each point
-  double window_ = 0.1;      // [m] the warm-started search's half-width
+  double window_ = 0.1;      // [m] the warm-started closest-point search's half-width
 };
+
+/// Per revolute joint, a bound [m] on the distance from its axis to every
+/// point of the collision shapes it moves (as the whole-arm checker models
+/// them: cylinders and boxes by capsules containing them): the chain of
+/// joint origins after it plus the shape's extent (a point's distance to
+/// the axis is at most its distance to the joint's origin, on the axis).
+/// +inf for a prismatic joint (no blend is certified then).
+std::vector<double> axis_reach(const RobotModel& model);
 
 class JointProfile : public Trajectory {
  public:
   explicit JointProfile(const Params& params);
   PlanStatus build(const TrajectoryInput& input, TrajectoryOutput& out) override;
 
+  /// What the last build() did at its corners: per corner between two
+  /// segments, the overlap [s] (0: stopped there).
+  const std::vector<double>& overlaps() const { return overlaps_; }
+
  private:
+  struct Edge {
+    Eigen::VectorXd from, unit;
+    double length = 0.0, v = 0.0, a = 0.0, j = 0.0;  // the segment's scalar limits
+  };
+  struct Corner;  // joint_profile.cpp
+  // The jerk factor (<= 1) that keeps two overlapping segments' summed
+  // jerk within the limits, whatever their alignment.
+  double jerk_share(const Edge& in, const Edge& out) const;
+  // Times the edges: corner c blended with its largest admissible overlap
+  // where `candidate[c]`, stopped otherwise; fills reference_ and overlaps_.
+  void time_edges(const std::vector<Edge>& edges, const std::vector<char>& candidate, const WorldQuery& world);
+  bool within_limits(const Corner& corner) const;
+  bool certified(const Corner& corner, const WorldQuery& world) const;
+
   double limit_fraction_;  // of the velocity, acceleration and jerk limits
   double sample_dt_;       // [s] tool curve sampling
   double window_;          // [m] the curve's warm-started closest-point search
+  bool blend_;             // blend corners at all
+  double blend_margin_;    // [m] the margin a blend is certified at
+  std::vector<JointLimits> limits_;  // the robot's, times limit_fraction_
+  std::vector<double> reach_;        // axis_reach of the robot
   TimedJointPath reference_;
   SampledCurve curve_;
+  std::vector<double> overlaps_;
 };
 
 }  // namespace vsnet::plugins
