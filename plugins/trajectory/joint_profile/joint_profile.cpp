@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -110,23 +111,27 @@ double TimedJointPath::end() const {
   return end;
 }
 
-void TimedJointPath::evaluate(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const {
-  const auto after = std::upper_bound(segments_.begin(), segments_.end(), t,
-                                      [](double time, const Segment& seg) { return time < seg.t0; });
-  const std::size_t k = after == segments_.begin() ? 0 : static_cast<std::size_t>(after - segments_.begin()) - 1;
-  const Segment& seg = segments_[k];
+void TimedJointPath::superpose(const std::vector<Segment>& segments, std::size_t count, double t,
+                               Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq,
+                               Eigen::VectorXd* jerk) {
+  const auto begin = segments.begin(), last = segments.begin() + static_cast<std::ptrdiff_t>(count);
+  const auto after = std::upper_bound(begin, last, t, [](double time, const Segment& seg) { return time < seg.t0; });
+  const std::size_t k = after == begin ? 0 : static_cast<std::size_t>(after - begin) - 1;
+  const Segment& seg = segments[k];
   double s = 0.0, ds = 0.0, dds = 0.0;
   seg.profile.evaluate(t - seg.t0, s, ds, dds);
   q = seg.from + s * seg.unit;
   dq = ds * seg.unit;
   ddq = dds * seg.unit;
-  for (std::size_t j = k; j-- > 0;) {  // earlier segments still braking into a blended corner
-    const Segment& prev = segments_[j];
+  if (jerk != nullptr) *jerk = seg.profile.jerk(t - seg.t0) * seg.unit;
+  for (std::size_t j = k; j-- > 0;) {  // earlier segments still moving: blended corners
+    const Segment& prev = segments[j];
     if (prev.t0 + prev.profile.duration() <= t) break;
     prev.profile.evaluate(t - prev.t0, s, ds, dds);
     q += (s - prev.length) * prev.unit;
     dq += ds * prev.unit;
     ddq += dds * prev.unit;
+    if (jerk != nullptr) *jerk += prev.profile.jerk(t - prev.t0) * prev.unit;
   }
 }
 
@@ -231,46 +236,17 @@ std::vector<double> axis_reach(const RobotModel& model) {
 // ---------------------------------------------------------------------------
 // JointProfile
 
-// One corner as two overlapping segments: window time tau in [0, overlap],
-// the incoming segment at its time T - overlap + tau, the outgoing at tau.
-struct JointProfile::Corner {
-  const TimedJointPath::Segment& in;
-  const TimedJointPath::Segment& out;
-  double overlap = 0.0;
-
-  double in_time(double tau) const { return in.profile.duration() - overlap + tau; }
-  void state(double tau, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const {
-    double s1, ds1, dds1, s2, ds2, dds2;
-    in.profile.evaluate(in_time(tau), s1, ds1, dds1);
-    out.profile.evaluate(tau, s2, ds2, dds2);
-    q = out.from + (s1 - in.length) * in.unit + s2 * out.unit;
-    dq = ds1 * in.unit + ds2 * out.unit;
-    ddq = dds1 * in.unit + dds2 * out.unit;
-  }
-  Eigen::VectorXd jerk(double tau) const {
-    return in.profile.jerk(in_time(tau)) * in.unit + out.profile.jerk(tau) * out.unit;
-  }
-  // the window's phase boundaries, sorted: between them the jerk is constant
-  std::vector<double> boundaries() const {
-    std::vector<double> local, out_b;
-    in.profile.boundaries(local);
-    std::vector<double> taus = {0.0, overlap};
-    for (const double b : local)
-      if (const double tau = b - in_time(0.0); tau > 0.0 && tau < overlap) taus.push_back(tau);
-    out.profile.boundaries(out_b);
-    for (const double b : out_b)
-      if (b > 0.0 && b < overlap) taus.push_back(b);
-    std::sort(taus.begin(), taus.end());
-    return taus;
-  }
-};
-
 namespace {
 
 constexpr double kLimitSlack = 1e-9;  // relative: rounding in the limit checks
-// the overlaps tried at a corner, as fractions of the largest (the shorter
-// of the braking and accelerating phases), largest first
-constexpr double kOverlapFractions[] = {1.0, 0.5, 0.25, 0.1};
+// A corner's overlap (how long before the earlier segments end the next
+// starts): the largest within the limits among the longest possible times
+// kShrink^m, m < kLimitSteps (a joint that reverses at the corner adds both
+// segments' accelerations: only a short overlap keeps its limit); then of
+// that, the largest certified of kCertifyFractions.
+constexpr double kShrink = 0.7;
+constexpr int kLimitSteps = 24;  // down to 2e-4 of the longest
+constexpr double kCertifyFractions[] = {1.0, 0.5, 0.25, 0.1};
 // the chords of a blend are at most this fraction of the blend margin off the curve
 constexpr double kChordBudget = 0.25;
 
@@ -306,15 +282,24 @@ double JointProfile::jerk_share(const Edge& in, const Edge& out) const {
   return share;
 }
 
-bool JointProfile::within_limits(const Corner& corner) const {
-  const std::vector<double> taus = corner.boundaries();
-  Eigen::VectorXd q, dq, ddq, dq_b, ddq_b, q_r, dq_r, ddq_r;
-  auto over = [](double value, double limit) { return std::abs(value) > limit * (1.0 + kLimitSlack); };
-  corner.state(taus.front(), q, dq, ddq);
-  for (std::size_t p = 0; p + 1 < taus.size(); ++p) {
-    const double a = taus[p], b = taus[p + 1];
-    corner.state(b, q, dq_b, ddq_b);
-    const Eigen::VectorXd jerk = corner.jerk(0.5 * (a + b));
+bool JointProfile::within_limits(const Segments& segments, std::size_t count, double from, double to) const {
+  // the phase boundaries inside [from, to], sorted: between them the jerk is constant
+  std::vector<double> times = {from, to}, local;
+  for (std::size_t k = 0; k < count; ++k) {
+    local.clear();
+    segments[k].profile.boundaries(local);
+    for (const double b : local)
+      if (const double t = segments[k].t0 + b; t > from && t < to) times.push_back(t);
+  }
+  std::sort(times.begin(), times.end());
+  Eigen::VectorXd q, dq, ddq, dq_b, ddq_b, q_r, dq_r, ddq_r, jerk, unused;
+  auto over = [](double value, double limit) { return !(std::abs(value) <= limit * (1.0 + kLimitSlack)); };
+  TimedJointPath::superpose(segments, count, times.front(), q, dq, ddq, nullptr);
+  for (std::size_t p = 0; p + 1 < times.size(); ++p) {
+    const double a = times[p], b = times[p + 1];
+    if (b <= a) continue;
+    TimedJointPath::superpose(segments, count, b, q, dq_b, ddq_b, nullptr);
+    TimedJointPath::superpose(segments, count, 0.5 * (a + b), q_r, dq_r, ddq_r, &jerk);
     for (std::size_t i = 0; i < limits_.size(); ++i) {
       if (over(jerk[i], limits_[i].jerk) || over(ddq[i], limits_[i].acceleration) ||
           over(ddq_b[i], limits_[i].acceleration) || over(dq[i], limits_[i].velocity) ||
@@ -322,7 +307,8 @@ bool JointProfile::within_limits(const Corner& corner) const {
         return false;
       // the velocity peaks inside where the (linear) acceleration crosses zero
       if (ddq[i] * ddq_b[i] < 0.0) {
-        corner.state(a + (b - a) * ddq[i] / (ddq[i] - ddq_b[i]), q_r, dq_r, ddq_r);
+        TimedJointPath::superpose(segments, count, a + (b - a) * ddq[i] / (ddq[i] - ddq_b[i]), q_r, dq_r, ddq_r,
+                                  nullptr);
         if (over(dq_r[i], limits_[i].velocity)) return false;
       }
     }
@@ -331,7 +317,8 @@ bool JointProfile::within_limits(const Corner& corner) const {
   return true;
 }
 
-bool JointProfile::certified(const Corner& corner, const WorldQuery& world) const {
+bool JointProfile::certified(const Segments& segments, std::size_t count, double from, double to,
+                             const WorldQuery& world) const {
   // a chord of h seconds strays at most a_i h^2 / 8 in joint i, which moves
   // no capsule point more than sum_i a_i r_i h^2 / 8; doubled for the
   // self-collision pairs (both links may move)
@@ -340,12 +327,12 @@ bool JointProfile::certified(const Corner& corner, const WorldQuery& world) cons
   spread *= 2.0 / 8.0;
   if (!std::isfinite(spread) || blend_margin_ <= 0.0) return false;
   const double h_max = std::sqrt(kChordBudget * blend_margin_ / spread);
-  const int chords = std::max(1, static_cast<int>(std::ceil(corner.overlap / h_max)));
-  const double h = corner.overlap / chords;
+  const int chords = std::max(1, static_cast<int>(std::ceil((to - from) / h_max)));
+  const double h = (to - from) / chords;
   Eigen::VectorXd qa, qb, dq, ddq;
-  corner.state(0.0, qa, dq, ddq);
+  TimedJointPath::superpose(segments, count, from, qa, dq, ddq, nullptr);
   for (int c = 1; c <= chords; ++c) {
-    corner.state(c == chords ? corner.overlap : c * h, qb, dq, ddq);
+    TimedJointPath::superpose(segments, count, c == chords ? to : from + c * h, qb, dq, ddq, nullptr);
     if (!world.motion_free(qa, qb, blend_margin_ + spread * h * h)) return false;
     qa = qb;
   }
@@ -363,30 +350,45 @@ void JointProfile::time_edges(const std::vector<Edge>& edges, const std::vector<
     if (k + 1 < n && candidate[k]) share = std::min(share, jerk_share(edges[k], edges[k + 1]));
     jerk[k] = share * edges[k].j;
   }
-  std::vector<TimedJointPath::Segment> segments;
+  Segments segments;
   for (std::size_t k = 0; k < n; ++k) {
     const Edge& e = edges[k];
     segments.push_back({0.0, e.from, e.unit, DoubleS(e.length, e.v, e.a, jerk[k]), e.length});
   }
   overlaps_.assign(n - 1, 0.0);
-  for (std::size_t c = 0; c + 1 < n; ++c) {
-    if (!candidate[c]) continue;
-    const double longest = std::min(segments[c].profile.ramp(), segments[c + 1].profile.ramp());
-    for (const double fraction : kOverlapFractions) {
-      const Corner corner{segments[c], segments[c + 1], fraction * longest};
-      if (corner.overlap > 0.0 && within_limits(corner) && certified(corner, world)) {
-        overlaps_[c] = corner.overlap;
+  for (std::size_t k = 1; k < n; ++k) {
+    // the earlier segments end in order: k - 1 last
+    const double end = segments[k - 1].t0 + segments[k - 1].profile.duration();
+    segments[k].t0 = end;
+    if (!candidate[k - 1]) continue;
+    // starts in order, and k ends after the others
+    // the overlaps tried, longest first: from the longest possible, and
+    // from the classic blend's (k - 1 braking while k accelerates)
+    const double longest = std::min(segments[k].profile.duration(), end - segments[k - 1].t0);
+    const double classic = std::min({segments[k - 1].profile.ramp(), segments[k].profile.ramp(), longest});
+    std::vector<double> tries;
+    for (double a = longest, b = classic; tries.size() < 2 * kLimitSteps; a *= kShrink, b *= kShrink)
+      tries.push_back(a), tries.push_back(b);
+    std::sort(tries.begin(), tries.end(), std::greater<>());
+    auto admissible = [&](double o) {
+      segments[k].t0 = end - o;
+      return within_limits(segments, k + 1, end - o, end);
+    };
+    const auto found = std::find_if(tries.begin(), tries.end(), [&](double o) { return o > 0.0 && admissible(o); });
+    segments[k].t0 = end;
+    if (found == tries.end()) continue;
+    const double overlap = *found;
+    for (const double fraction : kCertifyFractions) {
+      const double o = fraction * overlap;
+      if (admissible(o) && certified(segments, k + 1, end - o, end, world)) {
+        overlaps_[k - 1] = o;
         break;
       }
+      segments[k].t0 = end;
     }
   }
   reference_.clear();
-  double t = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    segments[k].t0 = t;
-    t += segments[k].profile.duration() - (k + 1 < n ? overlaps_[k] : 0.0);
-    reference_.add(std::move(segments[k]));
-  }
+  for (TimedJointPath::Segment& segment : segments) reference_.add(std::move(segment));
 }
 
 PlanStatus JointProfile::build(const TrajectoryInput& input, TrajectoryOutput& out) {

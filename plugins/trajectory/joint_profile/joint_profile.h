@@ -10,28 +10,35 @@
 // planner edge was certified on. Each segment gets the time-optimal
 // rest-to-rest jerk-limited ("double S") profile of its tightest joint
 // (Biagiotti and Melchiorri, 2008, 3.4). Alone, that stops the arm at every
-// corner. Corners are blended by overlapping profiles (superposition): the
-// next segment starts while the previous one is still braking, q(t) being
-// the sum of the two displacements, so the arm sweeps through the corner
-// without stopping. The sum of two C2 profiles is C2 (acceleration
-// continuous, jerk bounded); the overlap is at most the shorter of the
-// braking and accelerating phases, so at most two segments move at once.
+// corner. Corners are blended by overlapping the profiles in time
+// (superposition, ibid. 4.4's idea for via points): segment k starts while
+// the earlier ones still move, q(t) being the start plus the sum of every
+// segment's displacement so far, so the arm sweeps through the corner
+// without stopping, and a chain of short segments adds up their speeds.
+// A sum of C2 profiles is C2 (acceleration continuous, jerk bounded).
 //
-// Each corner's overlap is the largest of a few fractions of that maximum
-// for which
+// Segment k's start is chosen greedily, as early as it can be (at most its
+// own duration before the previous segments end, never before segment
+// k - 1 starts: starts and ends stay in order) among the longest overlap
+// times kShrink^m for which, on the interval where it moves together with
+// earlier segments,
 //  - the summed velocity, acceleration and jerk of every joint stay within
 //    the fraction of its limits (checked exactly: the jerk is piecewise
 //    constant between the profiles' phase boundaries, the acceleration
 //    piecewise linear, the velocity's extremes are at the boundaries or the
 //    acceleration's zeros), and
-//  - the curve the overlap traces, which leaves the certified edges, is
-//    itself certified by the world query's sound motion check: chords of the
-//    curve at a margin raised by how far the curve can stray from them (the
-//    acceleration bound gives |q_i - chord_i| <= a_i h^2 / 8 over a chord of
-//    h seconds; no capsule point moves more than sum_i |dq_i| r_i, r_i a
-//    bound on the distance of joint i's axis to the capsules after it).
+//  - the curve, which leaves the certified edges there, is itself certified
+//    by the world query's sound motion check at `blend_margin`: chords of
+//    the curve at that margin raised by how far the curve can stray from
+//    them (the acceleration bound gives |q_i - chord_i| <= a_i h^2 / 8 over
+//    a chord of h seconds; no capsule point moves more than
+//    sum_i |dq_i| r_i, r_i a bound on the distance of joint i's axis to the
+//    capsules after it, and a self-collision pair comes closer by at most
+//    twice that).
 // Otherwise the overlap is 0: the arm stops at that corner, as the plain
-// profile does. Outside the overlaps q(t) runs on the planner's edges.
+// profile does. Where one segment moves alone, q(t) runs on the planner's
+// edge. A later segment only changes q(t) after its own start, and its
+// check covers everything it changes, so the whole curve is checked.
 // The engine certifies the whole q(t) once more before it runs
 // (planning/reference_check.h).
 
@@ -85,10 +92,16 @@ class TimedJointPath final : public JointReference {
 
   Parameter parameter() const override { return Parameter::Time; }
   double end() const override;
-  /// q(t) = the start of the latest segment begun by t, plus its
-  /// displacement, less what earlier segments still have to go (they end in
-  /// order, so the walk back stops at the first one finished).
-  void evaluate(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const override;
+  void evaluate(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const override {
+    superpose(segments_, segments_.size(), t, q, dq, ddq, nullptr);
+  }
+
+  /// The first `count` of `segments` (starts and ends ascending) at t: the
+  /// start of the latest segment begun by t plus its displacement, less
+  /// what earlier segments still have to go (the walk back stops at the
+  /// first one finished); `jerk` too when non-null.
+  static void superpose(const std::vector<Segment>& segments, std::size_t count, double t, Eigen::VectorXd& q,
+                        Eigen::VectorXd& dq, Eigen::VectorXd& ddq, Eigen::VectorXd* jerk);
 
  private:
   std::vector<Segment> segments_;
@@ -126,7 +139,8 @@ class JointProfile : public Trajectory {
   PlanStatus build(const TrajectoryInput& input, TrajectoryOutput& out) override;
 
   /// What the last build() did at its corners: per corner between two
-  /// segments, the overlap [s] (0: stopped there).
+  /// segments, how long [s] the next segment starts before the earlier ones
+  /// end (0: stopped there).
   const std::vector<double>& overlaps() const { return overlaps_; }
 
  private:
@@ -134,15 +148,17 @@ class JointProfile : public Trajectory {
     Eigen::VectorXd from, unit;
     double length = 0.0, v = 0.0, a = 0.0, j = 0.0;  // the segment's scalar limits
   };
-  struct Corner;  // joint_profile.cpp
+  using Segments = std::vector<TimedJointPath::Segment>;
   // The jerk factor (<= 1) that keeps two overlapping segments' summed
   // jerk within the limits, whatever their alignment.
   double jerk_share(const Edge& in, const Edge& out) const;
   // Times the edges: corner c blended with its largest admissible overlap
   // where `candidate[c]`, stopped otherwise; fills reference_ and overlaps_.
   void time_edges(const std::vector<Edge>& edges, const std::vector<char>& candidate, const WorldQuery& world);
-  bool within_limits(const Corner& corner) const;
-  bool certified(const Corner& corner, const WorldQuery& world) const;
+  // Over [from, to], the first count segments (their starts set):
+  // within the limits / certified free at blend_margin_.
+  bool within_limits(const Segments& segments, std::size_t count, double from, double to) const;
+  bool certified(const Segments& segments, std::size_t count, double from, double to, const WorldQuery& world) const;
 
   double limit_fraction_;  // of the velocity, acceleration and jerk limits
   double sample_dt_;       // [s] tool curve sampling
