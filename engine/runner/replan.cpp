@@ -1,6 +1,7 @@
 #include "vsnet/runner/replan.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -59,6 +60,10 @@ namespace {
 
 constexpr double kCloser = 0.001;     // [m] "closer than now" beyond noise
 constexpr double kSample = 0.01;      // [m] tool path samples
+// [s] a timed joint reference's samples: their chords stray from it by at
+// most a_i h^2 / 8 per joint (about 0.5 mm of capsule motion at the Panda's
+// accelerations), well inside the trigger's margin
+constexpr double kReferenceSample = 0.01;
 constexpr double kHeldTravel = 0.01;  // [m] a tool moving less than this is held
 
 std::string mm(double metres) {
@@ -97,9 +102,23 @@ void ReplanTrigger::see(const std::vector<ObstaclePose>& view) {
 }
 
 std::string ReplanTrigger::blocked(const Path& path, const Curve* curve, double s_star,
-                                   const Eigen::Vector3d& tool, const Eigen::VectorXd& q) const {
+                                   const Eigen::Vector3d& tool, const Eigen::VectorXd& q,
+                                   const JointReference* reference) const {
   if (!enabled()) return "";
-  if (path.joint_waypoints.size() >= 2) return joint_path_blocked(path.joint_waypoints, q);
+  if (path.joint_waypoints.size() >= 2) {
+    // what runs is the timed reference, which may leave the edges (blended corners)
+    if (reference != nullptr && reference->parameter() == JointReference::Parameter::Time) {
+      std::vector<Eigen::VectorXd> samples;
+      Eigen::VectorXd qs, dq, ddq;
+      const int n = std::max(1, static_cast<int>(std::ceil(reference->end() / kReferenceSample)));
+      for (int k = 0; k <= n; ++k) {
+        reference->evaluate(reference->end() * k / n, qs, dq, ddq);
+        samples.push_back(qs);
+      }
+      return joint_path_blocked(samples, q, reference->end() / n);
+    }
+    return joint_path_blocked(path.joint_waypoints, q, 0.0);
+  }
   return curve != nullptr ? tool_path_blocked(*curve, s_star, tool) : "";
 }
 
@@ -125,8 +144,8 @@ std::string ReplanTrigger::tool_path_blocked(const Curve& curve, double s_star, 
   return "";
 }
 
-std::string ReplanTrigger::joint_path_blocked(const std::vector<Eigen::VectorXd>& joints,
-                                              const Eigen::VectorXd& q) const {
+std::string ReplanTrigger::joint_path_blocked(const std::vector<Eigen::VectorXd>& joints, const Eigen::VectorXd& q,
+                                              double sample_dt) const {
   // where on the path the robot is: the edge nearest to q
   std::size_t edge = 0;
   double best = std::numeric_limits<double>::infinity();
@@ -138,9 +157,16 @@ std::string ReplanTrigger::joint_path_blocked(const std::vector<Eigen::VectorXd>
   const double margin = std::min(config_.margin, now - kCloser);
   Eigen::VectorXd from = q;
   for (std::size_t i = edge + 1; i < joints.size(); ++i) {
-    if (!arm_->motion_free(from, joints[i], margin))
-      return "blocked: joint path edge " + std::to_string(i) + " is not free by " + mm(config_.margin) +
+    if (!arm_->motion_free(from, joints[i], margin)) {
+      char where[64];
+      if (sample_dt > 0.0)
+        std::snprintf(where, sizeof(where), "joint path (its timed reference) by t = %.2f s",
+                      sample_dt * static_cast<double>(i));
+      else
+        std::snprintf(where, sizeof(where), "joint path edge %zu", i);
+      return "blocked: " + std::string(where) + " is not free by " + mm(config_.margin) +
              " of the moving obstacles (nearest " + arm_->closest_pair(joints[i]) + ")";
+    }
     from = joints[i];
   }
   return "";

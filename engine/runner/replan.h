@@ -92,8 +92,10 @@ class ReplanTrigger {
   /// within margin of one. Either only where it gets closer than the robot
   /// or tool is now (1 mm), so that a robot a damper keeps near an obstacle
   /// is not blocked by where it already is.
+  /// A timed joint `reference` (the trajectory's, may be null) stands for
+  /// the joint path: what runs, sampled every 10 ms, blended corners and all.
   std::string blocked(const Path& path, const Curve* curve, double s_star, const Eigen::Vector3d& tool,
-                      const Eigen::VectorXd& q) const;
+                      const Eigen::VectorXd& q, const JointReference* reference = nullptr) const;
 
   /// Feeds one tick: the tool position, its distance to the goal, SSM's
   /// speed scale. Returns why the arm is held ("" while it is not): its
@@ -108,7 +110,9 @@ class ReplanTrigger {
 
  private:
   std::string tool_path_blocked(const Curve& curve, double s_star, const Eigen::Vector3d& tool) const;
-  std::string joint_path_blocked(const std::vector<Eigen::VectorXd>& joints, const Eigen::VectorXd& q) const;
+  // joints: the path's waypoints, or a reference's samples sample_dt [s] apart (0: waypoints)
+  std::string joint_path_blocked(const std::vector<Eigen::VectorXd>& joints, const Eigen::VectorXd& q,
+                                 double sample_dt) const;
 
   ReplanConfig config_;
   std::vector<int> moving_;

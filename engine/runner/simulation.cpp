@@ -498,7 +498,8 @@ struct Simulation::Impl {
     if (world.version != checked_version && replan_trigger.may_replan(t)) {
       checked_version = world.version;
       std::string blocked =
-          replan_trigger.blocked(path, curve, guided.reference.s_star, state.tool.translation(), state.q);
+          replan_trigger.blocked(path, curve, guided.reference.s_star, state.tool.translation(), state.q,
+                                 joint_reference);
       if (!blocked.empty()) why = std::move(blocked);
     }
     if (why.empty() || !replan_trigger.may_replan(t)) return true;

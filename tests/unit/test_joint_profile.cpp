@@ -24,6 +24,7 @@
 #include "vsnet/planning/arm_world_query.h"
 #include "vsnet/planning/reference_check.h"
 #include "vsnet/plugin/plugin_registry.h"
+#include "vsnet/runner/replan.h"
 #include "vsnet/runner/simulation.h"
 #include "vsnet/scenario/scenario.h"
 
@@ -270,33 +271,53 @@ double farthest_off_polyline(const JointReference& ref, const std::vector<Vec>& 
   return worst;
 }
 
+// One corner (joint 1, then joints 2 and 4): the empty world's blend, the
+// hand where it strays most from the polyline, and how near the polyline
+// passes to that point (a 1 mm probe's clearance).
+struct Corner {
+  std::vector<Vec> path;
+  Timed free_blend;
+  double off = 0.0;  // [rad] the blend's largest distance from the polyline
+  Eigen::Vector3d centre;
+  double polyline_clearance = 0.0;
+};
+
+Corner corner() {
+  const Vec r = panda_fixture::ready();
+  Corner c{{r, r + joints({0.8, 0, 0, 0, 0, 0, 0}), r + joints({0.8, 0.5, 0, 0.4, 0, 0, 0})},
+           timed({r, r + joints({0.8, 0, 0, 0, 0, 0, 0}), r + joints({0.8, 0.5, 0, 0.4, 0, 0, 0})},
+                 test::empty_query()),
+           0.0, Eigen::Vector3d::Zero(), 1e9};
+  double at = 0.0;
+  c.off = farthest_off_polyline(c.free_blend.ref(), c.path, &at);
+  Vec q, dq, ddq;
+  c.free_blend.ref().evaluate(at, q, dq, ddq);
+  c.centre = panda().forward_kinematics(q)[panda().link_index("panda_hand")].translation();
+  std::vector<Obstacle> probe = {{"probe", {Shape::sphere(1e-3, Eigen::Isometry3d(Eigen::Translation3d(c.centre)))}}};
+  planning::ArmWorldQuery probe_query(panda(), Eigen::Isometry3d::Identity(), probe);
+  for (std::size_t k = 1; k < c.path.size(); ++k)
+    for (int i = 0; i <= 400; ++i)
+      c.polyline_clearance = std::min(
+          c.polyline_clearance, probe_query.clearance(c.path[k - 1] + (c.path[k] - c.path[k - 1]) * (i / 400.0)));
+  return c;
+}
+
 // An obstacle where the empty-world blend cuts the corner, clear of the
 // polyline: the blend there is shrunk (down to a stop) and what is executed
 // stays certified; the engine's check refuses the empty-world reference.
 TEST(JointProfile, ABlendThatWouldClipAnObstacleIsShrunk) {
-  const Vec r = panda_fixture::ready();
-  // one corner: joint 1 then joint 2, so the hand's blend cuts inside the corner
-  const std::vector<Vec> path = {r, r + joints({0.8, 0, 0, 0, 0, 0, 0}), r + joints({0.8, 0.5, 0, 0.4, 0, 0, 0})};
-  const Timed free_blend = timed(path, test::empty_query());
-  double at = 0.0;
-  const double off = farthest_off_polyline(free_blend.ref(), path, &at);
+  const Corner c = corner();
+  const std::vector<Vec>& path = c.path;
+  const Timed& free_blend = c.free_blend;
+  const double off = c.off;
   ASSERT_GT(off, 0.02) << "the empty-world blend leaves the polyline";
-  // a sphere on the hand where the blend strays most, as large as the polyline allows
-  Vec q, dq, ddq;
-  free_blend.ref().evaluate(at, q, dq, ddq);
-  const Poses poses = panda().forward_kinematics(q);
-  const Eigen::Vector3d centre = poses[panda().link_index("panda_hand")].translation();
-  std::vector<Obstacle> probe = {{"probe", {Shape::sphere(1e-3, Eigen::Isometry3d(Eigen::Translation3d(centre)))}}};
-  planning::ArmWorldQuery probe_query(panda(), Eigen::Isometry3d::Identity(), probe);
-  double polyline_clearance = 1e9;
-  for (std::size_t k = 1; k < path.size(); ++k)
-    for (int i = 0; i <= 400; ++i)
-      polyline_clearance = std::min(polyline_clearance, probe_query.clearance(path[k - 1] + (path[k] - path[k - 1]) * (i / 400.0)));
-  ASSERT_GT(polyline_clearance, 0.03);
-  const double radius = polyline_clearance - 0.015;  // 15 mm (less the probe's 1 mm) left to the polyline
-  std::vector<Obstacle> world = {{"ball", {Shape::sphere(radius, Eigen::Isometry3d(Eigen::Translation3d(centre)))}}};
+  ASSERT_GT(c.polyline_clearance, 0.03);
+  // a ball on the hand where the blend strays most, as large as the polyline allows
+  const double radius = c.polyline_clearance - 0.015;  // 15 mm (less the probe's 1 mm) left to the polyline
+  std::vector<Obstacle> world = {{"ball", {Shape::sphere(radius, Eigen::Isometry3d(Eigen::Translation3d(c.centre)))}}};
   planning::ArmWorldQuery query(panda(), Eigen::Isometry3d::Identity(), world, planning::CheckerOptions{.ground = false});
   for (std::size_t k = 1; k < path.size(); ++k) ASSERT_TRUE(query.motion_free(path[k - 1], path[k], 0.0));
+  Vec q, dq, ddq;
 
   // the engine refuses what the empty world's blend would execute here
   const std::string refused = planning::uncertified_reference(query.checker(), free_blend.ref(), panda().limits());
@@ -317,6 +338,27 @@ TEST(JointProfile, ABlendThatWouldClipAnObstacleIsShrunk) {
   EXPECT_GE(least, 0.005 - 1e-9) << "the blend margin (and the edges' clearance) kept along the whole curve";
   expect_within_limits(shrunk.ref());
   EXPECT_LE(shrunk.ref().end(), timed(path, query, {{"blend", "false"}}).ref().end() + 1e-12);
+}
+
+// The net's replan trigger (moving obstacles) watches what runs: a ball the
+// net sees where the blend strays, 3 cm off the polyline (beyond the
+// trigger's 2 cm margin), blocks the blended reference and not the polyline.
+TEST(ReplanTrigger, WatchesTheBlendedReferenceNotOnlyThePolyline) {
+  const Corner c = corner();
+  ASSERT_GT(c.polyline_clearance, 0.04);
+  const double radius = c.polyline_clearance - 0.03;
+  const std::vector<Obstacle> obstacles{
+      {"ball", {Shape::sphere(radius, Eigen::Isometry3d(Eigen::Translation3d(c.centre)))}, true}};
+  ReplanConfig config;  // margin 2 cm
+  ReplanTrigger trigger(config, panda(), Eigen::Isometry3d::Identity(), obstacles, {0});
+  trigger.see({{"ball", Eigen::Isometry3d::Identity()}});
+  Path path;
+  path.joint_waypoints = c.path;
+  const Eigen::Vector3d tool = Eigen::Vector3d::Zero();  // unused for joint paths
+  EXPECT_EQ(trigger.blocked(path, nullptr, 0.0, tool, c.path.front()), "");
+  const std::string why = trigger.blocked(path, nullptr, 0.0, tool, c.path.front(), &c.free_blend.ref());
+  EXPECT_NE(why.find("blocked: joint path (its timed reference) by t = "), std::string::npos) << why;
+  EXPECT_NE(why.find("ball"), std::string::npos) << why;
 }
 
 // The engine's check: a reference over the acceleration limits is refused
