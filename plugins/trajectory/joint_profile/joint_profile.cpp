@@ -292,7 +292,7 @@ bool JointProfile::within_limits(const Segments& segments, std::size_t count, do
       if (const double t = segments[k].t0 + b; t > from && t < to) times.push_back(t);
   }
   std::sort(times.begin(), times.end());
-  Eigen::VectorXd q, dq, ddq, dq_b, ddq_b, q_r, dq_r, ddq_r, jerk, unused;
+  Eigen::VectorXd q, dq, ddq, dq_b, ddq_b, q_r, dq_r, ddq_r, jerk;
   auto over = [](double value, double limit) { return !(std::abs(value) <= limit * (1.0 + kLimitSlack)); };
   TimedJointPath::superpose(segments, count, times.front(), q, dq, ddq, nullptr);
   for (std::size_t p = 0; p + 1 < times.size(); ++p) {
