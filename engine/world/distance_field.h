@@ -2,8 +2,8 @@
 // The occupancy voxel grid of the world and its exact squared Euclidean
 // distance transform (thesis 2.2, 4.1): an engine service, read-only to every
 // plugin (plugins get `const DistanceField*`, which may be null).
-// The squared distances live in huge pages, uninitialised until the
-// transform writes them (large_buffer.h).
+// The occupancy and the squared distances live in huge pages (large_buffer.h);
+// the squared distances stay uninitialised until the transform writes them.
 
 #include <cstdint>
 #include <limits>
@@ -21,6 +21,9 @@ namespace vsnet {
 /// origin + voxel_size * (i + 0.5, j + 0.5, k + 0.5). Storage is x fastest.
 class VoxelGrid {
  public:
+  /// One byte a voxel, nonzero when occupied (in 2 MB pages from 256 kB on:
+  /// a fresh grid costs one page fault, not one per 4 kB).
+  using Occupancy = std::vector<std::uint8_t, LargeBufferAllocator<std::uint8_t>>;
   VoxelGrid() = default;
   /// dims = ceil((max - min) / voxel_size) per axis; all free.
   VoxelGrid(const Eigen::Vector3d& min, const Eigen::Vector3d& max, double voxel_size);
@@ -43,8 +46,8 @@ class VoxelGrid {
   Eigen::Vector3d centre(const Eigen::Vector3i& v) const;
   bool occupied(int i, int j, int k) const { return occupancy_[index(i, j, k)] != 0; }
   void set_occupied(int i, int j, int k, bool value = true) { occupancy_[index(i, j, k)] = value; }
-  const std::vector<std::uint8_t>& data() const { return occupancy_; }
-  std::vector<std::uint8_t>& data() { return occupancy_; }
+  const Occupancy& data() const { return occupancy_; }
+  Occupancy& data() { return occupancy_; }
   /// The half space below the grid (z < origin.z) counts as occupied: the
   /// ground under a map whose floor is at or above z = 0. The distance
   /// transform then sees a virtual occupied layer of voxels at k = -1.
@@ -56,7 +59,7 @@ class VoxelGrid {
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   double voxel_size_ = 1.0;
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
-  std::vector<std::uint8_t> occupancy_;
+  Occupancy occupancy_;
   bool floor_occupied_ = false;
 };
 

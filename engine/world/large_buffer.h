@@ -1,14 +1,20 @@
 #pragma once
-// An allocator for the distance field's big arrays (tens of MB, written once
-// in full): elements are left uninitialised, and blocks of 2 MB or more come
-// straight from the kernel, advised into transparent huge pages.
+// An allocator for the map's big arrays (the distance field's squared
+// distances, the occupancy grid; hundreds of kB to tens of MB, written once
+// in full): elements are left uninitialised by default construction, and
+// blocks of 256 kB or more come straight from the kernel, rounded up to whole
+// 2 MB pages and advised into transparent huge pages.
 //
 // Why: first touching fresh memory costs one page fault per 4 KB page, and
 // under a hypervisor a fault is expensive. Measured on the 2-core CI machine:
 // first-touching the 67 MB of a 256^3 field took 220 ms in 4 KB pages and
-// 4 ms in 2 MB pages, against ~100 ms for the whole transform. Where the
-// kernel has no huge pages (THP "never") the advice is ignored and the block
-// behaves like any other anonymous mapping.
+// 4 ms in 2 MB pages, against ~100 ms for the whole transform; zeroing the
+// 650 kB occupancy grid of a 2 cm table-top map in a fresh process took
+// 1.4-1.6 ms in 4 KB pages (about 10 us a fault), 0.17-0.25 ms in one 2 MB
+// page. One huge page costs about as much as 20 small ones, hence the 256 kB
+// threshold (64 small pages). Where the kernel has no huge pages (THP
+// "never") the advice is ignored and the block behaves like any other
+// anonymous mapping.
 
 #include <sys/mman.h>
 
@@ -30,7 +36,7 @@ class LargeBufferAllocator {
 
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < kHuge) return std::allocator<T>().allocate(n);
+    if (bytes < kMapFrom) return std::allocator<T>().allocate(n);
     const std::size_t size = round_up(bytes);
     // map one page more than needed and trim, so the block starts on a
     // huge-page boundary whatever the kernel's own alignment policy
@@ -47,7 +53,7 @@ class LargeBufferAllocator {
 
   void deallocate(T* p, std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < kHuge) return std::allocator<T>().deallocate(p, n);
+    if (bytes < kMapFrom) return std::allocator<T>().deallocate(p, n);
     munmap(p, round_up(bytes));
   }
 
@@ -66,6 +72,7 @@ class LargeBufferAllocator {
 
  private:
   static constexpr std::size_t kHuge = std::size_t(2) << 20;
+  static constexpr std::size_t kMapFrom = std::size_t(256) << 10;
   static std::size_t round_up(std::size_t bytes) { return (bytes + kHuge - 1) & ~(kHuge - 1); }
 };
 

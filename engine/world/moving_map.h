@@ -39,7 +39,7 @@ class MovingObstacleMap {
 
   std::vector<Obstacle> obstacles_;  // at t = 0
   std::vector<int> moving_;
-  std::vector<std::uint8_t> fixed_;          // occupancy of everything that does not move
+  VoxelGrid::Occupancy fixed_;               // occupancy of everything that does not move
   std::vector<std::uint16_t> covered_by_;    // per voxel: how many moving obstacles cover it
   std::vector<std::vector<std::int64_t>> voxels_;  // per obstacle: the voxels it covers now (moving ones)
   std::unique_ptr<IncrementalDistanceField> field_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 
 #include "edt_oracle.h"
@@ -27,6 +28,27 @@ TEST(VoxelGrid, DimsAndIndexing) {
   EXPECT_FALSE(g.inside(Eigen::Vector3i(100, 0, 0)));
   EXPECT_THROW(VoxelGrid(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0.0), std::invalid_argument);
   EXPECT_THROW(VoxelGrid(Eigen::Vector3d::Ones(), Eigen::Vector3d::Zero(), 0.1), std::invalid_argument);
+}
+
+// A table-top map's occupancy (650 kB) comes in 2 MB pages (one page fault
+// in a fresh process, not ~160; large_buffer.h), free throughout, also when
+// the memory of a dirtied grid is handed out again; grids below 256 kB stay
+// on the heap.
+TEST(VoxelGrid, LargeGridsAreFreeAndInHugePageBlocks) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+  for (int round = 0; round < 3; ++round) {
+    VoxelGrid g(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1.3), 0.02);
+    ASSERT_EQ(g.data().size(), 650000u);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(g.data().data()) % kHuge, 0u) << "round " << round;
+    EXPECT_EQ(g.count_occupied(), 0) << "round " << round;
+    for (auto& b : g.data()) b = 1;  // dirty it for the next round
+    const VoxelGrid copy = g;
+    EXPECT_EQ(copy.count_occupied(), 650000);
+  }
+  VoxelGrid small(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(1.0), 0.02);  // 125 kB
+  EXPECT_EQ(small.count_occupied(), 0);
+  small.set_occupied(3, 4, 5);
+  EXPECT_EQ(small.count_occupied(), 1);
 }
 
 TEST(Edt, RandomGridsEqualBruteForce) {
