@@ -12,6 +12,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool all_finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
 
+bool zero_row(const Eigen::MatrixXd& m, int row) {
+  for (Eigen::Index i = 0; i < m.cols(); ++i)
+    if (m(row, i) != 0.0) return false;
+  return true;
+}
+
 }  // namespace
 
 const char* to_string(QpStatus status) {
@@ -58,6 +64,8 @@ void QpSolver::reserve(int n, int n_eq, int n_in) {
   is_active_.assign(m_, 0);
   warm_.assign(m_, -1);
   is_warm_.assign(m_, 0);
+  live_.assign(m_, -1);
+  live_count_ = 0;
   warm_count_ = 0;
   q_ = 0;
 }
@@ -257,11 +265,26 @@ void QpSolver::drop_constraint(int l) {
   q_ = q - 1;
 }
 
+void QpSolver::find_live(const DenseQp& p) {
+  // what is left out has a slack of +inf (an infinite bound) or b >= 0 over a
+  // zero row's norm 0 (+inf or NaN): never below -tol, never chosen. Skipping them is
+  // the same choice in fewer steps.
+  live_count_ = 0;
+  for (int c = n_eq_; c < m_; ++c) {
+    const int k = c - n_eq_;
+    const bool inert = k < n_   ? p.lb[k] == -kInf
+                       : k < 2 * n_ ? p.ub[k - n_] == kInf
+                                     : p.b_in[k - 2 * n_] >= 0.0 && zero_row(p.A_in, k - 2 * n_);
+    if (!inert) live_[live_count_++] = c;
+  }
+}
+
 int QpSolver::choose_violated(const DenseQp& p, double& s_out) {
   const double tol = options_.feasibility_tol;
   int best = -1, best_warm = -1;
   double worst = -tol, worst_warm = -tol;
-  for (int c = n_eq_; c < m_; ++c) {
+  for (int i = 0; i < live_count_; ++i) {
+    const int c = live_[i];
     if (is_active_[c]) continue;
     const double s = slack(p, c);
     const double v = s / norms_[c];
@@ -391,6 +414,7 @@ QpStatus QpSolver::solve(const DenseQp& p) {
   std::fill(is_active_.begin(), is_active_.end(), 0);
   if (!factorize(p)) return QpStatus::InvalidInput;
   for (int c = 0; c < m_; ++c) norms_[c] = row_norm(p, c);
+  find_live(p);
 
   start_at_unconstrained_minimum(p);
 

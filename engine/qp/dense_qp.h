@@ -117,6 +117,7 @@ class QpSolver {
   void drop_constraint(int l);     // remove active position l
   void compute_step(int q);        // z_ = J2 d2, r_ = R^-1 d1
   int choose_violated(const DenseQp& p, double& s_out);
+  void find_live(const DenseQp& p);
   void write_multipliers(const DenseQp& p);
   // solve()'s steps: x at H's unconstrained minimum (x = -H^-1 f = -J J' f),
   // and the active inequalities kept as the next solve's warm start
@@ -138,6 +139,10 @@ class QpSolver {
   std::vector<std::uint8_t> is_active_;  // per constraint
   std::vector<int> warm_;        // last solve's active constraints
   std::vector<std::uint8_t> is_warm_;
+  // the constraints that can be violated this solve, ascending: not the
+  // infinite bounds nor the zero rows with b >= 0 (a controller's unused rows)
+  std::vector<int> live_;
+  int live_count_ = 0;
   int warm_count_ = 0;
   int q_ = 0;
   int iterations_ = 0;

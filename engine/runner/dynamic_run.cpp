@@ -63,8 +63,9 @@ double DynamicRun::speed_scale(double t, const Poses& root_poses, const Eigen::V
 }
 
 void DynamicRun::monitor(double t, const Poses& root_poses, const Eigen::VectorXd& dq, double scale,
+                         const std::vector<ProximityQuery::ObstacleNearest>& nearest,
                          DynamicWorldResult& out) {
-  const auto& entries = truth_separation_.update(root_poses, dq, truth_);
+  const auto& entries = truth_separation_.update(root_poses, dq, nearest);
   if (out.separations.size() != entries.size()) {
     out.separations.clear();
     for (const auto& e : entries) {

@@ -46,8 +46,11 @@ class DynamicRun {
 
   /// The monitors against the truth after a step at t: separations, SSM
   /// violations, time slowed or stopped (with the scale the tick used).
+  /// `nearest`: each obstacle's nearest robot shape at these poses and the
+  /// truth, from the clearance monitor's pass (ClearanceMonitor::track_movable):
+  /// SSM computes no distance of its own.
   void monitor(double t, const Poses& root_poses, const Eigen::VectorXd& dq, double scale,
-               DynamicWorldResult& out);
+               const std::vector<ProximityQuery::ObstacleNearest>& nearest, DynamicWorldResult& out);
 
  private:
   MovingWorld world_;

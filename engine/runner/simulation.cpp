@@ -93,6 +93,8 @@ struct Simulation::Impl {
     for (int i = 0; i < 4; ++i) result.plugins[i] = {stages[i].info->name, stages[i].info->version};
     // the dampers' own view of a moving world; in a static one they read the monitors' pairs
     if (dynamic.active()) perceived_proximity = std::make_unique<ProximityQuery>(model, base, obstacles, s.world.ground);
+    // SSM's distances at the truth come from the clearance monitor's pass
+    if (dynamic.active()) clearance_monitor.track_movable();
     create_stages(registry, overrides);
     if (pipeline_needs_field(stages, overrides)) build_field();
     reset_state();
@@ -714,7 +716,8 @@ struct Simulation::Impl {
     tick_contacts = contact_monitor.update(t);
     add_clearance_contacts(t, clearance_monitor, tick_contacts);
     record_contacts();
-    if (dynamic.active()) dynamic.monitor(t, root_poses, state.dq, speed_scale, result.dynamic);
+    if (dynamic.active())
+      dynamic.monitor(t, root_poses, state.dq, speed_scale, clearance_monitor.per_obstacle(), result.dynamic);
     if (cl.distance < result.min_clearance_m) {
       result.min_clearance_m = cl.distance;
       result.min_clearance_link = cl.link;

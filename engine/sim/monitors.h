@@ -99,6 +99,13 @@ class ClearanceMonitor {
   /// Places a movable obstacle (Obstacle::movable) at `displacement` [world
   /// <- its t = 0 pose]; the next update sees it there. Static ones: ignored.
   void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& displacement);
+  /// Each movable obstacle's nearest robot shape from the same evaluation
+  /// (ProximityQuery::track_movable): speed and separation monitoring's
+  /// distances at the poses this monitor measures.
+  void track_movable() { query_.track_movable(); }
+  const std::vector<ProximityQuery::ObstacleNearest>& per_obstacle() const { return query_.per_obstacle(); }
+  /// Exact distances the last update computed (ProximityQuery::last_evaluations).
+  std::size_t last_evaluations() const { return query_.last_evaluations(); }
   /// The pairs' cutoff (ProximityQuery::set_cutoff).
   void set_cutoff(double cutoff) { query_.set_cutoff(cutoff); }
   /// False when no pair could come from anywhere (no obstacle, no ground).

@@ -12,6 +12,9 @@ namespace vsnet {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// [m] what the enclosing-capsule bound must clear the search's bound by before
+// an exact distance is skipped: far above the bound's rounding (~1e-16 m)
+constexpr double kBoundSlack = 1e-9;
 
 }  // namespace
 
@@ -48,7 +51,13 @@ ProximityQuery::ProximityQuery(const RobotModel& model, const Eigen::Isometry3d&
   // one tree per obstacle over its shapes (an octomap has thousands of boxes),
   // and one over the obstacles' root boxes (a scene may have a hundred)
   for (const Obstacle& o : obstacles)
-    for (const Shape& s : o.shapes) items_.push_back({s, world_aabb(s), s.pose});
+    for (const Shape& s : o.shapes) {
+      Item& item = items_.emplace_back();
+      item.shape = s;
+      item.box = world_aabb(s);
+      item.start_pose = s.pose;
+      set_enclosing(item);
+    }
   forest_.reserve(2 * items_.size() + 1);
   int first = 0;
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
@@ -78,6 +87,7 @@ void ProximityQuery::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& di
   for (int i = tree.first; i < tree.first + tree.count; ++i) {
     items_[i].shape.pose = displacement * items_[i].start_pose;
     items_[i].box = world_aabb(items_[i].shape);
+    set_enclosing(items_[i]);
   }
   top_items_[tree.top_item].box = forest_.refit(tree.root, items_);
   top_stale_ = true;
@@ -92,6 +102,26 @@ void ProximityQuery::set_obstacle_motion(int obstacle, const Eigen::Isometry3d& 
   const Eigen::Isometry3d back = previous * tree.displacement.inverse();
   tree.velocity_map = (Eigen::Matrix3d::Identity() - back.linear()) / dt;
   tree.velocity_offset = -back.translation() / dt;
+}
+
+void ProximityQuery::set_enclosing(Item& item) {
+  // the solid cylinder lies inside the capsule of its radius around its axis
+  const Shape& s = item.shape;
+  item.bounded = s.type == Shape::Type::Cylinder;
+  if (!item.bounded) return;
+  const Eigen::Vector3d half = s.pose.linear().col(2) * (0.5 * s.length);
+  item.enclosing = {s.pose.translation() - half, s.pose.translation() + half, s.radius};
+}
+
+bool ProximityQuery::farther_than(const Posed& p, const Item& item, double bound) {
+  // the capsule-cylinder distance is an iteration; the capsule-capsule one is
+  // closed and bounds it from below once the capsules are apart (> 0): a
+  // shape skipped here is no nearer than `bound`, so no result changes
+  if (!item.bounded) return false;
+  double s = 0.0, t = 0.0;
+  const double lower = std::sqrt(segment_segment(p.capsule.a, p.capsule.b, item.enclosing.a, item.enclosing.b, s, t)) -
+                       p.capsule.radius - item.enclosing.radius;
+  return lower > 0.0 && lower - kBoundSlack >= bound;
 }
 
 ProximityQuery::Posed ProximityQuery::pose_shape(const RobotShape& rs,
@@ -161,7 +191,10 @@ int ProximityQuery::nearest_item(std::size_t r, int o, const Posed& p, double bo
   int& warm = warm_[r * trees_.size() + static_cast<std::size_t>(o)];
   double best = bound;
   int best_item = -1;
+  const bool capsule = robot_[r].capsule;
   auto consider = [&](int i) {
+    if (capsule && farther_than(p, items_[i], best)) return;
+    ++evaluations_;
     const DistanceResult d = distance(robot_[r], p, items_[i].shape);
     if (d.distance < best) {
       best = d.distance;
@@ -176,12 +209,40 @@ int ProximityQuery::nearest_item(std::size_t r, int o, const Posed& p, double bo
   return best_item;
 }
 
+void ProximityQuery::track_movable() {
+  per_obstacle_.assign(trees_.size(), ObstacleNearest{});
+  tracked_.clear();
+  for (std::size_t o = 0; o < trees_.size(); ++o) {
+    Tree& tree = trees_[o];
+    tree.tracked = tree.movable && tree.root >= 0;
+    if (tree.tracked) tracked_.push_back(static_cast<int>(o));
+  }
+}
+
+void ProximityQuery::visit_tracked(std::size_t r, const Posed& p, double cutoff,
+                                   std::vector<ProximityPair>* pairs, std::size_t& count) {
+  const int link = robot_[r].link;
+  LinkNearest& nearest = per_link_[link];
+  for (int o : tracked_) {
+    ObstacleNearest& mine = per_obstacle_[o];
+    // farther than all three it is no pair, not the link's nearest and not the obstacle's
+    const double bound = std::max({cutoff, nearest.distance, mine.distance});
+    DistanceResult d;
+    if (nearest_item(r, o, p, bound, d) < 0) continue;
+    if (d.distance < cutoff) record(*pairs, count, link, o, d);
+    if (d.distance < nearest.distance) nearest = {d.distance, o, d.point_a, d.point_b};
+    if (d.distance < mine.distance) mine = {d.distance, link, d.point_a, d.normal};
+  }
+}
+
 void ProximityQuery::evaluate(std::vector<ProximityPair>* pairs) {
   if (top_stale_) {
     top_.refit(top_root_, top_items_);
     top_stale_ = false;
   }
   for (LinkNearest& n : per_link_) n.distance = kInf;
+  for (int o : tracked_) per_obstacle_[o] = ObstacleNearest{};
+  evaluations_ = 0;
   // without pairs nothing is wanted below a cutoff: the links' nearest alone bound the search
   const double cutoff = pairs != nullptr ? cutoff_ : -kInf;
   std::size_t count = 0;
@@ -190,14 +251,17 @@ void ProximityQuery::evaluate(std::vector<ProximityPair>* pairs) {
     const Posed p = pose_shape(rs, world_[rs.link]);
     if (pairs != nullptr && ground_ && ground_link_[rs.link] && p.box.min().z() < cutoff_) {
       const DistanceResult d = ground_distance(rs, p);
+      ++evaluations_;
       if (d.distance < cutoff_) record(*pairs, count, rs.link, ground_index(), d);
     }
     if (top_root_ < 0) continue;
+    if (!tracked_.empty()) visit_tracked(r, p, cutoff, pairs, count);
     LinkNearest& nearest = per_link_[rs.link];
     // an obstacle farther than this can be neither a pair nor the link's nearest
     double bound = std::max(cutoff, nearest.distance);
     auto visit = [&](int k) {
       const int o = top_items_[k].obstacle;
+      if (trees_[o].tracked) return;  // visit_tracked's
       DistanceResult d;
       if (nearest_item(r, o, p, bound, d) < 0) return;
       if (d.distance < cutoff) record(*pairs, count, rs.link, o, d);

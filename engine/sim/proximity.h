@@ -56,6 +56,14 @@ class ProximityQuery {
     Eigen::Vector3d point_obstacle = Eigen::Vector3d::Zero();   // [m] world
   };
 
+  /// One tracked obstacle's nearest robot shape, at any distance.
+  struct ObstacleNearest {
+    double distance = std::numeric_limits<double>::infinity();  // [m] signed, < 0 penetrating
+    int link = -1;                                              // -1: no shapes on either side
+    Eigen::Vector3d point_robot = Eigen::Vector3d::Zero();      // [m] world
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();           // from the obstacle to the robot
+  };
+
   /// `ground`: also report pairs with the plane z = 0 (obstacle index
   /// obstacles.size()).
   ProximityQuery(const RobotModel& model, const Eigen::Isometry3d& base,
@@ -72,6 +80,13 @@ class ProximityQuery {
   void update_nearest(const Poses& poses, bool world_frame = false);
   /// Per URDF link (index as in the model), as of the last update.
   const std::vector<LinkNearest>& per_link() const { return per_link_; }
+  /// From now on every update also finds, in the same pass, each movable
+  /// obstacle's (Obstacle::movable) nearest robot shape at any distance:
+  /// what speed and separation monitoring reads (SeparationMonitor).
+  void track_movable();
+  /// Per obstacle (index as given), as of the last update; entries of
+  /// obstacles not tracked stay at +inf.
+  const std::vector<ObstacleNearest>& per_obstacle() const { return per_obstacle_; }
 
   /// The same pairs by brute force over every shape pair (no tree, no warm
   /// start): the oracle for the tests, and the baseline for the benchmark.
@@ -87,6 +102,10 @@ class ProximityQuery {
   /// was) / dt (ProximityPair::obstacle_velocity). dt <= 0, or no call: at
   /// rest. Static ones: ignored.
   void set_obstacle_motion(int obstacle, const Eigen::Isometry3d& previous, double dt);
+
+  /// Exact link-obstacle shape distances the last update computed (the
+  /// ground's included; what the bounds skipped not): the cost of a pass.
+  std::size_t last_evaluations() const { return evaluations_; }
 
   /// False when there is nothing a pair could come from (no obstacle, no ground).
   bool active() const { return !trees_.empty() || ground_; }
@@ -108,11 +127,16 @@ class ProximityQuery {
     Shape shape;  // world
     Eigen::AlignedBox3d box;
     Eigen::Isometry3d start_pose = Eigen::Isometry3d::Identity();  // shape.pose at t = 0
+    // a cylinder's enclosing capsule (its axis segment, its radius), world:
+    // a lower bound on a capsule's distance to it, dearer to compute exactly
+    bool bounded = false;
+    Capsule enclosing;
   };
   struct Tree {
     int root = -1;  // in forest_; -1 for an obstacle without shapes
     int first = 0, count = 0;  // its range of items_
     bool movable = false;
+    bool tracked = false;  // per_obstacle_ wanted: searched at any distance, not in top_
     int top_item = -1;  // its entry in top_items_
     Eigen::Isometry3d displacement = Eigen::Isometry3d::Identity();  // world <- its t = 0 pose
     // its points' velocity [m/s], v(p) = velocity_map p + velocity_offset (world)
@@ -139,6 +163,10 @@ class ProximityQuery {
   };
 
   Posed pose_shape(const RobotShape& rs, const Eigen::Isometry3d& link_world) const;
+  static void set_enclosing(Item& item);
+  // Whether the robot capsule `p` is certainly no nearer to `item` than
+  // `bound` (by its enclosing capsule): the exact distance is not needed.
+  static bool farther_than(const Posed& p, const Item& item, double bound);
   DistanceResult distance(const RobotShape& rs, const Posed& p, const Shape& other) const;
   DistanceResult ground_distance(const RobotShape& rs, const Posed& p) const;
   void set_world_poses(const Poses& poses, bool world_frame) const;
@@ -146,6 +174,9 @@ class ProximityQuery {
   void evaluate(std::vector<ProximityPair>* pairs);
   // Shape r against obstacle o below `bound`: the nearest item, -1 when none.
   int nearest_item(std::size_t r, int o, const Posed& p, double bound, DistanceResult& result);
+  // Shape r against the tracked obstacles, before the search over the rest.
+  void visit_tracked(std::size_t r, const Posed& p, double cutoff, std::vector<ProximityPair>* pairs,
+                     std::size_t& count);
   // Records `d` for (link, obstacle) in pairs[0, count) if nearer than what is there.
   static void record(std::vector<ProximityPair>& pairs, std::size_t& count, int link, int obstacle,
                      const DistanceResult& d);
@@ -167,6 +198,9 @@ class ProximityQuery {
   bool top_stale_ = false;   // an obstacle moved: refit top_ before the next search
   std::vector<int> warm_;     // per (robot shape, obstacle): last nearest item, -1 none
   std::vector<LinkNearest> per_link_;
+  std::vector<int> tracked_;  // the tracked obstacles with shapes
+  std::vector<ObstacleNearest> per_obstacle_;
+  std::size_t evaluations_ = 0;  // exact distances in the last evaluate()
   mutable Poses world_;  // scratch: every link in the world this evaluation
 };
 

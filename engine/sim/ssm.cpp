@@ -52,10 +52,32 @@ double SeparationMonitor::point_speed(int link, const Eigen::Vector3d& point,
   return std::max(0.0, v.dot(towards));
 }
 
-const std::vector<SeparationMonitor::Entry>& SeparationMonitor::update(
-    const Poses& root_poses, const Eigen::VectorXd& dq, const std::vector<ObstaclePose>& poses) {
+void SeparationMonitor::set_world(const Poses& root_poses) {
   world_.resize(root_poses.size());
   for (std::size_t i = 0; i < root_poses.size(); ++i) world_[i] = base_ * root_poses[i];
+  nearest_ = Entry{};
+  nearest_.distance = std::numeric_limits<double>::infinity();
+}
+
+const std::vector<SeparationMonitor::Entry>& SeparationMonitor::update(
+    const Poses& root_poses, const Eigen::VectorXd& dq,
+    const std::vector<ProximityQuery::ObstacleNearest>& nearest) {
+  set_world(root_poses);
+  for (Entry& e : entries_) {
+    const ProximityQuery::ObstacleNearest& n = nearest[static_cast<std::size_t>(e.obstacle)];
+    e.distance = n.distance;
+    e.link = n.link;
+    // as the pass over every shape pair leaves an obstacle without shapes
+    if (n.link >= 0) e.point_robot = n.point_robot;
+    e.robot_speed = e.link >= 0 ? point_speed(e.link, e.point_robot, -n.normal, dq) : 0.0;
+    if (e.distance < nearest_.distance) nearest_ = e;
+  }
+  return entries_;
+}
+
+const std::vector<SeparationMonitor::Entry>& SeparationMonitor::update(
+    const Poses& root_poses, const Eigen::VectorXd& dq, const std::vector<ObstaclePose>& poses) {
+  set_world(root_poses);
   nearest_ = Entry{};
   nearest_.distance = std::numeric_limits<double>::infinity();
   const std::vector<Link>& links = model_.links();

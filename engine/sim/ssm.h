@@ -26,6 +26,7 @@
 #include "vsnet/geometry/distance.h"
 #include "vsnet/model/robot_model.h"
 #include "vsnet/plugin/plugin_api.h"
+#include "vsnet/sim/proximity.h"
 #include "vsnet/world/obstacle.h"
 
 namespace vsnet {
@@ -63,8 +64,9 @@ double ssm_speed_scale(const SsmParams& params, double separation, double stop_t
 
 /// The robot's distance to each moving obstacle (Obstacle::movable) and the
 /// speed of its nearest point. Exact closed forms (capsule robot shapes),
-/// GJK for any other robot shape, over every shape pair: moving obstacles
-/// are a handful of primitives.
+/// GJK for any other robot shape: over every shape pair (update with the
+/// obstacles' poses), or read from a ProximityQuery pass that computed them
+/// already (update with its per_obstacle: the run's truth monitor).
 class SeparationMonitor {
  public:
   struct Entry {
@@ -84,11 +86,18 @@ class SeparationMonitor {
   /// obstacles are (`poses[i].pose`: world <- obstacle i's t = 0 pose).
   const std::vector<Entry>& update(const Poses& root_poses, const Eigen::VectorXd& dq,
                                    const std::vector<ObstaclePose>& poses);
+  /// The same from distances already computed at these poses: `nearest`
+  /// per obstacle (ProximityQuery::per_obstacle of a query that tracks the
+  /// movable obstacles, ClearanceMonitor's at the truth), so that the
+  /// monitor computes no distance of its own.
+  const std::vector<Entry>& update(const Poses& root_poses, const Eigen::VectorXd& dq,
+                                   const std::vector<ProximityQuery::ObstacleNearest>& nearest);
   const std::vector<Entry>& entries() const { return entries_; }
   /// The entry nearest to the robot (distance +inf when there is none).
   const Entry& nearest() const { return nearest_; }
 
  private:
+  void set_world(const Poses& root_poses);
   // [m/s] >= 0: the speed towards the obstacle (unit `towards`) of `point` fixed on `link`.
   double point_speed(int link, const Eigen::Vector3d& point, const Eigen::Vector3d& towards,
                      const Eigen::VectorXd& dq) const;

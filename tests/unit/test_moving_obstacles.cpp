@@ -160,6 +160,76 @@ TEST(MovingMonitors, ClearanceAndProximityAfterAMoveEqualAFreshBuild) {
   }
 }
 
+// Issue 19: speed and separation monitoring reads the clearance monitor's
+// pass (ClearanceMonitor::track_movable) instead of a pass of its own over
+// every shape pair. The values are the same bit for bit (the same closed
+// forms on the same poses), the clearance and the dampers' pairs are those
+// of a monitor that tracks nothing, and the one pass costs less than two.
+TEST(SharedPass, SsmFromTheClearancePassEqualsItsOwnPassOverEveryShapePair) {
+  const RobotModel model = panda_fixture::panda();
+  const Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d start = make_pose(Eigen::Vector3d(0.9, -0.6, 0.4), Eigen::Vector3d(1.5708, 0, 0));
+  std::vector<Obstacle> obstacles = scene(true, start);
+  obstacles[2].movable = true;  // the ball moves too
+  Obstacle pole{"pole", {Shape::cylinder(0.04, 0.6, make_pose(Eigen::Vector3d(0.5, 0.5, 0.5), Eigen::Vector3d(0.7, 0.3, 0)))}};
+  pole.movable = true;
+  obstacles.push_back(pole);
+  ClearanceMonitor shared(model, base, obstacles, true, 0.3), plain(model, base, obstacles, true, 0.3);
+  shared.track_movable();
+  SeparationMonitor own(model, base, obstacles), from_pass(model, base, obstacles);
+  std::vector<ObstaclePose> where;
+  for (const Obstacle& o : obstacles) where.push_back({o.name, Eigen::Isometry3d::Identity()});
+  std::size_t robot_shapes = 0;
+  for (const Link& l : model.links()) robot_shapes += l.collision.size();
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Poses poses;
+  std::vector<ProximityPair> pairs, plain_pairs;
+  int near = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    for (int o : {1, 2, 3}) {
+      const Eigen::Isometry3d shift = make_pose(Eigen::Vector3d(0.4 * u(rng), 0.4 * u(rng), 0.2 * u(rng)),
+                                                Eigen::Vector3d(u(rng), u(rng), u(rng)));
+      where[o].pose = shift;
+      shared.set_obstacle_pose(o, shift);
+      plain.set_obstacle_pose(o, shift);
+    }
+    Eigen::VectorXd q = panda_fixture::ready(), dq(7);
+    for (int i = 0; i < 7; ++i) {
+      q[i] += 0.5 * u(rng);
+      dq[i] = u(rng);
+    }
+    model.forward_kinematics(q, poses);
+    const Clearance a = shared.update(poses, pairs);
+    const Clearance b = plain.update(poses, plain_pairs);
+    EXPECT_EQ(a.distance, b.distance) << trial;
+    ASSERT_EQ(pairs.size(), plain_pairs.size()) << trial;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      EXPECT_EQ(pairs[k].distance, plain_pairs[k].distance) << trial;
+      EXPECT_EQ(pairs[k].link, plain_pairs[k].link) << trial;
+      EXPECT_EQ(pairs[k].obstacle, plain_pairs[k].obstacle) << trial;
+    }
+    for (std::size_t l = 0; l < model.links().size(); ++l)
+      EXPECT_EQ(shared.per_link()[l].distance, plain.per_link()[l].distance) << trial;
+    const auto& mine = own.update(poses, dq, where);
+    const auto& theirs = from_pass.update(poses, dq, shared.per_obstacle());
+    ASSERT_EQ(mine.size(), 3u);
+    ASSERT_EQ(theirs.size(), 3u);
+    for (std::size_t e = 0; e < mine.size(); ++e) {
+      EXPECT_EQ(theirs[e].obstacle, mine[e].obstacle);
+      EXPECT_EQ(theirs[e].distance, mine[e].distance) << trial << " " << e;
+      EXPECT_EQ(theirs[e].link, mine[e].link) << trial << " " << e;
+      EXPECT_EQ(theirs[e].point_robot, mine[e].point_robot) << trial << " " << e;
+      EXPECT_EQ(theirs[e].robot_speed, mine[e].robot_speed) << trial << " " << e;
+      near += mine[e].distance < 0.3;
+    }
+    EXPECT_EQ(from_pass.nearest().distance, own.nearest().distance);
+    // SSM's own pass is every robot shape against every moving shape (3)
+    EXPECT_LT(shared.last_evaluations(), plain.last_evaluations() + 3 * robot_shapes) << trial;
+  }
+  EXPECT_GT(near, 20);  // close calls, where the nearest link matters
+}
+
 TEST(MovingMonitors, BulletContactsFollowAMovedObstacle) {
   const RobotModel model = panda_fixture::panda();
   const Eigen::Isometry3d far = pose_xyz_yaw(1.5, 1.5, 0.5, 0);

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "panda_fixture.h"
 #include "panda_suite.h"
 #include "random_inputs.h"
 
@@ -88,6 +89,44 @@ class ProximityTest : public test::PandaSuite {
     return static_cast<int>(fast.size());
   }
 };
+
+// Issue 19: a tilted pole's box holds half the workcell, so the box bound
+// lets it through to nearly every robot shape; its exact distance (an
+// iteration) is then skipped when the capsule around its axis is already
+// farther than the search's bound. Here every link sits inside a box (the
+// nearest, at a negative distance) and the pole is beyond the cutoff: the
+// pass computes the box's distances and no pole distance at all, and its
+// pairs are still the brute force's.
+TEST_F(ProximityTest, ACylinderFartherThanTheBoundCostsNoExactDistance) {
+  const Eigen::Vector3d from(1.0, -1.0, 0.9), to(-1.0, 1.0, 1.9);
+  const Eigen::Vector3d axis = (to - from).normalized();
+  Eigen::Isometry3d pole_pose = Eigen::Isometry3d::Identity();
+  pole_pose.translation() = 0.5 * (from + to);
+  pole_pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+  const Shape pole = Shape::cylinder(0.03, (to - from).norm(), pole_pose);
+  const std::vector<Obstacle> obstacles = {
+      {"room", {Shape::box(Eigen::Vector3d::Constant(3.0), Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.5)))}},
+      {"pole", {pole}}};
+  const double cutoff = 0.5;
+  ProximityQuery query(*model_, Eigen::Isometry3d::Identity(), obstacles, false, cutoff);
+  const Poses poses = model_->forward_kinematics(panda_fixture::ready());
+  std::size_t shapes = 0;
+  int through_the_box_bound = 0;
+  for (std::size_t l = 0; l < model_->links().size(); ++l)
+    for (const Shape& s : model_->links()[l].collision) {
+      ++shapes;
+      const Capsule c = to_capsule(s, poses[l]);
+      EXPECT_GT(capsule_shape(c, pole).distance, cutoff);  // no pair, never a link's nearest
+      through_the_box_bound += box_lower_bound(capsule_aabb(c), world_aabb(pole)) < cutoff;
+    }
+  ASSERT_GT(through_the_box_bound, 3);  // the box bound alone would compute these
+  std::vector<ProximityPair> pairs, slow;
+  query.update(poses, pairs);
+  EXPECT_EQ(query.last_evaluations(), shapes);  // the room's, one per robot shape
+  query.update_brute_force(poses, slow);
+  expect_same(pairs, slow);
+  for (const ProximityPair& p : pairs) EXPECT_EQ(p.obstacle, 0);
+}
 
 TEST_F(ProximityTest, TreeEqualsBruteForceInClutter) {
   std::mt19937 rng(11);
