@@ -4,6 +4,7 @@
 #include <charconv>  // from_chars
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -48,6 +49,10 @@ void TraceWriter::open(const std::string& path, int dof, const std::vector<std::
   obstacles_ = moving_obstacles.size();
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw std::runtime_error(path + ": cannot write the trace: " + std::strerror(errno));
+  // a row is ~800 bytes: stdio's 4 KiB buffer made a write(2) every five
+  // ticks, a system call inside the timed tick (dear in a VM); 1 MiB makes
+  // it one every ~1,300 rows. The bytes written are the same.
+  std::setvbuf(file_, nullptr, _IOFBF, std::size_t{1} << 20);
   path_ = path;
   write_error_ = 0;
   std::string head;
