@@ -315,6 +315,37 @@ TEST_F(QpTest, WarmStartGivesTheSameSolutionWithLessWork) {
   EXPECT_LE(warm_iterations, cold_iterations);
 }
 
+// The controller keeps its unused damper rows as 0 <= 1 (no reallocation);
+// the solver skips them, and the infinite bounds, when it looks for a
+// violated constraint (issue 19). The solve is the same bit for bit as
+// without those rows, and a zero row that cannot hold (0 <= -1) still
+// makes the problem infeasible.
+TEST_F(QpTest, UnusedZeroRowsChangeNothing) {
+  std::mt19937 rng(19);
+  for (int k = 0; k < 100; ++k) {
+    const DenseQp p = thesis_problem(rng, *model_, 12);
+    DenseQp padded(p.n(), p.n_eq(), 32);
+    padded.H = p.H;
+    padded.f = p.f;
+    padded.A_eq = p.A_eq;
+    padded.b_eq = p.b_eq;
+    padded.lb = p.lb;
+    padded.ub = p.ub;
+    padded.A_in.topRows(12) = p.A_in;
+    padded.b_in.head(12) = p.b_in;
+    padded.b_in.tail(20).setOnes();
+    QpSolver a, b;
+    ASSERT_EQ(a.solve(p), QpStatus::Optimal) << k;
+    ASSERT_EQ(b.solve(padded), QpStatus::Optimal) << k;
+    EXPECT_EQ(a.iterations(), b.iterations()) << k;
+    for (int i = 0; i < p.n(); ++i) EXPECT_EQ(a.x()[i], b.x()[i]) << k;
+    for (int r = 0; r < 12; ++r) EXPECT_EQ(a.lambda_in()[r], b.lambda_in()[r]) << k;
+    EXPECT_EQ(b.lambda_in().tail(20).cwiseAbs().maxCoeff(), 0.0) << k;
+    padded.b_in[31] = -1.0;
+    EXPECT_EQ(b.solve(padded), QpStatus::Infeasible) << k;
+  }
+}
+
 TEST_F(QpTest, SolvesAtAFixedSizeAllocateNothing) {
   std::mt19937 rng(9);
   std::vector<DenseQp> problems;
