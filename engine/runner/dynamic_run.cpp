@@ -46,9 +46,11 @@ void DynamicRun::move_truth(double t, SimWorld& sim, ClearanceMonitor& clearance
 bool DynamicRun::sense(double t, std::vector<ObstaclePose>& view) { return world_.perceive(t, view); }
 
 double DynamicRun::speed_scale(double t, const Poses& root_poses, const Eigen::VectorXd& dq,
-                               const std::vector<ObstaclePose>& view) {
+                               const std::vector<ObstaclePose>& view,
+                               const std::vector<ProximityQuery::ObstacleNearest>* nearest) {
   if (!config_.speed_scaling) return 1.0;
-  net_separation_.update(root_poses, dq, view);
+  if (nearest != nullptr) net_separation_.update(root_poses, dq, *nearest);
+  else net_separation_.update(root_poses, dq, view);
   // the person may have come this much closer since the frame was taken
   const double age = t - world_.frame_time(t);
   const double separation = net_separation_.nearest().distance - params_.person_speed * age;

@@ -41,8 +41,12 @@ class DynamicRun {
   /// The reference scale in [0, 1] for this tick (1 without speed_scaling):
   /// from the separation to the obstacles where the net sees them, less
   /// what a person may have walked since that frame was taken.
+  /// `nearest`: each obstacle's nearest robot shape at these poses and
+  /// exactly `view`, from a pass already made this tick (the dampers' or the
+  /// clearance monitor's); null: SSM's own pass over every shape pair.
   double speed_scale(double t, const Poses& root_poses, const Eigen::VectorXd& dq,
-                     const std::vector<ObstaclePose>& view);
+                     const std::vector<ObstaclePose>& view,
+                     const std::vector<ProximityQuery::ObstacleNearest>* nearest = nullptr);
 
   /// The monitors against the truth after a step at t: separations, SSM
   /// violations, time slowed or stopped (with the scale the tick used).

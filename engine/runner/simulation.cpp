@@ -94,7 +94,10 @@ struct Simulation::Impl {
     // the dampers' own view of a moving world; in a static one they read the monitors' pairs
     if (dynamic.active()) perceived_proximity = std::make_unique<ProximityQuery>(model, base, obstacles, s.world.ground);
     // SSM's distances at the truth come from the clearance monitor's pass
-    if (dynamic.active()) clearance_monitor.track_movable();
+    if (dynamic.active()) {
+      clearance_monitor.track_movable();
+      perceived_proximity->track_movable();
+    }
     create_stages(registry, overrides);
     if (pipeline_needs_field(stages, overrides)) build_field();
     reset_state();
@@ -535,13 +538,31 @@ struct Simulation::Impl {
     dampers_at_rest = true;
   }
 
+  // The moving obstacles' nearest robot shapes at the net's view and the
+  // present poses from a pass this tick already made, when one was made at
+  // exactly that view (the dampers' query holds a frame's poses only when
+  // they moved by more than 1 nm; the clearance monitor's is the truth):
+  // SSM's speed scale then computes no distance of its own. Null otherwise.
+  const std::vector<ProximityQuery::ObstacleNearest>* seen_nearest() const {
+    auto view_is = [&](auto pose_of) {
+      for (int index : dynamic.world().moving())
+        if (pose_of(index).matrix() != poses_of_obstacles[index].pose.matrix()) return false;
+      return true;
+    };
+    if (perceived_evaluated && view_is([&](int i) -> const Eigen::Isometry3d& { return dampers_view[i]; }))
+      return &perceived_proximity->per_obstacle();
+    if (view_is([&](int i) -> const Eigen::Isometry3d& { return dynamic.truth()[i].pose; }))
+      return &clearance_monitor.per_obstacle();
+    return nullptr;
+  }
+
   // Speed and separation monitoring's speed scale (ssm.speed_scaling), applied
   // to the controller's command like a speed override: every joint's
   // velocity times the scale (so every point of the arm slows by it, along
   // the same path), at most as fast as the acceleration and jerk limits allow.
   void scale_command() {
     if (!dynamic.active()) return;
-    speed_scale = dynamic.speed_scale(t, root_poses, state.dq, poses_of_obstacles);
+    speed_scale = dynamic.speed_scale(t, root_poses, state.dq, poses_of_obstacles, seen_nearest());
     if (speed_scale >= 1.0) return;
     Eigen::VectorXd& dq_cmd = command.output.dq_cmd;
     for (int i = 0; i < model.dof(); ++i) {
@@ -602,7 +623,9 @@ struct Simulation::Impl {
     out.dq_cmd.resize(model.dof());
     out.reason.clear();
     const auto controller_start = Clock::now();
+    perceived_evaluated = false;
     if (with_pairs && !monitors_gave_pairs()) {
+      perceived_evaluated = perceived_proximity != nullptr;
       if (perceived_proximity) perceived_proximity->update(root_poses, proximity_pairs);
       else clearance_monitor.update(root_poses, proximity_pairs);  // a static world: the net sees the truth
     }
@@ -812,6 +835,7 @@ struct Simulation::Impl {
   bool dampers_at_rest = true;  // the last frame moved nothing (obstacle velocities 0)
   bool pairs_at_truth = false;  // proximity_pairs came from the monitors' last evaluation
   bool net_sees_truth = true;   // moving world: the net's view equalled the truth at the last check
+  bool perceived_evaluated = false;  // perceived_proximity ran this tick (at root_poses)
   std::vector<Contact> tick_contacts;  // Bullet's and the exact clearance's, this tick
   bool wants_proximity = false;
   double proximity_cutoff_m = 0.0;  // [m] the controller's (0: it asks for no pairs)
