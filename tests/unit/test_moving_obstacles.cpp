@@ -11,6 +11,8 @@
 
 #include "panda_fixture.h"
 #include "vsnet/plugin/plugin_registry.h"
+#include "vsnet/runner/dynamic_run.h"
+#include "vsnet/runner/setup.h"
 #include "vsnet/runner/moving_world.h"
 #include "vsnet/runner/simulation.h"
 #include "vsnet/runner/trace_check.h"
@@ -228,6 +230,46 @@ TEST(SharedPass, SsmFromTheClearancePassEqualsItsOwnPassOverEveryShapePair) {
     EXPECT_LT(shared.last_evaluations(), plain.last_evaluations() + 3 * robot_shapes) << trial;
   }
   EXPECT_GT(near, 20);  // close calls, where the nearest link matters
+}
+
+// The net's speed scale from a pass already made at the camera's poses (the
+// dampers' query tracking the moving obstacles) is the speed scale of SSM's
+// own pass over every shape pair, bit for bit, frame after frame.
+TEST(SharedPass, SpeedScaleFromADampersPassEqualsItsOwnPass) {
+  const Scenario s = load_scenario(kDynamic + "hand_enters_path.yaml", "ssm");
+  const RobotModel model = load_robot(s);
+  const std::vector<Obstacle> obstacles = build_obstacles(s);
+  const Eigen::Isometry3d base = to_isometry(s.robot.base);
+  DynamicRun own(s, model, base, obstacles), shared(s, model, base, obstacles);
+  ProximityQuery dampers(model, base, obstacles, s.world.ground, 0.3);
+  dampers.track_movable();
+  std::vector<ObstaclePose> view, view_too;
+  for (const Obstacle& o : obstacles) view.push_back({o.name, Eigen::Isometry3d::Identity()});
+  view_too = view;
+  std::mt19937 rng(15066);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd q(7), dq(7);
+  for (int i = 0; i < 7; ++i) q[i] = s.robot.initial_q[i];
+  Poses poses;
+  std::vector<ProximityPair> pairs;
+  int slowed = 0;
+  for (int tick = 0; tick < 4000; tick += 7) {
+    const double t = tick * s.sim.dt;
+    own.sense(t, view);
+    shared.sense(t, view_too);
+    for (int index : shared.world().moving()) dampers.set_obstacle_pose(index, view_too[index].pose);
+    for (int i = 0; i < 7; ++i) {
+      q[i] += 0.01 * u(rng);
+      dq[i] = 0.5 * u(rng);
+    }
+    model.forward_kinematics(q, poses);
+    dampers.update(poses, pairs);
+    const double a = own.speed_scale(t, poses, dq, view);
+    const double b = shared.speed_scale(t, poses, dq, view_too, &dampers.per_obstacle());
+    EXPECT_EQ(a, b) << t;
+    slowed += a < 1.0;
+  }
+  EXPECT_GT(slowed, 10);  // the hand comes near enough to slow the arm
 }
 
 TEST(MovingMonitors, BulletContactsFollowAMovedObstacle) {
