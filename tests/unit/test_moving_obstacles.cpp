@@ -13,6 +13,8 @@
 #include "panda_fixture.h"
 #include "temp_dir.h"
 #include "vsnet/plugin/plugin_registry.h"
+#include "vsnet/runner/dynamic_run.h"
+#include "vsnet/runner/setup.h"
 #include "vsnet/runner/moving_world.h"
 #include "vsnet/runner/simulation.h"
 #include "vsnet/runner/trace_check.h"
@@ -158,6 +160,116 @@ TEST(MovingMonitors, ClearanceAndProximityAfterAMoveEqualAFreshBuild) {
       EXPECT_NEAR(pairs[k].distance, fresh_pairs[k].distance, 1e-12);
     }
   }
+}
+
+// Issue 19: speed and separation monitoring reads the clearance monitor's
+// pass (ClearanceMonitor::track_movable) instead of a pass of its own over
+// every shape pair. The values are the same bit for bit (the same closed
+// forms on the same poses), the clearance and the dampers' pairs are those
+// of a monitor that tracks nothing, and the one pass costs less than two.
+TEST(SharedPass, SsmFromTheClearancePassEqualsItsOwnPassOverEveryShapePair) {
+  const RobotModel model = panda_fixture::panda();
+  const Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d start = make_pose(Eigen::Vector3d(0.9, -0.6, 0.4), Eigen::Vector3d(1.5708, 0, 0));
+  std::vector<Obstacle> obstacles = scene(true, start);
+  obstacles[2].movable = true;  // the ball moves too
+  Obstacle pole{"pole", {Shape::cylinder(0.04, 0.6, make_pose(Eigen::Vector3d(0.5, 0.5, 0.5), Eigen::Vector3d(0.7, 0.3, 0)))}};
+  pole.movable = true;
+  obstacles.push_back(pole);
+  ClearanceMonitor shared(model, base, obstacles, true, 0.3), plain(model, base, obstacles, true, 0.3);
+  shared.track_movable();
+  SeparationMonitor own(model, base, obstacles), from_pass(model, base, obstacles);
+  std::vector<ObstaclePose> where;
+  for (const Obstacle& o : obstacles) where.push_back({o.name, Eigen::Isometry3d::Identity()});
+  std::size_t robot_shapes = 0;
+  for (const Link& l : model.links()) robot_shapes += l.collision.size();
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Poses poses;
+  std::vector<ProximityPair> pairs, plain_pairs;
+  int near = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    for (int o : {1, 2, 3}) {
+      const Eigen::Isometry3d shift = make_pose(Eigen::Vector3d(0.4 * u(rng), 0.4 * u(rng), 0.2 * u(rng)),
+                                                Eigen::Vector3d(u(rng), u(rng), u(rng)));
+      where[o].pose = shift;
+      shared.set_obstacle_pose(o, shift);
+      plain.set_obstacle_pose(o, shift);
+    }
+    Eigen::VectorXd q = panda_fixture::ready(), dq(7);
+    for (int i = 0; i < 7; ++i) {
+      q[i] += 0.5 * u(rng);
+      dq[i] = u(rng);
+    }
+    model.forward_kinematics(q, poses);
+    const Clearance a = shared.update(poses, pairs);
+    const Clearance b = plain.update(poses, plain_pairs);
+    EXPECT_EQ(a.distance, b.distance) << trial;
+    ASSERT_EQ(pairs.size(), plain_pairs.size()) << trial;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      EXPECT_EQ(pairs[k].distance, plain_pairs[k].distance) << trial;
+      EXPECT_EQ(pairs[k].link, plain_pairs[k].link) << trial;
+      EXPECT_EQ(pairs[k].obstacle, plain_pairs[k].obstacle) << trial;
+    }
+    for (std::size_t l = 0; l < model.links().size(); ++l)
+      EXPECT_EQ(shared.per_link()[l].distance, plain.per_link()[l].distance) << trial;
+    const auto& mine = own.update(poses, dq, where);
+    const auto& theirs = from_pass.update(poses, dq, shared.per_obstacle());
+    ASSERT_EQ(mine.size(), 3u);
+    ASSERT_EQ(theirs.size(), 3u);
+    for (std::size_t e = 0; e < mine.size(); ++e) {
+      EXPECT_EQ(theirs[e].obstacle, mine[e].obstacle);
+      EXPECT_EQ(theirs[e].distance, mine[e].distance) << trial << " " << e;
+      EXPECT_EQ(theirs[e].link, mine[e].link) << trial << " " << e;
+      EXPECT_EQ(theirs[e].point_robot, mine[e].point_robot) << trial << " " << e;
+      EXPECT_EQ(theirs[e].robot_speed, mine[e].robot_speed) << trial << " " << e;
+      near += mine[e].distance < 0.3;
+    }
+    EXPECT_EQ(from_pass.nearest().distance, own.nearest().distance);
+    // SSM's own pass is every robot shape against every moving shape (3)
+    EXPECT_LT(shared.last_evaluations(), plain.last_evaluations() + 3 * robot_shapes) << trial;
+  }
+  EXPECT_GT(near, 20);  // close calls, where the nearest link matters
+}
+
+// The net's speed scale from a pass already made at the camera's poses (the
+// dampers' query tracking the moving obstacles) is the speed scale of SSM's
+// own pass over every shape pair, bit for bit, frame after frame.
+TEST(SharedPass, SpeedScaleFromADampersPassEqualsItsOwnPass) {
+  const Scenario s = load_scenario(kDynamic + "hand_enters_path.yaml", "ssm");
+  const RobotModel model = load_robot(s);
+  const std::vector<Obstacle> obstacles = build_obstacles(s);
+  const Eigen::Isometry3d base = to_isometry(s.robot.base);
+  DynamicRun own(s, model, base, obstacles), shared(s, model, base, obstacles);
+  ProximityQuery dampers(model, base, obstacles, s.world.ground, 0.3);
+  dampers.track_movable();
+  std::vector<ObstaclePose> view, view_too;
+  for (const Obstacle& o : obstacles) view.push_back({o.name, Eigen::Isometry3d::Identity()});
+  view_too = view;
+  std::mt19937 rng(15066);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd q(7), dq(7);
+  for (int i = 0; i < 7; ++i) q[i] = s.robot.initial_q[i];
+  Poses poses;
+  std::vector<ProximityPair> pairs;
+  int slowed = 0;
+  for (int tick = 0; tick < 4000; tick += 7) {
+    const double t = tick * s.sim.dt;
+    own.sense(t, view);
+    shared.sense(t, view_too);
+    for (int index : shared.world().moving()) dampers.set_obstacle_pose(index, view_too[index].pose);
+    for (int i = 0; i < 7; ++i) {
+      q[i] += 0.01 * u(rng);
+      dq[i] = 0.5 * u(rng);
+    }
+    model.forward_kinematics(q, poses);
+    dampers.update(poses, pairs);
+    const double a = own.speed_scale(t, poses, dq, view);
+    const double b = shared.speed_scale(t, poses, dq, view_too, &dampers.per_obstacle());
+    EXPECT_EQ(a, b) << t;
+    slowed += a < 1.0;
+  }
+  EXPECT_GT(slowed, 10);  // the hand comes near enough to slow the arm
 }
 
 TEST(MovingMonitors, BulletContactsFollowAMovedObstacle) {
