@@ -839,7 +839,7 @@ struct Simulation::Impl {
   planning::ArmWorldQuery arm_query;
   DynamicRun dynamic;  // moving obstacles: truth, the net's view, SSM
   ReplanTrigger replan_trigger;  // the net's own replans in a moving world
-  long long checked_version = 0;  // the world version the plan was last checked in
+  std::uint64_t checked_version = 0;  // the world version the plan was last checked in
   std::vector<ObstaclePose> poses_of_obstacles;  // the net's view (WorldView::obstacles)
   WorldView world;  // what the stages see; field set when the pipeline needs one
   const RobotView robot;
