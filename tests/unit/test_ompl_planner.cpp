@@ -6,8 +6,10 @@
 //    distances and under a scalar-kernel checker (ground, self pairs);
 //  - other OMPL planners by name on a shelf scene, the same checks;
 //  - a start in collision refused with the pair named, a budget too small
-//    named; the same seed gives the same path.
+//    named; the same seed gives the same path;
+//  - no planner's data left allocated after a plan (LazyPRM's roadmap).
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -108,6 +110,28 @@ TEST(OmplPlanner, OtherPlannersByNameGiveCertifiedPaths) {
     expect_path_free(sim, sim.path().joint_waypoints, kGoalMargin);
   }
 }
+
+// LazyPRM's destructor (OMPL 1.5.2) frees nothing of its roadmap; the
+// plugin clears every planner before it goes. Measured here with glibc's
+// heap statistics (the sanitized build's LSan catches it on its own, and its
+// allocator is not glibc's): after a first plan has made the one-time
+// allocations, two more plans leave the heap as it was, within 32 KB, where a
+// roadmap left behind is some 180 KB a plan.
+#if !defined(__SANITIZE_ADDRESS__)
+TEST(OmplPlanner, APlanLeavesNoRoadmapAllocated) {
+  const Scenario scenario = suite_scene("trap_elbow", {"pipeline.planner.params.planner=LazyPRM"});
+  const auto plan_once = [&] {
+    Simulation sim(scenario, registry());
+    ASSERT_TRUE(sim.plan()) << sim.result().message;
+  };
+  plan_once();
+  const long long before = static_cast<long long>(mallinfo2().uordblks);
+  plan_once();
+  plan_once();
+  const long long grown = static_cast<long long>(mallinfo2().uordblks) - before;
+  EXPECT_LT(grown, 32 * 1024) << "bytes still allocated after two LazyPRM plans";
+}
+#endif
 
 TEST(OmplPlanner, ABudgetTooSmallIsNamed) {
   // the cage needs a search (no IK goal is a straight motion away); one iteration is not enough

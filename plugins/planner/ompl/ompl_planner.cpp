@@ -232,6 +232,15 @@ bool OmplPlanner::connect(const PlannerInput& input, const Eigen::VectorXd& star
   pdef->setGoal(goal);
 
   ob::PlannerPtr planner = planners().at(planner_)(si);
+  // OMPL frees a planner's data structures in clear(), and not every
+  // planner's destructor calls it: LazyPRM's (OMPL 1.5.2) leaves every state
+  // of its roadmap allocated (LSan: 178 KB per plan on the elbow trap). So
+  // the planner is cleared on every way out of here; the solution path the
+  // problem definition holds owns copies of its states.
+  struct ClearOnExit {
+    ob::Planner& planner;
+    ~ClearOnExit() { planner.clear(); }
+  } clear_on_exit{*planner};
   if (planner->params().hasParam("range")) planner->params().setParam("range", std::to_string(rrt_.step_rad));
   planner->setProblemDefinition(pdef);
   planner->setup();
