@@ -144,6 +144,21 @@ class CliParity(Tmp):
                 self.assertEqual("error: " + str(caught.exception), message)
                 self.assertIsInstance(caught.exception, ValueError)
 
+    def test_inputs_that_crashed_or_misread_raise_the_cli_message(self):
+        # issue 17: a cyclic YAML alias overflowed the stack and killed the
+        # interpreter; a limits file that is a scalar raised RuntimeError
+        # (yaml-cpp's "operator[] call on a scalar"), not ScenarioError
+        bad = os.path.join(SOURCE, "tests", "scenarios_bad")
+        for name in ("53_alias_cycle.yaml", "54_alias_bomb.yaml", "62_nesting_too_deep.yaml",
+                     "setup/limits_scalar.yaml", "setup/urdf_mass_nan.yaml", "setup/bt_size_zero.yaml"):
+            with self.subTest(name):
+                path = os.path.join(bad, name)
+                p = cli("validate", path)
+                self.assertEqual(p.returncode, 2, p.stderr)
+                with self.assertRaises(vsnet.ScenarioError) as caught:
+                    vsnet.run(vsnet.Scenario.load(path), trace=False)
+                self.assertEqual("error: " + str(caught.exception), p.stderr.strip().splitlines()[0])
+
     def test_bad_set_raises_the_cli_message(self):
         p = cli("run", DEFAULT, "--set", "sim.dt=fast", "--out", os.path.join(self.tmp, "o"))
         self.assertEqual(p.returncode, 2)

@@ -133,6 +133,24 @@ TEST(StageChecks, AQuotedNumberIsNotANumber) {
       << boolean;
 }
 
+// A quoted string is that string: "exponential # not really" was re-parsed
+// as YAML text, its comment dropped, and accepted as `exponential` (issue 17).
+TEST(StageChecks, AQuotedStringKeepsWhatLooksLikeAComment) {
+  std::string yaml = with_margin("0.5");
+  yaml.replace(yaml.find("{plugin: pursuit}"), 17, "{plugin: los, params: {speed_profile: SPEED}}");
+  const auto with_speed = [&](const std::string& speed) {
+    std::string text = yaml;
+    text.replace(text.find("SPEED"), 5, speed);
+    return setup_error(text);
+  };
+  EXPECT_EQ(with_speed("\"exponential\""), "(no error)");
+  const std::string commented = with_speed("\"exponential # not really\"");
+  EXPECT_NE(commented.find("pipeline.guidance.params.speed_profile: expected one of linear|exponential, got "
+                           "\"exponential # not really\""),
+            std::string::npos)
+      << commented;
+}
+
 TEST(StageChecks, TheFieldIsBuiltOnlyForAStageThatNeedsIt) {
   // straight_line, polyline, pursuit and dls declare no need: no field
   const Scenario plain = parse_scenario(with_margin("0.9"), VSNET_SOURCE_DIR "/tests/inline.yaml");
