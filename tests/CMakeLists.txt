@@ -106,3 +106,12 @@ add_test(NAME scripts_run_quiet
     err=$(${CMAKE_SOURCE_DIR}/scripts/run --version 2>&1 >/dev/null); \
     if [ -n \"$err\" ]; then echo \"scripts/run printed on a no-op build:\"; echo \"$err\"; exit 1; fi; \
     ${CMAKE_SOURCE_DIR}/scripts/run --version | grep -q '^vsnet '")
+
+# scripts/random_whole_arm (issue 15's random shelf / box / cage / table /
+# under-table / trap problems) cannot rot: six scenes (one of each kind) pass
+# vsnet validate, scene i does not depend on --n, and the script's
+# independent capsule checker agrees with vsnet check on the start configurations.
+add_test(NAME random_whole_arm_scenes
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/random_whole_arm_check.py
+    ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(random_whole_arm_scenes PROPERTIES TIMEOUT 300)
