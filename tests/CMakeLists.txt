@@ -114,3 +114,12 @@ set_tests_properties(scripts_run_quiet PROPERTIES RESOURCE_LOCK vsnet_build_tree
 # Every test that builds or installs the tree holds the lock above.
 add_test(NAME ctest_locks
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ctest_locks.py ${CMAKE_CTEST_COMMAND} ${CMAKE_BINARY_DIR})
+
+# scripts/random_whole_arm (issue 15's random shelf / box / cage / table /
+# under-table / trap problems) cannot rot: six scenes (one of each kind) pass
+# vsnet validate, scene i does not depend on --n, and the script's
+# independent capsule checker agrees with vsnet check on the start configurations.
+add_test(NAME random_whole_arm_scenes
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/random_whole_arm_check.py
+    ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(random_whole_arm_scenes PROPERTIES TIMEOUT 300)
