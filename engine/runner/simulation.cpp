@@ -93,9 +93,9 @@ struct Simulation::Impl {
     result.dynamic.perception_latency_s = s.perception.latency_s;
     for (int i = 0; i < 4; ++i) result.plugins[i] = {stages[i].info->name, stages[i].info->version};
     // the dampers' own view of a moving world; in a static one they read the monitors' pairs
-    if (dynamic.active()) perceived_proximity = std::make_unique<ProximityQuery>(model, base, obstacles, s.world.ground);
-    // SSM's distances at the truth come from the clearance monitor's pass
+    // and SSM's distances at the truth come from the clearance monitor's pass
     if (dynamic.active()) {
+      perceived_proximity = std::make_unique<ProximityQuery>(model, base, obstacles, s.world.ground);
       clearance_monitor.track_movable();
       perceived_proximity->track_movable();
     }

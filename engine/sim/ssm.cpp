@@ -78,8 +78,6 @@ const std::vector<SeparationMonitor::Entry>& SeparationMonitor::update(
 const std::vector<SeparationMonitor::Entry>& SeparationMonitor::update(
     const Poses& root_poses, const Eigen::VectorXd& dq, const std::vector<ObstaclePose>& poses) {
   set_world(root_poses);
-  nearest_ = Entry{};
-  nearest_.distance = std::numeric_limits<double>::infinity();
   const std::vector<Link>& links = model_.links();
   for (Entry& e : entries_) {
     e.distance = std::numeric_limits<double>::infinity();
