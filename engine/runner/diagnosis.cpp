@@ -30,9 +30,11 @@ WhyRecord::Damper nearest_damper(const RunEndState& end) {
   if (pair.link < 0 || pair.link >= static_cast<int>(links.size())) return damper;
   damper.present = true;
   damper.link = links[static_cast<std::size_t>(pair.link)].name;
-  damper.obstacle = pair.obstacle >= 0 && pair.obstacle < static_cast<int>(end.obstacles->size())
-                        ? (*end.obstacles)[static_cast<std::size_t>(pair.obstacle)].name
-                        : "obstacle " + std::to_string(pair.obstacle);
+  // the ground's pair comes after the obstacles (ProximityQuery::ground_index)
+  const int count = static_cast<int>(end.obstacles->size());
+  damper.obstacle = pair.obstacle >= 0 && pair.obstacle < count ? (*end.obstacles)[static_cast<std::size_t>(pair.obstacle)].name
+                    : pair.obstacle == count                    ? "ground"
+                                                                : "obstacle " + std::to_string(pair.obstacle);
   damper.distance_m = pair.distance;
   damper.cutoff_m = end.proximity_cutoff_m;
   return damper;

@@ -28,7 +28,9 @@ struct RunEndState {
   const Eigen::VectorXd* q = nullptr;  // [rad] measured, null before the robot was set up
   const std::vector<JointLimits>* limits = nullptr;
   /// The pairs the controller's dampers got on the last tick (nearest
-  /// first) and the controller's cutoff; empty / 0 when it asks for none.
+  /// first; obstacle index obstacles.size() is the ground) and the
+  /// controller's cutoff; empty / 0 when it asks for none; null when no
+  /// controller ran (a run that ended in planning).
   const std::vector<ProximityPair>* pairs = nullptr;
   double proximity_cutoff_m = 0.0;
   const RobotModel* model = nullptr;                // names the pairs' links

@@ -243,7 +243,7 @@ struct Simulation::Impl {
     e.tool_angular_velocity = state.tool_angular_velocity;
     e.q = &state.q;
     e.limits = &model.limits();
-    e.pairs = &proximity_pairs;
+    if (controller_ran) e.pairs = &proximity_pairs;  // else no damper held anything
     e.proximity_cutoff_m = proximity_cutoff_m;
     e.model = &model;
     e.obstacles = &obstacles;
@@ -644,6 +644,7 @@ struct Simulation::Impl {
       if (perceived_proximity) perceived_proximity->update(root_poses, proximity_pairs);
       else clearance_monitor.update(root_poses, proximity_pairs);  // a static world: the net sees the truth
     }
+    controller_ran = true;
     try {
       command.status = controller_stage->update(in, out);
     } catch (const std::exception& e) {
@@ -848,6 +849,7 @@ struct Simulation::Impl {
   std::vector<Eigen::Isometry3d> dampers_view = std::vector<Eigen::Isometry3d>(obstacles.size(), Eigen::Isometry3d::Identity());
   double dampers_seen = 0.0;    // [s] when the frame in dampers_view was taken
   bool dampers_at_rest = true;  // the last frame moved nothing (obstacle velocities 0)
+  bool controller_ran = false;  // a controller was called (and got proximity_pairs) at least once
   bool pairs_at_truth = false;  // proximity_pairs came from the monitors' last evaluation
   bool net_sees_truth = true;   // moving world: the net's view equalled the truth at the last check
   bool perceived_evaluated = false;  // perceived_proximity ran this tick (at root_poses)

@@ -253,3 +253,14 @@ TEST(Validate, AGoalInsideAMovingObstacleAtTimeZeroIsNotRefused) {
       << still.err;
   EXPECT_NE(still.err.find(" / ball penetrating"), std::string::npos) << still.err;
 }
+
+// A run that ended in planning never ran its controller: no damper held
+// anything, so why.damper is null and the clause names no pair (the
+// approach point of the thesis planner lies in the cage's roof band).
+TEST(RunEnd, APlanThatFailsNamesNoDamperPair) {
+  const CaseRun run = run_case(kSource + "/assets/scenarios/whole_arm/cage.yaml", "thesis", "plan_failed");
+  ASSERT_EQ(text(run.result, "status"), "planning_failed") << run.outcome.err;
+  ASSERT_TRUE(run.result.count("why.damper"));
+  EXPECT_EQ(run.result.at("why.damper").type, vsnet::JsonScalar::Type::Null);
+  EXPECT_EQ(text(run.result, "why.summary").find("damper"), std::string::npos) << text(run.result, "why.summary");
+}

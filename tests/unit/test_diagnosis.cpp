@@ -21,6 +21,15 @@ std::vector<JointLimits> panda_like_limits() {
   return limits;
 }
 
+// a model is needed only for the link names: one from a tiny URDF
+RobotModel one_link_arm() {
+  return RobotModel::parse_urdf(
+      R"(<robot name="r"><link name="base"/><link name="arm"/>
+         <joint name="j" type="revolute"><parent link="base"/><child link="arm"/>
+           <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint></robot>)",
+      "r.urdf");
+}
+
 TEST(Diagnosis, OrientationOutOfToleranceWithAJointAtItsLimit) {
   const std::vector<JointLimits> limits = panda_like_limits();
   Eigen::VectorXd q(7);
@@ -45,12 +54,7 @@ TEST(Diagnosis, OrientationOutOfToleranceWithAJointAtItsLimit) {
 }
 
 TEST(Diagnosis, TheNearestDamperPairByName) {
-  // a model is needed only for the link names: build one from a tiny URDF
-  const RobotModel model = RobotModel::parse_urdf(
-      R"(<robot name="r"><link name="base"/><link name="arm"/>
-         <joint name="j" type="revolute"><parent link="base"/><child link="arm"/>
-           <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint></robot>)",
-      "r.urdf");
+  const RobotModel model = one_link_arm();
   std::vector<Obstacle> obstacles(2);
   obstacles[0].name = "shelf";
   obstacles[1].name = "pole";
@@ -80,6 +84,22 @@ TEST(Diagnosis, TheNearestDamperPairByName) {
   EXPECT_EQ(why.summary,
             "position error 91.5 mm > 1 mm (orientation within, 0.010 rad); moving at 12.3 mm/s; "
             "nearest damper pair arm / pole at 50.0 mm; controller degraded: braking: the QP has no solution");
+}
+
+// The ground's pair has the index after the last obstacle (ProximityQuery::ground_index).
+TEST(Diagnosis, TheGroundPairIsNamedGround) {
+  const RobotModel model = one_link_arm();
+  std::vector<Obstacle> obstacles(2);
+  obstacles[0].name = "shelf", obstacles[1].name = "pole";
+  std::vector<ProximityPair> pairs(1);
+  pairs[0].link = model.link_index("arm"), pairs[0].obstacle = 2, pairs[0].distance = 0.04;
+  RunEndState end;
+  end.pairs = &pairs;
+  end.model = &model;
+  end.obstacles = &obstacles;
+  const WhyRecord why = diagnose(end);
+  ASSERT_TRUE(why.damper.present);
+  EXPECT_EQ(why.damper.obstacle, "ground");
 }
 
 TEST(Diagnosis, NothingMovedSaysNoErrorsOrSpeed) {
