@@ -59,6 +59,8 @@ void QpSolver::reserve(int n, int n_eq, int n_in) {
   lambda_bound_.setZero(n);
   lambda_in_.setZero(n_in);
   norms_.setZero(m_);
+  nz_index_.assign(n, 0);
+  nz_value_.assign(n, 0.0);
   active_.assign(n + 1, -1);
   sign_.assign(n + 1, 1.0);
   is_active_.assign(m_, 0);
@@ -91,8 +93,13 @@ double QpSolver::slack(const DenseQp& p, int c) const {
   c -= n_;
   if (c < n_) return p.ub[c] - x_[c];
   c -= n_;
+  // a zero coefficient's term is +-0, which leaves the sum as it is: skipping
+  // it gives the same bits (the controller's damper rows are half zeros)
   double ax = 0.0;
-  for (int i = 0; i < n_; ++i) ax += p.A_in(c, i) * x_[i];
+  for (int i = 0; i < n_; ++i) {
+    const double a = p.A_in(c, i);
+    if (a != 0.0) ax += a * x_[i];
+  }
   return p.b_in[c] - ax;
 }
 
@@ -102,14 +109,30 @@ double QpSolver::row_norm(const DenseQp& p, int c) const {
   return p.A_in.row(c - n_eq_ - 2 * n_).norm();
 }
 
+// d_ = J' a over a's non-zero entries only, in ascending order: the terms
+// left out are +-0, and adding +-0 to a sum that starts at +0 changes no bit.
+void QpSolver::jt_times_row(const double* row, Eigen::Index stride, double sign) {
+  const int n = n_;
+  int nz = 0;
+  for (int i = 0; i < n; ++i) {
+    const double a = row[i * stride];
+    if (a != 0.0) {
+      nz_index_[nz] = i;
+      nz_value_[nz++] = a;
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    const double* col = &J_(0, j);
+    double s = 0.0;
+    for (int k = 0; k < nz; ++k) s += col[nz_index_[k]] * nz_value_[k];
+    d_[j] = sign * s;
+  }
+}
+
 void QpSolver::apply_jt(const DenseQp& p, int c, double sign) {
   const int n = n_;
   if (c < n_eq_) {
-    for (int j = 0; j < n; ++j) {
-      double s = 0.0;
-      for (int i = 0; i < n; ++i) s += J_(i, j) * p.A_eq(c, i);
-      d_[j] = sign * s;
-    }
+    jt_times_row(&p.A_eq(c, 0), p.A_eq.outerStride(), sign);
     return;
   }
   int k = c - n_eq_;
@@ -123,11 +146,7 @@ void QpSolver::apply_jt(const DenseQp& p, int c, double sign) {
     return;
   }
   k -= n;  // general row: normal -a_k
-  for (int j = 0; j < n; ++j) {
-    double s = 0.0;
-    for (int i = 0; i < n; ++i) s += J_(i, j) * p.A_in(k, i);
-    d_[j] = -s;
-  }
+  jt_times_row(&p.A_in(k, 0), p.A_in.outerStride(), -1.0);
 }
 
 bool QpSolver::factorize(const DenseQp& p) {
@@ -413,8 +432,10 @@ QpStatus QpSolver::solve(const DenseQp& p) {
   q_ = 0;
   std::fill(is_active_.begin(), is_active_.end(), 0);
   if (!factorize(p)) return QpStatus::InvalidInput;
-  for (int c = 0; c < m_; ++c) norms_[c] = row_norm(p, c);
   find_live(p);
+  // only the equalities' norms and the live constraints' are ever read
+  for (int c = 0; c < n_eq_; ++c) norms_[c] = row_norm(p, c);
+  for (int i = 0; i < live_count_; ++i) norms_[live_[i]] = row_norm(p, live_[i]);
 
   start_at_unconstrained_minimum(p);
 

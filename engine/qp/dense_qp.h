@@ -111,6 +111,7 @@ class QpSolver {
   double slack(const DenseQp& p, int c) const;           // n_c' x - b_c (for an equality: signed)
   double row_norm(const DenseQp& p, int c) const;        // |n_c|
   void apply_jt(const DenseQp& p, int c, double sign);   // d_ = sign J' n_c
+  void jt_times_row(const double* row, Eigen::Index stride, double sign);  // d_ = sign J' a
   double normal_dot(const DenseQp& p, int c, const double* v) const;  // n_c' v
   bool factorize(const DenseQp& p);
   bool add_constraint();           // Householder on d_, R gains a column
@@ -133,7 +134,9 @@ class QpSolver {
   Eigen::MatrixXd R_;   // n x n, upper triangular in its first q_ columns
   Eigen::VectorXd x_, d_, z_, w_, r_, u_;  // u_: multipliers of the active set (+1 for the candidate)
   Eigen::VectorXd lambda_eq_, lambda_bound_, lambda_in_;
-  Eigen::VectorXd norms_;  // |n_c| per constraint
+  Eigen::VectorXd norms_;  // |n_c| per constraint (the equalities' and the live ones')
+  std::vector<int> nz_index_;     // scratch of jt_times_row: a row's non-zero entries
+  std::vector<double> nz_value_;
   std::vector<int> active_;      // q_ constraint numbers
   std::vector<double> sign_;     // per active entry: the orientation of an equality (+1 / -1)
   std::vector<std::uint8_t> is_active_;  // per constraint

@@ -1,5 +1,6 @@
 #include "vsnet/sim/sim_world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -93,13 +94,103 @@ class PairFilter : public btOverlapFilterCallback {
   const SimWorld& sim_;
 };
 
+// Bullet's dispatcher, but a robot body's pass against the ground plane is
+// left out while it cannot add, move or drop a contact point: every child
+// shape of the body already has its collision algorithm and manifold, every
+// manifold is empty, and the body's AABB (which holds each child with its
+// margin, so each child's lowest support point) is higher above the plane
+// than any manifold's breaking threshold. Bullet's convex-plane algorithm
+// would then find each distance above the threshold, add nothing and refresh
+// nothing: the manifolds and their order stay exactly what they would be.
+// The links far above the floor are the common case: the pass is a compound
+// traversal and a support point per capsule for each of up to six bodies.
+class GroundAwareDispatcher : public btCollisionDispatcher {
+ public:
+  GroundAwareDispatcher(btCollisionConfiguration* config, bool skip)
+      : btCollisionDispatcher(config) {
+    if (skip) setNearCallback(&GroundAwareDispatcher::near_callback);
+  }
+  std::uint64_t skipped() const { return skipped_; }
+
+ private:
+  static void near_callback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                            const btDispatcherInfo& info) {
+    auto& self = static_cast<GroundAwareDispatcher&>(dispatcher);
+    if (pair.m_algorithm && self.ground_out_of_reach(pair)) {
+      ++self.skipped_;
+      return;
+    }
+    btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+  }
+
+  bool ground_out_of_reach(const btBroadphasePair& pair) {
+    const auto* robot = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+    const auto* ground = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+    if (SimWorld::tag(*robot).kind != ObjectTag::Kind::Robot) std::swap(robot, ground);
+    if (SimWorld::tag(*robot).kind != ObjectTag::Kind::Robot ||
+        SimWorld::tag(*ground).kind != ObjectTag::Kind::Ground) {
+      return false;
+    }
+    const btCollisionShape* shape = robot->getCollisionShape();
+    if (!shape->isCompound() || ground->getCollisionShape()->getShapeType() != STATIC_PLANE_PROXYTYPE)
+      return false;
+    // the plane as SimWorld builds it: z = c in the world, normal +z
+    const auto* plane = static_cast<const btStaticPlaneShape*>(ground->getCollisionShape());
+    const btTransform& G = ground->getWorldTransform();
+    if (!(plane->getPlaneNormal() == btVector3(0, 0, 1)) || !(G.getBasis() == btMatrix3x3::getIdentity()) ||
+        !(G.getOrigin() == btVector3(0, 0, 0))) {
+      return false;
+    }
+    manifolds_.resize(0);
+    pair.m_algorithm->getAllContactManifolds(manifolds_);
+    if (manifolds_.size() != static_cast<const btCompoundShape*>(shape)->getNumChildShapes())
+      return false;  // a child's algorithm is still to be made: Bullet makes it
+    btScalar threshold = 0;
+    for (int i = 0; i < manifolds_.size(); ++i) {
+      if (manifolds_[i]->getNumContacts() != 0) return false;  // Bullet refreshes or drops it
+      threshold = std::max(threshold, manifolds_[i]->getContactBreakingThreshold());
+    }
+    btVector3 lo, hi;
+    shape->getAabb(robot->getWorldTransform(), lo, hi);
+    // 0.1 mm above the threshold: far beyond the rounding of Bullet's distance
+    return lo.z() - plane->getPlaneConstant() > threshold + 1e-4;
+  }
+
+  btManifoldArray manifolds_;  // scratch
+  std::uint64_t skipped_ = 0;
+};
+
+// Bullet's multibody world; with `skip`, without the predicted
+// ("interpolation") transforms of the link colliders that
+// predictUnconstraintMotion computes each step: in a world without rigid
+// bodies nothing reads them (only rigid bodies' continuous collision and
+// motion states do), so the motion and the contacts are the same.
+class MultiBodyWorld : public btMultiBodyDynamicsWorld {
+ public:
+  MultiBodyWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase,
+                 btMultiBodyConstraintSolver* solver, btCollisionConfiguration* config, bool skip)
+      : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, config), skip_(skip) {}
+
+ protected:
+  void predictUnconstraintMotion(btScalar dt) override {
+    if (skip_ && m_nonStaticRigidBodies.size() == 0) {
+      btDiscreteDynamicsWorld::predictUnconstraintMotion(dt);  // the rigid bodies' part: none
+    } else {
+      btMultiBodyDynamicsWorld::predictUnconstraintMotion(dt);
+    }
+  }
+
+ private:
+  bool skip_;
+};
+
 struct SimWorld::Bullet {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;  // children of the compounds
   std::vector<std::unique_ptr<btCompoundShape>> compounds;
   std::unique_ptr<btCollisionShape> ground_shape;
 
   std::unique_ptr<btDefaultCollisionConfiguration> config;
-  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<GroundAwareDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<btDantzigSolver> mlcp;
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
@@ -194,7 +285,7 @@ SimWorld::SimWorld(const RobotModel& model, const Eigen::Isometry3d& base,
 
   bt_ = std::make_unique<Bullet>();
   bt_->config = std::make_unique<btDefaultCollisionConfiguration>();
-  bt_->dispatcher = std::make_unique<btCollisionDispatcher>(bt_->config.get());
+  bt_->dispatcher = std::make_unique<GroundAwareDispatcher>(bt_->config.get(), options_.skip_idle_work);
   bt_->broadphase = std::make_unique<btDbvtBroadphase>();
   if (options_.solver == SimOptions::Solver::Mlcp) {
     bt_->mlcp = std::make_unique<btDantzigSolver>();
@@ -202,8 +293,9 @@ SimWorld::SimWorld(const RobotModel& model, const Eigen::Isometry3d& base,
   } else {
     bt_->solver = std::make_unique<btMultiBodyConstraintSolver>();
   }
-  bt_->world = std::make_unique<btMultiBodyDynamicsWorld>(
-      bt_->dispatcher.get(), bt_->broadphase.get(), bt_->solver.get(), bt_->config.get());
+  bt_->world = std::make_unique<MultiBodyWorld>(bt_->dispatcher.get(), bt_->broadphase.get(),
+                                                bt_->solver.get(), bt_->config.get(),
+                                                options_.skip_idle_work);
   world_ = bt_->world.get();
   world_->setGravity(to_bt(options_.gravity));
   world_->getSolverInfo().m_numIterations = options_.solver_iterations;
@@ -423,6 +515,8 @@ void SimWorld::build_collision() {
     bt_->statics.push_back(std::move(object));
   }
 }
+
+std::uint64_t SimWorld::ground_passes_skipped() const { return bt_->dispatcher->skipped(); }
 
 ObjectTag SimWorld::tag(const btCollisionObject& object) {
   return ObjectTag{static_cast<ObjectTag::Kind>(object.getUserIndex()), object.getUserIndex2()};

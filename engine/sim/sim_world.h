@@ -3,6 +3,7 @@
 // RobotModel, driven by joint-velocity motors, among static obstacles and an
 // optional ground plane.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,6 +44,14 @@ struct SimOptions {
   int solver_iterations = 10;  // Gauss-Seidel sweeps (also MLCP's fallback)
   /// Self-collision pairs by URDF link name; unset: default_self_collision_pairs.
   std::optional<LinkPairs> self_collision_pairs;
+  /// Leave out per-step work of Bullet's that cannot change this world's
+  /// motion or contacts (sim_world.cpp): a robot body's narrowphase against
+  /// the ground plane while the whole body is farther above it than a
+  /// contact point can form (and none is kept), and the predicted collider
+  /// transforms that only continuous collision of rigid bodies reads (this
+  /// world has none). false: Bullet's full step, the reference the tests
+  /// compare q, dq, torques and contact points against, bit for bit.
+  bool skip_idle_work = true;
 };
 
 /// What a collision object in the Bullet world stands for.
@@ -81,6 +90,9 @@ class SimWorld {
   /// Motor torques of the last step [Nm]: the solver's impulse / dt.
   const Eigen::VectorXd& joint_torques() const { return tau_; }
   double time() const { return time_; }  // [s] since reset
+  /// Robot-ground narrowphase passes left out (SimOptions::skip_idle_work)
+  /// since construction.
+  std::uint64_t ground_passes_skipped() const;
   double dt() const { return options_.dt; }
 
   /// World pose of any URDF link (merged ones included) from Bullet's state.

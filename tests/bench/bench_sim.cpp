@@ -86,6 +86,12 @@ void bare_step(benchmark::State& state, SimOptions options) {
 }
 
 SimOptions mlcp() { return SimOptions{}; }
+// Bullet's full step: the idle work SimOptions::skip_idle_work leaves out, done
+SimOptions mlcp_full_bullet() {
+  SimOptions o;
+  o.skip_idle_work = false;
+  return o;
+}
 SimOptions pgs(int iterations) {
   SimOptions o;
   o.solver = SimOptions::Solver::GaussSeidel;
@@ -96,6 +102,7 @@ SimOptions pgs(int iterations) {
 BENCHMARK_CAPTURE(tick, mlcp_10_obstacles, mlcp())->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(tick, pgs50_10_obstacles, pgs(50))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(bare_step, mlcp, mlcp())->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(bare_step, mlcp_full_bullet, mlcp_full_bullet())->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(bare_step, pgs10, pgs(10))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(bare_step, pgs50, pgs(50))->Unit(benchmark::kMicrosecond);
 

@@ -14,6 +14,7 @@
 #include <optimization.h>  // ALGLIB
 
 #include "alglib_qp.h"
+#include "qp_bits.h"
 #include "panda_suite.h"
 
 #include "vsnet/model/robot_model.h"
@@ -407,6 +408,20 @@ TEST_F(QpTest, IterationLimitIsReported) {
   ASSERT_EQ(full.solve(p), QpStatus::Optimal);
   ASSERT_GT(full.iterations(), 1);
   EXPECT_EQ(solver.solve(p), QpStatus::IterationLimit);
+}
+
+// The solver's answers on 3000 controller-shaped and 3000 sparse random
+// problems (qp_bits.h), bit for bit those of the solver at 58100ac, before
+// the products over a row's non-zero entries and the norms of the live
+// constraints only: both leave out terms that are exact zeros, which must
+// change no bit. The same at -O0, -O1 with the sanitizers and -O3 (no FMA:
+// the build does not target it). A deliberate change of the arithmetic
+// changes the fingerprint: check the answers against ALGLIB and the KKT
+// tests above, then record the new value here with the reason.
+TEST(QpFingerprint, AnswersBitIdenticalToTheDenseProducts) {
+  const std::uint64_t fingerprint = bits::solver_fingerprint(3000);
+  std::printf("QP answer fingerprint: %016llx\n", static_cast<unsigned long long>(fingerprint));
+  EXPECT_EQ(fingerprint, 0x38728b11e1f3b7d4ull);
 }
 
 }  // namespace

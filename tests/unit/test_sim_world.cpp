@@ -12,6 +12,9 @@
 
 #include <octomap/OcTree.h>
 
+#include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
 #include "vsnet/model/robot_model.h"
 #include "vsnet/sim/monitors.h"
 #include "vsnet/sim/sim_world.h"
@@ -205,6 +208,134 @@ TEST(SimWorld, VoxelObstacleIsTouched) {
   const auto& found = contacts.check_configuration(ready());
   ASSERT_FALSE(found.empty());
   for (const Contact& c : found) EXPECT_EQ(c.obstacle, "scan");
+}
+
+// ---- SimOptions::skip_idle_work: the same world, bit for bit
+
+// Every manifold of the world in the dispatcher's order: its bodies and
+// each contact point's distance, positions, normal and child indices.
+std::vector<double> manifold_state(SimWorld& sim) {
+  std::vector<double> out;
+  btDispatcher* d = sim.bullet_world().getDispatcher();
+  out.push_back(d->getNumManifolds());
+  for (int m = 0; m < d->getNumManifolds(); ++m) {
+    const btPersistentManifold* man = d->getManifoldByIndexInternal(m);
+    out.push_back(man->getBody0()->getUserIndex() * 1000 + man->getBody0()->getUserIndex2());
+    out.push_back(man->getBody1()->getUserIndex() * 1000 + man->getBody1()->getUserIndex2());
+    out.push_back(man->getNumContacts());
+    for (int k = 0; k < man->getNumContacts(); ++k) {
+      const btManifoldPoint& p = man->getContactPoint(k);
+      out.push_back(p.getDistance());
+      for (int i = 0; i < 3; ++i) {
+        out.push_back(p.getPositionWorldOnA()[i]);
+        out.push_back(p.getPositionWorldOnB()[i]);
+        out.push_back(p.m_normalWorldOnB[i]);
+      }
+      out.push_back(p.m_index0);
+      out.push_back(p.m_index1);
+      out.push_back(p.m_appliedImpulse);
+    }
+  }
+  return out;
+}
+
+// A small box on the floor in front of the arm and a slab beside it: the
+// wrist reaches the ground and the box while the shoulder sweeps down and
+// back up, so ground pairs come into and go out of reach.
+std::vector<Obstacle> floor_clutter() {
+  Isometry3d box = Isometry3d::Identity();
+  box.translation() = Vector3d(0.22, 0.1, 0.04);
+  Isometry3d slab = Isometry3d::Identity();
+  slab.translation() = Vector3d(0.35, -0.35, 0.3);
+  return {Obstacle{"box", {Shape::box(Vector3d(0.1, 0.1, 0.08), box)}},
+          Obstacle{"slab", {Shape::box(Vector3d(0.3, 0.05, 0.6), slab)}}};
+}
+
+TEST(SimWorld, LeavingOutIdleWorkChangesNoBit) {
+  const RobotModel model = panda();
+  SimOptions full_options;
+  full_options.skip_idle_work = false;
+  SimWorld full(model, Isometry3d::Identity(), floor_clutter(), full_options);
+  SimWorld lean(model, Isometry3d::Identity(), floor_clutter());
+  ContactMonitor full_contacts(full), lean_contacts(lean);
+  full.reset(ready());
+  lean.reset(ready());
+  VectorXd cmd = VectorXd::Zero(7);
+  int ground_ticks = 0, obstacle_ticks = 0, mismatches = 0;
+  for (int k = 0; k < 6000; ++k) {
+    const double t = k * 1e-3;
+    // the shoulder down for 2.5 s (the wrist onto the floor and against the
+    // box from 1.5 s), then up, with base and wrist swings on top
+    const double phase = t < 2.5 ? 1.0 : (t < 5.0 ? -1.0 : 0.3);
+    cmd << 0.2 * std::sin(1.3 * t), 0.9 * phase, 0.2 * std::sin(2.1 * t), -0.1 * phase,
+        0.6 * std::sin(0.9 * t), 0.3 * phase, 0.8 * std::sin(1.7 * t);
+    full.step(cmd);
+    lean.step(cmd);
+    const bool same = full.q() == lean.q() && full.dq() == lean.dq() &&
+                      full.joint_torques() == lean.joint_torques() &&
+                      manifold_state(full) == manifold_state(lean);
+    if (!same && mismatches++ == 0) ADD_FAILURE() << "first difference at step " << k;
+    const auto& a = full_contacts.update(t);
+    const auto& b = lean_contacts.update(t);
+    ASSERT_EQ(a.size(), b.size()) << "step " << k;
+    bool ground = false, obstacle = false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].link, b[i].link);
+      EXPECT_EQ(a[i].obstacle, b[i].obstacle);
+      EXPECT_EQ(a[i].depth, b[i].depth);
+      ground = ground || a[i].obstacle == "ground";
+      obstacle = obstacle || a[i].obstacle == "box" || a[i].obstacle == "slab";
+    }
+    ground_ticks += ground;
+    obstacle_ticks += obstacle;
+  }
+  std::printf("6000 steps: %d with ground contact, %d with obstacle contact; %llu ground passes "
+              "left out (of the full world's %llu: none)\n",
+              ground_ticks, obstacle_ticks,
+              static_cast<unsigned long long>(lean.ground_passes_skipped()),
+              static_cast<unsigned long long>(full.ground_passes_skipped()));
+  EXPECT_EQ(mismatches, 0);
+  // the comparison means something: contacts of both kinds, passes left out
+  EXPECT_GT(ground_ticks, 100);
+  EXPECT_GT(obstacle_ticks, 100);
+  EXPECT_GT(lean.ground_passes_skipped(), 6000u);
+  EXPECT_EQ(full.ground_passes_skipped(), 0u);
+}
+
+TEST(SimWorld, LeavingOutIdleWorkKeepsEveryConfigurationsContacts) {
+  // configuration jumps (a recorded trajectory's re-check): links in the
+  // floor, just above it and far above it in turn
+  const RobotModel model = panda();
+  SimOptions full_options;
+  full_options.skip_idle_work = false;
+  Isometry3d base = Isometry3d::Identity();
+  base.translation().z() = 0.02;
+  SimWorld full(model, base, floor_clutter(), full_options);
+  SimWorld lean(model, base, floor_clutter());
+  ContactMonitor full_contacts(full), lean_contacts(lean);
+  std::mt19937 rng(5);
+  int ground = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    VectorXd q(7);
+    for (int j = 0; j < 7; ++j) {
+      const JointLimits& lim = model.limits()[j];
+      q[j] = std::uniform_real_distribution<double>(lim.lower, lim.upper)(rng);
+    }
+    const auto& a = full_contacts.check_configuration(q, 0.0);
+    const auto& b = lean_contacts.check_configuration(q, 0.0);
+    ASSERT_EQ(manifold_state(full), manifold_state(lean)) << "trial " << trial;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].link, b[i].link);
+      EXPECT_EQ(a[i].obstacle, b[i].obstacle);
+      EXPECT_EQ(a[i].depth, b[i].depth);
+      ground += a[i].obstacle == "ground";
+    }
+  }
+  std::printf("2000 configurations: %d ground contacts, %llu ground passes left out\n", ground,
+              static_cast<unsigned long long>(lean.ground_passes_skipped()));
+  EXPECT_GT(ground, 50);
+  EXPECT_GT(lean.ground_passes_skipped(), 2000u);
 }
 
 }  // namespace
