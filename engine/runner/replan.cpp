@@ -101,22 +101,34 @@ void ReplanTrigger::see(const std::vector<ObstaclePose>& view) {
   }
 }
 
+void ReplanTrigger::follow(const JointReference* reference) {
+  reference_ = reference;
+  reference_samples_.clear();
+  sampled_ = false;
+}
+
+const std::vector<Eigen::VectorXd>& ReplanTrigger::reference_samples() const {
+  if (sampled_) return reference_samples_;
+  sampled_ = true;
+  reference_samples_.clear();
+  if (reference_ == nullptr || reference_->parameter() != JointReference::Parameter::Time) return reference_samples_;
+  Eigen::VectorXd qs, dq, ddq;
+  const int n = std::max(1, static_cast<int>(std::ceil(reference_->end() / kReferenceSample)));
+  reference_samples_.reserve(static_cast<std::size_t>(n) + 1);
+  for (int k = 0; k <= n; ++k) {
+    reference_->evaluate(reference_->end() * k / n, qs, dq, ddq);
+    reference_samples_.push_back(qs);
+  }
+  reference_dt_ = reference_->end() / n;
+  return reference_samples_;
+}
+
 std::string ReplanTrigger::blocked(const Path& path, const Curve* curve, double s_star,
-                                   const Eigen::Vector3d& tool, const Eigen::VectorXd& q,
-                                   const JointReference* reference) const {
+                                   const Eigen::Vector3d& tool, const Eigen::VectorXd& q) const {
   if (!enabled()) return "";
   if (path.joint_waypoints.size() >= 2) {
     // what runs is the timed reference, which may leave the edges (blended corners)
-    if (reference != nullptr && reference->parameter() == JointReference::Parameter::Time) {
-      std::vector<Eigen::VectorXd> samples;
-      Eigen::VectorXd qs, dq, ddq;
-      const int n = std::max(1, static_cast<int>(std::ceil(reference->end() / kReferenceSample)));
-      for (int k = 0; k <= n; ++k) {
-        reference->evaluate(reference->end() * k / n, qs, dq, ddq);
-        samples.push_back(qs);
-      }
-      return joint_path_blocked(samples, q, reference->end() / n);
-    }
+    if (const auto& samples = reference_samples(); !samples.empty()) return joint_path_blocked(samples, q, reference_dt_);
     return joint_path_blocked(path.joint_waypoints, q, 0.0);
   }
   return curve != nullptr ? tool_path_blocked(*curve, s_star, tool) : "";

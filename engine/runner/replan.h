@@ -85,6 +85,13 @@ class ReplanTrigger {
   /// Places the moving obstacles where the net sees them now (WorldView's poses).
   void see(const std::vector<ObstaclePose>& view);
 
+  /// The timed joint reference that runs from now on (the trajectory's,
+  /// after every build; null for none; kept by the caller). blocked() is
+  /// asked at every camera frame, the reference changes only when a
+  /// trajectory is built: its samples are taken once, at the first
+  /// blocked() that needs them after this call.
+  void follow(const JointReference* reference);
+
   /// Why the plan's rest is blocked in the net's view ("" when it is not):
   /// a joint path (path.joint_waypoints) from the edge nearest to q on is
   /// not certified at margin from the moving obstacles (whole arm), or the
@@ -92,10 +99,10 @@ class ReplanTrigger {
   /// within margin of one. Either only where it gets closer than the robot
   /// or tool is now (1 mm), so that a robot a damper keeps near an obstacle
   /// is not blocked by where it already is.
-  /// A timed joint `reference` (the trajectory's, may be null) stands for
-  /// the joint path: what runs, sampled every 10 ms, blended corners and all.
+  /// The timed joint reference last follow()ed, when there is one, stands
+  /// for the joint path: what runs, sampled every 10 ms, blended corners and all.
   std::string blocked(const Path& path, const Curve* curve, double s_star, const Eigen::Vector3d& tool,
-                      const Eigen::VectorXd& q, const JointReference* reference = nullptr) const;
+                      const Eigen::VectorXd& q) const;
 
   /// Feeds one tick: the tool position, its distance to the goal, SSM's
   /// speed scale. Returns why the arm is held ("" while it is not): its
@@ -109,6 +116,7 @@ class ReplanTrigger {
   void replanning(double t);
 
  private:
+  const std::vector<Eigen::VectorXd>& reference_samples() const;
   std::string tool_path_blocked(const Curve& curve, double s_star, const Eigen::Vector3d& tool) const;
   // joints: the path's waypoints, or a reference's samples sample_dt [s] apart (0: waypoints)
   std::string joint_path_blocked(const std::vector<Eigen::VectorXd>& joints, const Eigen::VectorXd& q,
@@ -119,6 +127,11 @@ class ReplanTrigger {
   std::vector<Obstacle> shapes_at_start_;  // the moving obstacles at t = 0
   std::vector<Obstacle> seen_;             // ... where the net sees them
   std::unique_ptr<ClearanceWorldQuery> arm_;  // whole-arm queries against them alone
+  const JointReference* reference_ = nullptr;  // follow()'s
+  // its samples, reference_dt_ [s] apart, once sampled
+  mutable std::vector<Eigen::VectorXd> reference_samples_;
+  mutable double reference_dt_ = 0.0;
+  mutable bool sampled_ = false;
   long long replans_ = 0;
   double last_replan_ = -1e300;
   Eigen::Vector3d anchor_ = Eigen::Vector3d::Constant(1e300);  // [m] tool where the held clock started

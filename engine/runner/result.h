@@ -144,6 +144,9 @@ struct RunResult {
     double edt_ms = 0.0, plan_ms = 0.0, trajectory_ms = 0.0;
     Percentiles controller_us, step_us;
     double wall_s = 0.0, sim_s = 0.0, real_time_factor = 0.0;
+    /// [ms] CPU time of the thread that formats and writes trace.csv (off
+    /// the tick: step_us holds only the copy of a row's numbers); 0 without a trace
+    double trace_writer_cpu_ms = 0.0;
   } timing;
   std::array<PluginStamp, 4> plugins;  // planner, trajectory, guidance, controller
   DynamicWorldResult dynamic;

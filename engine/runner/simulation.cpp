@@ -269,8 +269,10 @@ struct Simulation::Impl {
     }
     result.cross_track_rms_m = ticks > 0 ? std::sqrt(cross_track_sq_sum / static_cast<double>(ticks)) : 0.0;
     for (int k = 0; k < 4; ++k) result.limit_violations[k] = limit_monitor.counts()[k];
+    result.timing.trace_writer_cpu_ms = 1e3 * trace.writer_cpu_s();
     if (!finished || written) return;
     trace.finish();
+    result.timing.trace_writer_cpu_ms = 1e3 * trace.writer_cpu_s();  // all of it: the thread has ended
     if (!out_dir.empty()) write_text(out_dir / "result.json", to_json(result));
     written = true;
   }
@@ -364,6 +366,7 @@ struct Simulation::Impl {
     }
     curve = out.curve;
     joint_reference = out.joint_reference;
+    replan_trigger.follow(joint_reference);  // the trigger's samples of what runs now
     if (std::string why = uncertified_reference(); !why.empty()) {
       end({RunStatus::PlanningFailed, "engine: trajectory " + name + ": " + why});
       return false;
@@ -503,8 +506,7 @@ struct Simulation::Impl {
     if (world.version != checked_version && replan_trigger.may_replan(t)) {
       checked_version = world.version;
       std::string blocked =
-          replan_trigger.blocked(path, curve, guided.reference.s_star, state.tool.translation(), state.q,
-                                 joint_reference);
+          replan_trigger.blocked(path, curve, guided.reference.s_star, state.tool.translation(), state.q);
       if (!blocked.empty()) why = std::move(blocked);
     }
     if (why.empty() || !replan_trigger.may_replan(t)) return true;

@@ -1,14 +1,20 @@
 #include "vsnet/runner/trace_writer.h"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <charconv>  // from_chars
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <condition_variable>
 #include <cstring>
+#include <ctime>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "vsnet/common/format_double.h"
 
@@ -42,16 +48,40 @@ std::vector<std::string> TraceWriter::obstacle_columns(const std::vector<std::st
   return columns;
 }
 
+// The ring: kBlocks blocks of kBlockRows rows, filled by the tick in turn
+// and written by the thread in the same order. Block k % kBlocks holds the
+// k-th block handed over; the tick may fill it while fewer than kBlocks
+// blocks wait for the thread (handed - written < kBlocks).
+struct TraceWriter::Ring {
+  explicit Ring(std::size_t columns) {
+    // zeroed now: the pages are touched here, not on the tick's first rows
+    for (auto& block : blocks) block.assign(kBlockRows * columns, 0.0);
+  }
+  double* block(std::size_t k) { return blocks[k % kBlocks].data(); }
+
+  std::array<std::vector<double>, kBlocks> blocks;
+  std::array<std::size_t, kBlocks> rows{};  // rows in each handed-over block
+  std::mutex mutex;
+  std::condition_variable filled, freed;  // a block to write; a block written
+  std::size_t handed = 0, written = 0;    // blocks handed to the thread, written by it
+  bool stop = false;                      // no more blocks: the thread ends when written == handed
+  std::atomic<long long> cpu_ns{0};       // the thread's CPU time after its last block
+  std::thread thread;
+};
+
+TraceWriter::TraceWriter() = default;
+
 TraceWriter::~TraceWriter() { close(); }
 
 void TraceWriter::open(const std::string& path, int dof, const std::vector<std::string>& moving_obstacles) {
   close();
+  dof_ = dof;
   obstacles_ = moving_obstacles.size();
+  columns_ = header(dof).size() + 7 * obstacles_;
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw std::runtime_error(path + ": cannot write the trace: " + std::strerror(errno));
-  // a row is ~800 bytes: stdio's 4 KiB buffer made a write(2) every five
-  // ticks, a system call inside the timed tick (dear in a VM); 1 MiB makes
-  // it one every ~1,300 rows. The bytes written are the same.
+  // the thread hands stdio a block (~40 kB) at a time; 1 MiB of buffer makes
+  // a write(2) every ~1,300 rows. The bytes written are the same.
   std::setvbuf(file_, nullptr, _IOFBF, std::size_t{1} << 20);
   path_ = path;
   write_error_ = 0;
@@ -60,52 +90,131 @@ void TraceWriter::open(const std::string& path, int dof, const std::vector<std::
   for (const auto& c : obstacle_columns(moving_obstacles)) head += "," + c;
   head += '\n';
   if (std::fputs(head.c_str(), file_) == EOF && write_error_ == 0) write_error_ = errno;
+  try {
+    ring_ = std::make_unique<Ring>(columns_);
+    ring_->thread = std::thread([this] { drain(); });
+  } catch (...) {
+    std::fclose(file_);
+    file_ = nullptr;
+    ring_.reset();
+    throw;
+  }
+  next_ = ring_->block(0);
+  rows_ = 0;
 }
 
-void TraceWriter::put(double v) {
-  if (!line_.empty()) line_ += ',';
-  append_double(line_, v);
+namespace {
+
+// Copies the pose as trace.csv has it: x, y, z, qw, qx, qy, qz.
+double* put_pose(double* out, const Eigen::Isometry3d& pose) {
+  const Eigen::Quaterniond quat(pose.linear());
+  for (int i = 0; i < 3; ++i) *out++ = pose.translation()[i];
+  *out++ = quat.w();
+  *out++ = quat.x();
+  *out++ = quat.y();
+  *out++ = quat.z();
+  return out;
 }
+
+double* put_vector(double* out, const Eigen::Ref<const Eigen::VectorXd>& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) *out++ = v[i];
+  return out;
+}
+
+}  // namespace
 
 void TraceWriter::write(const TraceRow& r) {
   if (!file_) return;
-  line_.clear();
-  put(r.t);
-  for (const Eigen::VectorXd* v : {&r.q, &r.dq, &r.cmd_dq})
-    for (Eigen::Index i = 0; i < v->size(); ++i) put((*v)[i]);
-  const Eigen::Quaterniond quat(r.tool.linear());
-  for (int i = 0; i < 3; ++i) put(r.tool.translation()[i]);
-  put(quat.w());
-  put(quat.x());
-  put(quat.y());
-  put(quat.z());
-  put(r.s_star);
-  put(r.cross_track_m);
-  for (int i = 0; i < 3; ++i) put(r.v_ref[i]);
-  for (int i = 0; i < 3; ++i) put(r.w_ref[i]);
-  put(r.min_clearance_m);
-  put(r.controller_us);
-  put_obstacles(r);
-  line_ += '\n';
-  if (std::fwrite(line_.data(), 1, line_.size(), file_) != line_.size() && write_error_ == 0)
-    write_error_ = errno;
-}
-
-void TraceWriter::put_obstacles(const TraceRow& r) {
   if (r.obstacles.size() != obstacles_)
     throw std::logic_error("trace row with " + std::to_string(r.obstacles.size()) + " obstacle poses, header " +
                            std::to_string(obstacles_));
-  for (const Eigen::Isometry3d& pose : r.obstacles) {
-    const Eigen::Quaterniond quat(pose.linear());
-    for (int i = 0; i < 3; ++i) put(pose.translation()[i]);
-    put(quat.w());
-    put(quat.x());
-    put(quat.y());
-    put(quat.z());
+  if (r.q.size() != dof_ || r.dq.size() != dof_ || r.cmd_dq.size() != dof_)
+    throw std::logic_error("trace row with " + std::to_string(r.q.size()) + "/" + std::to_string(r.dq.size()) + "/" +
+                           std::to_string(r.cmd_dq.size()) + " joints, header " + std::to_string(dof_));
+  double* out = next_;
+  *out++ = r.t;
+  for (const Eigen::VectorXd* v : {&r.q, &r.dq, &r.cmd_dq}) out = put_vector(out, *v);
+  out = put_pose(out, r.tool);
+  *out++ = r.s_star;
+  *out++ = r.cross_track_m;
+  out = put_vector(out, r.v_ref);
+  out = put_vector(out, r.w_ref);
+  *out++ = r.min_clearance_m;
+  *out++ = r.controller_us;
+  for (const Eigen::Isometry3d& pose : r.obstacles) out = put_pose(out, pose);
+  next_ = out;
+  if (++rows_ == kBlockRows) hand_over();
+}
+
+void TraceWriter::hand_over() {
+  Ring& ring = *ring_;
+  {
+    std::unique_lock<std::mutex> lock(ring.mutex);
+    ring.rows[ring.handed % kBlocks] = rows_;
+    ++ring.handed;
+    ring.filled.notify_one();
+    // the next block is free unless the thread is a whole ring behind
+    ring.freed.wait(lock, [&] { return ring.handed - ring.written < kBlocks; });
+  }
+  next_ = ring.block(ring.handed);
+  rows_ = 0;
+}
+
+// The thread: each handed-over block's rows as text, in order, until close().
+void TraceWriter::drain() {
+  Ring& ring = *ring_;
+  std::string text;
+  for (;;) {
+    std::size_t k = 0, rows = 0;
+    {
+      std::unique_lock<std::mutex> lock(ring.mutex);
+      ring.filled.wait(lock, [&] { return ring.written < ring.handed || ring.stop; });
+      if (ring.written == ring.handed) break;
+      k = ring.written;
+      rows = ring.rows[k % kBlocks];
+    }
+    try {
+      format_rows(ring.block(k), rows, text);
+      if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() && write_error_ == 0) write_error_ = errno;
+    } catch (const std::bad_alloc&) {  // the text of a block: a few tens of kB
+      if (write_error_ == 0) write_error_ = ENOMEM;
+    }
+    timespec cpu{};
+    if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu) == 0)
+      ring.cpu_ns.store(static_cast<long long>(cpu.tv_sec) * 1000000000LL + cpu.tv_nsec, std::memory_order_relaxed);
+    std::lock_guard<std::mutex> lock(ring.mutex);
+    ++ring.written;
+    ring.freed.notify_one();
+  }
+}
+
+void TraceWriter::format_rows(const double* values, std::size_t rows, std::string& text) const {
+  text.clear();
+  text.reserve(rows * (columns_ * 25 + 1));  // 24 characters at most a number, and its comma
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < columns_; ++c) {
+      if (c > 0) text += ',';
+      append_double(text, *values++);
+    }
+    text += '\n';
   }
 }
 
 void TraceWriter::close() {
+  if (ring_ && ring_->thread.joinable()) {
+    {
+      std::lock_guard<std::mutex> lock(ring_->mutex);
+      if (rows_ > 0) {  // the rows of the tick's block, not yet full
+        ring_->rows[ring_->handed % kBlocks] = rows_;
+        ++ring_->handed;
+      }
+      ring_->stop = true;
+      ring_->filled.notify_one();
+    }
+    ring_->thread.join();
+    rows_ = 0;
+    next_ = nullptr;
+  }
   if (file_ && std::fclose(file_) != 0 && write_error_ == 0) write_error_ = errno;
   file_ = nullptr;
 }
@@ -115,6 +224,10 @@ void TraceWriter::finish() {
   if (write_error_ != 0)
     throw std::runtime_error(path_ + ": cannot write the trace (" + std::strerror(write_error_) +
                              "): it is incomplete");
+}
+
+double TraceWriter::writer_cpu_s() const {
+  return ring_ ? 1e-9 * static_cast<double>(ring_->cpu_ns.load(std::memory_order_relaxed)) : 0.0;
 }
 
 int TraceTable::column(const std::string& name) const {

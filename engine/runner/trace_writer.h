@@ -3,6 +3,7 @@
 // appended, never inserted. Numbers use the shortest round-trip text.
 
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,23 +25,37 @@ struct TraceRow {
   std::vector<Eigen::Isometry3d> obstacles;
 };
 
+// The tick only copies a row's numbers into a block of rows (write());
+// a thread of the writer's own formats full blocks and writes them, so the
+// shortest round-trip text (~70 numbers a row, ~1.8 us) is not in the
+// control tick's time. The tick waits only when every block is full (the
+// thread a whole buffer behind). The bytes written are what one thread
+// formatting row by row wrote.
 class TraceWriter {
  public:
-  TraceWriter() = default;
+  TraceWriter();
   TraceWriter(const TraceWriter&) = delete;
   TraceWriter& operator=(const TraceWriter&) = delete;
   ~TraceWriter();
   /// Opens `path` and writes the header for `dof` joints, and 7 columns
   /// per moving obstacle named in `moving_obstacles` (appended after the
-  /// contract's columns: obstacle_columns()); throws on failure.
+  /// contract's columns: obstacle_columns()); starts the writing thread;
+  /// throws on failure.
   void open(const std::string& path, int dof, const std::vector<std::string>& moving_obstacles = {});
   bool is_open() const { return file_ != nullptr; }
+  /// Records one row (q, dq, cmd_dq of `dof` entries, the obstacles of the
+  /// header: std::logic_error otherwise). Its text is written later, in order.
   void write(const TraceRow& row);
-  /// Closes the file (never throws; the destructor calls it).
+  /// Writes every recorded row, joins the thread and closes the file (never
+  /// throws; the destructor calls it: a run ended by an exception keeps
+  /// every row it recorded).
   void close();
-  /// Closes the file; throws std::runtime_error if any write since open()
+  /// close(), then throws std::runtime_error if any write since open()
   /// failed (a full disk): a run never ends "reached" beside a cut trace.
   void finish();
+  /// [s] CPU time of the writing thread so far (formatting and writing the
+  /// rows; up to the last full block while it runs, all of it after close()).
+  double writer_cpu_s() const;
 
   static std::vector<std::string> header(int dof);
   /// The columns of the moving obstacles' poses: per obstacle
@@ -51,14 +66,23 @@ class TraceWriter {
   /// that would repeat an earlier one's name.
   static std::vector<std::string> obstacle_columns(const std::vector<std::string>& moving_obstacles);
 
+  /// Rows in a block, and blocks in the ring (public for the tests).
+  static constexpr std::size_t kBlockRows = 256, kBlocks = 4;
+
  private:
-  void put(double v);
-  void put_obstacles(const TraceRow& r);
+  struct Ring;  // the blocks, the thread and what they share
+  void hand_over();  // the tick's full block to the thread; waits for a free one
+  void drain();      // the thread's loop
+  void format_rows(const double* values, std::size_t rows, std::string& text) const;
   std::FILE* file_ = nullptr;
   std::string path_;
-  int write_error_ = 0;  // errno of the first failed write, 0 if none
-  std::string line_;
+  int write_error_ = 0;  // errno of the first failed write, 0 if none (read after the join)
+  int dof_ = 0;
   std::size_t obstacles_ = 0;  // moving obstacles in each row
+  std::size_t columns_ = 0;    // numbers in each row
+  double* next_ = nullptr;     // where the next row's numbers go (the tick's block)
+  std::size_t rows_ = 0;       // rows in the tick's block
+  std::unique_ptr<Ring> ring_;
 };
 
 /// A trace file that cannot be read: bad input (exit 2), not a fault.

@@ -356,9 +356,55 @@ TEST(ReplanTrigger, WatchesTheBlendedReferenceNotOnlyThePolyline) {
   path.joint_waypoints = c.path;
   const Eigen::Vector3d tool = Eigen::Vector3d::Zero();  // unused for joint paths
   EXPECT_EQ(trigger.blocked(path, nullptr, 0.0, tool, c.path.front()), "");
-  const std::string why = trigger.blocked(path, nullptr, 0.0, tool, c.path.front(), &c.free_blend.ref());
+  trigger.follow(&c.free_blend.ref());
+  const std::string why = trigger.blocked(path, nullptr, 0.0, tool, c.path.front());
   EXPECT_NE(why.find("blocked: joint path (its timed reference) by t = "), std::string::npos) << why;
   EXPECT_NE(why.find("ball"), std::string::npos) << why;
+}
+
+// The trigger samples a followed reference once, not at every camera frame,
+// and samples again after follow(): the same object rebuilt in place (as a
+// trajectory plugin rebuilds its reference on a replan) is seen anew.
+TEST(ReplanTrigger, SamplesAReferenceOnceAndAgainAfterFollow) {
+  // the blend, or the same path without it (it stops at the corner), counting evaluations
+  class Counted final : public JointReference {
+   public:
+    const JointReference* now = nullptr;
+    mutable int evaluations = 0;
+    Parameter parameter() const override { return now->parameter(); }
+    double end() const override { return now->end(); }
+    void evaluate(double t, Vec& q, Vec& dq, Vec& ddq) const override {
+      ++evaluations;
+      now->evaluate(t, q, dq, ddq);
+    }
+  };
+  const Corner c = corner();
+  const double radius = c.polyline_clearance - 0.03;
+  const std::vector<Obstacle> obstacles{
+      {"ball", {Shape::sphere(radius, Eigen::Isometry3d(Eigen::Translation3d(c.centre)))}, true}};
+  ReplanTrigger trigger(ReplanConfig{}, panda(), Eigen::Isometry3d::Identity(), obstacles, {0});
+  trigger.see({{"ball", Eigen::Isometry3d::Identity()}});
+  Path path;
+  path.joint_waypoints = c.path;
+  const Timed stopping = timed(c.path, test::empty_query(), {{"blend", "false"}});
+  Counted reference;
+  reference.now = &c.free_blend.ref();
+  trigger.follow(&reference);
+  EXPECT_EQ(reference.evaluations, 0);  // sampled when first needed
+  const std::string first = trigger.blocked(path, nullptr, 0.0, Eigen::Vector3d::Zero(), c.path.front());
+  EXPECT_NE(first.find("its timed reference"), std::string::npos) << first;
+  const int samples = reference.evaluations;
+  EXPECT_EQ(samples, static_cast<int>(std::ceil(c.free_blend.ref().end() / 0.01)) + 1);
+  for (int frame = 0; frame < 3; ++frame)
+    EXPECT_EQ(trigger.blocked(path, nullptr, 0.0, Eigen::Vector3d::Zero(), c.path.front()), first);
+  EXPECT_EQ(reference.evaluations, samples);
+  // rebuilt in place: the reference now stops at the corner, clear of the ball
+  reference.now = &stopping.ref();
+  trigger.follow(&reference);
+  EXPECT_EQ(trigger.blocked(path, nullptr, 0.0, Eigen::Vector3d::Zero(), c.path.front()), "");
+  EXPECT_GT(reference.evaluations, samples);
+  trigger.follow(nullptr);  // no reference: the polyline, also clear
+  EXPECT_EQ(trigger.blocked(path, nullptr, 0.0, Eigen::Vector3d::Zero(), c.path.front()), "");
 }
 
 // The engine's check: a reference over the acceleration limits is refused
