@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <charconv>  // from_chars
+#include <charconv>  // to_chars, from_chars
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -16,7 +16,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "vsnet/common/format_double.h"
 
 namespace vsnet {
 
@@ -75,6 +74,7 @@ TraceWriter::~TraceWriter() { close(); }
 
 void TraceWriter::open(const std::string& path, int dof, const std::vector<std::string>& moving_obstacles) {
   close();
+  ring_.reset();  // the last file's thread and its CPU time
   dof_ = dof;
   obstacles_ = moving_obstacles.size();
   columns_ = header(dof).size() + 7 * obstacles_;
@@ -93,7 +93,7 @@ void TraceWriter::open(const std::string& path, int dof, const std::vector<std::
   try {
     ring_ = std::make_unique<Ring>(columns_);
     ring_->thread = std::thread([this] { drain(); });
-  } catch (...) {
+  } catch (...) {  // no thread: no trace
     std::fclose(file_);
     file_ = nullptr;
     ring_.reset();
@@ -163,7 +163,12 @@ void TraceWriter::hand_over() {
 // The thread: each handed-over block's rows as text, in order, until close().
 void TraceWriter::drain() {
   Ring& ring = *ring_;
-  std::string text;
+  std::vector<char> text;
+  try {
+    text.resize(kBlockRows * columns_ * (kNumberRoom + 1));
+  } catch (const std::bad_alloc&) {
+    write_error_ = ENOMEM;  // the blocks are still taken and returned: the tick never waits for ever
+  }
   for (;;) {
     std::size_t k = 0, rows = 0;
     {
@@ -173,11 +178,9 @@ void TraceWriter::drain() {
       k = ring.written;
       rows = ring.rows[k % kBlocks];
     }
-    try {
-      format_rows(ring.block(k), rows, text);
-      if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() && write_error_ == 0) write_error_ = errno;
-    } catch (const std::bad_alloc&) {  // the text of a block: a few tens of kB
-      if (write_error_ == 0) write_error_ = ENOMEM;
+    if (!text.empty()) {
+      const std::size_t size = format_rows(ring.block(k), rows, text.data());
+      if (std::fwrite(text.data(), 1, size, file_) != size && write_error_ == 0) write_error_ = errno;
     }
     timespec cpu{};
     if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu) == 0)
@@ -188,16 +191,18 @@ void TraceWriter::drain() {
   }
 }
 
-void TraceWriter::format_rows(const double* values, std::size_t rows, std::string& text) const {
-  text.clear();
-  text.reserve(rows * (columns_ * 25 + 1));  // 24 characters at most a number, and its comma
+// The rows' text into `out` (room for kNumberRoom + 1 characters a number):
+// append_double's text (format_double.h), written in place rather than
+// appended to a string number by number. Returns its length.
+std::size_t TraceWriter::format_rows(const double* values, std::size_t rows, char* out) const {
+  char* const start = out;
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < columns_; ++c) {
-      if (c > 0) text += ',';
-      append_double(text, *values++);
+      out = std::to_chars(out, out + kNumberRoom, *values++).ptr;
+      *out++ = c + 1 < columns_ ? ',' : '\n';
     }
-    text += '\n';
   }
+  return static_cast<std::size_t>(out - start);
 }
 
 void TraceWriter::close() {

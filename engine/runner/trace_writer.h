@@ -73,7 +73,8 @@ class TraceWriter {
   struct Ring;  // the blocks, the thread and what they share
   void hand_over();  // the tick's full block to the thread; waits for a free one
   void drain();      // the thread's loop
-  void format_rows(const double* values, std::size_t rows, std::string& text) const;
+  std::size_t format_rows(const double* values, std::size_t rows, char* out) const;
+  static constexpr std::size_t kNumberRoom = 32;  // to_chars' room; the longest shortest double is 24
   std::FILE* file_ = nullptr;
   std::string path_;
   int write_error_ = 0;  // errno of the first failed write, 0 if none (read after the join)
