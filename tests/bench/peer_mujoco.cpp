@@ -1,7 +1,8 @@
 // The tick against a peer, in one process: a scenario runs through vsnet
-// (its whole tick: Bullet step + monitors + guidance + controller + trace
-// row), then the same Panda and the same obstacles are built in MuJoCo
-// (Debian libmujoco-dev 2.2.2) from the same facts and stepped along the
+// (its whole tick: Bullet step + monitors + guidance + controller + the trace
+// row's copy, formatted on a writer thread), then the same Panda and the
+// same obstacles are built in MuJoCo (Debian libmujoco-dev 2.2.2) from the
+// same facts and stepped along the
 // joint-velocity commands vsnet recorded, timing bare mj_step.
 //
 //   build/bench/peer_mujoco [SCENARIO.yaml] [--repeat N] [--plugin-path DIR] [--print-mjcf]
@@ -280,7 +281,7 @@ int main(int argc, char** argv) {
                 "mean %.2f contacts/step; max |q_mujoco - q_vsnet| %.4f rad)\n",
                 mj_versionString(), mj, contacts / std::max<std::size_t>(1, step_us.size()), worst_q);
     std::printf("vsnet tick (timing.step_us): median %.2f us (Bullet MLCP step + monitors + guidance + "
-                "controller + trace row; controller %.2f us)\n",
+                "controller + the trace row's copy (formatted on a writer thread); controller %.2f us)\n",
                 ours, median(controller_rounds));
     std::printf("ratio vsnet tick / mj_step: %.2f\n", ours / mj);
     mj_deleteModel(m);
