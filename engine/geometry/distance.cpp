@@ -68,8 +68,19 @@ double segment_segment(const Vector3d& p1, const Vector3d& q1, const Vector3d& p
     } else {
       const double b = d1.dot(d2);
       const double denom = a * e - b * b;
-      // parallel segments: every s on the overlap is optimal, take one end
-      s = denom > 1e-14 * a * e ? clamp01((b * f - c * e) / denom) : 0.0;
+      if (denom > 1e-14 * a * e) {
+        s = clamp01((b * f - c * e) / denom);
+      } else {
+        // within 1e-7 rad of parallel a e - b^2 cancels to noise, and taking
+        // an end for s (right when exactly parallel: then every s on the
+        // overlap is optimal) is up to |d1| sin(angle) too far. The same
+        // quotient by Lagrange's identity has no cancellation: its terms are
+        // cross products, accurate down to angles near the rounding of the
+        // directions themselves; below 1e-12 rad the end is within 1e-12 |d1|.
+        const Vector3d n = d1.cross(d2);
+        const double n2 = n.squaredNorm();
+        s = n2 > 1e-24 * a * e ? clamp01(n.dot(d2.cross(r)) / n2) : 0.0;
+      }
       t = (b * s + f) / e;
       if (t < 0.0) {
         t = 0.0;
@@ -220,62 +231,113 @@ DistanceResult capsule_box(const Capsule& c, const Eigen::Isometry3d& pose, cons
   return r;
 }
 
-DistanceResult capsule_cylinder(const Capsule& c, const Eigen::Isometry3d& pose, double radius,
-                                double half_length) {
-  const Eigen::Matrix3d& R = pose.linear();
-  const Vector3d p0 = R.transpose() * (c.a - pose.translation());
-  const Vector3d d = R.transpose() * (c.b - c.a);
-  auto point = [&](double t) -> Vector3d { return p0 + t * d; };
-  // gradient of the cylinder's signed distance at x (continuous outside)
+namespace {
+
+// The capsule's core segment in the cylinder frame against the solid cylinder
+// of `radius` and `half_length` along z: the parameter t in [0, 1] of the
+// segment's point deepest in (or nearest to) it. The signed distance of a
+// solid cylinder is convex, so its minimum along the segment is the root of
+// a monotone derivative: a bracketed Illinois (regula falsi) iteration to
+// 1e-13 in t.
+double closest_cylinder_parameter(const Vector3d& p0, const Vector3d& d, double radius, double half_length) {
+  // gradient of the cylinder's signed distance at x (continuous outside).
+  // sqrt(x^2 + y^2), not hypot: every coordinate is far below 1e150 m (shape
+  // sizes are capped at 100 m), so nothing overflows; what underflows is
+  // below 1e-150 m, where the guards below take over
   auto gradient = [&](const Vector3d& x) -> Vector3d {
-    const double rho = std::hypot(x.x(), x.y());
+    const double rho = std::sqrt(x.x() * x.x() + x.y() * x.y());
     const Vector3d radial = rho > 0.0 ? Vector3d(x.x() / rho, x.y() / rho, 0.0) : Vector3d::Zero();
     const Vector3d axial(0.0, 0.0, x.z() >= 0.0 ? 1.0 : -1.0);
     const double dr = rho - radius, dz = std::abs(x.z()) - half_length;
     if (dr > 0.0 || dz > 0.0) {
       const double qr = std::max(dr, 0.0), qz = std::max(dz, 0.0);
-      const double n = std::hypot(qr, qz);
+      const double n = std::sqrt(qr * qr + qz * qz);
+      if (!(n > 0.0)) return qr >= qz ? radial : axial;  // both below 1e-154 m: on the surface
       return (qr / n) * radial + (qz / n) * axial;
     }
     return dr > dz ? radial : axial;
   };
-  auto slope = [&](double t) { return gradient(point(t)).dot(d); };
+  auto slope = [&](double t) { return gradient(p0 + t * d).dot(d); };
 
-  double t_star = 0.0;
   const double g0 = slope(0.0);
-  const double g1 = g0 < 0.0 ? slope(1.0) : 0.0;
-  if (g0 >= 0.0) {
-    t_star = 0.0;
-  } else if (g1 <= 0.0) {
-    t_star = 1.0;
-  } else {
-    // Illinois: regula falsi that halves the stale end's value, superlinear
-    // on the smooth (separated) branch and always bracketed
-    double lo = 0.0, hi = 1.0, g_lo = g0, g_hi = g1;
-    int side = 0;
-    t_star = 0.5;
-    for (int it = 0; it < 100 && hi - lo > 1e-13; ++it) {
-      double t = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-      if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
-      const double g = slope(t);
-      t_star = t;
-      if (g == 0.0) break;
-      if (g < 0.0) {
-        lo = t;
-        g_lo = g;
-        if (side == -1) g_hi *= 0.5;
-        side = -1;
-      } else {
-        hi = t;
-        g_hi = g;
-        if (side == 1) g_lo *= 0.5;
-        side = 1;
-      }
+  if (g0 >= 0.0) return 0.0;
+  const double g1 = slope(1.0);
+  if (g1 <= 0.0) return 1.0;
+  // Illinois: regula falsi that halves the stale end's value, superlinear
+  // on the smooth (separated) branch and always bracketed. It crawls where
+  // one side's slope is nearly flat (a capsule within 1e-9 rad of the axis
+  // running past a rim: 2e-8 m too far after 100 steps), so every third
+  // step bisects unless the bracket has halved since the last third: at most
+  // 3 x 44 steps to 1e-13.
+  double lo = 0.0, hi = 1.0, g_lo = g0, g_hi = g1;
+  int side = 0;
+  double t_star = 0.5, mark = 1.0;
+  for (int it = 0; it < 200 && hi - lo > 1e-13; ++it) {
+    double t = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    if (it % 3 == 2) {
+      if (hi - lo > 0.5 * mark) t = 0.5 * (lo + hi);
+      mark = hi - lo;
+    }
+    if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
+    const double g = slope(t);
+    t_star = t;
+    if (g == 0.0) break;
+    if (g < 0.0) {
+      lo = t;
+      g_lo = g;
+      if (side == -1) g_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = t;
+      g_hi = g;
+      if (side == 1) g_lo *= 0.5;
+      side = 1;
     }
   }
+  return t_star;
+}
 
-  const Vector3d x = point(t_star);
-  const double rho = std::hypot(x.x(), x.y());
+}  // namespace
+
+double capsule_cylinder_side(const Capsule& c, const Vector3d& axis_a, const Vector3d& axis_b, double radius,
+                             DistanceResult& result, bool& exact) {
+  const Vector3d d1 = c.b - c.a, d2 = axis_b - axis_a;
+  double s = 0.0, t = 0.0;
+  const double gap2 = segment_segment(c.a, c.b, axis_a, axis_b, s, t);
+  const double gap = std::sqrt(gap2);
+  // t at an end: the nearest point of the enclosing capsule may be on a
+  // hemisphere, outside the cylinder. Inside the radius: penetrating.
+  exact = t > 0.0 && t < 1.0 && gap > radius;
+  if (exact) {
+    // segment_segment's parallel branch takes an end of the capsule's segment,
+    // not the minimiser (up to |d1| * 1e-7 too far within 1e-7 rad of
+    // parallel): those go to the iteration
+    const double a = d1.squaredNorm(), e = d2.squaredNorm(), b = d1.dot(d2);
+    exact = a <= 1e-30 || a * e - b * b > 1e-14 * a * e;
+  }
+  // t inside (0, 1): the core difference is normal to the axis, so the
+  // enclosing capsule's nearest point is on the cylinder's side, and the
+  // cylinder lies inside that capsule: both have this distance
+  if (exact) result = from_cores(c.a + s * d1, c.radius, axis_a + t * d2, radius, Vector3d::UnitZ());
+  return gap - c.radius - radius;
+}
+
+DistanceResult capsule_cylinder(const Capsule& c, const Eigen::Isometry3d& pose, double radius,
+                                double half_length) {
+  DistanceResult r;
+  bool exact = false;
+  const Vector3d half_axis = pose.linear().col(2) * half_length;
+  capsule_cylinder_side(c, pose.translation() - half_axis, pose.translation() + half_axis, radius, r, exact);
+  return exact ? r : capsule_cylinder_iterative(c, pose, radius, half_length);
+}
+
+DistanceResult capsule_cylinder_iterative(const Capsule& c, const Eigen::Isometry3d& pose, double radius,
+                                          double half_length) {
+  const Eigen::Matrix3d& R = pose.linear();
+  const Vector3d p0 = R.transpose() * (c.a - pose.translation());
+  const Vector3d d = R.transpose() * (c.b - c.a);
+  const Vector3d x = p0 + closest_cylinder_parameter(p0, d, radius, half_length) * d;
+  const double rho = std::sqrt(x.x() * x.x() + x.y() * x.y());
   const double dr = rho - radius, dz = std::abs(x.z()) - half_length;
   const double zsign = x.z() >= 0.0 ? 1.0 : -1.0;
   Vector3d q = x;

@@ -44,11 +44,26 @@ DistanceResult capsule_capsule(const Capsule& c, const Capsule& d);
 DistanceResult capsule_box(const Capsule& c, const Eigen::Isometry3d& pose,
                            const Eigen::Vector3d& half);
 /// Solid cylinder along the local z axis of `pose`, centred on its origin.
-/// Exact: the signed distance of a solid cylinder is convex, so its minimum
-/// along the segment is the root of a monotone derivative, found by a
-/// bracketed Illinois (regula falsi) iteration to 1e-13 in the parameter.
+/// Exact: capsule_cylinder_side's closed form where it applies (the common
+/// case, the capsule beside the cylinder), else capsule_cylinder_iterative.
 DistanceResult capsule_cylinder(const Capsule& c, const Eigen::Isometry3d& pose, double radius,
                                 double half_length);
+/// The capsule `c` against the capsule around a solid cylinder's axis segment
+/// axis_a-axis_b with the cylinder's `radius`, which contains the cylinder:
+/// returns that capsule-capsule distance, a lower bound of the cylinder's.
+/// `exact` tells whether it is the cylinder's distance itself, and then
+/// `result` holds it with its witnesses (else `result` is untouched): when the
+/// segments' nearest points are separated by more than `radius` and the
+/// axis's lies strictly inside its segment, the enclosing capsule's nearest
+/// point is on the cylinder's side. Not exact: nearest at an end face or a
+/// rim, penetrating, within 1e-7 rad of parallel, a flat cylinder.
+double capsule_cylinder_side(const Capsule& c, const Eigen::Vector3d& axis_a, const Eigen::Vector3d& axis_b,
+                             double radius, DistanceResult& result, bool& exact);
+/// The general case: the signed distance of a solid cylinder is convex, so
+/// its minimum along the segment is the root of a monotone derivative, found
+/// by a bracketed Illinois (regula falsi) iteration to 1e-13 in the parameter.
+DistanceResult capsule_cylinder_iterative(const Capsule& c, const Eigen::Isometry3d& pose, double radius,
+                                          double half_length);
 /// The ground: the half space z <= 0.
 DistanceResult capsule_ground(const Capsule& c);
 

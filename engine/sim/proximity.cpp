@@ -113,15 +113,18 @@ void ProximityQuery::set_enclosing(Item& item) {
   item.enclosing = {s.pose.translation() - half, s.pose.translation() + half, s.radius};
 }
 
-bool ProximityQuery::farther_than(const Posed& p, const Item& item, double bound) {
-  // the capsule-cylinder distance is an iteration; the capsule-capsule one is
-  // closed and bounds it from below once the capsules are apart (> 0): a
-  // shape skipped here is no nearer than `bound`, so no result changes
-  if (!item.bounded) return false;
-  double s = 0.0, t = 0.0;
-  const double lower = std::sqrt(segment_segment(p.capsule.a, p.capsule.b, item.enclosing.a, item.enclosing.b, s, t)) -
-                       p.capsule.radius - item.enclosing.radius;
-  return lower > 0.0 && lower - kBoundSlack >= bound;
+bool ProximityQuery::cylinder_distance(const Posed& p, const Item& item, double bound, DistanceResult& result) {
+  // the capsule around the cylinder's axis holds the cylinder: its distance
+  // (closed) bounds the cylinder's from below once the capsules are apart
+  // (> 0), so a shape skipped here is no nearer than `bound` and no result
+  // changes; beside the cylinder it is the distance itself, else iterate
+  bool exact = false;
+  const double lower =
+      capsule_cylinder_side(p.capsule, item.enclosing.a, item.enclosing.b, item.enclosing.radius, result, exact);
+  if (lower > 0.0 && lower - kBoundSlack >= bound) return false;
+  // what capsule_shape computes, without its second pass over the segments
+  if (!exact) result = capsule_cylinder_iterative(p.capsule, item.shape.pose, item.shape.radius, 0.5 * item.shape.length);
+  return true;
 }
 
 ProximityQuery::Posed ProximityQuery::pose_shape(const RobotShape& rs,
@@ -193,9 +196,13 @@ int ProximityQuery::nearest_item(std::size_t r, int o, const Posed& p, double bo
   int best_item = -1;
   const bool capsule = robot_[r].capsule;
   auto consider = [&](int i) {
-    if (capsule && farther_than(p, items_[i], best)) return;
+    DistanceResult d;
+    if (capsule && items_[i].bounded) {
+      if (!cylinder_distance(p, items_[i], best, d)) return;
+    } else {
+      d = distance(robot_[r], p, items_[i].shape);
+    }
     ++evaluations_;
-    const DistanceResult d = distance(robot_[r], p, items_[i].shape);
     if (d.distance < best) {
       best = d.distance;
       best_item = i;

@@ -164,9 +164,10 @@ class ProximityQuery {
 
   Posed pose_shape(const RobotShape& rs, const Eigen::Isometry3d& link_world) const;
   static void set_enclosing(Item& item);
-  // Whether the robot capsule `p` is certainly no nearer to `item` than
-  // `bound` (by its enclosing capsule): the exact distance is not needed.
-  static bool farther_than(const Posed& p, const Item& item, double bound);
+  // The robot capsule `p` against a bounded (cylinder) item: false when its
+  // enclosing capsule is already no nearer than `bound` (the exact distance
+  // is not needed), else true with that distance in `result`.
+  static bool cylinder_distance(const Posed& p, const Item& item, double bound, DistanceResult& result);
   DistanceResult distance(const RobotShape& rs, const Posed& p, const Shape& other) const;
   DistanceResult ground_distance(const RobotShape& rs, const Posed& p) const;
   void set_world_poses(const Poses& poses, bool world_frame) const;
