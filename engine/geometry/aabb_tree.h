@@ -34,6 +34,28 @@ inline double box_lower_bound(const Eigen::AlignedBox3d& a, const Eigen::Aligned
   return apart ? std::sqrt(d2) : -std::numeric_limits<double>::infinity();
 }
 
+/// box_lower_bound squared, without its sqrt (the search tests it for every
+/// node it reaches): -1 for overlapping boxes, ordered like box_lower_bound.
+inline double box_gap2(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  double d2 = 0.0;
+  bool apart = false;
+  for (int i = 0; i < 3; ++i) {
+    const double gap = std::max(a.min()[i] - b.max()[i], b.min()[i] - a.max()[i]);
+    if (gap > 0.0) {
+      d2 += gap * gap;
+      apart = true;
+    }
+  }
+  return apart ? d2 : -1.0;
+}
+
+/// box_lower_bound(a, b) >= bound from box_gap2(a, b) (up to the rounding of
+/// bound^2, as far below the boxes' own as the sqrt's).
+inline bool no_nearer(double gap2, double bound) {
+  if (gap2 < 0.0) return bound == -std::numeric_limits<double>::infinity();
+  return bound <= 0.0 || gap2 >= bound * bound;
+}
+
 class AabbTree {
  public:
   struct Node {
@@ -115,14 +137,14 @@ class AabbTree {
     stack[top++] = root;
     while (top > 0) {
       const Node& node = nodes_[stack[--top]];
-      if (box_lower_bound(query, node.box) >= best) continue;
+      if (no_nearer(box_gap2(query, node.box), best)) continue;
       if (node.left < 0) {
         for (int i = node.first; i < node.first + node.count; ++i)
-          if (i != skip && box_lower_bound(query, items[i].box) < best) consider(i);
+          if (i != skip && !no_nearer(box_gap2(query, items[i].box), best)) consider(i);
         continue;
       }
-      const double dl = box_lower_bound(query, nodes_[node.left].box);
-      const double dr = box_lower_bound(query, nodes_[node.right].box);
+      const double dl = box_gap2(query, nodes_[node.left].box);
+      const double dr = box_gap2(query, nodes_[node.right].box);
       if (top + 2 > kStack) throw std::logic_error("AabbTree: tree too deep");
       stack[top++] = dl <= dr ? node.right : node.left;
       stack[top++] = dl <= dr ? node.left : node.right;

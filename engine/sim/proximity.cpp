@@ -130,12 +130,12 @@ bool ProximityQuery::cylinder_distance(const Posed& p, const Item& item, double 
 ProximityQuery::Posed ProximityQuery::pose_shape(const RobotShape& rs,
                                                  const Eigen::Isometry3d& link_world) const {
   Posed p;
-  p.shape = rs.shape;
-  p.shape.pose = link_world * rs.shape.pose;
-  if (rs.capsule) {
+  if (rs.capsule) {  // its world Shape is never read: the closed forms take the capsule
     p.capsule = to_capsule(rs.shape, link_world);
     p.box = capsule_aabb(p.capsule);
   } else {
+    p.shape = rs.shape;
+    p.shape.pose = link_world * rs.shape.pose;
     p.box = world_aabb(p.shape);
   }
   return p;

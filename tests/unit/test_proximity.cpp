@@ -146,6 +146,35 @@ TEST_F(ProximityTest, TreeEqualsBruteForceInClutter) {
   EXPECT_GT(pairs_seen, 2000);
 }
 
+// The tree's prune test without the sqrt: box_gap2 and no_nearer decide as
+// box_lower_bound >= bound does, on random boxes (apart, touching, nested)
+// and bounds (negative, zero, a rounding away from the gap, infinite).
+TEST(AabbTreeBounds, SquaredGapPrunesLikeTheLowerBound) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), w(0.0, 0.5);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  int pruned = 0, kept = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d c(u(rng), u(rng), u(rng)), e(w(rng), w(rng), w(rng));
+    const Eigen::AlignedBox3d a(c - e, c + e);
+    const Eigen::Vector3d c2 = i % 7 == 0 ? c : Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d e2(w(rng), w(rng), w(rng));
+    const Eigen::AlignedBox3d b(c2 - e2, c2 + e2);
+    const double lower = box_lower_bound(a, b);
+    for (double bound : {-kInf, -0.1, 0.0, 0.3 * u(rng) + 0.3, lower, std::nextafter(lower, kInf), kInf}) {
+      const bool expected = lower >= bound, mine = no_nearer(box_gap2(a, b), bound);
+      // a bound within rounding of the gap may go either way (bound^2 is
+      // rounded, so is the sqrt); pruning is never wrong beyond that
+      if (std::isfinite(bound) && std::isfinite(lower) && std::abs(lower - bound) <= 1e-15 * std::abs(bound))
+        continue;
+      ASSERT_EQ(mine, expected) << "box " << i << " bound " << bound;
+      (expected ? pruned : kept) += 1;
+    }
+  }
+  EXPECT_GT(pruned, 20000);
+  EXPECT_GT(kept, 20000);
+}
+
 // Every link's minimum over every shape of every obstacle, by brute force
 // (the Panda's shapes are capsules: the closed forms the query uses).
 std::vector<double> brute_force_per_link(const RobotModel& model, const Poses& poses,
