@@ -60,6 +60,38 @@ void gjk(benchmark::State& state, Shape::Type type) {
   }
 }
 
+// Capsule-cylinder by case: the pairs of make_pairs split by whether the
+// closed form beside the cylinder applies (capsule_cylinder_side), and the
+// iteration alone on the same pairs (what every pair cost before issue 19).
+void cylinder_case(benchmark::State& state, bool beside, bool iterate) {
+  const Pairs p = make_pairs(Shape::Type::Cylinder);
+  std::vector<Capsule> caps;
+  std::vector<Shape> cyls;
+  for (std::size_t k = 0; k < p.capsules.size(); ++k) {
+    const Capsule c = to_capsule(p.capsules[k], Eigen::Isometry3d::Identity());
+    const Shape& s = p.others[k];
+    const Eigen::Vector3d half = s.pose.linear().col(2) * (0.5 * s.length);
+    DistanceResult r;
+    bool exact = false;
+    capsule_cylinder_side(c, s.pose.translation() - half, s.pose.translation() + half, s.radius, r, exact);
+    if (exact != beside) continue;
+    caps.push_back(c);
+    cyls.push_back(s);
+  }
+  state.counters["pairs"] = static_cast<double>(caps.size());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Shape& s = cyls[i];
+    benchmark::DoNotOptimize(iterate ? capsule_cylinder_iterative(caps[i], s.pose, s.radius, 0.5 * s.length)
+                                     : capsule_cylinder(caps[i], s.pose, s.radius, 0.5 * s.length));
+    if (++i == caps.size()) i = 0;
+  }
+}
+
+BENCHMARK_CAPTURE(cylinder_case, beside_closed_form, true, false);
+BENCHMARK_CAPTURE(cylinder_case, beside_iterated, true, true);
+BENCHMARK_CAPTURE(cylinder_case, others_closed_form_tried, false, false);
+BENCHMARK_CAPTURE(cylinder_case, others_iterated, false, true);
 BENCHMARK_CAPTURE(closed_form, capsule_sphere, Shape::Type::Sphere);
 BENCHMARK_CAPTURE(closed_form, capsule_capsule, Shape::Type::Capsule);
 BENCHMARK_CAPTURE(closed_form, capsule_box, Shape::Type::Box);
