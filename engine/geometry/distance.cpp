@@ -134,7 +134,10 @@ double closest_box_parameter(const Vector3d& p0, const Vector3d& d, const Vector
       if (t > 0.0 && t < 1.0) breaks[n++] = t;
     }
   }
-  std::sort(breaks, breaks + n);
+  // insertion sort of at most 6 (std::sort here draws GCC 12's false
+  // -Warray-bounds from its 16-element insertion threshold)
+  for (int k = 1; k < n; ++k)
+    for (int j = k; j > 0 && breaks[j] < breaks[j - 1]; --j) std::swap(breaks[j], breaks[j - 1]);
   double lo = 0.0, g_lo = g0;
   double hi = 1.0, g_hi = g1;
   for (int k = 0; k < n; ++k) {
