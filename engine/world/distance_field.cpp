@@ -508,6 +508,23 @@ void envelope_columns(std::int32_t* first, int nx, std::ptrdiff_t stride, int n,
     envelope_block(first, x0, std::min(kLanes, nx - x0), stride, n, kind, scratch.lines.data(), scratch.env);
 }
 
+// The squared 2-D EDT of one z-slab (nx * ny voxels at occ, out): the x pass
+// of its rows, then the envelope along y. A slab without an occupied voxel
+// is "none" throughout after the x pass and its envelope leaves it so: one
+// fill instead (a third of the slabs of a table-top cell, above the
+// obstacles).
+void slab_pass(const std::uint8_t* occ, std::int32_t* out, int nx, int ny, Kernel kernel,
+               EnvelopeScratch& scratch) {
+  int j0 = 0;  // the first row with an occupied voxel
+  while (j0 < ny && next_occupied(occ + std::ptrdiff_t(j0) * nx, 0, nx) == nx) ++j0;
+  if (j0 == ny) {
+    std::fill(out, out + std::ptrdiff_t(nx) * ny, kNone);
+    return;
+  }
+  for (int j = 0; j < ny; ++j) row_pass(occ + std::ptrdiff_t(j) * nx, out + std::ptrdiff_t(j) * nx, nx);
+  if (ny > 1) envelope_columns(out, nx, nx, ny, {false, false}, kernel, scratch);
+}
+
 // Runs body(begin, end) over [0, count) split into `threads` contiguous parts.
 template <class Body>
 void split(int count, int threads, Body body) {
@@ -539,31 +556,25 @@ DistanceField::DistanceField(VoxelGrid grid, int threads) : grid_(std::move(grid
   const std::ptrdiff_t plane = std::ptrdiff_t(nx) * ny;
   const std::uint8_t* occ = grid_.data().data();
   const Kernel kernel = pick_kernel(grid_);
-  // x: rows, in order of memory
-  split(ny * nz, threads, [&](int begin, int end) {
-    for (int r = begin; r < end; ++r) row_pass(occ + std::ptrdiff_t(r) * nx, g + std::ptrdiff_t(r) * nx, nx);
+  // x then y, one z-slab at a time: the slab's squared distances (nx * ny
+  // values, 40 kB at 100 x 100) are still in the core's cache when the y
+  // envelope reads them back, where a whole x pass first (2.6 MB at 650k
+  // voxels) sent them out to L3 and back
+  split(nz, threads, [&](int begin, int end) {
+    EnvelopeScratch scratch(ny);
+    for (int k = begin; k < end; ++k) slab_pass(occ + k * plane, g + k * plane, nx, ny, kernel, scratch);
   });
-  // y: z-slabs (each slab stays in cache). A slab without an occupied voxel
-  // is kNone throughout after the x pass (a row with one is finite from its
-  // first voxel on) and its envelope leaves it so: skipped (a third of the
-  // slabs of a table-top cell, above the obstacles)
-  if (ny > 1) {
-    auto empty_slab = [&](int k) {
-      for (int j = 0; j < ny; ++j)
-        if (g[k * plane + std::ptrdiff_t(j) * nx] < kNone) return false;
-      return true;
-    };
-    split(nz, threads, [&](int begin, int end) {
-      EnvelopeScratch scratch(ny);
-      for (int k = begin; k < end; ++k)
-        if (!empty_slab(k)) envelope_columns(g + k * plane, nx, nx, ny, {false, false}, kernel, scratch);
-    });
-  }
-  // z: y-rows of columns, with the floor
-  split(ny, threads, [&](int begin, int end) {
+  // z, with the floor: the nx * ny columns start at the first slab's
+  // consecutive values, so they run as one row of columns, in groups of 64
+  // across the ends of y-rows (at 100 x 100, 157 groups of 4 tiles where
+  // 100 rows of 64 + 36 columns took 200 groups, 700 tiles)
+  const int columns = nx * ny;  // below 2^30: check_dims bounds nx^2 + ny^2
+  constexpr int kGroup = kTiles * kLanes;
+  const int groups = (columns + kGroup - 1) / kGroup;
+  split(groups, threads, [&](int begin, int end) {
     EnvelopeScratch scratch(nz);
-    for (int j = begin; j < end; ++j)
-      envelope_columns(g + std::ptrdiff_t(j) * nx, nx, plane, nz, {grid_.floor_occupied(), true}, kernel, scratch);
+    const int c0 = begin * kGroup, c1 = std::min(columns, end * kGroup);
+    envelope_columns(g + c0, c1 - c0, plane, nz, {grid_.floor_occupied(), true}, kernel, scratch);
   });
 }
 
@@ -669,9 +680,7 @@ Passes::~Passes() = default;
 
 void Passes::slab(int k, std::int32_t* slab) const {
   const int nx = grid_.dims().x(), ny = grid_.dims().y();
-  const std::uint8_t* occ = grid_.data().data() + std::ptrdiff_t(k) * nx * ny;
-  for (int j = 0; j < ny; ++j) row_pass(occ + std::ptrdiff_t(j) * nx, slab + std::ptrdiff_t(j) * nx, nx);
-  if (ny > 1) envelope_columns(slab, nx, nx, ny, {false, false}, scratch_->kernel, scratch_->along_y);
+  slab_pass(grid_.data().data() + std::ptrdiff_t(k) * nx * ny, slab, nx, ny, scratch_->kernel, scratch_->along_y);
 }
 
 void Passes::columns(std::int32_t* field, int j, int x0, int width) const {

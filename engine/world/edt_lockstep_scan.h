@@ -44,11 +44,18 @@ void envelope_tiles(std::int32_t* const* col, const M* mask, std::ptrdiff_t stri
     const I vu = set1(u);
     I fu[T];
     M valid[T];
+    M any_valid = no_lanes();
     for (int k = 0; k < T; ++k) {
       if (u + ahead < n) _mm_prefetch(reinterpret_cast<const char*>(col[k] + (u + ahead) * stride), _MM_HINT_T0);
       fu[k] = load(col[k] + u * stride, mask[k], none);
       valid[k] = gt(none, fu[k]);
+      any_valid = either(any_valid, valid[k]);
     }
+    // a row of "none" in every lane changes no stack, and its records (row
+    // u + 1) are read only by a lane that pushed u: skipped. Rows without an
+    // obstacle are common: the x-rows of a slab away from its obstacles (y
+    // pass), the z-slabs above every obstacle (z pass).
+    if (!any(any_valid)) continue;
     // drop the parabolas that u is below at the start of their own region
     for (;;) {
       M drop[T];
