@@ -234,6 +234,7 @@ std::string to_json(const RunResult& r) {
   percentile_object("step_us", r.timing.step_us);
   w.key("wall_s").value(r.timing.wall_s).key("sim_s").value(r.timing.sim_s);
   w.key("real_time_factor").value(r.timing.real_time_factor);
+  w.key("edt_cpu_ms").value(r.timing.edt_cpu_ms);
   w.end_object();
   w.key("plugins").begin_object();
   for (int i = 0; i < 4; ++i) {

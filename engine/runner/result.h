@@ -144,6 +144,10 @@ struct RunResult {
     double edt_ms = 0.0, plan_ms = 0.0, trajectory_ms = 0.0;
     Percentiles controller_us, step_us;
     double wall_s = 0.0, sim_s = 0.0, real_time_factor = 0.0;
+    /// [ms] the thread CPU time of what edt_ms measures (an extension of
+    /// the contract's timing, appended after its keys): one thread builds
+    /// the map, so this is edt_ms without the waits for a CPU
+    double edt_cpu_ms = 0.0;
   } timing;
   std::array<PluginStamp, 4> plugins;  // planner, trajectory, guidance, controller
   DynamicWorldResult dynamic;

@@ -253,7 +253,13 @@ TEST(Cli, MapWritesTheOccupancyAsOctomap) {
 TEST(Cli, ResultReportsTheDistanceTransformTime) {
   const fs::path out = temp_dir("edt_ms");
   ASSERT_EQ(run_vsnet("run " + kDefault + " --no-trace --out " + out.string()).code, 0);
-  EXPECT_GT(number(vsnet::read_flat_json((out / "result.json").string()), "timing.edt_ms"), 0.0);
+  const auto result = vsnet::read_flat_json((out / "result.json").string());
+  const double wall = number(result, "timing.edt_ms"), cpu = number(result, "timing.edt_cpu_ms");
+  EXPECT_GT(wall, 0.0);
+  // one thread builds the map: its CPU time is positive and at most the wall
+  // time (a microsecond of slack for the two clocks' reads)
+  EXPECT_GT(cpu, 0.0);
+  EXPECT_LE(cpu, wall + 1e-3);
 }
 
 TEST(Cli, AGrazeUnderBulletsEdgeRoundingIsAContact) {

@@ -195,6 +195,37 @@ TEST(Edt, LinesTooLongForTheFloatSeparatorEqualBruteForce) {
   }
 }
 
+// Obstacles in a few small boxes: most rows of a slab, whole slabs above
+// the boxes and whole tiles of 16 columns hold no obstacle, which the passes
+// skip (an empty slab is filled, a row of "none" in every lane of the
+// lockstep scan is passed over), next to rows where only some lanes do. The
+// z pass's groups of 64 columns run across the ends of y-rows (nx not a
+// multiple of 16). Every kernel (ctest's .scalar / .avx2 runs), 1-3 threads.
+TEST(Edt, ClusteredObstaclesWithEmptyRowsAndSlabsEqualBruteForce) {
+  std::mt19937 rng(1931);
+  for (const Eigen::Vector3i d : {Eigen::Vector3i(37, 23, 29), Eigen::Vector3i(70, 9, 40), Eigen::Vector3i(5, 80, 33),
+                                  Eigen::Vector3i(100, 7, 20), Eigen::Vector3i(1, 1, 50), Eigen::Vector3i(64, 1, 30)}) {
+    for (int variant = 0; variant < 6; ++variant) {
+      VoxelGrid g = random_grid(rng, d.x(), d.y(), d.z(), 0.0);
+      const int boxes = 1 + variant % 3;
+      for (int b = 0; b < boxes; ++b) {
+        // a box of up to 4 voxels a side, low in the grid (the slabs above stay empty)
+        std::uniform_int_distribution<int> x(0, d.x() - 1), y(0, d.y() - 1), z(0, std::max(0, d.z() / 2 - 1)),
+            side(1, 4);
+        const int x0 = x(rng), y0 = y(rng), z0 = z(rng), sx = side(rng), sy = side(rng), sz = side(rng);
+        for (int k = z0; k < std::min(d.z(), z0 + sz); ++k)
+          for (int j = y0; j < std::min(d.y(), y0 + sy); ++j)
+            for (int i = x0; i < std::min(d.x(), x0 + sx); ++i) g.set_occupied(i, j, k);
+      }
+      g.set_floor_occupied(variant >= 3);
+      const auto expected = brute_force(g);
+      for (int threads = 1; threads <= 3; ++threads)
+        ASSERT_EQ(DistanceField(g, threads).squared_data(), expected)
+            << d.transpose() << " variant " << variant << " threads " << threads;
+    }
+  }
+}
+
 TEST(Edt, ThreadsGiveTheSameField) {
   std::mt19937 rng(11);
   VoxelGrid g = random_grid(rng, 64, 50, 37, 0.01);
