@@ -33,7 +33,9 @@ VoxelGrid::VoxelGrid(const Eigen::Vector3d& min, const Eigen::Vector3d& max, dou
     if (n > 1e9) throw std::invalid_argument("VoxelGrid: too many voxels along an axis");
     dims_[a] = std::max(1, static_cast<int>(n));
   }
-  occupancy_.assign(static_cast<std::size_t>(size()), 0);
+  const auto n = static_cast<std::size_t>(size());
+  occupancy_.resize(n);  // uninitialised (the allocator's construct)
+  if (!Occupancy::allocator_type::allocates_zeroed(n)) std::fill(occupancy_.begin(), occupancy_.end(), 0);
 }
 
 Eigen::Vector3i VoxelGrid::voxel_of(const Eigen::Vector3d& p) const {

@@ -67,6 +67,12 @@ class LargeBufferAllocator {
       ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
 
+  /// Whether allocate(n) hands out zeroed memory: a block straight from the
+  /// kernel is (a fresh anonymous mapping), one from the heap may not be.
+  /// A grid that starts free then skips clearing it again, which would
+  /// also move the page's first touch out of the rasterisation.
+  static bool allocates_zeroed(std::size_t n) { return n * sizeof(T) >= kMapFrom; }
+
   template <class U>
   bool operator==(const LargeBufferAllocator<U>&) const { return true; }
 

@@ -149,8 +149,81 @@ bool voxel_intersects(const Eigen::AlignedBox3d& voxel_in, const Shape& s) {
 
 namespace {
 
+// What voxel_intersects() answers for a voxel of a rotated box or a tilted
+// cylinder, known from a few dot products at the voxel's centre where it is
+// clear by a margin: far outside (false) or deep inside (true); else Test.
+// A tilted pole's or a yawed box's bounds hold 2-10 times its voxels, and
+// the full test costs 50-100 ns a voxel (a pose inverse and two hypot for a
+// cylinder, 15 axes for a box); the map is the same voxel for voxel
+// (Occupancy.PrefilterSameAsTestingEveryVoxel).
+class Prefilter {
+ public:
+  enum Verdict { Outside, Inside, Test };
+
+  Prefilter(const Shape& s, double voxel_size) {
+    // the margin dwarfs the rounding of either computation (~1e-15 m) and
+    // the 1e-9 m the test shrinks the cube by; too small voxels: test all
+    constexpr double kMargin = 1e-6;  // [m]
+    const Eigen::Matrix3d& R = s.pose.linear();
+    centre_ = s.pose.translation();
+    const double e = 0.5 * voxel_size, diagonal = e * std::sqrt(3.0);  // the cube's half extent, half diagonal
+    if (voxel_size < 1e3 * kMargin) return;
+    if (s.type == Shape::Type::Box) {
+      kind_ = Kind::Box;
+      axes_ = R;
+      for (int j = 0; j < 3; ++j) {
+        const double h = 0.5 * s.size[j], reach = e * R.col(j).cwiseAbs().sum();  // the cube's reach along R_j
+        // separated along R_j (SAT's box axis j) / the cube inside the slab
+        outside_[j] = h + reach + kMargin;
+        inside_[j] = h - reach - kMargin;
+      }
+    } else if (s.type == Shape::Type::Cylinder) {
+      const Vector3d axis = R.col(2);
+      // an axis-aligned cylinder has its own exact test, already cheap
+      if ((axis.cwiseAbs().array() >= 1.0 - 1e-12).any()) return;
+      kind_ = Kind::Cylinder;
+      axes_.col(2) = axis;
+      // the centre's signed distance is at least max(radial - r, |axial| - hl):
+      // beyond the half diagonal, no point of the cube reaches the cylinder
+      const double hl = 0.5 * s.length;
+      outside_[0] = (s.radius + diagonal + kMargin) * (s.radius + diagonal + kMargin);
+      outside_[2] = hl + diagonal + kMargin;
+      // the centre inside the cylinder: the test's sdf <= 0
+      inside_[0] = s.radius > kMargin ? (s.radius - kMargin) * (s.radius - kMargin) : -1.0;
+      inside_[2] = hl - kMargin;
+    }
+  }
+
+  Verdict operator()(const Vector3d& voxel_centre) const {
+    const Vector3d w = voxel_centre - centre_;
+    if (kind_ == Kind::Box) {
+      bool inside = true;
+      for (int j = 0; j < 3; ++j) {
+        const double g = std::abs(w.dot(axes_.col(j)));
+        if (g > outside_[j]) return Outside;
+        inside = inside && g <= inside_[j];
+      }
+      return inside ? Inside : Test;
+    }
+    if (kind_ == Kind::Cylinder) {
+      const double axial = w.dot(axes_.col(2)), radial_sq = w.squaredNorm() - axial * axial;
+      if (std::abs(axial) >= outside_[2] || radial_sq >= outside_[0]) return Outside;
+      if (std::abs(axial) <= inside_[2] && radial_sq <= inside_[0]) return Inside;
+    }
+    return Test;
+  }
+
+ private:
+  enum class Kind { None, Box, Cylinder };
+  Kind kind_ = Kind::None;
+  Vector3d centre_;
+  Eigen::Matrix3d axes_ = Eigen::Matrix3d::Zero();
+  double outside_[3] = {0, 0, 0}, inside_[3] = {0, 0, 0};
+};
+
 // Calls visit(i, j, k) for each voxel of `grid` within the shape's bounds
-// for which skip(i, j, k) is false and whose cube intersects the shape.
+// for which skip(i, j, k) is false and whose cube intersects the shape
+// (voxel_intersects, where the prefilter does not know the answer).
 template <class Skip, class Visit>
 void for_each_voxel_of(const Shape& shape, const VoxelGrid& grid, Skip skip, Visit visit) {
   const Eigen::AlignedBox3d box = world_aabb(shape);
@@ -160,12 +233,16 @@ void for_each_voxel_of(const Shape& shape, const VoxelGrid& grid, Skip skip, Vis
   lo = lo.cwiseMax(Eigen::Vector3i::Zero());
   hi = hi.cwiseMin(grid.dims() - Eigen::Vector3i::Ones());
   const double vs = grid.voxel_size();
+  const Prefilter known(shape, vs);
   for (int k = lo.z(); k <= hi.z(); ++k)
     for (int j = lo.y(); j <= hi.y(); ++j)
       for (int i = lo.x(); i <= hi.x(); ++i) {
         if (skip(i, j, k)) continue;
         const Vector3d min = grid.origin() + vs * Vector3d(i, j, k);
-        if (voxel_intersects(Eigen::AlignedBox3d(min, min + Vector3d::Constant(vs)), shape)) visit(i, j, k);
+        const Prefilter::Verdict v = known(min + Vector3d::Constant(0.5 * vs));
+        if (v == Prefilter::Inside ||
+            (v == Prefilter::Test && voxel_intersects(Eigen::AlignedBox3d(min, min + Vector3d::Constant(vs)), shape)))
+          visit(i, j, k);
       }
 }
 

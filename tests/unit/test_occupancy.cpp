@@ -95,6 +95,42 @@ TEST(Occupancy, TiltedCylinderSameAsGjkOnEveryBandVoxel) {
   EXPECT_GT(occupied, 10000);
 }
 
+// rasterise() and shape_voxels() decide the voxels far outside and deep
+// inside a rotated box or a tilted cylinder from the centre alone (a
+// prefilter with a 1 um margin); the rest go to voxel_intersects(). The
+// grid is the one voxel_intersects() gives on every voxel: random poses
+// (yawed like scripts/random_clutter's, and any rotation), shapes from
+// thinner than a voxel to long poles, grids at 2 cm and 1.3 cm with an
+// origin off the lattice, also shapes that leave the grid.
+TEST(Occupancy, PrefilterSameAsTestingEveryVoxel) {
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::int64_t marked = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    const double vs = trial % 2 == 0 ? 0.02 : 0.013;
+    VoxelGrid g(Eigen::Vector3d(-0.41, -0.437, 0.003), Eigen::Vector3d(0.4, 0.4, 0.6), vs);
+    const Eigen::Vector3d rpy = trial % 4 < 2 ? Eigen::Vector3d(0.0, 0.0, 6.3 * u(rng))
+                                              : Eigen::Vector3d(3.0 * u(rng), 3.0 * u(rng), 6.3 * u(rng));
+    const Eigen::Isometry3d pose = make_pose({0.6 * u(rng) - 0.3, 0.6 * u(rng) - 0.3, 0.6 * u(rng)},
+                                             {trial % 8 == 1 ? 1.5707963267948966 : rpy.x(), rpy.y(), rpy.z()});
+    const double thin = trial % 5 == 0 ? 0.1 : 1.0;  // some thinner than a voxel
+    const Shape s = trial % 3 == 0 ? Shape::box(Eigen::Vector3d(0.01 + 0.3 * thin * u(rng), 0.01 + 0.3 * u(rng),
+                                                                0.01 + 0.3 * u(rng)), pose)
+                                   : Shape::cylinder(0.005 + 0.08 * thin * u(rng), 0.05 + 0.9 * u(rng), pose);
+    std::vector<std::int64_t> expected;
+    const Eigen::Vector3i d = g.dims();
+    for (int k = 0; k < d.z(); ++k)
+      for (int j = 0; j < d.y(); ++j)
+        for (int i = 0; i < d.x(); ++i)
+          if (voxel_intersects(voxel_box(g, i, j, k), s)) expected.push_back(g.index(i, j, k));
+    ASSERT_EQ(shape_voxels(s, g), expected) << "trial " << trial;
+    VoxelGrid r = g;
+    ASSERT_EQ(rasterise(s, r), std::int64_t(expected.size())) << "trial " << trial;
+    marked += std::int64_t(expected.size());
+  }
+  EXPECT_GT(marked, 50000);
+}
+
 TEST(Occupancy, BoxOnTheLatticeMapsOneToOne) {
   VoxelGrid g(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1), 0.02);
   // [0.1, 0.3] x [-0.2, 0] x [0, 0.144]: faces on voxel faces except the top
