@@ -560,8 +560,9 @@ DistanceField::DistanceField(VoxelGrid grid, int threads) : grid_(std::move(grid
   const Kernel kernel = pick_kernel(grid_);
   // x then y, one z-slab at a time: the slab's squared distances (nx * ny
   // values, 40 kB at 100 x 100) are still in the core's cache when the y
-  // envelope reads them back, where a whole x pass first (2.6 MB at 650k
-  // voxels) sent them out to L3 and back
+  // envelope reads them back (at 650k voxels, whose 2.6 MB mostly stay in
+  // L3 anyway, this alone measured no faster; it keeps the field's traffic
+  // to the z pass on larger grids)
   split(nz, threads, [&](int begin, int end) {
     EnvelopeScratch scratch(ny);
     for (int k = begin; k < end; ++k) slab_pass(occ + k * plane, g + k * plane, nx, ny, kernel, scratch);
