@@ -257,9 +257,10 @@ TEST(Cli, ResultReportsTheDistanceTransformTime) {
   const double wall = number(result, "timing.edt_ms"), cpu = number(result, "timing.edt_cpu_ms");
   EXPECT_GT(wall, 0.0);
   // one thread builds the map: its CPU time is positive and at most the wall
-  // time (a microsecond of slack for the two clocks' reads)
+  // time (10 us of slack for the two clocks' reads, a system call each; a
+  // unit slip or the whole process's CPU time would be far off)
   EXPECT_GT(cpu, 0.0);
-  EXPECT_LE(cpu, wall + 1e-3);
+  EXPECT_LE(cpu, wall + 1e-2);
 }
 
 TEST(Cli, AGrazeUnderBulletsEdgeRoundingIsAContact) {
