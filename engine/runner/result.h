@@ -147,6 +147,10 @@ struct RunResult {
     /// [ms] CPU time of the thread that formats and writes trace.csv (off
     /// the tick: step_us holds only the copy of a row's numbers); 0 without a trace
     double trace_writer_cpu_ms = 0.0;
+    /// [ms] the thread CPU time of what edt_ms measures (an extension of
+    /// the contract's timing, appended after its keys): one thread builds
+    /// the map, so this is edt_ms without the waits for a CPU
+    double edt_cpu_ms = 0.0;
   } timing;
   std::array<PluginStamp, 4> plugins;  // planner, trajectory, guidance, controller
   DynamicWorldResult dynamic;
