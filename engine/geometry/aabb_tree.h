@@ -18,24 +18,8 @@
 
 namespace vsnet {
 
-/// Lower bound [m] of the distance between anything inside a and anything
-/// inside b; overlapping boxes bound nothing (the shapes may penetrate
-/// arbitrarily), so it is -infinity for them.
-inline double box_lower_bound(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
-  double d2 = 0.0;
-  bool apart = false;
-  for (int i = 0; i < 3; ++i) {
-    const double gap = std::max(a.min()[i] - b.max()[i], b.min()[i] - a.max()[i]);
-    if (gap > 0.0) {
-      d2 += gap * gap;
-      apart = true;
-    }
-  }
-  return apart ? std::sqrt(d2) : -std::numeric_limits<double>::infinity();
-}
-
-/// box_lower_bound squared, without its sqrt (the search tests it for every
-/// node it reaches): -1 for overlapping boxes, ordered like box_lower_bound.
+/// The squared gap [m^2] between boxes a and b, without a sqrt (the search
+/// tests it for every node it reaches): -1 for overlapping boxes.
 inline double box_gap2(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
   double d2 = 0.0;
   bool apart = false;
@@ -47,6 +31,14 @@ inline double box_gap2(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& 
     }
   }
   return apart ? d2 : -1.0;
+}
+
+/// Lower bound [m] of the distance between anything inside a and anything
+/// inside b; overlapping boxes bound nothing (the shapes may penetrate
+/// arbitrarily), so it is -infinity for them.
+inline double box_lower_bound(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  const double d2 = box_gap2(a, b);
+  return d2 >= 0.0 ? std::sqrt(d2) : -std::numeric_limits<double>::infinity();
 }
 
 /// box_lower_bound(a, b) >= bound from box_gap2(a, b) (up to the rounding of

@@ -76,9 +76,14 @@ inline DenseQp controller_shaped(std::mt19937& rng, int rows, int used) {
   return p;
 }
 
-// A random problem (dense H) with a quarter of the constraint entries exact
-// zeros, some of them -0.
-inline DenseQp sparse_random(std::mt19937& rng, int n, int n_eq, int n_in) {
+// A random feasible problem: constraints built around a random point x0
+// (equalities through it, each bound present with `bound_fraction`,
+// inequalities containing it, some of them tight), and a cost whose
+// unconstrained minimum lies far outside. `with_zeros`: a quarter of the
+// constraint entries exact zeros, some of them -0 (the sparse rows the
+// solver skips).
+inline DenseQp random_feasible(std::mt19937& rng, int n, int n_eq, int n_in, double bound_fraction,
+                               bool with_zeros) {
   std::uniform_real_distribution<double> u(-1, 1), pos(0, 1);
   DenseQp p(n, n_eq, n_in);
   const Eigen::MatrixXd M = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return u(rng); });
@@ -86,19 +91,26 @@ inline DenseQp sparse_random(std::mt19937& rng, int n, int n_eq, int n_in) {
   p.f = Eigen::VectorXd::NullaryExpr(n, [&] { return 5.0 * u(rng); });
   const Eigen::VectorXd x0 = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); });
   auto entry = [&] {
+    if (!with_zeros) return u(rng);
     const double c = pos(rng);
     return c < 0.2 ? 0.0 : c < 0.25 ? -0.0 : u(rng);
   };
   p.A_eq = Eigen::MatrixXd::NullaryExpr(n_eq, n, entry);
   p.b_eq = p.A_eq * x0;
   for (int i = 0; i < n; ++i) {
-    if (pos(rng) < 0.5) p.lb[i] = x0[i] - 0.5 * pos(rng);
-    if (pos(rng) < 0.5) p.ub[i] = x0[i] + 0.5 * pos(rng);
+    if (pos(rng) < bound_fraction) p.lb[i] = x0[i] - 0.5 * pos(rng);
+    if (pos(rng) < bound_fraction) p.ub[i] = x0[i] + 0.5 * pos(rng);
   }
   p.A_in = Eigen::MatrixXd::NullaryExpr(n_in, n, entry);
   p.b_in = p.A_in * x0;
   for (int k = 0; k < n_in; ++k) p.b_in[k] += pos(rng) < 0.2 ? 0.0 : 0.3 * pos(rng);
   return p;
+}
+
+// A random problem (dense H) with a quarter of the constraint entries exact
+// zeros, some of them -0.
+inline DenseQp sparse_random(std::mt19937& rng, int n, int n_eq, int n_in) {
+  return random_feasible(rng, n, n_eq, n_in, 0.5, true);
 }
 
 inline void add_answer(BitHash& hash, QpStatus status, const QpSolver& s) {

@@ -113,26 +113,9 @@ bool alglib_solve(const DenseQp& p, Eigen::VectorXd& x, int* termination = nullp
   return true;
 }
 
-// A random feasible problem: constraints built around a random point x0
-// (equalities through it, bounds and inequalities containing it, some of
-// them tight), and a cost whose unconstrained minimum lies far outside.
+// A random feasible problem with dense constraints (qp_bits.h).
 DenseQp random_problem(std::mt19937& rng, int n, int n_eq, int n_in, double bound_fraction) {
-  std::uniform_real_distribution<double> u(-1, 1), pos(0, 1);
-  DenseQp p(n, n_eq, n_in);
-  const Eigen::MatrixXd M = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return u(rng); });
-  p.H = M * M.transpose() + (0.05 + pos(rng)) * Eigen::MatrixXd::Identity(n, n);
-  p.f = Eigen::VectorXd::NullaryExpr(n, [&] { return 5.0 * u(rng); });
-  const Eigen::VectorXd x0 = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); });
-  p.A_eq = Eigen::MatrixXd::NullaryExpr(n_eq, n, [&] { return u(rng); });
-  p.b_eq = p.A_eq * x0;
-  for (int i = 0; i < n; ++i) {
-    if (pos(rng) < bound_fraction) p.lb[i] = x0[i] - 0.5 * pos(rng);
-    if (pos(rng) < bound_fraction) p.ub[i] = x0[i] + 0.5 * pos(rng);
-  }
-  p.A_in = Eigen::MatrixXd::NullaryExpr(n_in, n, [&] { return u(rng); });
-  p.b_in = p.A_in * x0;
-  for (int k = 0; k < n_in; ++k) p.b_in[k] += pos(rng) < 0.2 ? 0.0 : 0.3 * pos(rng);
-  return p;
+  return bits::random_feasible(rng, n, n_eq, n_in, bound_fraction, false);
 }
 
 // The controller's QP (thesis eq. 4.34): z = [v; w; qdot], H = 2 diag(gamma
