@@ -226,28 +226,19 @@ void ScriptSimulation::place_trace_obstacles() {
 }
 
 void ScriptSimulation::record_row() {
-  // the engine's own trace row, so the in-memory trace equals trace.csv
+  // the engine's own trace row in TraceWriter's layout, so the in-memory trace equals trace.csv
   const TraceRow& row = engine_->sim->last_row();
-  trace_.push_back(time_offset_ + row.t);
-  for (const Eigen::VectorXd* v : {&row.q, &row.dq, &row.cmd_dq})
-    trace_.insert(trace_.end(), v->data(), v->data() + v->size());
-  const Eigen::Quaterniond quat(row.tool.linear());
-  for (int i = 0; i < 3; ++i) trace_.push_back(row.tool.translation()[i]);
-  trace_.insert(trace_.end(), {quat.w(), quat.x(), quat.y(), quat.z(), row.s_star, row.cross_track_m});
-  for (int i = 0; i < 3; ++i) trace_.push_back(row.v_ref[i]);
-  for (int i = 0; i < 3; ++i) trace_.push_back(row.w_ref[i]);
-  trace_.push_back(row.min_clearance_m);
-  trace_.push_back(row.controller_us);
+  const std::size_t at = trace_.size();
+  trace_.resize(at + static_cast<std::size_t>(columns_));
+  double* out = put_trace_numbers(row, trace_.data() + at);
+  trace_[at] += time_offset_;  // time_offset_ + row.t
   for (std::size_t k = 0; k < trace_sources_.size(); ++k) {
     const int source = trace_sources_[k];
     if (source == -2) {
-      trace_.insert(trace_.end(), 7, std::numeric_limits<double>::quiet_NaN());
+      out = std::fill_n(out, 7, std::numeric_limits<double>::quiet_NaN());
       continue;
     }
-    const Eigen::Isometry3d& pose = source >= 0 ? row.obstacles[static_cast<std::size_t>(source)] : trace_fixed_[k];
-    const Eigen::Quaterniond q(pose.linear());  // TraceWriter's conversion, so the values equal trace.csv's
-    for (int i = 0; i < 3; ++i) trace_.push_back(pose.translation()[i]);
-    trace_.insert(trace_.end(), {q.w(), q.x(), q.y(), q.z()});
+    out = put_trace_pose(source >= 0 ? row.obstacles[static_cast<std::size_t>(source)] : trace_fixed_[k], out);
   }
 }
 

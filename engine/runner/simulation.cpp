@@ -2,12 +2,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 
+#include "vsnet/common/thread_cpu_time.h"
 #include "vsnet/geometry/rotation.h"
 #include "vsnet/model/limit_shaping.h"
 #include "vsnet/model/robot_model.h"
@@ -32,15 +32,6 @@ using Clock = std::chrono::steady_clock;
 
 double micros(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
-}
-
-// [ms] CPU time of the calling thread, user and kernel (its page faults
-// included): what a step cost while the machine ran other work, where the
-// wall clock also counts the time the thread waited for a CPU.
-double thread_cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
 }
 
 // Angle of the rotation taking the tool's orientation to the goal's.
@@ -129,7 +120,7 @@ struct Simulation::Impl {
   // moving obstacles a map that follows them incrementally (sense_world).
   void build_field() {
     const auto edt_start = Clock::now();
-    const double edt_cpu_start = thread_cpu_ms();
+    const double edt_cpu_start = thread_cpu_seconds();
     if (dynamic.active()) {
       moving_map = build_moving_map(scenario, obstacles, dynamic.world().moving());
       world.field = &moving_map->field();
@@ -138,7 +129,7 @@ struct Simulation::Impl {
       world.field = &field_storage;
     }
     result.timing.edt_ms = 1e-3 * micros(edt_start, Clock::now());
-    result.timing.edt_cpu_ms = thread_cpu_ms() - edt_cpu_start;
+    result.timing.edt_cpu_ms = 1e3 * (thread_cpu_seconds() - edt_cpu_start);
   }
 
   // The plugins of the four stages, or the caller's overrides in their place.

@@ -9,12 +9,13 @@
 #include <cstdio>
 #include <condition_variable>
 #include <cstring>
-#include <ctime>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+
+#include "vsnet/common/thread_cpu_time.h"
 
 
 namespace vsnet {
@@ -64,7 +65,7 @@ struct TraceWriter::Ring {
   std::condition_variable filled, freed;  // a block to write; a block written
   std::size_t handed = 0, written = 0;    // blocks handed to the thread, written by it
   bool stop = false;                      // no more blocks: the thread ends when written == handed
-  std::atomic<long long> cpu_ns{0};       // the thread's CPU time after its last block
+  std::atomic<double> cpu_s{0.0};         // the thread's CPU time after its last block
   std::thread thread;
 };
 
@@ -103,10 +104,7 @@ void TraceWriter::open(const std::string& path, int dof, const std::vector<std::
   rows_ = 0;
 }
 
-namespace {
-
-// Copies the pose as trace.csv has it: x, y, z, qw, qx, qy, qz.
-double* put_pose(double* out, const Eigen::Isometry3d& pose) {
+double* put_trace_pose(const Eigen::Isometry3d& pose, double* out) {
   const Eigen::Quaterniond quat(pose.linear());
   for (int i = 0; i < 3; ++i) *out++ = pose.translation()[i];
   *out++ = quat.w();
@@ -116,12 +114,27 @@ double* put_pose(double* out, const Eigen::Isometry3d& pose) {
   return out;
 }
 
+namespace {
+
 double* put_vector(double* out, const Eigen::Ref<const Eigen::VectorXd>& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i) *out++ = v[i];
   return out;
 }
 
 }  // namespace
+
+double* put_trace_numbers(const TraceRow& r, double* out) {
+  *out++ = r.t;
+  for (const Eigen::VectorXd* v : {&r.q, &r.dq, &r.cmd_dq}) out = put_vector(out, *v);
+  out = put_trace_pose(r.tool, out);
+  *out++ = r.s_star;
+  *out++ = r.cross_track_m;
+  out = put_vector(out, r.v_ref);
+  out = put_vector(out, r.w_ref);
+  *out++ = r.min_clearance_m;
+  *out++ = r.controller_us;
+  return out;
+}
 
 void TraceWriter::write(const TraceRow& r) {
   if (!file_) return;
@@ -131,17 +144,8 @@ void TraceWriter::write(const TraceRow& r) {
   if (r.q.size() != dof_ || r.dq.size() != dof_ || r.cmd_dq.size() != dof_)
     throw std::logic_error("trace row with " + std::to_string(r.q.size()) + "/" + std::to_string(r.dq.size()) + "/" +
                            std::to_string(r.cmd_dq.size()) + " joints, header " + std::to_string(dof_));
-  double* out = next_;
-  *out++ = r.t;
-  for (const Eigen::VectorXd* v : {&r.q, &r.dq, &r.cmd_dq}) out = put_vector(out, *v);
-  out = put_pose(out, r.tool);
-  *out++ = r.s_star;
-  *out++ = r.cross_track_m;
-  out = put_vector(out, r.v_ref);
-  out = put_vector(out, r.w_ref);
-  *out++ = r.min_clearance_m;
-  *out++ = r.controller_us;
-  for (const Eigen::Isometry3d& pose : r.obstacles) out = put_pose(out, pose);
+  double* out = put_trace_numbers(r, next_);
+  for (const Eigen::Isometry3d& pose : r.obstacles) out = put_trace_pose(pose, out);
   next_ = out;
   if (++rows_ == kBlockRows) hand_over();
 }
@@ -182,9 +186,7 @@ void TraceWriter::drain() {
       const std::size_t size = format_rows(ring.block(k), rows, text.data());
       if (std::fwrite(text.data(), 1, size, file_) != size && write_error_ == 0) write_error_ = errno;
     }
-    timespec cpu{};
-    if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu) == 0)
-      ring.cpu_ns.store(static_cast<long long>(cpu.tv_sec) * 1000000000LL + cpu.tv_nsec, std::memory_order_relaxed);
+    ring.cpu_s.store(thread_cpu_seconds(), std::memory_order_relaxed);
     std::lock_guard<std::mutex> lock(ring.mutex);
     ++ring.written;
     ring.freed.notify_one();
@@ -232,7 +234,7 @@ void TraceWriter::finish() {
 }
 
 double TraceWriter::writer_cpu_s() const {
-  return ring_ ? 1e-9 * static_cast<double>(ring_->cpu_ns.load(std::memory_order_relaxed)) : 0.0;
+  return ring_ ? ring_->cpu_s.load(std::memory_order_relaxed) : 0.0;
 }
 
 int TraceTable::column(const std::string& name) const {

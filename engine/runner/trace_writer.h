@@ -25,6 +25,14 @@ struct TraceRow {
   std::vector<Eigen::Isometry3d> obstacles;
 };
 
+/// The row's numbers in trace.csv's contract columns (header(dof): t, q, dq,
+/// cmd_dq, the tool's x y z qw qx qy qz, s_star, cross_track_m, v_ref, w_ref,
+/// min_clearance_m, controller_us) from `out` on; returns the end. What the
+/// file and the Python module's in-memory trace both hold.
+double* put_trace_numbers(const TraceRow& row, double* out);
+/// A pose as trace.csv's 7 obstacle columns (x, y, z, qw, qx, qy, qz).
+double* put_trace_pose(const Eigen::Isometry3d& pose, double* out);
+
 // The tick only copies a row's numbers into a block of rows (write());
 // a thread of the writer's own formats full blocks and writes them, so the
 // shortest round-trip text (~70 numbers a row, ~1.8 us) is not in the

@@ -12,11 +12,11 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <ctime>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "vsnet/common/thread_cpu_time.h"
 #include "vsnet/plugin/plugin_registry.h"
 #include "vsnet/runner/setup.h"
 #include "vsnet/runner/simulation.h"
@@ -43,11 +43,7 @@ std::vector<std::string> suite() {
 
 // [us] this thread's CPU time: the machine is shared, and wall-clock medians
 // there measure the load as much as the planner
-double thread_cpu_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
-}
+double thread_cpu_us() { return 1e6 * thread_cpu_seconds(); }
 
 // [us] the peer's median planning + simplification time (issue 15)
 constexpr double kPeerMedianUs = 200.0;
